@@ -1,0 +1,16 @@
+"""The Processing algorithms of Slope Change, one module each."""
+
+
+def algorithm_classes():
+    """The algorithm classes the provider offers, in toolbox order."""
+    from .cluster_zones import ClusterZonesAlgorithm
+    from .level_of_detection import LevelOfDetectionAlgorithm
+    from .morphometry import MorphometryAlgorithm
+    from .normal_distance import NormalDistanceAlgorithm
+
+    return [
+        MorphometryAlgorithm,
+        NormalDistanceAlgorithm,
+        LevelOfDetectionAlgorithm,
+        ClusterZonesAlgorithm,
+    ]

@@ -1,0 +1,322 @@
+"""What every Slope Change algorithm shares: point cloud parameters, units, errors, progress.
+
+The algorithms stay thin: they read parameters, call one engine function and write the
+outputs. Everything they have in common lives here, once.
+"""
+
+import os
+import traceback
+
+from qgis.core import (
+    Qgis,
+    QgsCoordinateReferenceSystem,
+    QgsField,
+    QgsProcessingAlgorithm,
+    QgsProcessingException,
+    QgsProcessingParameterCrs,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterPointCloudDestination,
+    QgsProcessingParameterPointCloudLayer,
+    QgsProcessingUtils,
+    QgsProviderRegistry,
+)
+from qgis.PyQt.QtCore import QCoreApplication, QMetaType, QVariant
+from qgis.PyQt.QtGui import QIcon
+
+from ..slope_change_provider.dependencies import install_hint, missing_packages
+from ..slope_change_provider.provider import ICON_PATH
+
+#: file endings read as point clouds without any QGIS provider (see pointcloud_io)
+POINT_CLOUD_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts")
+
+#: file dialog filter for point cloud inputs
+POINT_CLOUD_FILTER = "Point clouds (*.las *.laz *.copc.laz *.txt *.csv *.xyz *.asc)"
+
+
+def new_field(name, kind):
+    """A ``QgsField`` of ``kind`` "int", "double" or "string", typed for QGIS 3.34 to 4."""
+    if Qgis.versionInt() >= 33800:
+        types = {
+            "int": QMetaType.Type.Int,
+            "double": QMetaType.Type.Double,
+            "string": QMetaType.Type.QString,
+        }
+    else:
+        types = {"int": QVariant.Int, "double": QVariant.Double, "string": QVariant.String}
+    return QgsField(name, types[kind])
+
+
+class CloudUnits:
+    """How to turn a cloud's coordinates into metres, from its CRS.
+
+    ``factors`` multiplies (x, y, z) in file units into metres; a compound CRS whose heights
+    are in feet while x and y are in metres (the Autzen sample) is converted, never mixed.
+    """
+
+    def __init__(self, crs, horizontal, vertical):
+        self.crs = crs
+        self.factors = (horizontal, horizontal, vertical)
+
+    @property
+    def wkt(self):
+        """The CRS as WKT for the output file, None when unknown."""
+        if not self.crs.isValid():
+            return None
+        return self.crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED)
+
+    @property
+    def is_metric(self):
+        return self.factors == (1.0, 1.0, 1.0)
+
+    def to_metres(self, xyz):
+        """``xyz`` (n, 3) in file units as metres (the same array when already metric)."""
+        if self.is_metric:
+            return xyz
+        return xyz * self.factors
+
+    def to_file_units(self, xyz_metres):
+        """The inverse of :meth:`to_metres`."""
+        if self.is_metric:
+            return xyz_metres
+        return xyz_metres / self.factors
+
+
+class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
+    """Base class: naming, help, point cloud parameters and engine plumbing."""
+
+    def __init__(self):
+        super().__init__()
+        # names of the point cloud input parameters, filled by add_point_cloud_input
+        self._point_cloud_inputs = []
+
+    # --- identity -------------------------------------------------------------------------
+    def tr(self, text):
+        return QCoreApplication.translate(type(self).__name__, text)
+
+    def createInstance(self):
+        return type(self)()
+
+    def group(self):
+        return ""
+
+    def groupId(self):
+        return ""
+
+    def icon(self):
+        return QIcon(ICON_PATH)
+
+    def helpUrl(self):
+        return "https://github.com/slope-change/slope-change#algorithms"
+
+    def processAlgorithm(self, parameters, context, feedback):
+        """Run :meth:`run_algorithm`; an unexpected error becomes a message (traceback: debug)."""
+        self.require_dependencies()
+        try:
+            return self.run_algorithm(parameters, context, feedback)
+        except QgsProcessingException:
+            raise
+        except Exception as error:  # noqa: BLE001 (the user must never see a traceback)
+            feedback.pushDebugInfo(traceback.format_exc())
+            raise QgsProcessingException(
+                self.tr(
+                    "Unexpected error in {}: {}. This is a fault of Slope Change, not of your "
+                    "data: please report it with the log (run with --verbose or the debug log)."
+                ).format(self.displayName(), error)
+            ) from None
+
+    def run_algorithm(self, parameters, context, feedback):
+        """The algorithm itself; returns the outputs dict."""
+        raise NotImplementedError
+
+    # --- parameters -----------------------------------------------------------------------
+    def add_point_cloud_input(self, name, description, optional=False):
+        """A point cloud input: a loaded layer (any provider) or a LAS/LAZ/COPC/text file.
+
+        QGIS builds without PDAL cannot turn a plain LAS/LAZ into a layer, so a file path is
+        accepted as it is (see :meth:`checkParameterValues`) and read by the plugin itself.
+        """
+        self._point_cloud_inputs.append(name)
+        self.addParameter(
+            QgsProcessingParameterPointCloudLayer(name, description, optional=optional)
+        )
+
+    def add_crs_override(self):
+        """``CRS``: replaces the CRS read from the cloud(s); needed when a file has none."""
+        self.addParameter(
+            QgsProcessingParameterCrs(
+                "CRS",
+                self.tr("Coordinate reference system (overrides the one in the file)"),
+                optional=True,
+            )
+        )
+
+    def add_length(self, name, description, default, minimum=0.0, optional=False):
+        """A length in metres (a decimal number parameter)."""
+        parameter = QgsProcessingParameterNumber(
+            name,
+            description,
+            QgsProcessingParameterNumber.Double,
+            defaultValue=default,
+            optional=optional,
+            minValue=minimum,
+        )
+        parameter.setMetadata({"widget_wrapper": {"decimals": 3}})
+        self.addParameter(parameter)
+
+    def add_point_cloud_output(self, name, description):
+        """A point cloud written by the plugin; the extension chooses COPC, LAS, LAZ or text."""
+        self.addParameter(QgsProcessingParameterPointCloudDestination(name, description))
+
+    def add_report_output(self):
+        """``REPORT``: the HTML report shown in the Results Viewer."""
+        self.addParameter(
+            QgsProcessingParameterFileDestination(
+                "REPORT",
+                self.tr("Report"),
+                fileFilter=self.tr("HTML files (*.html)"),
+                optional=True,
+                createByDefault=True,
+            )
+        )
+
+    def checkParameterValues(self, parameters, context):
+        """Accept point cloud files that this QGIS cannot open as layers; check the rest."""
+        for definition in self.parameterDefinitions():
+            name = definition.name()
+            value = parameters.get(name)
+            if name in self._point_cloud_inputs and isinstance(value, str) and value:
+                if os.path.isfile(value):
+                    continue
+                if _looks_like_path(value) and not _is_layer(value, context):
+                    return False, self.tr(
+                        "The point cloud file {} does not exist. Check the path and the name."
+                    ).format(value)
+            if not definition.checkValueIsAcceptable(value, context):
+                return False, self._rejection(definition, value)
+        return True, ""
+
+    def _rejection(self, definition, value):
+        """Why ``value`` is not acceptable for ``definition``, in words."""
+        if isinstance(definition, QgsProcessingParameterNumber) and value not in (None, ""):
+            return self.tr("{}: {} is out of range; it must be at least {:g}.").format(
+                definition.description(), value, definition.minimum()
+            )
+        if value in (None, ""):
+            return self.tr("{} is required: give it a value.").format(definition.description())
+        return self.tr("Incorrect parameter value for {}: {}").format(
+            definition.description(), value
+        )
+
+    # --- reading and writing --------------------------------------------------------------
+    def point_cloud_path(self, parameters, name, context):
+        """The file behind a point cloud input: the path given, or the layer's file."""
+        value = parameters.get(name)
+        if isinstance(value, str) and os.path.isfile(value):
+            return os.path.abspath(value)
+        layer = self.parameterAsPointCloudLayer(parameters, name, context)
+        if layer is None:
+            raise QgsProcessingException(self.invalidPointCloudError(parameters, name))
+        parts = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source())
+        return parts.get("path") or layer.source()
+
+    def require_dependencies(self):
+        """Stop with an install command when laspy, lazrs, numba or scipy is missing."""
+        missing = missing_packages()
+        if missing:
+            raise QgsProcessingException(install_hint(missing))
+
+    def cloud_units(self, cloud, parameters, context, feedback, label):
+        """The CRS of ``cloud`` (or the CRS parameter) and its conversion to metres.
+
+        A geographic CRS (degrees) is refused: the method measures in metres.
+        """
+        from ..slope_change_provider.pointcloud_io import vertical_unit_factor
+
+        crs = self.parameterAsCrs(parameters, "CRS", context)
+        if crs.isValid():
+            wkt = crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED)
+        else:
+            wkt = cloud.crs_wkt
+            crs = QgsCoordinateReferenceSystem.fromWkt(wkt) if wkt else crs
+        if not crs.isValid():
+            feedback.pushWarning(
+                self.tr(
+                    "The {} cloud has no coordinate reference system; its coordinates are "
+                    "taken as metres. Set the CRS parameter to give it one."
+                ).format(label)
+            )
+            return CloudUnits(QgsCoordinateReferenceSystem(), 1.0, 1.0)
+        if crs.isGeographic():
+            raise QgsProcessingException(
+                self.tr(
+                    "The {} cloud is in a geographic CRS ({}), with coordinates in degrees. "
+                    "The method measures distances in metres: reproject the cloud to a "
+                    "projected CRS (e.g. UTM) first, or set the CRS parameter if the file's "
+                    "CRS is wrong."
+                ).format(label, crs.authid() or crs.description())
+            )
+        horizontal, vertical = vertical_unit_factor(wkt)
+        units = CloudUnits(crs, horizontal, vertical)
+        if not units.is_metric:
+            feedback.pushInfo(
+                self.tr(
+                    "The {} cloud's CRS ({}) has x/y in units of {:g} m and heights in units of "
+                    "{:g} m: coordinates are converted to metres for the computation; all "
+                    "lengths, distances and areas in the results are in metres."
+                ).format(label, crs.description(), horizontal, vertical)
+            )
+        return units
+
+    def write_report(
+        self, path, title, source, settings, attributes, units, histograms, diverging=()
+    ):
+        """An HTML report: parameters, statistics of ``attributes`` and their histograms."""
+        from ..slope_change_provider.report import Report
+
+        report = Report(title, subtitle=source)
+        report.add_parameters(settings)
+        report.add_summary_table({name: attributes[name] for name in units}, units)
+        for name in histograms:
+            report.add_histogram(
+                name, attributes[name], units.get(name, ""), diverging=name in diverging
+            )
+        self.run_engine(report.write, path)
+
+    def progress(self, feedback):
+        """An engine :class:`Progress` that drives ``feedback``."""
+        from ..slope_change_provider.engine.progress import Progress
+
+        return Progress(feedback.setProgress, feedback.isCanceled)
+
+    def run_engine(self, function, *args, **kwargs):
+        """Call the engine; its errors become messages, a cancel leaves nothing behind."""
+        from ..slope_change_provider.engine.progress import Canceled
+        from ..slope_change_provider.pointcloud_io import PointCloudError
+
+        try:
+            return function(*args, **kwargs)
+        except Canceled:
+            raise QgsProcessingException(self.tr("Cancelled: no output was written.")) from None
+        except (PointCloudError, ValueError) as error:
+            raise QgsProcessingException(str(error)) from None
+        except MemoryError:
+            raise QgsProcessingException(
+                self.tr(
+                    "Not enough memory for this cloud. Close other programs, or split the cloud "
+                    "into tiles and run the tiles one by one."
+                )
+            ) from None
+
+
+def _looks_like_path(value):
+    """True when ``value`` reads as a file path rather than a layer name or id."""
+    return value.lower().endswith(POINT_CLOUD_FILE_ENDINGS) or "/" in value or os.sep in value
+
+
+def _is_layer(value, context):
+    """True when ``value`` names a layer already in the project or the context."""
+    return (
+        QgsProcessingUtils.mapLayerFromString(value, context, allowLoadingNewLayers=False)
+        is not None
+    )

@@ -1,0 +1,482 @@
+"""Processing algorithm ``slopechange:clusterzones`` (thesis 4.3, Routine 2)."""
+
+import os
+
+from qgis.core import (
+    QgsFeature,
+    QgsFeatureSink,
+    QgsFields,
+    QgsGeometry,
+    QgsLineString,
+    QgsPolygon,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterPointCloudDestination,
+    QgsProcessingParameterString,
+    QgsProcessingUtils,
+    QgsWkbTypes,
+)
+
+from ..slope_change_provider.provider import PLUGIN_DIR
+from .base import SlopeChangeAlgorithm, new_field
+from .level_of_detection import distance_field
+
+METHODS = ["linkage", "dbscan"]
+HULLS = ["convex", "concave"]
+ZONES_STYLE = os.path.join(PLUGIN_DIR, "resources", "styles", "zones.qml")
+
+KIND = {-1: "detachment / depletion", 1: "deformation / accumulation"}
+
+#: the zones layer's fields and their types, in order
+ZONE_FIELDS = {
+    "zone_id": "int",
+    "sign": "int",
+    "kind": "string",
+    "n_points": "int",
+    "area_m2": "double",
+    "map_area_m2": "double",
+    "mean_dist": "double",
+    "min_dist": "double",
+    "max_dist": "double",
+    "mean_dx": "double",
+    "mean_dy": "double",
+    "mean_dz": "double",
+    "volume_m3": "double",
+    "azimuth": "double",
+    "slope": "double",
+    "mean_roughness": "double",
+    "mean_density": "double",
+    "centroid_x": "double",
+    "centroid_y": "double",
+    "centroid_z": "double",
+    "lod": "double",
+    "factor": "double",
+}
+
+#: the fields copied from the engine's Zone as they are
+ZONE_MEASURES = tuple(
+    name
+    for name in ZONE_FIELDS
+    if name.startswith(("area", "map_area", "mean_", "min_", "max_", "volume", "azimuth", "slope"))
+)
+
+
+class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
+    """Significant change grouped into zones, each a polygon with its true surface area."""
+
+    INPUT = "INPUT"
+    FIELD = "FIELD"
+    LOD = "LOD"
+    METHOD = "METHOD"
+    FACTOR = "FACTOR"
+    MIN_NEIGHBOURS = "MIN_NEIGHBOURS"
+    MIN_ZONE_POINTS = "MIN_ZONE_POINTS"
+    HULL = "HULL"
+    CONCAVE_RATIO = "CONCAVE_RATIO"
+    ZONES = "ZONES"
+    OUTPUT = "OUTPUT"
+
+    def name(self):
+        return "clusterzones"
+
+    def displayName(self):
+        return self.tr("Cluster Zones")
+
+    def tags(self):
+        return self.tr(
+            "cluster,zones,hazard map,detachment,deformation,area,volume,rockfall,landslide"
+        ).split(",")
+
+    def shortHelpString(self):
+        return self.tr(CLUSTER_ZONES_HELP)
+
+    def initAlgorithm(self, config=None):
+        self.add_point_cloud_input(self.INPUT, self.tr("Normal Distance output"))
+        self.addParameter(
+            QgsProcessingParameterString(
+                self.FIELD, self.tr("Distance attribute"), defaultValue="avg_distance"
+            )
+        )
+        self.add_length(self.LOD, self.tr("Level of detection (m)"), 0.1, minimum=0.0)
+        self.addParameter(
+            QgsProcessingParameterEnum(
+                self.METHOD,
+                self.tr("Clustering"),
+                options=[
+                    self.tr("Linkage: F × mean nearest-neighbour distance (thesis)"),
+                    self.tr("DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)"),
+                ],
+                defaultValue=0,
+            )
+        )
+        self.add_length(self.FACTOR, self.tr("Multiplication factor F"), 10.0, minimum=0.0)
+        self.addParameter(
+            QgsProcessingParameterNumber(
+                self.MIN_NEIGHBOURS,
+                self.tr("DBSCAN: minimum neighbours of a core point"),
+                QgsProcessingParameterNumber.Integer,
+                defaultValue=5,
+                minValue=1,
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterNumber(
+                self.MIN_ZONE_POINTS,
+                self.tr("Minimum points per zone"),
+                QgsProcessingParameterNumber.Integer,
+                defaultValue=10,
+                minValue=3,
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterEnum(
+                self.HULL,
+                self.tr("Zone outline"),
+                options=[self.tr("Convex hull (thesis)"), self.tr("Concave hull")],
+                defaultValue=0,
+            )
+        )
+        concave_ratio = QgsProcessingParameterNumber(
+            self.CONCAVE_RATIO,
+            self.tr("Concave hull ratio (0 = tightest, 1 = convex)"),
+            QgsProcessingParameterNumber.Double,
+            defaultValue=0.3,
+            minValue=0.0,
+            maxValue=1.0,
+        )
+        self.addParameter(concave_ratio)
+        self.add_crs_override()
+        self.addParameter(
+            QgsProcessingParameterFeatureSink(
+                self.ZONES, self.tr("Zones"), QgsProcessing.TypeVectorPolygon
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterPointCloudDestination(
+                self.OUTPUT,
+                self.tr("Cloud with zone_id"),
+                optional=True,
+                createByDefault=False,
+            )
+        )
+        self.add_report_output()
+        for name, description in (
+            ("ZONE_COUNT", self.tr("Zones")),
+            ("NEGATIVE_ZONES", self.tr("Negative zones (detachment / depletion)")),
+            ("POSITIVE_ZONES", self.tr("Positive zones (deformation / accumulation)")),
+            ("NEGATIVE_AREA", self.tr("Total area of the negative zones (m²)")),
+            ("POSITIVE_AREA", self.tr("Total area of the positive zones (m²)")),
+            ("NEGATIVE_VOLUME", self.tr("Total volume of the negative zones (m³)")),
+            ("POSITIVE_VOLUME", self.tr("Total volume of the positive zones (m³)")),
+        ):
+            self.addOutput(QgsProcessingOutputNumber(name, description))
+
+    def run_algorithm(self, parameters, context, feedback):
+        import numpy as np
+
+        from ..slope_change_provider.engine.zones import cluster_zones
+        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+
+        field = self.parameterAsString(parameters, self.FIELD, context).strip()
+        lod = self.parameterAsDouble(parameters, self.LOD, context)
+        factor = self.parameterAsDouble(parameters, self.FACTOR, context)
+        if lod <= 0:
+            raise QgsProcessingException(
+                self.tr(
+                    "The level of detection must be greater than 0 m (got {}): compute it with "
+                    "Level of Detection, or give the noise level of your surveys."
+                ).format(lod)
+            )
+        if factor <= 0:
+            raise QgsProcessingException(
+                self.tr(
+                    "The multiplication factor F must be greater than 0 (got {}); the thesis "
+                    "found 12.8–13 best at San Leo."
+                ).format(factor)
+            )
+        settings = {
+            "field": field,
+            "lod": lod,
+            "method": METHODS[self.parameterAsEnum(parameters, self.METHOD, context)],
+            "factor": factor,
+            "min_neighbours": self.parameterAsInt(parameters, self.MIN_NEIGHBOURS, context),
+            "min_zone_points": self.parameterAsInt(parameters, self.MIN_ZONE_POINTS, context),
+            "hull": HULLS[self.parameterAsEnum(parameters, self.HULL, context)],
+            "concave_ratio": self.parameterAsDouble(parameters, self.CONCAVE_RATIO, context),
+        }
+        input_path = self.point_cloud_path(parameters, self.INPUT, context)
+        output_path = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
+        progress = self.progress(feedback)
+
+        cloud = self.run_engine(read_point_cloud, input_path, progress.sub(0.0, 0.2))
+        units = self.cloud_units(cloud, parameters, context, feedback, self.tr("input"))
+        values = distance_field(self, cloud, field)
+        components = None
+        if all(f"distance_{axis}" in cloud.attributes for axis in "xyz"):
+            components = np.column_stack(
+                [cloud.attributes[f"distance_{axis}"] for axis in "xyz"]
+            ).astype(float)
+        result = self.run_engine(
+            cluster_zones,
+            units.to_metres(cloud.xyz),
+            values,
+            lod,
+            method=settings["method"],
+            factor=factor,
+            min_neighbours=settings["min_neighbours"],
+            min_zone_points=settings["min_zone_points"],
+            hull=settings["hull"],
+            concave_ratio=settings["concave_ratio"],
+            components=components,
+            roughness=_optional(cloud, "roughness"),
+            density=_optional(cloud, "density"),
+            progress=progress.sub(0.2, 0.8),
+        )
+        self.log_result(result, settings, feedback)
+
+        fields = QgsFields()
+        for name, kind in ZONE_FIELDS.items():
+            fields.append(new_field(name, kind))
+        sink, zones_id = self.parameterAsSink(
+            parameters, self.ZONES, context, fields, QgsWkbTypes.PolygonZ, units.crs
+        )
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, self.ZONES))
+        for zone in result.zones:
+            feature = QgsFeature(fields)
+            ring = units.to_file_units(zone.ring)
+            feature.setGeometry(
+                QgsGeometry(QgsPolygon(QgsLineString(ring[:, 0], ring[:, 1], ring[:, 2])))
+            )
+            values = zone_attributes(zone, units, lod, factor)
+            feature.setAttributes([values[name] for name in ZONE_FIELDS])
+            sink.addFeature(feature, QgsFeatureSink.FastInsert)
+        sink.flushBuffer()
+        del sink
+        style_zones(zones_id, context)
+        if output_path:
+            self.run_engine(
+                write_point_cloud,
+                output_path,
+                cloud,
+                {"zone_id": result.point_zone_id.astype(np.int32)},
+                metadata={**cloud.metadata, "cluster_zones": settings},
+                crs_wkt=units.wkt,
+                progress=progress.sub(0.8, 0.95),
+            )
+        totals = zone_totals(result.zones)
+        if report_path:
+            self.zones_report(report_path, input_path, settings, result, totals)
+        feedback.setProgress(100)
+        return {
+            self.ZONES: zones_id,
+            self.OUTPUT: output_path,
+            "REPORT": report_path,
+            "ZONE_COUNT": len(result.zones),
+            **totals,
+        }
+
+    def log_result(self, result, settings, feedback):
+        """Tell the user what was found, dropped and not drawable."""
+        for sign, label in ((-1, self.tr("negative")), (1, self.tr("positive"))):
+            feedback.pushInfo(
+                self.tr(
+                    "{}: {:,} significant points, link distance {:.3f} m, {} zones, {} clusters "
+                    "smaller than {} points dropped"
+                ).format(
+                    label,
+                    result.n_significant[sign],
+                    result.link_distance[sign],
+                    sum(1 for zone in result.zones if zone.sign == sign),
+                    result.dropped_small[sign],
+                    settings["min_zone_points"],
+                )
+            )
+        for zone in result.degenerate:
+            feedback.pushWarning(
+                self.tr("A zone of {} points was not drawn: {}").format(
+                    zone.get("n_points", "?"), zone.get("reason", "")
+                )
+            )
+        if not result.zones:
+            feedback.pushInfo(
+                self.tr(
+                    "No zone: no change exceeds the level of detection of {} m in '{}'. The zones "
+                    "layer is empty."
+                ).format(settings["lod"], settings["field"])
+            )
+
+    def zones_report(self, path, source, settings, result, totals):
+        """The thesis' tables 3–4 as one table, zones per sign and a bar chart of areas."""
+        from ..slope_change_provider.report import Report
+
+        report = Report(self.tr("Cluster Zones"), subtitle=source)
+        report.add_parameters(settings)
+        report.add_table(
+            [self.tr("sign"), self.tr("zones"), self.tr("area (m²)"), self.tr("volume (m³)")],
+            [
+                [
+                    KIND[-1],
+                    totals["NEGATIVE_ZONES"],
+                    totals["NEGATIVE_AREA"],
+                    totals["NEGATIVE_VOLUME"],
+                ],
+                [
+                    KIND[1],
+                    totals["POSITIVE_ZONES"],
+                    totals["POSITIVE_AREA"],
+                    totals["POSITIVE_VOLUME"],
+                ],
+            ],
+            caption=self.tr("Zones per sign"),
+        )
+        headers = [
+            "zone",
+            "kind",
+            "points",
+            "area (m²)",
+            "map area (m²)",
+            "volume (m³)",
+            "mean d (m)",
+            "min d (m)",
+            "max d (m)",
+            "azimuth (°)",
+            "slope (°)",
+        ]
+        rows = [
+            [
+                zone.zone_id,
+                KIND[zone.sign],
+                zone.n_points,
+                *[
+                    round(float(v), 3)
+                    for v in (
+                        zone.area_m2,
+                        zone.map_area_m2,
+                        zone.volume_m3,
+                        zone.mean_dist,
+                        zone.min_dist,
+                        zone.max_dist,
+                        zone.azimuth,
+                        zone.slope,
+                    )
+                ],
+            ]
+            for zone in result.zones
+        ]
+        report.add_table(headers, rows, caption=self.tr("Zones (as the thesis' tables 3–4)"))
+        if result.zones:
+            report.add_bar_chart(
+                [str(zone.zone_id) for zone in result.zones],
+                [float(zone.area_m2) for zone in result.zones],
+                unit="m²",
+                colors=["#2166ac" if zone.sign < 0 else "#b2182b" for zone in result.zones],
+                caption=self.tr("Area of each zone (blue: negative, red: positive)"),
+            )
+        else:
+            report.add_paragraph(self.tr("No zone exceeds the level of detection."))
+        if result.degenerate:
+            report.add_table(
+                [self.tr("points"), self.tr("why it was not drawn")],
+                [[zone.get("n_points", ""), zone.get("reason", "")] for zone in result.degenerate],
+                caption=self.tr("Degenerate zones"),
+            )
+        self.run_engine(report.write, path)
+
+
+def zone_attributes(zone, units, lod, factor):
+    """The zones layer's attribute values of one engine zone, by field name."""
+    import numpy as np
+
+    centroid = units.to_file_units(np.asarray([zone.centroid]))[0]
+    values = {name: _number(getattr(zone, name)) for name in ZONE_MEASURES}
+    values.update(
+        zone_id=int(zone.zone_id),
+        sign=int(zone.sign),
+        kind=KIND[int(zone.sign)],
+        n_points=int(zone.n_points),
+        centroid_x=float(centroid[0]),
+        centroid_y=float(centroid[1]),
+        centroid_z=float(centroid[2]),
+        lod=lod,
+        factor=factor,
+    )
+    return values
+
+
+def zone_totals(zones):
+    """Number, area (m²) and volume (m³) of the zones of each sign."""
+    totals = {}
+    for sign, label in ((-1, "NEGATIVE"), (1, "POSITIVE")):
+        selected = [zone for zone in zones if zone.sign == sign]
+        totals[f"{label}_ZONES"] = len(selected)
+        totals[f"{label}_AREA"] = round(sum(float(zone.area_m2) for zone in selected), 3)
+        totals[f"{label}_VOLUME"] = round(sum(float(zone.volume_m3) for zone in selected), 3)
+    return totals
+
+
+class ZonesStyler(QgsProcessingLayerPostProcessorInterface):
+    """Applies resources/styles/zones.qml to the zones layer when QGIS loads it."""
+
+    def postProcessLayer(self, layer, context, feedback):
+        if layer is not None and layer.isValid():
+            layer.loadNamedStyle(ZONES_STYLE)
+            layer.triggerRepaint()
+
+
+_STYLER = ZonesStyler()
+
+
+def style_zones(zones_id, context):
+    """Style the zones: stored as the default style of a file output, and on loading."""
+    layer = QgsProcessingUtils.mapLayerFromString(zones_id, context)
+    if layer is not None and layer.isValid():
+        layer.loadNamedStyle(ZONES_STYLE)
+        if layer.dataProvider().name() == "ogr":
+            layer.saveStyleToDatabase("zones", "Slope Change zones", True, "")
+    if context.willLoadLayerOnCompletion(zones_id):
+        context.layerToLoadOnCompletionDetails(zones_id).setPostProcessor(_STYLER)
+
+
+def _optional(cloud, name):
+    values = cloud.attributes.get(name)
+    return None if values is None else values.astype(float)
+
+
+def _number(value):
+    value = float(value)
+    return None if value != value else value
+
+
+CLUSTER_ZONES_HELP = """
+<p>Groups the points whose change exceeds the <b>level of detection</b> into zones and
+writes each zone as a polygon with its area and attributes (thesis 4.3, Routine 2).</p>
+<p>Points with |field| &gt; LoD are split into a <b>negative</b> and a <b>positive</b> set
+and each set is clustered. <b>Linkage</b> (the thesis' method, made independent of the point
+order): two points belong to one zone when a chain of significant points joins them with no
+gap longer than F × the mean nearest-neighbour distance of the significant points (single
+linkage). <b>DBSCAN</b> also asks each core point to have a minimum number of neighbours
+within that distance, so isolated noisy points (vegetation, Ricasoli) do not bridge zones.
+Zones with fewer points than the minimum are dropped and counted in the report.</p>
+<p><b>Area</b> (thesis 4.3.2): the zone's points are rotated into their own best-fit plane
+(SVD), outlined by a hull in that plane and triangulated (Delaunay, Heron's formula):
+<b>area_m2</b> is the true surface area, which on a cliff is far larger than the planimetric
+<b>map_area_m2</b>. The convex hull is the thesis'; the concave hull (ratio 0–1, 1 = convex)
+follows irregular zones more closely. The outline is written as a 3D polygon (PolygonZ) lying
+on the zone's plane, so it drapes on the cliff in QGIS 3D.</p>
+<p><b>Attributes</b>: zone_id, sign (+1/−1), kind (with the first survey as reference,
+negative = "detachment / depletion", positive = "deformation / accumulation"; if the reference
+is the later survey the reverse holds), n_points, area_m2, map_area_m2, mean/min/max_dist,
+mean_dx/dy/dz, volume_m3 (area × mean distance, signed: a first estimate), azimuth and slope
+of the zone's plane, mean roughness and density (when the input has them), centroid, and the
+LoD and F used.</p>
+<p>A LoD above every distance gives an empty zones layer and a log line, not an error.
+Zones whose points are collinear are reported, not drawn.</p>
+<p>The zones load styled: negative in blues, positive in reds, graded by area.</p>
+"""

@@ -1,0 +1,384 @@
+"""Processing algorithm ``slopechange:levelofdetection`` (thesis 4.2 and 5.1.4.3)."""
+
+from qgis.core import (
+    QgsFeatureRequest,
+    QgsGeometry,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterPointCloudDestination,
+    QgsProcessingParameterString,
+    QgsWkbTypes,
+)
+
+from .base import SlopeChangeAlgorithm
+
+METHODS = ["std", "1.96std", "p95abs", "user"]
+
+#: fewer stable points than this give a warning: the statistics are unreliable
+FEW_STABLE_POINTS = 30
+
+
+class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
+    """The threshold between real change and noise, from areas known to be stable."""
+
+    INPUT = "INPUT"
+    STABLE_AREAS = "STABLE_AREAS"
+    FIELD = "FIELD"
+    METHOD = "METHOD"
+    LOD_VALUE = "LOD_VALUE"
+    CORRECT_BIAS = "CORRECT_BIAS"
+    OUTPUT = "OUTPUT"
+
+    def name(self):
+        return "levelofdetection"
+
+    def displayName(self):
+        return self.tr("Level of Detection")
+
+    def tags(self):
+        return self.tr(
+            "lod,level of detection,threshold,noise,stable areas,uncertainty,registration"
+        ).split(",")
+
+    def shortHelpString(self):
+        return self.tr(LEVEL_OF_DETECTION_HELP)
+
+    def initAlgorithm(self, config=None):
+        self.add_point_cloud_input(self.INPUT, self.tr("Normal Distance output"))
+        self.addParameter(
+            QgsProcessingParameterFeatureSource(
+                self.STABLE_AREAS,
+                self.tr("Stable areas (polygons)"),
+                [QgsProcessing.TypeVectorPolygon],
+                optional=True,
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterString(
+                self.FIELD, self.tr("Distance attribute"), defaultValue="avg_distance"
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterEnum(
+                self.METHOD,
+                self.tr("Level of detection"),
+                options=[
+                    self.tr("Standard deviation σ of the stable distances (thesis)"),
+                    self.tr("1.96 σ (95 % confidence)"),
+                    self.tr("95th percentile of |distance| on the stable areas"),
+                    self.tr("User value"),
+                ],
+                defaultValue=0,
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterNumber(
+                self.LOD_VALUE,
+                self.tr("User level of detection (m)"),
+                QgsProcessingParameterNumber.Double,
+                optional=True,
+                minValue=0.0,
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterBoolean(
+                self.CORRECT_BIAS,
+                self.tr("Subtract the mean stable distance (registration offset)"),
+                defaultValue=False,
+            )
+        )
+        self.add_crs_override()
+        self.addParameter(
+            QgsProcessingParameterPointCloudDestination(
+                self.OUTPUT,
+                self.tr("Cloud with stable and significant flags"),
+                optional=True,
+                createByDefault=False,
+            )
+        )
+        self.add_report_output()
+        for name, description in (
+            ("LOD", self.tr("Level of detection (m)")),
+            ("STABLE_POINTS", self.tr("Stable points used")),
+            ("MEAN", self.tr("Mean stable distance (m)")),
+            ("STD", self.tr("Standard deviation of the stable distances (m)")),
+            ("RMSE", self.tr("RMSE of the stable distances (m)")),
+        ):
+            self.addOutput(QgsProcessingOutputNumber(name, description))
+
+    def run_algorithm(self, parameters, context, feedback):
+        import numpy as np
+
+        from ..slope_change_provider.engine.stable_areas import (
+            level_of_detection,
+            points_in_polygons,
+            stable_statistics,
+        )
+        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+
+        method = METHODS[self.parameterAsEnum(parameters, self.METHOD, context)]
+        field = self.parameterAsString(parameters, self.FIELD, context).strip()
+        correct_bias = self.parameterAsBool(parameters, self.CORRECT_BIAS, context)
+        user_value = None
+        if method == "user":
+            if parameters.get(self.LOD_VALUE) in (None, ""):
+                raise QgsProcessingException(
+                    self.tr(
+                        "The method 'User value' needs the level of detection in metres: set "
+                        "LOD_VALUE (the thesis chose 0.2 m by hand at Ricasoli)."
+                    )
+                )
+            user_value = self.parameterAsDouble(parameters, self.LOD_VALUE, context)
+        output_path = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
+        input_path = self.point_cloud_path(parameters, self.INPUT, context)
+        progress = self.progress(feedback)
+
+        cloud = self.run_engine(read_point_cloud, input_path, progress.sub(0.0, 0.3))
+        units = self.cloud_units(cloud, parameters, context, feedback, self.tr("input"))
+        values = distance_field(self, cloud, field)
+
+        source = self.parameterAsSource(parameters, self.STABLE_AREAS, context)
+        if source is None and method != "user":
+            raise QgsProcessingException(
+                self.tr(
+                    "Draw the stable areas as polygons (areas known not to have moved) and give "
+                    "them as STABLE_AREAS, or choose the method 'User value'."
+                )
+            )
+        polygons, part_owner, names = [], [], []
+        if source is not None:
+            polygons, part_owner, names = self.stable_polygons(source, units, context, feedback)
+        polygon_index = np.full(cloud.n, -1, dtype=np.int32)
+        if polygons:
+            part_index = self.run_engine(
+                points_in_polygons, cloud.xyz[:, :2], polygons, progress.sub(0.3, 0.6)
+            )
+            inside = part_index >= 0
+            polygon_index[inside] = np.asarray(part_owner, dtype=np.int32)[part_index[inside]]
+            if not (polygon_index >= 0).any():
+                raise QgsProcessingException(
+                    self.tr(
+                        "None of the {} stable-area polygons contains a point of the cloud. The "
+                        "cloud covers x {:.1f}–{:.1f}, y {:.1f}–{:.1f} (in its CRS {}): draw the "
+                        "polygons over that area, or check the layers' CRSs."
+                    ).format(
+                        len(names),
+                        cloud.xyz[:, 0].min(),
+                        cloud.xyz[:, 0].max(),
+                        cloud.xyz[:, 1].min(),
+                        cloud.xyz[:, 1].max(),
+                        units.crs.authid() or self.tr("unknown"),
+                    )
+                )
+        stable = polygon_index >= 0
+        statistics = stable_statistics(values, polygon_index, len(names))
+        stable_values = values[stable]
+        valid = int(np.isfinite(stable_values).sum())
+        if polygons and valid == 0:
+            raise QgsProcessingException(
+                self.tr(
+                    "The {:,} points inside the stable areas all have no-data in '{}' (no "
+                    "compared point in their prism). Draw the stable areas where both surveys "
+                    "have points."
+                ).format(int(stable.sum()), field)
+            )
+        if polygons and valid < FEW_STABLE_POINTS:
+            feedback.pushWarning(
+                self.tr(
+                    "Only {} stable points have a distance: the level of detection is unreliable "
+                    "with fewer than {}. Draw larger stable areas if you can."
+                ).format(valid, FEW_STABLE_POINTS)
+            )
+        result = self.run_engine(
+            level_of_detection,
+            stable_values,
+            method,
+            user_value=user_value,
+            correct_bias=correct_bias,
+        )
+        lod = float(result["lod"])
+        feedback.pushInfo(
+            self.tr(
+                "Stable points: {:,}; mean {:.4f} m, σ {:.4f} m, RMSE {:.4f} m → level of "
+                "detection {:.4f} m ({})"
+            ).format(
+                result["stable_points"], result["mean"], result["std"], result["rmse"], lod, method
+            )
+        )
+        if abs(result["mean"]) > 0.5 * result["std"] and valid >= FEW_STABLE_POINTS:
+            feedback.pushWarning(
+                self.tr(
+                    "The stable areas moved by {:.3f} m on average: a registration offset. "
+                    "Consider CORRECT_BIAS, or registering the clouds better."
+                ).format(result["mean"])
+            )
+        corrected = values - result["mean"] if correct_bias else values
+        if output_path:
+            self.run_engine(
+                write_point_cloud,
+                output_path,
+                cloud,
+                {
+                    field: corrected.astype(np.float32),
+                    "stable": stable.astype(np.uint8),
+                    "significant": (np.abs(np.nan_to_num(corrected)) > lod).astype(np.uint8),
+                },
+                metadata={**cloud.metadata, "level_of_detection": lod, "lod_field": field},
+                crs_wkt=units.wkt,
+                progress=progress.sub(0.6, 0.95),
+            )
+        if report_path:
+            self.lod_report(
+                report_path, input_path, field, method, result, statistics, names, stable_values
+            )
+        feedback.setProgress(100)
+        return {
+            self.OUTPUT: output_path,
+            "REPORT": report_path,
+            "LOD": lod,
+            "STABLE_POINTS": int(result["stable_points"]),
+            "MEAN": float(result["mean"]),
+            "STD": float(result["std"]),
+            "RMSE": float(result["rmse"]),
+        }
+
+    def stable_polygons(self, source, units, context, feedback):
+        """The polygons' parts as engine rings in the cloud's CRS, the feature of each part,
+        and the features' names."""
+        if QgsWkbTypes.geometryType(source.wkbType()) != QgsWkbTypes.PolygonGeometry:
+            raise QgsProcessingException(
+                self.tr(
+                    "The stable areas must be polygons, but the layer holds {}. Draw the stable "
+                    "areas as polygons."
+                ).format(QgsWkbTypes.displayString(source.wkbType()))
+            )
+        import numpy as np
+
+        request = QgsFeatureRequest()
+        if units.crs.isValid():
+            request.setDestinationCrs(units.crs, context.transformContext())
+        elif source.sourceCrs().isValid():
+            feedback.pushWarning(
+                self.tr("The cloud has no CRS: the polygons are used in their own CRS.")
+            )
+        polygons, part_owner, names = [], [], []
+        for feature in source.getFeatures(request):
+            geometry = feature.geometry()
+            if geometry.isEmpty():
+                continue
+            geometry = QgsGeometry(geometry.constGet().segmentize())
+            geometry.convertToMultiType()
+            index = len(names)
+            names.append(str(feature.id()))
+            for part in geometry.asMultiPolygon():
+                rings = [np.array([(p.x(), p.y()) for p in ring], dtype=float) for ring in part]
+                polygons.append(rings)
+                part_owner.append(index)
+        if not names:
+            raise QgsProcessingException(
+                self.tr("The stable-area layer has no polygon: draw at least one.")
+            )
+        return polygons, part_owner, names
+
+    def lod_report(self, path, source, field, method, result, statistics, names, stable_values):
+        """Histogram of the stable distances with mean and ±σ, statistics per polygon."""
+        from ..slope_change_provider.report import Report
+
+        report = Report(self.tr("Level of Detection"), subtitle=source)
+        report.add_parameters(
+            {"field": field, "method": method, "level of detection (m)": result["lod"]}
+        )
+        mean, std = result["mean"], result["std"]
+        report.add_histogram(
+            field,
+            stable_values,
+            "m",
+            lines={
+                "mean": mean,
+                "−σ": mean - std,
+                "+σ": mean + std,
+                "−LoD": -result["lod"],
+                "+LoD": result["lod"],
+            },
+            diverging=True,
+        )
+        columns = ["points", "valid", "no_data", "mean", "std", "rmse", "p95_abs", "median"]
+        rows = [
+            [self.tr("polygon {}").format(name)] + [_cell(part[c]) for c in columns]
+            for name, part in zip(names, statistics["polygons"])
+        ]
+        rows.append(
+            [self.tr("all stable areas")] + [_cell(statistics["overall"][c]) for c in columns]
+        )
+        report.add_table(
+            [self.tr("area")] + columns,
+            rows,
+            caption=self.tr(
+                "Statistics of '{}' (m) per stable polygon and overall. A polygon whose σ or "
+                "mean stands out from the others is probably not stable."
+            ).format(field),
+        )
+        self.run_engine(report.write, path)
+
+
+def _cell(value):
+    return value if isinstance(value, (int, str)) else round(float(value), 4)
+
+
+def distance_field(algorithm, cloud, field):
+    """The numeric attribute ``field`` of ``cloud`` as float64, or a clear error."""
+    import numpy as np
+
+    numeric = sorted(
+        name for name, values in cloud.attributes.items() if np.issubdtype(values.dtype, np.number)
+    )
+    if field not in cloud.attributes:
+        raise QgsProcessingException(
+            algorithm.tr(
+                "The cloud has no attribute '{}'. Run Normal Distance first, or choose one of its "
+                "numeric attributes: {}."
+            ).format(field, ", ".join(numeric) or algorithm.tr("none"))
+        )
+    if field not in numeric:
+        raise QgsProcessingException(
+            algorithm.tr("The attribute '{}' is not numeric; choose one of: {}.").format(
+                field, ", ".join(numeric)
+            )
+        )
+    return cloud.attributes[field].astype(np.float64)
+
+
+LEVEL_OF_DETECTION_HELP = """
+<p>Computes the <b>level of detection</b> (LoD): the smallest change that is real and not
+noise, from areas that you know did not move between the surveys, drawn as polygons
+(thesis 4.2; at San Leo the thesis took the standard deviation of the averaged distances on
+the stable areas: 0.13 m).</p>
+<p><b>Input</b>: a Normal Distance output. <b>Field</b>: the distance attribute to use
+(avg_distance by default; distance or any numeric attribute).</p>
+<p><b>Methods</b>: σ of the stable distances (the thesis); 1.96 σ (95 % confidence); the 95th
+percentile of |distance| on the stable areas (robust to a few outliers); or a user value,
+for sites without stable ground (Ricasoli, 0.2 m chosen by hand).</p>
+<p><b>Stable areas</b>: a polygon layer in any CRS (reprojected to the cloud's); use
+"Selected features only" to try a subset. Points are selected by the polygons in <i>map
+view</i> (x, y) and count once where polygons overlap. <b>On a vertical cliff</b> a polygon
+drawn in map view selects every point of the face above and below it: draw stable polygons on
+gently sloping ground, or as thin polygons along the foot or the top of a face that did not
+move, and look at the per-polygon table of the report — a polygon whose mean or σ stands out
+is not stable.</p>
+<p>With fewer than 30 stable points the algorithm still runs but warns that the LoD is
+unreliable.</p>
+<p><b>Bias</b>: the mean of the stable distances is reported; a mean far from 0 reveals a
+registration offset. With "Subtract the mean" the LoD is computed on the corrected distances,
+and the optional output cloud holds the corrected field.</p>
+<p><b>Outputs</b>: LOD (a number a model can pass to Cluster Zones), STABLE_POINTS, MEAN, STD,
+RMSE; the report (histogram of the stable distances with mean and ±σ lines, statistics per
+polygon and overall); optionally a cloud with <i>stable</i> (1 inside a stable polygon) and
+<i>significant</i> (|field| &gt; LoD, replacing Normal Distance's per-point flag) so that you can
+look at what passes the threshold before clustering.</p>
+"""

@@ -1,0 +1,238 @@
+"""Processing algorithm ``slopechange:morphometry`` (thesis 4.1.2.1, Routine 1 first half)."""
+
+from qgis.core import (
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterString,
+)
+
+from .base import SlopeChangeAlgorithm
+
+ORIENTATIONS = ["up", "sensor"]
+
+MORPHOMETRY_UNITS = {
+    "azimuth": "°",
+    "slope": "°",
+    "roughness": "m",
+    "density": "points/m³",
+    "neighbours": "points",
+}
+
+
+class MorphometryAlgorithm(SlopeChangeAlgorithm):
+    """Best-fit plane of every point's neighbourhood cube: normal, azimuth, slope, roughness."""
+
+    INPUT = "INPUT"
+    CUBE_HALF_SIDE = "CUBE_HALF_SIDE"
+    MIN_POINTS = "MIN_POINTS"
+    NORMAL_ORIENTATION = "NORMAL_ORIENTATION"
+    SENSOR_POSITION = "SENSOR_POSITION"
+    OUTPUT = "OUTPUT"
+
+    def name(self):
+        return "morphometry"
+
+    def displayName(self):
+        return self.tr("Morphometry")
+
+    def tags(self):
+        return self.tr(
+            "point cloud,lidar,normals,azimuth,dip direction,slope,roughness,density,svd,cliff"
+        ).split(",")
+
+    def shortHelpString(self):
+        return self.tr(MORPHOMETRY_HELP)
+
+    def initAlgorithm(self, config=None):
+        self.add_point_cloud_input(self.INPUT, self.tr("Point cloud (reference survey)"))
+        add_normal_parameters(self)
+        self.add_crs_override()
+        self.add_point_cloud_output(self.OUTPUT, self.tr("Morphometry"))
+        self.add_report_output()
+        self.addOutput(QgsProcessingOutputNumber("POINTS", self.tr("Points")))
+        self.addOutput(
+            QgsProcessingOutputNumber("NO_DATA_POINTS", self.tr("Points with too few neighbours"))
+        )
+
+    def run_algorithm(self, parameters, context, feedback):
+        from ..slope_change_provider.engine.morphometry import morphometry
+        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+
+        settings = read_normal_parameters(self, parameters, context)
+        output_path = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
+        input_path = self.point_cloud_path(parameters, self.INPUT, context)
+        progress = self.progress(feedback)
+
+        feedback.pushInfo(self.tr("Reading {}").format(input_path))
+        cloud = self.run_engine(read_point_cloud, input_path, progress.sub(0.0, 0.1))
+        units = self.cloud_units(cloud, parameters, context, feedback, self.tr("input"))
+        feedback.pushInfo(self.tr("{:,} points").format(cloud.n))
+
+        attributes = self.run_engine(
+            morphometry,
+            units.to_metres(cloud.xyz),
+            settings["cube_half_side"],
+            settings["min_points"],
+            settings["orientation"],
+            sensor_in_metres(settings, units),
+            progress.sub(0.1, 0.85),
+        )
+        no_data = int((attributes["neighbours"] < settings["min_points"]).sum())
+        if no_data == cloud.n:
+            raise QgsProcessingException(
+                self.tr(
+                    "No point has {} neighbours within {} m: the cloud is too sparse for this "
+                    "cube. Increase the cube half-side R or lower the minimum number of points."
+                ).format(settings["min_points"], settings["cube_half_side"])
+            )
+        if no_data:
+            feedback.pushWarning(
+                self.tr(
+                    "{:,} of {:,} points have fewer than {} neighbours in the cube: their "
+                    "attributes are no-data."
+                ).format(no_data, cloud.n, settings["min_points"])
+            )
+        feedback.pushInfo(self.tr("Writing {}").format(output_path))
+        self.run_engine(
+            write_point_cloud,
+            output_path,
+            cloud,
+            attributes,
+            metadata={"algorithm": "morphometry", **settings},
+            crs_wkt=units.wkt,
+            progress=progress.sub(0.85, 0.98),
+        )
+        if report_path:
+            self.write_report(
+                report_path,
+                self.tr("Morphometry"),
+                input_path,
+                settings,
+                attributes,
+                MORPHOMETRY_UNITS,
+                histograms=["azimuth", "slope", "roughness", "density"],
+            )
+        feedback.setProgress(100)
+        return {
+            self.OUTPUT: output_path,
+            "REPORT": report_path,
+            "POINTS": cloud.n,
+            "NO_DATA_POINTS": no_data,
+        }
+
+
+def add_normal_parameters(algorithm):
+    """R, N_min and the normals' orientation: shared by Morphometry and Normal Distance."""
+    tr = algorithm.tr
+    algorithm.add_length(
+        MorphometryAlgorithm.CUBE_HALF_SIDE,
+        tr("Neighbourhood cube half-side R (m)"),
+        1.0,
+        minimum=1e-6,
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterNumber(
+            MorphometryAlgorithm.MIN_POINTS,
+            tr("Minimum number of neighbours N_min"),
+            QgsProcessingParameterNumber.Integer,
+            defaultValue=10,
+            minValue=3,
+        )
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterEnum(
+            MorphometryAlgorithm.NORMAL_ORIENTATION,
+            tr("Orientation of the normals"),
+            options=[tr("Upward"), tr("Towards the sensor position")],
+            defaultValue=0,
+        )
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterString(
+            MorphometryAlgorithm.SENSOR_POSITION,
+            tr("Sensor position x, y, z (in the cloud's CRS; for 'towards the sensor')"),
+            optional=True,
+        )
+    )
+
+
+def read_normal_parameters(algorithm, parameters, context):
+    """The values of :func:`add_normal_parameters` as a plain dict (stored in the output)."""
+    orientation = ORIENTATIONS[
+        algorithm.parameterAsEnum(parameters, MorphometryAlgorithm.NORMAL_ORIENTATION, context)
+    ]
+    settings = {
+        "cube_half_side": algorithm.parameterAsDouble(
+            parameters, MorphometryAlgorithm.CUBE_HALF_SIDE, context
+        ),
+        "min_points": algorithm.parameterAsInt(
+            parameters, MorphometryAlgorithm.MIN_POINTS, context
+        ),
+        "orientation": orientation,
+        "sensor_position": None,
+    }
+    text = algorithm.parameterAsString(parameters, MorphometryAlgorithm.SENSOR_POSITION, context)
+    if orientation == "sensor":
+        settings["sensor_position"] = parse_sensor_position(algorithm, text)
+    return settings
+
+
+def parse_sensor_position(algorithm, text):
+    """``"x, y, z"`` (commas, spaces or semicolons) as three floats, or a clear error."""
+    parts = (text or "").replace(";", " ").replace(",", " ").split()
+    try:
+        values = [float(part) for part in parts]
+    except ValueError:
+        values = []
+    if len(values) != 3:
+        raise QgsProcessingException(
+            algorithm.tr(
+                "Orienting the normals towards the sensor needs the sensor position as three "
+                "numbers 'x, y, z' in the cloud's CRS (got '{}')."
+            ).format(text or "")
+        )
+    return values
+
+
+def sensor_in_metres(settings, units):
+    """The sensor position converted like the cloud's coordinates, or None."""
+    if settings["sensor_position"] is None:
+        return None
+    import numpy as np
+
+    return units.to_metres(np.asarray([settings["sensor_position"]], dtype=float))[0]
+
+
+MORPHOMETRY_HELP = """
+<p>For every point of the cloud, fits a plane by least squares (SVD, thesis eqs. 7–13) to its
+neighbours inside an axis-aligned <b>cube of half-side R</b> centred on it, and writes a point
+cloud with the input's dimensions plus:</p>
+<ul>
+<li><b>normal_x, normal_y, normal_z</b>: unit normal of the plane, oriented upward (or towards
+the sensor position when asked — use that for overhangs seen from a terrestrial scanner);</li>
+<li><b>azimuth</b>: <i>dip direction</i> of the plane, degrees clockwise from grid north (0–360):
+the direction of the horizontal component of the upward normal, i.e. the direction the slope
+faces and falls towards. A plane dipping 40° towards the north-east has azimuth 45; a vertical
+face looking west has azimuth 270; a horizontal plane has azimuth 0;</li>
+<li><b>slope</b>: dip angle, degrees from horizontal (0–90): 0 horizontal, 90 vertical;</li>
+<li><b>roughness</b>: standard deviation of the neighbours' distances to the plane (m);</li>
+<li><b>density</b>: neighbours per cubic metre of the cube, neighbours / (2R)³;</li>
+<li><b>neighbours</b>: the number of points in the cube, the point itself included.</li>
+</ul>
+<p>Points with fewer than <b>N_min</b> neighbours get no-data (NaN) attributes.</p>
+<p>The thesis' equations 14–15 leave open which vector the angles are taken from; this
+plugin follows the geological convention above (dip direction and dip of the plane).</p>
+<p><b>Choosing R</b>: large enough that the plane is not disturbed by small-scale roughness
+(about 10–20 points in the cube at least), small enough to follow the slope's shape. The
+thesis used R = 1 m on a TLS rock cliff (San Leo) and 0.5 m on a UAV earth slope (Ricasoli).
+For airborne lidar at about 1 point/m² use R ≈ 3 m.</p>
+<p><b>Input</b>: a point cloud layer, or a LAS/LAZ (1.2–1.4), COPC or ASCII text file
+(x y z [more columns], with or without a header) — also in QGIS builds without PDAL.
+Coordinates must be in a projected CRS in metres; heights in feet (compound CRS) are converted.</p>
+<p><b>Output</b>: chosen by extension: <i>.copc.laz</i> (default; loads in every QGIS), .las,
+.laz, or .txt for CloudCompare. The report shows histograms of each attribute and their
+statistics.</p>
+"""

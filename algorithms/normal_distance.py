@@ -1,0 +1,302 @@
+"""Processing algorithm ``slopechange:normaldistance`` (thesis 4.1.2.2, Routine 1 second half)."""
+
+from qgis.core import (
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+)
+
+from .base import SlopeChangeAlgorithm
+from .morphometry import (
+    MORPHOMETRY_UNITS,
+    add_normal_parameters,
+    read_normal_parameters,
+    sensor_in_metres,
+)
+
+NORMAL_MODES = ["local", "vertical"]
+
+DISTANCE_UNITS = {
+    "distance": "m",
+    "avg_distance": "m",
+    "distance_x": "m",
+    "distance_y": "m",
+    "distance_z": "m",
+    "compared_points": "points",
+    "reference_points": "points",
+    "spread_reference": "m",
+    "spread_compared": "m",
+    "lod95": "m",
+}
+
+#: the Morphometry settings that must match for its normals to be reused
+NORMAL_SETTINGS = ("cube_half_side", "min_points", "orientation", "sensor_position")
+
+
+class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
+    """Signed change along the reference's normals, to the compared cloud's prism barycentre."""
+
+    REFERENCE = "REFERENCE"
+    COMPARED = "COMPARED"
+    BASE_HALF_SIDE = "BASE_HALF_SIDE"
+    MAX_LENGTH = "MAX_LENGTH"
+    AVERAGE_HALF_SIDE = "AVERAGE_HALF_SIDE"
+    NORMAL_MODE = "NORMAL_MODE"
+    REGISTRATION_ERROR = "REGISTRATION_ERROR"
+    OUTPUT = "OUTPUT"
+
+    def name(self):
+        return "normaldistance"
+
+    def displayName(self):
+        return self.tr("Normal Distance")
+
+    def tags(self):
+        return self.tr(
+            "point cloud,change detection,m3c2,distance,normal,prism,lidar,landslide,rockfall"
+        ).split(",")
+
+    def shortHelpString(self):
+        return self.tr(NORMAL_DISTANCE_HELP)
+
+    def initAlgorithm(self, config=None):
+        self.add_point_cloud_input(self.REFERENCE, self.tr("Reference cloud (e.g. first survey)"))
+        self.add_point_cloud_input(self.COMPARED, self.tr("Compared cloud (e.g. later survey)"))
+        add_normal_parameters(self)
+        self.add_length(
+            self.BASE_HALF_SIDE, self.tr("Prism base half-side r (m)"), 0.5, minimum=1e-6
+        )
+        self.add_length(
+            self.MAX_LENGTH,
+            self.tr("Prism length Za (m; change up to ±Za/2 is found)"),
+            5.0,
+            minimum=1e-6,
+        )
+        self.add_length(
+            self.AVERAGE_HALF_SIDE,
+            self.tr("Averaging cube half-side Ra (m; 0 = no averaging)"),
+            1.0,
+        )
+        self.addParameter(
+            QgsProcessingParameterEnum(
+                self.NORMAL_MODE,
+                self.tr("Direction of measurement"),
+                options=[
+                    self.tr("Local normal (thesis)"),
+                    self.tr("Vertical (DEM of difference)"),
+                ],
+                defaultValue=0,
+            )
+        )
+        self.add_length(self.REGISTRATION_ERROR, self.tr("Registration error (m)"), 0.0)
+        self.add_crs_override()
+        self.add_point_cloud_output(self.OUTPUT, self.tr("Normal distances"))
+        self.add_report_output()
+        self.addOutput(QgsProcessingOutputNumber("POINTS", self.tr("Reference points")))
+        self.addOutput(
+            QgsProcessingOutputNumber("NO_DATA_POINTS", self.tr("Points with an empty prism"))
+        )
+        self.addOutput(
+            QgsProcessingOutputNumber("SIGNIFICANT_POINTS", self.tr("Points with |d| > lod95"))
+        )
+        self.addOutput(QgsProcessingOutputNumber("MEDIAN_DISTANCE", self.tr("Median distance")))
+
+    def run_algorithm(self, parameters, context, feedback):
+        import numpy as np
+
+        from ..slope_change_provider.engine.morphometry import morphometry
+        from ..slope_change_provider.engine.normal_distance import normal_distance
+        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+
+        settings = read_normal_parameters(self, parameters, context)
+        settings.update(
+            base_half_side=self.parameterAsDouble(parameters, self.BASE_HALF_SIDE, context),
+            max_length=self.parameterAsDouble(parameters, self.MAX_LENGTH, context),
+            average_half_side=self.parameterAsDouble(parameters, self.AVERAGE_HALF_SIDE, context),
+            normal_mode=NORMAL_MODES[self.parameterAsEnum(parameters, self.NORMAL_MODE, context)],
+            registration_error=self.parameterAsDouble(parameters, self.REGISTRATION_ERROR, context),
+        )
+        output_path = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
+        reference_path = self.point_cloud_path(parameters, self.REFERENCE, context)
+        compared_path = self.point_cloud_path(parameters, self.COMPARED, context)
+        progress = self.progress(feedback)
+
+        reference = self.run_engine(read_point_cloud, reference_path, progress.sub(0.0, 0.05))
+        compared = self.run_engine(read_point_cloud, compared_path, progress.sub(0.05, 0.1))
+        units = self.cloud_units(reference, parameters, context, feedback, self.tr("reference"))
+        compared_units = self.cloud_units(
+            compared, parameters, context, feedback, self.tr("compared")
+        )
+        self.check_same_crs(units, compared_units)
+        reference_xyz = units.to_metres(reference.xyz)
+        compared_xyz = compared_units.to_metres(compared.xyz)
+        feedback.pushInfo(
+            self.tr("Reference: {:,} points; compared: {:,} points").format(reference.n, compared.n)
+        )
+
+        if settings["normal_mode"] == "vertical":
+            attributes = {}
+            normals = np.zeros((reference.n, 3))
+            normals[:, 2] = 1.0
+        else:
+            attributes = self.reference_morphometry(reference, settings, feedback)
+            if attributes is None:
+                feedback.pushInfo(self.tr("Fitting the reference's local planes"))
+                attributes = self.run_engine(
+                    morphometry,
+                    reference_xyz,
+                    settings["cube_half_side"],
+                    settings["min_points"],
+                    settings["orientation"],
+                    sensor_in_metres(settings, units),
+                    progress.sub(0.1, 0.4),
+                )
+            normals = np.column_stack(
+                [attributes["normal_x"], attributes["normal_y"], attributes["normal_z"]]
+            ).astype(float)
+
+        feedback.pushInfo(self.tr("Measuring along the normals in the prisms"))
+        distances = self.run_engine(
+            normal_distance,
+            reference_xyz,
+            compared_xyz,
+            normals,
+            settings["base_half_side"],
+            settings["max_length"],
+            settings["average_half_side"],
+            settings["registration_error"],
+            progress.sub(0.4, 0.85),
+        )
+        measured = np.isfinite(distances["distance"])
+        if not measured.any():
+            raise QgsProcessingException(
+                self.tr(
+                    "No reference point found any compared point in its prism: the clouds do "
+                    "not overlap. Check that both clouds are in the same CRS and cover the same "
+                    "area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, "
+                    "y {:.1f}–{:.1f}), or lengthen the prism (Za)."
+                ).format(*_extent(reference.xyz), *_extent(compared.xyz))
+            )
+        no_data = int((~measured).sum())
+        if no_data:
+            feedback.pushWarning(
+                self.tr(
+                    "{:,} of {:,} reference points found no compared point in their prism: "
+                    "their distance is no-data (a gap, an occlusion, or change beyond ±Za/2)."
+                ).format(no_data, reference.n)
+            )
+        attributes.update(distances)
+        self.run_engine(
+            write_point_cloud,
+            output_path,
+            reference,
+            attributes,
+            metadata={"algorithm": "normaldistance", "compared": compared_path, **settings},
+            crs_wkt=units.wkt,
+            progress=progress.sub(0.85, 0.98),
+        )
+        median = float(np.nanmedian(distances["distance"]))
+        significant = int(distances["significant"].sum())
+        feedback.pushInfo(
+            self.tr("Median distance {:.3f} m; {:,} points beyond their lod95").format(
+                median, significant
+            )
+        )
+        if report_path:
+            report_units = dict(DISTANCE_UNITS)
+            if settings["normal_mode"] != "vertical":
+                report_units.update(MORPHOMETRY_UNITS)
+            self.write_report(
+                report_path,
+                self.tr("Normal Distance"),
+                f"{reference_path} → {compared_path}",
+                settings,
+                attributes,
+                report_units,
+                histograms=["distance", "avg_distance", "lod95"],
+                diverging=("distance", "avg_distance"),
+            )
+        feedback.setProgress(100)
+        return {
+            self.OUTPUT: output_path,
+            "REPORT": report_path,
+            "POINTS": reference.n,
+            "NO_DATA_POINTS": no_data,
+            "SIGNIFICANT_POINTS": significant,
+            "MEDIAN_DISTANCE": median,
+        }
+
+    def reference_morphometry(self, reference, settings, feedback):
+        """The reference's Morphometry attributes when it is a Morphometry output made with
+        the same R, N_min and orientation; None when they have to be computed."""
+        metadata = reference.metadata or {}
+        names = ("normal_x", "normal_y", "normal_z") + tuple(MORPHOMETRY_UNITS)
+        if metadata.get("algorithm") not in ("morphometry", "normaldistance"):
+            return None
+        if any(metadata.get(key) != settings[key] for key in NORMAL_SETTINGS):
+            feedback.pushInfo(
+                self.tr(
+                    "The reference is a Morphometry output made with other parameters: its "
+                    "planes are computed again with R = {} m."
+                ).format(settings["cube_half_side"])
+            )
+            return None
+        if not all(name in reference.attributes for name in names):
+            return None
+        feedback.pushInfo(self.tr("Reusing the reference's Morphometry normals"))
+        return {name: reference.attributes[name] for name in names}
+
+    def check_same_crs(self, units, compared_units):
+        """Refuse two clouds in different CRSs: distances across them would be meaningless."""
+        first, second = units.crs, compared_units.crs
+        if first.isValid() and second.isValid() and first != second:
+            raise QgsProcessingException(
+                self.tr(
+                    "The reference cloud is in {} but the compared cloud is in {}. Reproject one "
+                    "of them so that both use the same CRS (e.g. with PDAL or CloudCompare), or "
+                    "set the CRS parameter if a file's CRS is wrong."
+                ).format(
+                    first.authid() or first.description(), second.authid() or second.description()
+                )
+            )
+
+
+def _extent(xyz):
+    return xyz[:, 0].min(), xyz[:, 0].max(), xyz[:, 1].min(), xyz[:, 1].max()
+
+
+NORMAL_DISTANCE_HELP = """
+<p>Measures the change between a <b>reference</b> and a <b>compared</b> survey along the
+reference's local normals, for every reference point (thesis 4.1.2.2).</p>
+<p>The normal of each reference point is the best-fit plane of its neighbourhood cube of
+half-side <b>R</b> (as in Morphometry; when the reference is a Morphometry output made with the
+same R, N_min and orientation, its normals are reused). The compared points inside a
+<b>square prism</b> — base 2r × 2r perpendicular to the normal (sides along the plane's strike
+and dip), axis along the normal through the reference point, full length <b>Za</b> centred on
+it, so change up to ±Za/2 is found — are averaged to their barycentre.</p>
+<ul>
+<li><b>distance</b>: signed distance from the reference point to that barycentre along the
+normal (m); positive in the normal's direction (upward, or towards the sensor);</li>
+<li><b>distance_x, distance_y, distance_z</b>: its components along the map axes;</li>
+<li><b>avg_distance</b>: the mean distance of the reference points in a cube of half-side
+<b>Ra</b> (the thesis' noise-reducing average; Ra = 0 switches it off);</li>
+<li><b>compared_points</b>, <b>reference_points</b>: points of each cloud in the prism;
+<b>spread_compared</b>, <b>spread_reference</b>: their standard deviation along the normal;</li>
+<li><b>lod95</b> = 1.96·(√(σ₁²/n₁ + σ₂²/n₂) + registration error) and <b>significant</b>
+(|distance| &gt; lod95), as in M3C2 (Lague et al. 2013).</li>
+</ul>
+<p>An empty prism gives no-data (NaN), never 0 — the thesis' grey points.</p>
+<p><b>Sign</b>: with the first survey as reference, a detachment scar or loss of material is
+negative and a bulge, deformation or deposit is positive; with the later survey as reference
+the signs are reversed.</p>
+<p><b>Difference from M3C2</b>: M3C2 measures between the means of the reference and the
+compared points in a cylinder; here (as in the thesis) the distance starts at the original
+reference point, and the search volume is a square prism, not a cylinder.</p>
+<p><b>Vertical mode</b> measures along the vertical instead of the local normal (a DEM of
+difference without gridding, thesis 6.2): distance = change of height.</p>
+<p>Both clouds must be in the same projected CRS (in metres; heights in feet are converted).
+Clouds in different CRSs are refused: reproject one of them first.</p>
+<p>Thesis parameters: San Leo (TLS cliff) R = 1, r = 0.5, Za = 5, Ra = 1 m; Ricasoli (UAV)
+R = 0.5, r = 0.5, Za = 5, Ra = 1 m.</p>
+"""

@@ -1,0 +1,29 @@
+"""The QGIS plugin object: registers the Slope Change Processing provider."""
+
+from qgis.core import QgsApplication
+
+from .provider import SlopeChangeProvider
+
+
+class SlopeChangePlugin:
+    """Adds the provider to the Processing registry (GUI and ``qgis_process``)."""
+
+    def __init__(self, iface):
+        self.iface = iface
+        self.provider = None
+
+    def initProcessing(self):
+        """Register the provider once; ``qgis_process`` calls only this."""
+        if self.provider is None:
+            self.provider = SlopeChangeProvider()
+            QgsApplication.processingRegistry().addProvider(self.provider)
+
+    def initGui(self):
+        """Desktop start-up: the provider is all the plugin adds."""
+        self.initProcessing()
+
+    def unload(self):
+        """Remove the provider when the plugin is disabled or reloaded."""
+        if self.provider is not None:
+            QgsApplication.processingRegistry().removeProvider(self.provider)
+            self.provider = None

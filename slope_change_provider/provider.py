@@ -1,0 +1,55 @@
+"""The Slope Change Processing provider (id ``slopechange``)."""
+
+import configparser
+import os
+
+from qgis.core import QgsProcessingProvider
+from qgis.PyQt.QtGui import QIcon
+
+PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ICON_PATH = os.path.join(PLUGIN_DIR, "resources", "icon.svg")
+
+
+def plugin_version():
+    """The ``version`` of metadata.txt."""
+    metadata = configparser.ConfigParser()
+    metadata.read(os.path.join(PLUGIN_DIR, "metadata.txt"), encoding="utf-8")
+    return metadata.get("general", "version", fallback="")
+
+
+class SlopeChangeProvider(QgsProcessingProvider):
+    """Morphometry, Normal Distance, Level of Detection, Cluster Zones and the workflow."""
+
+    def id(self):
+        return "slopechange"
+
+    def name(self):
+        return self.tr("Slope change")
+
+    def longName(self):
+        return self.tr("Slope change {}").format(plugin_version())
+
+    def versionInfo(self):
+        return plugin_version()
+
+    def icon(self):
+        return QIcon(ICON_PATH)
+
+    def svgIconPath(self):
+        return ICON_PATH
+
+    def loadAlgorithms(self):
+        from ..algorithms import algorithm_classes
+
+        for algorithm_class in algorithm_classes():
+            self.addAlgorithm(algorithm_class())
+
+    def defaultPointCloudFileExtension(self):
+        # COPC loads as a point cloud layer in every QGIS build, with or without PDAL.
+        return "copc.laz"
+
+    def supportedOutputPointCloudLayerExtensions(self):
+        return ["copc.laz", "las", "laz", "txt"]
+
+    def defaultVectorFileExtension(self, hasGeometry=True):
+        return "gpkg"

@@ -1,0 +1,93 @@
+"""Test set-up: the plugin as an installed QGIS plugin, a real QGIS 3.40 and qgis_process.
+
+The repository root is the plugin folder; ``build/slope_change`` links to it so that the
+plugin is imported under its installed name (``slope_change``) by both ``processing.run`` and
+``qgis_process``. Engine tests import ``slope_change_provider`` directly and need no QGIS.
+"""
+
+import json
+import os
+import subprocess
+import sys
+import sysconfig
+
+import pytest
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BUILD = os.path.join(REPO, "build")
+PLUGIN_NAME = "slope_change"
+SHARED_DATA = os.path.join(os.path.dirname(REPO), "shared", "data")
+SAMPLE = os.path.join(REPO, "resources", "sample")
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+
+def _link_plugin():
+    os.makedirs(BUILD, exist_ok=True)
+    link = os.path.join(BUILD, PLUGIN_NAME)
+    if not os.path.islink(link):
+        os.symlink(os.path.relpath(REPO, BUILD), link)
+
+
+_link_plugin()
+for path in (REPO, BUILD, "/usr/share/qgis/python/plugins"):
+    if path not in sys.path:
+        sys.path.insert(0 if path != "/usr/share/qgis/python/plugins" else len(sys.path), path)
+
+
+@pytest.fixture(scope="session")
+def qgis_app():
+    """A headless QGIS application with Processing and the Slope Change provider."""
+    from qgis.testing import start_app
+
+    app = start_app()
+    from processing.core.Processing import Processing
+
+    Processing.initialize()
+    import slope_change
+
+    plugin = slope_change.classFactory(None)
+    plugin.initProcessing()
+    yield app
+    plugin.unload()
+
+
+@pytest.fixture(scope="session")
+def qgis_process_env(tmp_path_factory):
+    """Environment for ``qgis_process`` with the plugin enabled in a throw-away profile."""
+    env = dict(os.environ)
+    env["QT_QPA_PLATFORM"] = "offscreen"
+    env["QGIS_PLUGINPATH"] = BUILD
+    env["QGIS_CUSTOM_CONFIG_PATH"] = str(tmp_path_factory.mktemp("qgis_profile"))
+    # qgis_process embeds the system Python: give it this venv's packages (laspy, numba...).
+    site_packages = sysconfig.get_paths()["purelib"]
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [site_packages, env.get("PYTHONPATH")]))
+    subprocess.run(
+        ["qgis_process", "plugins", "enable", PLUGIN_NAME],
+        env=env,
+        check=True,
+        capture_output=True,
+    )
+    return env
+
+
+@pytest.fixture(scope="session")
+def qgis_process(qgis_process_env):
+    """Run ``qgis_process --json run ALG -- KEY=VALUE...``; returns (exit code, json, stderr)."""
+
+    def run(algorithm, **parameters):
+        arguments = [f"{key}={value}" for key, value in parameters.items()]
+        completed = subprocess.run(
+            ["qgis_process", "--json", "run", algorithm, "--", *arguments],
+            env=qgis_process_env,
+            capture_output=True,
+            text=True,
+            timeout=900,
+        )
+        try:
+            result = json.loads(completed.stdout)
+        except json.JSONDecodeError:
+            result = None
+        return completed.returncode, result, completed.stderr
+
+    return run
