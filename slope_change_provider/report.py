@@ -1,0 +1,469 @@
+"""Self-contained HTML reports with hand-written inline SVG charts (no QGIS, no matplotlib).
+
+A :class:`Report` collects headings, paragraphs, tables and charts and writes one HTML file
+that any browser opens without network access: the styles are inline and every chart is an
+``<svg>`` element. All text is escaped; numbers are shown with 4 significant digits.
+"""
+
+from __future__ import annotations
+
+import datetime
+import html
+import math
+import os
+import tempfile
+from typing import Iterable, Sequence
+
+import numpy as np
+
+_BLUE = (33, 102, 172)
+_GREEN = (26, 152, 80)
+_RED = (202, 0, 32)
+_PLAIN = "#4a7ab5"
+_PALETTE = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#17becf"]
+_MARKER_COLOURS = ["#c00000", "#202020", "#7030a0", "#e07000", "#008080"]
+
+_CSS = """
+body{font-family:Helvetica,Arial,sans-serif;margin:2em auto;max-width:60em;color:#222;
+line-height:1.4;padding:0 1em}
+h1{margin-bottom:0.1em}p.subtitle{color:#555;margin-top:0}
+h2{border-bottom:1px solid #ccc;padding-bottom:0.2em;margin-top:1.6em}
+table{border-collapse:collapse;margin:0.8em 0;font-size:0.9em}
+th,td{border:1px solid #ccc;padding:0.25em 0.6em;text-align:right}
+th{background:#f0f0f0}td.text,th.text{text-align:left}
+figure{margin:1em 0}figcaption,caption{color:#555;font-size:0.9em;caption-side:bottom;
+text-align:left;padding-top:0.3em}
+svg text{font-family:Helvetica,Arial,sans-serif;font-size:11px;fill:#222}
+footer{margin-top:3em;color:#888;font-size:0.8em}
+"""
+
+
+def _esc(text: object) -> str:
+    """``text`` as a string, escaped for HTML text and attribute values."""
+    return html.escape(str(text), quote=True)
+
+
+def format_number(value: object, unit: str = "") -> str:
+    """A number as text: integers in full, floats with 4 significant digits, then ``unit``.
+
+    NaN and None become an em dash. Large floats (≥ 10⁴) are rounded to whole units and
+    tiny ones (< 10⁻³) use scientific notation.
+    """
+    if value is None:
+        return "—"
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, (int, np.integer)):
+        text = f"{int(value):,}".replace(",", "\u2009")
+    elif isinstance(value, (float, np.floating)):
+        v = float(value)
+        if not math.isfinite(v):
+            return "—" if math.isnan(v) else ("∞" if v > 0 else "−∞")
+        if v == 0:
+            text = "0"
+        elif abs(v) >= 1e4:
+            text = f"{v:,.0f}".replace(",", "\u2009")
+        elif abs(v) < 1e-3:
+            text = f"{v:.3e}"
+        else:
+            text = f"{v:.4g}"
+        text = text.replace("-", "−")
+    else:
+        return str(value) + (f" {unit}" if unit else "")
+    return f"{text}\u00a0{unit}" if unit else text
+
+
+def _cell(value: object) -> str:
+    """One ``<td>``: numbers right-aligned and formatted, anything else escaped on the left."""
+    if isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(
+        value, (bool, np.bool_)
+    ):
+        return f"<td>{_esc(format_number(value))}</td>"
+    return f'<td class="text">{_esc(value)}</td>'
+
+
+def nice_ticks(lo: float, hi: float, count: int = 6) -> list[float]:
+    """About ``count`` round tick values (1, 2 or 5 × 10ᵏ apart) covering ``[lo, hi]``."""
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        return []
+    if hi <= lo:
+        return [lo]
+    raw = (hi - lo) / max(count - 1, 1)
+    power = 10.0 ** math.floor(math.log10(raw))
+    step = next(m * power for m in (1, 2, 2.5, 5, 10) if m * power >= raw)
+    first = math.ceil(lo / step - 1e-9) * step
+    ticks = []
+    value = first
+    while value <= hi + step * 1e-9:
+        ticks.append(0.0 if abs(value) < step * 1e-9 else value)
+        value = first + len(ticks) * step
+    return ticks
+
+
+def _mix(a: tuple, b: tuple, t: float) -> tuple:
+    return tuple(round(x + (y - x) * t) for x, y in zip(a, b))
+
+
+def diverging_colour(value: float, limit: float) -> str:
+    """Blue below zero, green at zero, red above, saturating at ±``limit``."""
+    t = 0.0 if limit <= 0 else max(-1.0, min(1.0, value / limit))
+    rgb = _mix(_GREEN, _BLUE, -t) if t < 0 else _mix(_GREEN, _RED, t)
+    return "#{:02x}{:02x}{:02x}".format(*rgb)
+
+
+class _Axes:
+    """Linear mapping from data coordinates to an SVG plot area."""
+
+    def __init__(self, width, height, left, right, top, bottom, x_range, y_range):
+        self.width, self.height = width, height
+        self.x0, self.x1 = left, width - right
+        self.y0, self.y1 = height - bottom, top
+        self.xr, self.yr = x_range, y_range
+
+    def x(self, value: float) -> float:
+        lo, hi = self.xr
+        return self.x0 + (value - lo) / (hi - lo) * (self.x1 - self.x0)
+
+    def y(self, value: float) -> float:
+        lo, hi = self.yr
+        return self.y0 + (value - lo) / (hi - lo) * (self.y1 - self.y0)
+
+    def frame(self, x_ticks, y_ticks, x_text, y_text, x_label, y_label) -> list[str]:
+        """Axis lines, ticks with labels, and axis titles."""
+        out = [
+            f'<line x1="{self.x0:.1f}" y1="{self.y0:.1f}" x2="{self.x1:.1f}" y2="{self.y0:.1f}" '
+            'stroke="#444"/>',
+            f'<line x1="{self.x0:.1f}" y1="{self.y0:.1f}" x2="{self.x0:.1f}" y2="{self.y1:.1f}" '
+            'stroke="#444"/>',
+        ]
+        for t in x_ticks:
+            px = self.x(t)
+            out.append(
+                f'<line x1="{px:.1f}" y1="{self.y0:.1f}" x2="{px:.1f}" y2="{self.y0 + 4:.1f}" '
+                f'stroke="#444"/><text x="{px:.1f}" y="{self.y0 + 16:.1f}" '
+                f'text-anchor="middle">{_esc(x_text(t))}</text>'
+            )
+        for t in y_ticks:
+            py = self.y(t)
+            out.append(
+                f'<line x1="{self.x0 - 4:.1f}" y1="{py:.1f}" x2="{self.x1:.1f}" y2="{py:.1f}" '
+                f'stroke="#e4e4e4"/><text x="{self.x0 - 7:.1f}" y="{py + 4:.1f}" '
+                f'text-anchor="end">{_esc(y_text(t))}</text>'
+            )
+        mid_x = (self.x0 + self.x1) / 2
+        mid_y = (self.y0 + self.y1) / 2
+        out.append(
+            f'<text x="{mid_x:.1f}" y="{self.height - 6:.1f}" text-anchor="middle">'
+            f"{_esc(x_label)}</text>"
+            f'<text x="14" y="{mid_y:.1f}" text-anchor="middle" '
+            f'transform="rotate(-90 14 {mid_y:.1f})">{_esc(y_label)}</text>'
+        )
+        return out
+
+
+def _svg(width: int, height: int, body: Iterable[str], label: str) -> str:
+    return (
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
+        f'viewBox="0 0 {width} {height}" role="img" aria-label="{_esc(label)}">'
+        + "".join(body)
+        + "</svg>"
+    )
+
+
+def _figure(svg: str, caption: str) -> str:
+    cap = f"<figcaption>{_esc(caption)}</figcaption>" if caption else ""
+    return f"<figure>{svg}{cap}</figure>"
+
+
+def _as_number(value: object) -> float:
+    """A date as days since 0001-01-01 (datetimes with their time of day), else a float."""
+    if isinstance(value, datetime.datetime):
+        midnight = datetime.datetime.combine(value.date(), datetime.time(), value.tzinfo)
+        return value.toordinal() + (value - midnight).total_seconds() / 86400.0
+    if isinstance(value, datetime.date):
+        return float(value.toordinal())
+    return float(value)
+
+
+class Report:
+    """An HTML report built section by section, then written with :meth:`write`."""
+
+    def __init__(self, title: str, subtitle: str = "") -> None:
+        self.title = title
+        self.subtitle = subtitle
+        self._parts: list[str] = []
+
+    def add_heading(self, text: str) -> None:
+        """A section heading."""
+        self._parts.append(f"<h2>{_esc(text)}</h2>")
+
+    def add_paragraph(self, text: str) -> None:
+        """A paragraph of plain text."""
+        self._parts.append(f"<p>{_esc(text)}</p>")
+
+    def add_parameters(self, parameters: dict) -> None:
+        """A two-column table of the parameters used (name, value)."""
+        rows = []
+        for name, value in parameters.items():
+            if isinstance(value, (list, tuple)):
+                value = ", ".join(format_number(v) for v in value)
+            elif isinstance(value, (float, np.floating, bool, np.bool_)) or value is None:
+                value = format_number(value)
+            rows.append([str(name), value])
+        self.add_table(["Parameter", "Value"], rows, caption="Parameters used")
+
+    def add_summary_table(
+        self, columns: dict[str, np.ndarray], units: dict[str, str] | None = None
+    ) -> None:
+        """One row per attribute: count, no-data count, mean, std, min, percentiles, max.
+
+        Non-finite values (NaN, the no-data of float attributes) are counted, not used.
+        """
+        units = units or {}
+        headers = ["Attribute", "Unit", "Count", "No-data", "Mean", "Std", "Min"]
+        headers += ["P5", "P25", "Median", "P75", "P95", "Max"]
+        rows = []
+        for name, values in columns.items():
+            arr = np.asarray(values, dtype=np.float64).ravel()
+            finite = arr[np.isfinite(arr)]
+            row: list = [name, units.get(name, ""), int(finite.size), int(arr.size - finite.size)]
+            if finite.size:
+                pct = np.percentile(finite, [5, 25, 50, 75, 95])
+                row += [float(finite.mean()), float(finite.std()), float(finite.min())]
+                row += [float(p) for p in pct] + [float(finite.max())]
+            else:
+                row += [None] * 9
+            rows.append(row)
+        self.add_table(headers, rows, caption="Summary statistics (no-data values excluded)")
+
+    def add_histogram(
+        self,
+        name: str,
+        values: np.ndarray,
+        unit: str = "",
+        bins: int = 50,
+        lines: dict[str, float] | None = None,
+        diverging: bool = False,
+    ) -> None:
+        """Frequency histogram of ``values`` with labelled vertical ``lines`` (e.g. mean, ±σ).
+
+        The bins are ``numpy.histogram(values, bins)`` of the finite values; NaN values are
+        left out and counted in the caption. ``diverging`` colours bars blue below zero,
+        green around zero and red above, as for signed distances.
+        """
+        arr = np.asarray(values, dtype=np.float64).ravel()
+        finite = arr[np.isfinite(arr)]
+        missing = arr.size - finite.size
+        label = f"{name} ({unit})" if unit else name
+        if finite.size == 0:
+            self._parts.append(
+                f"<p>No values of {_esc(label)} to plot ({_esc(format_number(arr.size))} "
+                "points, all no-data).</p>"
+            )
+            return
+        counts, edges = np.histogram(finite, bins=bins)
+        lines = {k: float(v) for k, v in (lines or {}).items() if math.isfinite(float(v))}
+        lo = min([float(edges[0])] + list(lines.values()))
+        hi = max([float(edges[-1])] + list(lines.values()))
+        pad = 0.02 * (hi - lo)
+        x_ticks = nice_ticks(lo, hi)
+        y_ticks = nice_ticks(0, float(counts.max()), 5)
+        y_top = max(float(counts.max()), y_ticks[-1] if y_ticks else 1.0) * 1.12
+        ax = _Axes(680, 320, 64, 20, 16 + 14 * len(lines), 44, (lo - pad, hi + pad), (0, y_top))
+        # colours saturate at the 99th percentile of |value|, so the tails stand out
+        limit = float(np.percentile(np.abs(finite), 99)) or float(np.abs(edges).max())
+        body = ax.frame(
+            x_ticks,
+            y_ticks,
+            lambda t: format_number(float(t)),
+            lambda t: format_number(int(round(t))),
+            label,
+            "Frequency",
+        )
+        for i, count in enumerate(counts):
+            left, right = float(edges[i]), float(edges[i + 1])
+            colour = diverging_colour((left + right) / 2, limit) if diverging else _PLAIN
+            x0, x1 = ax.x(left), ax.x(right)
+            y = ax.y(float(count))
+            tip = f"{format_number(left)} to {format_number(right)}: {int(count)}"
+            body.append(
+                f'<rect class="bar" data-count="{int(count)}" x="{x0:.2f}" y="{y:.2f}" '
+                f'width="{max(x1 - x0 - 0.5, 0.5):.2f}" height="{ax.y0 - y:.2f}" '
+                f'fill="{colour}"><title>{_esc(tip)}</title></rect>'
+            )
+        for k, (text, value) in enumerate(lines.items()):
+            px = ax.x(value)
+            colour = _MARKER_COLOURS[k % len(_MARKER_COLOURS)]
+            ty = 12 + 14 * k
+            body.append(
+                f'<line class="marker" x1="{px:.2f}" y1="{ax.y0:.1f}" x2="{px:.2f}" '
+                f'y2="{ty + 3:.1f}" stroke="{colour}" stroke-width="1.5" '
+                f'stroke-dasharray="5,3"/><text x="{px + 3:.2f}" y="{ty:.1f}" fill="{colour}" '
+                f'style="fill:{colour}">{_esc(text)} = {_esc(format_number(value, unit))}</text>'
+            )
+        caption = (
+            f"Histogram of {label}: {format_number(int(finite.size))} values in {len(counts)} "
+            f"bins of {format_number(float(edges[1] - edges[0]), unit)}"
+        )
+        if missing:
+            caption += f"; {format_number(int(missing))} no-data values ignored"
+        self._parts.append(_figure(_svg(ax.width, ax.height, body, caption), caption + "."))
+
+    def add_table(self, headers: list[str], rows: list[list], caption: str = "") -> None:
+        """A table; numeric cells are formatted and right-aligned, text is left-aligned."""
+        head = "".join(f'<th class="text">{_esc(h)}</th>' for h in headers)
+        body = "".join("<tr>" + "".join(_cell(v) for v in row) + "</tr>" for row in rows)
+        cap = f"<caption>{_esc(caption)}</caption>" if caption else ""
+        self._parts.append(
+            f"<table>{cap}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+        )
+
+    def add_bar_chart(
+        self,
+        labels: list[str],
+        values: list[float],
+        unit: str = "",
+        colors: list[str] | None = None,
+        caption: str = "",
+    ) -> None:
+        """Horizontal bars, one per label, with the value written after each bar."""
+        vals = [float(v) for v in values]
+        finite = [v for v in vals if math.isfinite(v)]
+        if not finite:
+            self._parts.append(f"<p>{_esc(caption or 'Bar chart')}: no values to show.</p>")
+            return
+        lo, hi = min(0.0, min(finite)), max(0.0, max(finite))
+        if hi == lo:
+            hi = lo + 1.0
+        label_width = min(260, 12 + 7 * max(len(str(s)) for s in labels))
+        height = 40 + 22 * len(vals)
+        ax = _Axes(680, height, label_width, 90, 8, 32, (lo, hi), (0, len(vals)))
+        body = ax.frame(nice_ticks(lo, hi), [], format_number, str, unit, "")
+        for i, (text, value) in enumerate(zip(labels, vals)):
+            top = ax.y1 + 22 * i + 3
+            body.append(
+                f'<text x="{ax.x0 - 6:.1f}" y="{top + 12:.1f}" text-anchor="end">'
+                f"{_esc(text)}</text>"
+            )
+            if not math.isfinite(value):
+                continue
+            x0, x1 = sorted((ax.x(0.0), ax.x(value)))
+            colour = colors[i] if colors and i < len(colors) else _PLAIN
+            body.append(
+                f'<rect class="bar" x="{x0:.2f}" y="{top:.1f}" width="{max(x1 - x0, 0.5):.2f}" '
+                f'height="16" fill="{_esc(colour)}"/><text x="{max(x1, ax.x(0.0)) + 4:.1f}" '
+                f'y="{top + 12:.1f}">{_esc(format_number(value, unit))}</text>'
+            )
+        self._parts.append(_figure(_svg(ax.width, ax.height, body, caption or unit), caption))
+
+    def add_line_chart(
+        self,
+        series: dict[str, tuple[Sequence, Sequence]],
+        x_label: str,
+        y_label: str,
+        caption: str = "",
+    ) -> None:
+        """Lines with point markers; ``x`` values may be numbers or ``datetime.date``.
+
+        Non-finite ``y`` values are skipped and break the line.
+        """
+        prepared = []
+        is_date = False
+        for name, (xs, ys) in series.items():
+            is_date = is_date or any(isinstance(x, datetime.date) for x in xs)
+            pts = [(_as_number(x), float(y)) for x, y in zip(xs, ys)]
+            prepared.append((name, pts))
+        good = [(x, y) for _, pts in prepared for x, y in pts if math.isfinite(y)]
+        if not good:
+            self._parts.append(f"<p>{_esc(caption or y_label)}: no values to plot.</p>")
+            return
+        xs = [p[0] for p in good]
+        ys = [p[1] for p in good]
+        x_lo, x_hi = min(xs), max(xs)
+        y_lo, y_hi = min(ys), max(ys)
+        if x_hi == x_lo:
+            x_lo, x_hi = x_lo - 1, x_hi + 1
+        if y_hi == y_lo:
+            y_lo, y_hi = y_lo - 1, y_hi + 1
+        x_pad, y_pad = 0.04 * (x_hi - x_lo), 0.06 * (y_hi - y_lo)
+        legend_height = 16 * len(prepared)
+        ax = _Axes(
+            680,
+            320 + legend_height,
+            70,
+            24,
+            12,
+            52 + legend_height,
+            (x_lo - x_pad, x_hi + x_pad),
+            (y_lo - y_pad, y_hi + y_pad),
+        )
+        unique_x = sorted(set(xs))
+        if is_date:
+            x_ticks = unique_x if len(unique_x) <= 8 else nice_ticks(x_lo, x_hi)
+
+            def x_text(t: float) -> str:
+                return datetime.date.fromordinal(int(round(t))).isoformat()
+
+        else:
+            x_ticks = nice_ticks(x_lo, x_hi)
+            x_text = format_number
+        body = ax.frame(x_ticks, nice_ticks(y_lo, y_hi, 5), x_text, format_number, "", y_label)
+        body.append(
+            f'<text x="{(ax.x0 + ax.x1) / 2:.1f}" y="{ax.y0 + 34:.1f}" text-anchor="middle">'
+            f"{_esc(x_label)}</text>"
+        )
+        for k, (name, pts) in enumerate(prepared):
+            colour = _PALETTE[k % len(_PALETTE)]
+            runs, run = [], []
+            for x, y in pts:
+                if math.isfinite(y):
+                    run.append(f"{ax.x(x):.2f},{ax.y(y):.2f}")
+                elif run:
+                    runs.append(run)
+                    run = []
+            if run:
+                runs.append(run)
+            for r in runs:
+                body.append(
+                    f'<polyline class="series" points="{" ".join(r)}" fill="none" '
+                    f'stroke="{colour}" stroke-width="2"/>'
+                )
+            for x, y in pts:
+                if math.isfinite(y):
+                    tip = f"{name}: {x_text(x)}, {format_number(y)}"
+                    body.append(
+                        f'<circle cx="{ax.x(x):.2f}" cy="{ax.y(y):.2f}" r="3.5" '
+                        f'fill="{colour}"><title>{_esc(tip)}</title></circle>'
+                    )
+            ly = ax.y0 + 56 + 16 * k
+            body.append(
+                f'<rect x="{ax.x0:.1f}" y="{ly - 9:.1f}" width="14" height="4" '
+                f'fill="{colour}"/><text x="{ax.x0 + 20:.1f}" y="{ly - 4:.1f}">{_esc(name)}</text>'
+            )
+        self._parts.append(_figure(_svg(ax.width, ax.height, body, caption or y_label), caption))
+
+    def html(self) -> str:
+        """The whole report as one HTML document."""
+        subtitle = f'<p class="subtitle">{_esc(self.subtitle)}</p>' if self.subtitle else ""
+        stamp = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
+        return (
+            '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+            f"<title>{_esc(self.title)}</title><style>{_CSS}</style></head><body>"
+            f"<h1>{_esc(self.title)}</h1>{subtitle}"
+            + "\n".join(self._parts)
+            + f"<footer>Written by Slope Change on {stamp}.</footer></body></html>\n"
+        )
+
+    def write(self, path: str) -> None:
+        """Write the report to ``path`` atomically (temporary file, then ``os.replace``)."""
+        folder = os.path.dirname(os.path.abspath(path))
+        fd, tmp = tempfile.mkstemp(prefix=".report-", suffix=".tmp", dir=folder)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as handle:
+                handle.write(self.html())
+            os.chmod(tmp, 0o644)
+            os.replace(tmp, path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            raise
