@@ -165,7 +165,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
                 raise QgsProcessingException(
                     self.tr(
                         "None of the {} stable-area polygons contains a point of the cloud. The "
-                        "cloud covers x {:.1f}–{:.1f}, y {:.1f}–{:.1f} (in its CRS {}): draw the "
+                        "cloud's extent is x {:.1f}–{:.1f}, y {:.1f}–{:.1f} (in its CRS {}): draw the "
                         "polygons over that area, or check the layers' CRSs."
                     ).format(
                         len(names),

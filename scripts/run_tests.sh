@@ -7,6 +7,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$here/scripts/install.sh" --test
 cd "$here"
 export QT_QPA_PLATFORM=offscreen
+export PROJ_DATA="${PROJ_DATA:-/usr/share/proj}"
 .venv/bin/ruff check .
 .venv/bin/ruff format --check .
 .venv/bin/python -m pytest tests "$@"

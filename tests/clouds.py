@@ -1,0 +1,49 @@
+"""Synthetic clouds with known answers, written with laspy directly (independent of the plugin)."""
+
+import laspy
+import numpy as np
+import pyproj
+
+ORIGIN = np.array([500000.0, 4600000.0, 300.0])
+
+
+def plane_normal(dip_deg, dip_direction_deg):
+    """Upward unit normal of a plane dipping ``dip_deg`` towards ``dip_direction_deg``."""
+    dip, direction = np.radians(dip_deg), np.radians(dip_direction_deg)
+    return np.array([np.sin(dip) * np.sin(direction), np.sin(dip) * np.cos(direction), np.cos(dip)])
+
+
+def plane_points(dip_deg, dip_direction_deg, n=4000, size=20.0, noise=0.0, seed=0, offset=0.0):
+    """``n`` random points on a ``size`` × ``size`` m patch of the plane through ORIGIN,
+    moved by ``offset`` m along its normal, with Gaussian ``noise`` (m) along the normal."""
+    rng = np.random.default_rng(seed)
+    normal = plane_normal(dip_deg, dip_direction_deg)
+    direction = np.radians(dip_direction_deg)
+    strike = np.array([np.cos(direction), -np.sin(direction), 0.0])
+    down_dip = np.cross(normal, strike)
+    a, b = rng.uniform(-size / 2, size / 2, (2, n))
+    along_normal = offset + rng.normal(0.0, noise, n) if noise else np.full(n, offset)
+    return ORIGIN + np.outer(a, strike) + np.outer(b, down_dip) + np.outer(along_normal, normal)
+
+
+def write_las(path, xyz, epsg=32633, extra=None):
+    """Write ``xyz`` as LAS 1.4 (point format 6) with the CRS ``epsg`` (None: no CRS)."""
+    header = laspy.LasHeader(point_format=6, version="1.4")
+    header.offsets = np.floor(xyz.min(axis=0)) if len(xyz) else np.zeros(3)
+    header.scales = np.array([0.0001, 0.0001, 0.0001])
+    if epsg is not None:
+        header.add_crs(pyproj.CRS.from_epsg(epsg))
+    for name, values in (extra or {}).items():
+        header.add_extra_dim(laspy.ExtraBytesParams(name=name, type=values.dtype))
+    data = laspy.LasData(header)
+    data.x, data.y, data.z = xyz[:, 0], xyz[:, 1], xyz[:, 2]
+    data.classification = np.full(len(xyz), 2, dtype=np.uint8)
+    for name, values in (extra or {}).items():
+        data[name] = values
+    data.write(str(path))
+    return str(path)
+
+
+def read_las(path):
+    """The whole file as a laspy LasData (COPC included)."""
+    return laspy.read(str(path))

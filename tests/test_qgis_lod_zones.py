@@ -1,0 +1,311 @@
+"""Level of Detection and Cluster Zones in the real QGIS, on a cloud of known change."""
+
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+from clouds import ORIGIN, read_las, write_las
+
+NOISE = 0.05  # m, σ of avg_distance on stable ground
+SCAR = {"centre": (-25.0, 0.0), "radius": 6.0, "change": -0.6}
+BULGE = {"centre": (25.0, 0.0), "radius": 4.0, "change": 0.5}
+
+
+def _change_field(xy, rng):
+    """Noise everywhere plus a flat-bottomed scar and bulge of known radius."""
+    values = rng.normal(0.0, NOISE, len(xy))
+    for blob in (SCAR, BULGE):
+        inside = np.hypot(*(xy - blob["centre"]).T) <= blob["radius"]
+        values[inside] += blob["change"]
+    return values
+
+
+@pytest.fixture(scope="module")
+def changed_cloud(tmp_path_factory):
+    """A horizontal 100 m × 60 m grid (0.5 m spacing) carrying a Normal Distance-like field."""
+    folder = tmp_path_factory.mktemp("lod_zones")
+    rng = np.random.default_rng(7)
+    gx, gy = np.meshgrid(np.arange(-50, 50, 0.5), np.arange(-30, 30, 0.5))
+    xy = np.column_stack([gx.ravel(), gy.ravel()]) + rng.uniform(-0.05, 0.05, (gx.size, 2))
+    values = _change_field(xy, rng).astype(np.float32)
+    xyz = np.column_stack([xy, np.zeros(len(xy))]) + ORIGIN
+    extra = {
+        "avg_distance": values,
+        "distance": values,
+        "distance_x": np.zeros_like(values),
+        "distance_y": np.zeros_like(values),
+        "distance_z": values,
+        "flag": np.ones(len(values), dtype=np.uint8),
+    }
+    return write_las(folder / "nd.las", xyz, epsg=32633, extra=extra)
+
+
+def _polygon_layer(rings, crs="EPSG:32633"):
+    """A memory polygon layer with one feature per ring of map coordinates."""
+    from qgis.core import QgsFeature, QgsGeometry, QgsPointXY, QgsVectorLayer
+
+    layer = QgsVectorLayer(f"Polygon?crs={crs}", "stable", "memory")
+    features = []
+    for ring in rings:
+        feature = QgsFeature()
+        feature.setGeometry(QgsGeometry.fromPolygonXY([[QgsPointXY(x, y) for x, y in ring]]))
+        features.append(feature)
+    layer.dataProvider().addFeatures(features)
+    return layer
+
+
+def _box(x0, y0, x1, y1):
+    return [(ORIGIN[0] + x, ORIGIN[1] + y) for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1))]
+
+
+STABLE = [_box(-10, -25, 10, -10), _box(-10, 10, 10, 25)]
+OVER_SCAR = _box(-35, -10, -15, 10)
+
+
+def _lod(parameters):
+    import processing
+
+    return processing.run("slopechange:levelofdetection", parameters)
+
+
+def test_lod_from_stable_polygons_matches_the_noise(qgis_app, changed_cloud, tmp_path):
+    report = str(tmp_path / "lod.html")
+    output = str(tmp_path / "flags.las")
+    result = _lod(
+        {
+            "INPUT": changed_cloud,
+            "STABLE_AREAS": _polygon_layer(STABLE),
+            "REPORT": report,
+            "OUTPUT": output,
+        }
+    )
+    assert result["LOD"] == pytest.approx(NOISE, rel=0.1)
+    assert result["STD"] == pytest.approx(result["LOD"])
+    assert abs(result["MEAN"]) < 0.01
+    assert result["STABLE_POINTS"] > 2000
+    data = read_las(output)
+    assert data["stable"].sum() == result["STABLE_POINTS"]
+    in_scar = np.hypot(data.x - ORIGIN[0] + 25, data.y - ORIGIN[1]) < 5
+    assert data["significant"][in_scar].all()
+    assert "polygon" in Path(report).read_text(encoding="utf-8")
+
+
+def test_a_polygon_over_the_scar_inflates_the_lod_and_the_report_shows_which(
+    qgis_app, changed_cloud, tmp_path
+):
+    report = str(tmp_path / "lod.html")
+    result = _lod(
+        {
+            "INPUT": changed_cloud,
+            "STABLE_AREAS": _polygon_layer(STABLE + [OVER_SCAR]),
+            "METHOD": 1,
+            "REPORT": report,
+        }
+    )
+    assert result["LOD"] > 2 * 1.96 * NOISE
+    from html.parser import HTMLParser
+
+    class Rows(HTMLParser):
+        def __init__(self):
+            super().__init__()
+            self.rows, self.cells, self.inside = [], None, False
+
+        def handle_starttag(self, tag, attrs):
+            if tag == "tr":
+                self.cells = []
+            self.inside = tag in ("td", "th")
+
+        def handle_data(self, data):
+            if self.inside and self.cells is not None and data.strip():
+                self.cells.append(data.strip())
+
+        def handle_endtag(self, tag):
+            if tag == "tr" and self.cells:
+                self.rows.append(self.cells)
+            self.inside = False
+
+    parser = Rows()
+    parser.feed(Path(report).read_text(encoding="utf-8"))
+    header = next(row for row in parser.rows if "std" in row)
+    std_column = header.index("std")
+    per_polygon = [row for row in parser.rows if row[0].startswith("polygon")]
+    stds = [float(row[std_column]) for row in per_polygon]
+    assert len(stds) == 3
+    assert stds[2] > 3 * max(stds[:2])  # the third polygon is the one that moved
+
+
+def test_polygons_in_another_crs_give_the_same_lod(qgis_app, changed_cloud):
+    from qgis.core import (
+        QgsCoordinateReferenceSystem,
+        QgsCoordinateTransform,
+        QgsPointXY,
+        QgsProject,
+    )
+
+    transform = QgsCoordinateTransform(
+        QgsCoordinateReferenceSystem("EPSG:32633"),
+        QgsCoordinateReferenceSystem("EPSG:4326"),
+        QgsProject.instance(),
+    )
+    in_degrees = [
+        [(p.x(), p.y()) for p in (transform.transform(QgsPointXY(x, y)) for x, y in ring)]
+        for ring in STABLE
+    ]
+    metric = _lod({"INPUT": changed_cloud, "STABLE_AREAS": _polygon_layer(STABLE)})
+    degrees = _lod(
+        {"INPUT": changed_cloud, "STABLE_AREAS": _polygon_layer(in_degrees, "EPSG:4326")}
+    )
+    assert degrees["LOD"] == pytest.approx(metric["LOD"], rel=1e-3)
+    assert abs(degrees["STABLE_POINTS"] - metric["STABLE_POINTS"]) <= 2
+
+
+def test_user_value(qgis_app, changed_cloud):
+    result = _lod({"INPUT": changed_cloud, "METHOD": 3, "LOD_VALUE": 0.2})
+    assert result["LOD"] == pytest.approx(0.2)
+
+
+@pytest.mark.parametrize(
+    "parameters, words",
+    [
+        ({"STABLE_AREAS": "far"}, "extent"),
+        ({"STABLE_AREAS": "lines"}, "polygon"),
+        ({"FIELD": "nothing_like_this"}, "no attribute"),
+        ({"METHOD": 3}, "lod_value"),
+    ],
+)
+def test_lod_bad_input(qgis_app, changed_cloud, parameters, words):
+    from qgis.core import QgsProcessingException, QgsVectorLayer
+
+    layers = {
+        "far": _polygon_layer([_box(1000, 1000, 1010, 1010)]),
+        "stable": _polygon_layer(STABLE),
+    }
+    lines = QgsVectorLayer("LineString?crs=EPSG:32633", "lines", "memory")
+    layers["lines"] = lines
+    given = {"INPUT": changed_cloud, "STABLE_AREAS": layers["stable"]}
+    given.update({k: layers.get(v, v) if k == "STABLE_AREAS" else v for k, v in parameters.items()})
+    with pytest.raises(QgsProcessingException) as error:
+        _lod(given)
+    assert words in str(error.value).lower()
+
+
+def test_lod_in_qgis_process_json(qgis_process, changed_cloud, tmp_path):
+    from qgis.core import QgsVectorFileWriter
+
+    layer = _polygon_layer(STABLE)
+    path = str(tmp_path / "stable.gpkg")
+    options = QgsVectorFileWriter.SaveVectorOptions()
+    options.driverName = "GPKG"
+    from qgis.core import QgsProject
+
+    QgsVectorFileWriter.writeAsVectorFormatV3(
+        layer, path, QgsProject.instance().transformContext(), options
+    )
+    code, result, stderr = qgis_process(
+        "slopechange:levelofdetection", INPUT=changed_cloud, STABLE_AREAS=path
+    )
+    assert code == 0, stderr
+    assert result["results"]["LOD"] == pytest.approx(NOISE, rel=0.1)
+
+
+def _zones(parameters):
+    import processing
+
+    return processing.run("slopechange:clusterzones", parameters)
+
+
+ZONE_FIELDS = {
+    "zone_id",
+    "sign",
+    "kind",
+    "n_points",
+    "area_m2",
+    "map_area_m2",
+    "mean_dist",
+    "volume_m3",
+    "azimuth",
+    "slope",
+    "centroid_x",
+    "lod",
+    "factor",
+}
+
+
+def test_one_scar_one_bulge_become_two_styled_zones(qgis_app, changed_cloud, tmp_path):
+    from qgis.core import QgsVectorLayer, QgsWkbTypes
+
+    zones_path = str(tmp_path / "zones.gpkg")
+    report = str(tmp_path / "zones.html")
+    result = _zones(
+        {
+            "INPUT": changed_cloud,
+            "LOD": 0.25,
+            "ZONES": zones_path,
+            "REPORT": report,
+            "OUTPUT": str(tmp_path / "zone_id.las"),
+        }
+    )
+    assert result["NEGATIVE_ZONES"] == 1 and result["POSITIVE_ZONES"] == 1
+    assert result["NEGATIVE_AREA"] == pytest.approx(math.pi * SCAR["radius"] ** 2, rel=0.1)
+    assert result["POSITIVE_AREA"] == pytest.approx(math.pi * BULGE["radius"] ** 2, rel=0.1)
+
+    layer = QgsVectorLayer(zones_path, "zones", "ogr")
+    assert layer.isValid()
+    assert layer.crs().authid() == "EPSG:32633"
+    assert QgsWkbTypes.hasZ(layer.wkbType())
+    assert ZONE_FIELDS <= set(layer.fields().names())
+    features = sorted(layer.getFeatures(), key=lambda f: f["sign"])
+    assert [f["sign"] for f in features] == [-1, 1]
+    assert features[0]["kind"].startswith("detachment")
+    assert features[0]["mean_dist"] == pytest.approx(SCAR["change"], abs=0.05)
+    assert features[1]["volume_m3"] == pytest.approx(
+        features[1]["area_m2"] * features[1]["mean_dist"]
+    )
+    for feature in features:
+        assert feature.geometry().isGeosValid()
+    assert layer.renderer().type() == "RuleRenderer"  # the shipped style, stored as default
+
+    zone_id = read_las(str(tmp_path / "zone_id.las"))["zone_id"]
+    assert sorted(set(zone_id)) == [0, 1, 2]
+    assert "<table" in Path(report).read_text(encoding="utf-8")
+
+
+def test_lod_above_every_distance_gives_an_empty_layer(qgis_app, changed_cloud, tmp_path):
+    from qgis.core import QgsVectorLayer
+
+    path = str(tmp_path / "none.gpkg")
+    result = _zones({"INPUT": changed_cloud, "LOD": 50.0, "ZONES": path})
+    assert result["ZONE_COUNT"] == 0
+    layer = QgsVectorLayer(path, "zones", "ogr")
+    assert layer.isValid() and layer.featureCount() == 0
+
+
+@pytest.mark.parametrize(
+    "parameters, words",
+    [
+        ({"LOD": 0}, "greater than 0"),
+        ({"FACTOR": 0}, "greater than 0"),
+        ({"FIELD": "x1"}, "no attribute"),
+    ],
+)
+def test_zones_bad_input(qgis_app, changed_cloud, parameters, words, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException) as error:
+        _zones(
+            {"INPUT": changed_cloud, "LOD": 0.25, "ZONES": str(tmp_path / "z.gpkg"), **parameters}
+        )
+    assert words in str(error.value).lower()
+    assert not os.path.exists(tmp_path / "z.gpkg")
+
+
+def test_zones_through_qgis_process_json(qgis_process, changed_cloud, tmp_path):
+    path = str(tmp_path / "zones.gpkg")
+    code, result, stderr = qgis_process(
+        "slopechange:clusterzones", INPUT=changed_cloud, LOD=0.25, ZONES=path, METHOD=1
+    )
+    assert code == 0, stderr
+    assert result["results"]["ZONE_COUNT"] == 2
+    assert os.path.exists(path)
