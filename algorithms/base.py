@@ -220,6 +220,14 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         parts = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source())
         return parts.get("path") or layer.source()
 
+    def point_cloud_output(self, parameters, name, context, required=True):
+        """Where to write the point cloud output ``name``; a temporary COPC file when a
+        required output was left empty (as a model does with outputs nobody asked for)."""
+        path = self.parameterAsOutputLayer(parameters, name, context)
+        if not path and required:
+            path = QgsProcessingUtils.generateTempFilename(f"{name}.copc.laz", context)
+        return path
+
     def require_dependencies(self):
         """Stop with an install command when laspy, lazrs, numba or scipy is missing."""
         missing = missing_packages()

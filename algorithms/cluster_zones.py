@@ -210,7 +210,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
             "concave_ratio": self.parameterAsDouble(parameters, self.CONCAVE_RATIO, context),
         }
         input_path = self.point_cloud_path(parameters, self.INPUT, context)
-        output_path = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        output_path = self.point_cloud_output(parameters, self.OUTPUT, context, required=False)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         progress = self.progress(feedback)
 

@@ -134,7 +134,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
                     )
                 )
             user_value = self.parameterAsDouble(parameters, self.LOD_VALUE, context)
-        output_path = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        output_path = self.point_cloud_output(parameters, self.OUTPUT, context, required=False)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         input_path = self.point_cloud_path(parameters, self.INPUT, context)
         progress = self.progress(feedback)
@@ -164,9 +164,9 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
             if not (polygon_index >= 0).any():
                 raise QgsProcessingException(
                     self.tr(
-                        "None of the {} stable-area polygons contains a point of the cloud. The "
-                        "cloud's extent is x {:.1f}–{:.1f}, y {:.1f}–{:.1f} (in its CRS {}): draw the "
-                        "polygons over that area, or check the layers' CRSs."
+                        "None of the {} stable-area polygons contains a point of the cloud. "
+                        "The cloud's extent is x {:.1f}–{:.1f}, y {:.1f}–{:.1f} (in its CRS {}): "
+                        "draw the polygons over that area, or check the layers' CRSs."
                     ).format(
                         len(names),
                         cloud.xyz[:, 0].min(),

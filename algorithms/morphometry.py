@@ -61,7 +61,7 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
         from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
 
         settings = read_normal_parameters(self, parameters, context)
-        output_path = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        output_path = self.point_cloud_output(parameters, self.OUTPUT, context)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         input_path = self.point_cloud_path(parameters, self.INPUT, context)
         progress = self.progress(feedback)

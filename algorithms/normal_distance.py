@@ -116,7 +116,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
             normal_mode=NORMAL_MODES[self.parameterAsEnum(parameters, self.NORMAL_MODE, context)],
             registration_error=self.parameterAsDouble(parameters, self.REGISTRATION_ERROR, context),
         )
-        output_path = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        output_path = self.point_cloud_output(parameters, self.OUTPUT, context)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         reference_path = self.point_cloud_path(parameters, self.REFERENCE, context)
         compared_path = self.point_cloud_path(parameters, self.COMPARED, context)

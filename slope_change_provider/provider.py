@@ -3,11 +3,13 @@
 import configparser
 import os
 
-from qgis.core import QgsProcessingProvider
+from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingProvider
+from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ICON_PATH = os.path.join(PLUGIN_DIR, "resources", "icon.svg")
+WORKFLOW_MODEL = os.path.join(PLUGIN_DIR, "resources", "models", "slope_change_workflow.model3")
 
 
 def plugin_version():
@@ -43,6 +45,7 @@ class SlopeChangeProvider(QgsProcessingProvider):
 
         for algorithm_class in algorithm_classes():
             self.addAlgorithm(algorithm_class())
+        self.addAlgorithm(WorkflowModel.from_file(WORKFLOW_MODEL))
 
     def defaultPointCloudFileExtension(self):
         # COPC loads as a point cloud layer in every QGIS build, with or without PDAL.
@@ -53,3 +56,24 @@ class SlopeChangeProvider(QgsProcessingProvider):
 
     def defaultVectorFileExtension(self, hasGeometry=True):
         return "gpkg"
+
+
+class WorkflowModel(QgsProcessingModelAlgorithm):
+    """The shipped workflow model under a stable id, ``slopechange:workflow``."""
+
+    @classmethod
+    def from_file(cls, path):
+        """The model stored in ``path`` (a .model3 file)."""
+        model = cls()
+        model.fromFile(path)
+        model.setSourceFilePath(path)
+        return model
+
+    def name(self):
+        return "workflow"
+
+    def displayName(self):
+        return QCoreApplication.translate("WorkflowModel", "Slope change workflow (model)")
+
+    def createInstance(self):
+        return WorkflowModel.from_file(self.sourceFilePath())

@@ -10,11 +10,11 @@ from __future__ import annotations
 import datetime
 import html
 import math
-import os
-import tempfile
 from typing import Iterable, Sequence
 
 import numpy as np
+
+from .atomic import atomic_destination
 
 _BLUE = (33, 102, 172)
 _GREEN = (26, 152, 80)
@@ -456,14 +456,6 @@ class Report:
 
     def write(self, path: str) -> None:
         """Write the report to ``path`` atomically (temporary file, then ``os.replace``)."""
-        folder = os.path.dirname(os.path.abspath(path))
-        fd, tmp = tempfile.mkstemp(prefix=".report-", suffix=".tmp", dir=folder)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as handle:
+        with atomic_destination(path) as temporary:
+            with open(temporary, "w", encoding="utf-8") as handle:
                 handle.write(self.html())
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.remove(tmp)
-            raise

@@ -10,7 +10,7 @@ from html.parser import HTMLParser
 import numpy as np
 import pytest
 
-from slope_change_provider import report
+from slope_change_provider import atomic, report
 from slope_change_provider.report import Report
 
 _VOID = {"meta", "br", "hr", "img", "input", "link"}
@@ -188,7 +188,7 @@ def test_atomic_write_replace_failure(tmp_path, monkeypatch):
     def fail(src, dst):
         raise OSError("disk full")
 
-    monkeypatch.setattr(report.os, "replace", fail)
+    monkeypatch.setattr(atomic.os, "replace", fail)
     with pytest.raises(OSError):
         Report("x").write(str(tmp_path / "r.html"))
     assert os.listdir(tmp_path) == []
