@@ -291,6 +291,20 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             )
         self.run_engine(report.write, path)
 
+    def check_same_crs(self, units, compared_units):
+        """Refuse two clouds in different CRSs: distances across them would be meaningless."""
+        first, second = units.crs, compared_units.crs
+        if first.isValid() and second.isValid() and first != second:
+            raise QgsProcessingException(
+                self.tr(
+                    "The reference cloud is in {} but the compared cloud is in {}. Reproject one "
+                    "of them so that both use the same CRS (e.g. with PDAL or CloudCompare), or "
+                    "set the CRS parameter if a file's CRS is wrong."
+                ).format(
+                    first.authid() or first.description(), second.authid() or second.description()
+                )
+            )
+
     def progress(self, feedback):
         """An engine :class:`Progress` that drives ``feedback``."""
         from ..slope_change_provider.engine.progress import Progress

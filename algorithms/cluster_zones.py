@@ -103,53 +103,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
             )
         )
         self.add_length(self.LOD, self.tr("Level of detection (m)"), 0.1, minimum=0.0)
-        self.addParameter(
-            QgsProcessingParameterEnum(
-                self.METHOD,
-                self.tr("Clustering"),
-                options=[
-                    self.tr("Linkage: F × mean nearest-neighbour distance (thesis)"),
-                    self.tr("DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)"),
-                ],
-                defaultValue=0,
-            )
-        )
-        self.add_length(self.FACTOR, self.tr("Multiplication factor F"), 10.0, minimum=0.0)
-        self.addParameter(
-            QgsProcessingParameterNumber(
-                self.MIN_NEIGHBOURS,
-                self.tr("DBSCAN: minimum neighbours of a core point"),
-                QgsProcessingParameterNumber.Integer,
-                defaultValue=5,
-                minValue=1,
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterNumber(
-                self.MIN_ZONE_POINTS,
-                self.tr("Minimum points per zone"),
-                QgsProcessingParameterNumber.Integer,
-                defaultValue=10,
-                minValue=3,
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterEnum(
-                self.HULL,
-                self.tr("Zone outline"),
-                options=[self.tr("Convex hull (thesis)"), self.tr("Concave hull")],
-                defaultValue=0,
-            )
-        )
-        concave_ratio = QgsProcessingParameterNumber(
-            self.CONCAVE_RATIO,
-            self.tr("Concave hull ratio (0 = tightest, 1 = convex)"),
-            QgsProcessingParameterNumber.Double,
-            defaultValue=0.3,
-            minValue=0.0,
-            maxValue=1.0,
-        )
-        self.addParameter(concave_ratio)
+        add_clustering_parameters(self)
         self.add_crs_override()
         self.addParameter(
             QgsProcessingParameterFeatureSink(
@@ -179,36 +133,11 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
-        from ..slope_change_provider.engine.zones import cluster_zones
         from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
 
         field = self.parameterAsString(parameters, self.FIELD, context).strip()
         lod = self.parameterAsDouble(parameters, self.LOD, context)
-        factor = self.parameterAsDouble(parameters, self.FACTOR, context)
-        if lod <= 0:
-            raise QgsProcessingException(
-                self.tr(
-                    "The level of detection must be greater than 0 m (got {}): compute it with "
-                    "Level of Detection, or give the noise level of your surveys."
-                ).format(lod)
-            )
-        if factor <= 0:
-            raise QgsProcessingException(
-                self.tr(
-                    "The multiplication factor F must be greater than 0 (got {}); the thesis "
-                    "found 12.8–13 best at San Leo."
-                ).format(factor)
-            )
-        settings = {
-            "field": field,
-            "lod": lod,
-            "method": METHODS[self.parameterAsEnum(parameters, self.METHOD, context)],
-            "factor": factor,
-            "min_neighbours": self.parameterAsInt(parameters, self.MIN_NEIGHBOURS, context),
-            "min_zone_points": self.parameterAsInt(parameters, self.MIN_ZONE_POINTS, context),
-            "hull": HULLS[self.parameterAsEnum(parameters, self.HULL, context)],
-            "concave_ratio": self.parameterAsDouble(parameters, self.CONCAVE_RATIO, context),
-        }
+        settings = read_clustering_parameters(self, parameters, context)
         input_path = self.point_cloud_path(parameters, self.INPUT, context)
         output_path = self.point_cloud_output(parameters, self.OUTPUT, context, required=False)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
@@ -217,46 +146,21 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         cloud = self.run_engine(read_point_cloud, input_path, progress.sub(0.0, 0.2))
         units = self.cloud_units(cloud, parameters, context, feedback, self.tr("input"))
         values = distance_field(self, cloud, field)
-        components = None
-        if all(f"distance_{axis}" in cloud.attributes for axis in "xyz"):
-            components = np.column_stack(
-                [cloud.attributes[f"distance_{axis}"] for axis in "xyz"]
-            ).astype(float)
-        result = self.run_engine(
-            cluster_zones,
-            units.to_metres(cloud.xyz),
-            values,
-            lod,
-            method=settings["method"],
-            factor=factor,
-            min_neighbours=settings["min_neighbours"],
-            min_zone_points=settings["min_zone_points"],
-            hull=settings["hull"],
-            concave_ratio=settings["concave_ratio"],
-            components=components,
-            roughness=_optional(cloud, "roughness"),
-            density=_optional(cloud, "density"),
-            progress=progress.sub(0.2, 0.8),
-        )
+        result = find_zones(self, cloud, units, values, lod, settings, progress.sub(0.2, 0.8))
+        settings.update(field=field, lod=lod)
         self.log_result(result, settings, feedback)
 
-        fields = QgsFields()
-        for name, kind in ZONE_FIELDS.items():
-            fields.append(new_field(name, kind))
+        fields = zone_fields()
         sink, zones_id = self.parameterAsSink(
             parameters, self.ZONES, context, fields, QgsWkbTypes.PolygonZ, units.crs
         )
         if sink is None:
             raise QgsProcessingException(self.invalidSinkError(parameters, self.ZONES))
         for zone in result.zones:
-            feature = QgsFeature(fields)
-            ring = units.to_file_units(zone.ring)
-            feature.setGeometry(
-                QgsGeometry(QgsPolygon(QgsLineString(ring[:, 0], ring[:, 1], ring[:, 2])))
+            sink.addFeature(
+                zone_feature(fields, zone, units, lod, settings["factor"]),
+                QgsFeatureSink.FastInsert,
             )
-            values = zone_attributes(zone, units, lod, factor)
-            feature.setAttributes([values[name] for name in ZONE_FIELDS])
-            sink.addFeature(feature, QgsFeatureSink.FastInsert)
         sink.flushBuffer()
         del sink
         style_zones(zones_id, context)
@@ -388,6 +292,137 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
                 caption=self.tr("Degenerate zones"),
             )
         self.run_engine(report.write, path)
+
+
+def add_clustering_parameters(algorithm):
+    """Clustering method, F, DBSCAN's neighbours, minimum zone size and outline: shared by
+    Cluster Zones and Change Series."""
+    tr = algorithm.tr
+    algorithm.addParameter(
+        QgsProcessingParameterEnum(
+            ClusterZonesAlgorithm.METHOD,
+            tr("Clustering"),
+            options=[
+                tr("Linkage: F × mean nearest-neighbour distance (thesis)"),
+                tr("DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)"),
+            ],
+            defaultValue=0,
+        )
+    )
+    algorithm.add_length(
+        ClusterZonesAlgorithm.FACTOR, tr("Multiplication factor F"), 10.0, minimum=0.0
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterNumber(
+            ClusterZonesAlgorithm.MIN_NEIGHBOURS,
+            tr("DBSCAN: minimum neighbours of a core point"),
+            QgsProcessingParameterNumber.Integer,
+            defaultValue=5,
+            minValue=1,
+        )
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterNumber(
+            ClusterZonesAlgorithm.MIN_ZONE_POINTS,
+            tr("Minimum points per zone"),
+            QgsProcessingParameterNumber.Integer,
+            defaultValue=10,
+            minValue=3,
+        )
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterEnum(
+            ClusterZonesAlgorithm.HULL,
+            tr("Zone outline"),
+            options=[tr("Convex hull (thesis)"), tr("Concave hull")],
+            defaultValue=0,
+        )
+    )
+    concave_ratio = QgsProcessingParameterNumber(
+        ClusterZonesAlgorithm.CONCAVE_RATIO,
+        tr("Concave hull ratio (0 = tightest, 1 = convex)"),
+        QgsProcessingParameterNumber.Double,
+        defaultValue=0.3,
+        minValue=0.0,
+        maxValue=1.0,
+    )
+    algorithm.addParameter(concave_ratio)
+
+
+def read_clustering_parameters(algorithm, parameters, context):
+    """The values of :func:`add_clustering_parameters`, checked, as a plain dict."""
+    factor = algorithm.parameterAsDouble(parameters, ClusterZonesAlgorithm.FACTOR, context)
+    if factor <= 0:
+        raise QgsProcessingException(
+            algorithm.tr(
+                "The multiplication factor F must be greater than 0 (got {}); the thesis "
+                "found 12.8–13 best at San Leo."
+            ).format(factor)
+        )
+    enum = algorithm.parameterAsEnum
+    return {
+        "method": METHODS[enum(parameters, ClusterZonesAlgorithm.METHOD, context)],
+        "factor": factor,
+        "min_neighbours": algorithm.parameterAsInt(
+            parameters, ClusterZonesAlgorithm.MIN_NEIGHBOURS, context
+        ),
+        "min_zone_points": algorithm.parameterAsInt(
+            parameters, ClusterZonesAlgorithm.MIN_ZONE_POINTS, context
+        ),
+        "hull": HULLS[enum(parameters, ClusterZonesAlgorithm.HULL, context)],
+        "concave_ratio": algorithm.parameterAsDouble(
+            parameters, ClusterZonesAlgorithm.CONCAVE_RATIO, context
+        ),
+    }
+
+
+def find_zones(algorithm, cloud, units, values, lod, settings, progress):
+    """The engine's zones of ``values`` (m) above ``lod`` (m) on ``cloud``."""
+    import numpy as np
+
+    from ..slope_change_provider.engine.zones import cluster_zones
+
+    if lod <= 0:
+        raise QgsProcessingException(
+            algorithm.tr(
+                "The level of detection must be greater than 0 m (got {}): compute it with "
+                "Level of Detection, or give the noise level of your surveys."
+            ).format(lod)
+        )
+    components = None
+    if all(f"distance_{axis}" in cloud.attributes for axis in "xyz"):
+        components = np.column_stack(
+            [cloud.attributes[f"distance_{axis}"] for axis in "xyz"]
+        ).astype(float)
+    return algorithm.run_engine(
+        cluster_zones,
+        units.to_metres(cloud.xyz),
+        values,
+        lod,
+        **settings,
+        components=components,
+        roughness=_optional(cloud, "roughness"),
+        density=_optional(cloud, "density"),
+        progress=progress,
+    )
+
+
+def zone_fields(extra=None):
+    """The zones layer's fields, after ``extra`` (name -> kind) fields."""
+    fields = QgsFields()
+    for name, kind in {**(extra or {}), **ZONE_FIELDS}.items():
+        fields.append(new_field(name, kind))
+    return fields
+
+
+def zone_feature(fields, zone, units, lod, factor, extra=None):
+    """One zone as a PolygonZ feature of ``fields`` (in the cloud's file units)."""
+    feature = QgsFeature(fields)
+    ring = units.to_file_units(zone.ring)
+    feature.setGeometry(QgsGeometry(QgsPolygon(QgsLineString(ring[:, 0], ring[:, 1], ring[:, 2]))))
+    values = {**(extra or {}), **zone_attributes(zone, units, lod, factor)}
+    feature.setAttributes([values[name] for name in fields.names()])
+    return feature
 
 
 def zone_attributes(zone, units, lod, factor):

@@ -50,48 +50,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.INPUT, self.tr("Normal Distance output"))
-        self.addParameter(
-            QgsProcessingParameterFeatureSource(
-                self.STABLE_AREAS,
-                self.tr("Stable areas (polygons)"),
-                [QgsProcessing.TypeVectorPolygon],
-                optional=True,
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterString(
-                self.FIELD, self.tr("Distance attribute"), defaultValue="avg_distance"
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterEnum(
-                self.METHOD,
-                self.tr("Level of detection"),
-                options=[
-                    self.tr("Standard deviation σ of the stable distances (thesis)"),
-                    self.tr("1.96 σ (95 % confidence)"),
-                    self.tr("95th percentile of |distance| on the stable areas"),
-                    self.tr("User value"),
-                ],
-                defaultValue=0,
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterNumber(
-                self.LOD_VALUE,
-                self.tr("User level of detection (m)"),
-                QgsProcessingParameterNumber.Double,
-                optional=True,
-                minValue=0.0,
-            )
-        )
-        self.addParameter(
-            QgsProcessingParameterBoolean(
-                self.CORRECT_BIAS,
-                self.tr("Subtract the mean stable distance (registration offset)"),
-                defaultValue=False,
-            )
-        )
+        add_lod_parameters(self)
         self.add_crs_override()
         self.addParameter(
             QgsProcessingParameterPointCloudDestination(
@@ -114,26 +73,10 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
-        from ..slope_change_provider.engine.stable_areas import (
-            level_of_detection,
-            points_in_polygons,
-            stable_statistics,
-        )
         from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
 
-        method = METHODS[self.parameterAsEnum(parameters, self.METHOD, context)]
-        field = self.parameterAsString(parameters, self.FIELD, context).strip()
-        correct_bias = self.parameterAsBool(parameters, self.CORRECT_BIAS, context)
-        user_value = None
-        if method == "user":
-            if parameters.get(self.LOD_VALUE) in (None, ""):
-                raise QgsProcessingException(
-                    self.tr(
-                        "The method 'User value' needs the level of detection in metres: set "
-                        "LOD_VALUE (the thesis chose 0.2 m by hand at Ricasoli)."
-                    )
-                )
-            user_value = self.parameterAsDouble(parameters, self.LOD_VALUE, context)
+        lod_settings = read_lod_parameters(self, parameters, context)
+        field = lod_settings["field"]
         output_path = self.point_cloud_output(parameters, self.OUTPUT, context, required=False)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         input_path = self.point_cloud_path(parameters, self.INPUT, context)
@@ -142,83 +85,13 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         cloud = self.run_engine(read_point_cloud, input_path, progress.sub(0.0, 0.3))
         units = self.cloud_units(cloud, parameters, context, feedback, self.tr("input"))
         values = distance_field(self, cloud, field)
-
         source = self.parameterAsSource(parameters, self.STABLE_AREAS, context)
-        if source is None and method != "user":
-            raise QgsProcessingException(
-                self.tr(
-                    "Draw the stable areas as polygons (areas known not to have moved) and give "
-                    "them as STABLE_AREAS, or choose the method 'User value'."
-                )
-            )
-        polygons, part_owner, names = [], [], []
-        if source is not None:
-            polygons, part_owner, names = self.stable_polygons(source, units, context, feedback)
-        polygon_index = np.full(cloud.n, -1, dtype=np.int32)
-        if polygons:
-            part_index = self.run_engine(
-                points_in_polygons, cloud.xyz[:, :2], polygons, progress.sub(0.3, 0.6)
-            )
-            inside = part_index >= 0
-            polygon_index[inside] = np.asarray(part_owner, dtype=np.int32)[part_index[inside]]
-            if not (polygon_index >= 0).any():
-                raise QgsProcessingException(
-                    self.tr(
-                        "None of the {} stable-area polygons contains a point of the cloud. "
-                        "The cloud's extent is x {:.1f}–{:.1f}, y {:.1f}–{:.1f} (in its CRS {}): "
-                        "draw the polygons over that area, or check the layers' CRSs."
-                    ).format(
-                        len(names),
-                        cloud.xyz[:, 0].min(),
-                        cloud.xyz[:, 0].max(),
-                        cloud.xyz[:, 1].min(),
-                        cloud.xyz[:, 1].max(),
-                        units.crs.authid() or self.tr("unknown"),
-                    )
-                )
-        stable = polygon_index >= 0
-        statistics = stable_statistics(values, polygon_index, len(names))
-        stable_values = values[stable]
-        valid = int(np.isfinite(stable_values).sum())
-        if polygons and valid == 0:
-            raise QgsProcessingException(
-                self.tr(
-                    "The {:,} points inside the stable areas all have no-data in '{}' (no "
-                    "compared point in their prism). Draw the stable areas where both surveys "
-                    "have points."
-                ).format(int(stable.sum()), field)
-            )
-        if polygons and valid < FEW_STABLE_POINTS:
-            feedback.pushWarning(
-                self.tr(
-                    "Only {} stable points have a distance: the level of detection is unreliable "
-                    "with fewer than {}. Draw larger stable areas if you can."
-                ).format(valid, FEW_STABLE_POINTS)
-            )
-        result = self.run_engine(
-            level_of_detection,
-            stable_values,
-            method,
-            user_value=user_value,
-            correct_bias=correct_bias,
+        polygon_index, names = stable_point_index(
+            self, cloud, units, source, lod_settings, context, feedback, progress.sub(0.3, 0.6)
         )
+        result, statistics = compute_lod(self, values, polygon_index, names, lod_settings, feedback)
         lod = float(result["lod"])
-        feedback.pushInfo(
-            self.tr(
-                "Stable points: {:,}; mean {:.4f} m, σ {:.4f} m, RMSE {:.4f} m → level of "
-                "detection {:.4f} m ({})"
-            ).format(
-                result["stable_points"], result["mean"], result["std"], result["rmse"], lod, method
-            )
-        )
-        if abs(result["mean"]) > 0.5 * result["std"] and valid >= FEW_STABLE_POINTS:
-            feedback.pushWarning(
-                self.tr(
-                    "The stable areas moved by {:.3f} m on average: a registration offset. "
-                    "Consider CORRECT_BIAS, or registering the clouds better."
-                ).format(result["mean"])
-            )
-        corrected = values - result["mean"] if correct_bias else values
+        corrected = values - result["mean"] if lod_settings["correct_bias"] else values
         if output_path:
             self.run_engine(
                 write_point_cloud,
@@ -226,7 +99,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
                 cloud,
                 {
                     field: corrected.astype(np.float32),
-                    "stable": stable.astype(np.uint8),
+                    "stable": (polygon_index >= 0).astype(np.uint8),
                     "significant": (np.abs(np.nan_to_num(corrected)) > lod).astype(np.uint8),
                 },
                 metadata={**cloud.metadata, "level_of_detection": lod, "lod_field": field},
@@ -234,9 +107,16 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
                 progress=progress.sub(0.6, 0.95),
             )
         if report_path:
-            self.lod_report(
-                report_path, input_path, field, method, result, statistics, names, stable_values
+            report = lod_report(
+                self,
+                input_path,
+                lod_settings,
+                result,
+                statistics,
+                names,
+                values[polygon_index >= 0],
             )
+            self.run_engine(report.write, report_path)
         feedback.setProgress(100)
         return {
             self.OUTPUT: output_path,
@@ -248,83 +128,259 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
             "RMSE": float(result["rmse"]),
         }
 
-    def stable_polygons(self, source, units, context, feedback):
-        """The polygons' parts as engine rings in the cloud's CRS, the feature of each part,
-        and the features' names."""
-        if QgsWkbTypes.geometryType(source.wkbType()) != QgsWkbTypes.PolygonGeometry:
+
+def add_lod_parameters(algorithm):
+    """Stable areas, distance field, LoD method, user value and bias correction: shared by
+    Level of Detection and Change Series."""
+    tr = algorithm.tr
+    algorithm.addParameter(
+        QgsProcessingParameterFeatureSource(
+            LevelOfDetectionAlgorithm.STABLE_AREAS,
+            tr("Stable areas (polygons)"),
+            [QgsProcessing.TypeVectorPolygon],
+            optional=True,
+        )
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterString(
+            LevelOfDetectionAlgorithm.FIELD, tr("Distance attribute"), defaultValue="avg_distance"
+        )
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterEnum(
+            LevelOfDetectionAlgorithm.METHOD,
+            tr("Level of detection"),
+            options=[
+                tr("Standard deviation σ of the stable distances (thesis)"),
+                tr("1.96 σ (95 % confidence)"),
+                tr("95th percentile of |distance| on the stable areas"),
+                tr("User value"),
+            ],
+            defaultValue=0,
+        )
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterNumber(
+            LevelOfDetectionAlgorithm.LOD_VALUE,
+            tr("User level of detection (m)"),
+            QgsProcessingParameterNumber.Double,
+            optional=True,
+            minValue=0.0,
+        )
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterBoolean(
+            LevelOfDetectionAlgorithm.CORRECT_BIAS,
+            tr("Subtract the mean stable distance (registration offset)"),
+            defaultValue=False,
+        )
+    )
+
+
+def read_lod_parameters(algorithm, parameters, context):
+    """The values of :func:`add_lod_parameters` (but the polygons) as a plain dict."""
+    method = METHODS[
+        algorithm.parameterAsEnum(parameters, LevelOfDetectionAlgorithm.METHOD, context)
+    ]
+    user_value = None
+    if method == "user":
+        if parameters.get(LevelOfDetectionAlgorithm.LOD_VALUE) in (None, ""):
             raise QgsProcessingException(
-                self.tr(
-                    "The stable areas must be polygons, but the layer holds {}. Draw the stable "
-                    "areas as polygons."
-                ).format(QgsWkbTypes.displayString(source.wkbType()))
+                algorithm.tr(
+                    "The method 'User value' needs the level of detection in metres: set "
+                    "LOD_VALUE (the thesis chose 0.2 m by hand at Ricasoli)."
+                )
             )
-        import numpy as np
+        user_value = algorithm.parameterAsDouble(
+            parameters, LevelOfDetectionAlgorithm.LOD_VALUE, context
+        )
+    return {
+        "field": algorithm.parameterAsString(
+            parameters, LevelOfDetectionAlgorithm.FIELD, context
+        ).strip(),
+        "method": method,
+        "user_value": user_value,
+        "correct_bias": algorithm.parameterAsBool(
+            parameters, LevelOfDetectionAlgorithm.CORRECT_BIAS, context
+        ),
+    }
 
-        request = QgsFeatureRequest()
-        if units.crs.isValid():
-            request.setDestinationCrs(units.crs, context.transformContext())
-        elif source.sourceCrs().isValid():
-            feedback.pushWarning(
-                self.tr("The cloud has no CRS: the polygons are used in their own CRS.")
-            )
-        polygons, part_owner, names = [], [], []
-        for feature in source.getFeatures(request):
-            geometry = feature.geometry()
-            if geometry.isEmpty():
-                continue
-            geometry = QgsGeometry(geometry.constGet().segmentize())
-            geometry.convertToMultiType()
-            index = len(names)
-            names.append(str(feature.id()))
-            for part in geometry.asMultiPolygon():
-                rings = [np.array([(p.x(), p.y()) for p in ring], dtype=float) for ring in part]
-                polygons.append(rings)
-                part_owner.append(index)
-        if not names:
+
+def stable_point_index(algorithm, cloud, units, source, lod_settings, context, feedback, progress):
+    """For each point of ``cloud``, the index of the stable polygon it lies in (-1: none), and
+    the polygons' names. Points count once where polygons overlap."""
+    import numpy as np
+
+    from ..slope_change_provider.engine.stable_areas import points_in_polygons
+
+    tr = algorithm.tr
+    if source is None:
+        if lod_settings["method"] != "user":
             raise QgsProcessingException(
-                self.tr("The stable-area layer has no polygon: draw at least one.")
+                tr(
+                    "Draw the stable areas as polygons (areas known not to have moved) and give "
+                    "them as STABLE_AREAS, or choose the method 'User value'."
+                )
             )
-        return polygons, part_owner, names
+        return np.full(cloud.n, -1, dtype=np.int32), []
+    polygons, part_owner, names = stable_polygons(algorithm, source, units, context, feedback)
+    part_index = algorithm.run_engine(points_in_polygons, cloud.xyz[:, :2], polygons, progress)
+    polygon_index = np.full(cloud.n, -1, dtype=np.int32)
+    inside = part_index >= 0
+    polygon_index[inside] = np.asarray(part_owner, dtype=np.int32)[part_index[inside]]
+    if not inside.any():
+        raise QgsProcessingException(
+            tr(
+                "None of the {} stable-area polygons contains a point of the cloud {}. "
+                "The cloud's extent is x {:.1f}–{:.1f}, y {:.1f}–{:.1f} (in its CRS {}): "
+                "draw the polygons over that area, or check the layers' CRSs."
+            ).format(
+                len(names),
+                cloud.source,
+                cloud.xyz[:, 0].min(),
+                cloud.xyz[:, 0].max(),
+                cloud.xyz[:, 1].min(),
+                cloud.xyz[:, 1].max(),
+                units.crs.authid() or tr("unknown"),
+            )
+        )
+    return polygon_index, names
 
-    def lod_report(self, path, source, field, method, result, statistics, names, stable_values):
-        """Histogram of the stable distances with mean and ±σ, statistics per polygon."""
-        from ..slope_change_provider.report import Report
 
-        report = Report(self.tr("Level of Detection"), subtitle=source)
-        report.add_parameters(
-            {"field": field, "method": method, "level of detection (m)": result["lod"]}
+def compute_lod(algorithm, values, polygon_index, names, lod_settings, feedback):
+    """The level of detection from the ``values`` inside the stable polygons (or the user's
+    value), with the statistics per polygon; logs what it found."""
+    import numpy as np
+
+    from ..slope_change_provider.engine.stable_areas import level_of_detection, stable_statistics
+
+    tr = algorithm.tr
+    field, method = lod_settings["field"], lod_settings["method"]
+    statistics = stable_statistics(values, polygon_index, len(names))
+    stable = polygon_index >= 0
+    valid = int(np.isfinite(values[stable]).sum())
+    if names and valid == 0:
+        raise QgsProcessingException(
+            tr(
+                "The {:,} points inside the stable areas all have no-data in '{}' (no "
+                "compared point in their prism). Draw the stable areas where both surveys "
+                "have points."
+            ).format(int(stable.sum()), field)
         )
-        mean, std = result["mean"], result["std"]
-        report.add_histogram(
-            field,
-            stable_values,
-            "m",
-            lines={
-                "mean": mean,
-                "−σ": mean - std,
-                "+σ": mean + std,
-                "−LoD": -result["lod"],
-                "+LoD": result["lod"],
-            },
-            diverging=True,
+    if names and valid < FEW_STABLE_POINTS:
+        feedback.pushWarning(
+            tr(
+                "Only {} stable points have a distance: the level of detection is unreliable "
+                "with fewer than {}. Draw larger stable areas if you can."
+            ).format(valid, FEW_STABLE_POINTS)
         )
-        columns = ["points", "valid", "no_data", "mean", "std", "rmse", "p95_abs", "median"]
-        rows = [
-            [self.tr("polygon {}").format(name)] + [_cell(part[c]) for c in columns]
-            for name, part in zip(names, statistics["polygons"])
-        ]
-        rows.append(
-            [self.tr("all stable areas")] + [_cell(statistics["overall"][c]) for c in columns]
+    result = algorithm.run_engine(
+        level_of_detection,
+        values[stable],
+        method,
+        user_value=lod_settings["user_value"],
+        correct_bias=lod_settings["correct_bias"],
+    )
+    feedback.pushInfo(
+        tr(
+            "Stable points: {:,}; mean {:.4f} m, σ {:.4f} m, RMSE {:.4f} m → level of "
+            "detection {:.4f} m ({})"
+        ).format(
+            result["stable_points"],
+            result["mean"],
+            result["std"],
+            result["rmse"],
+            result["lod"],
+            method,
         )
-        report.add_table(
-            [self.tr("area")] + columns,
-            rows,
-            caption=self.tr(
-                "Statistics of '{}' (m) per stable polygon and overall. A polygon whose σ or "
-                "mean stands out from the others is probably not stable."
-            ).format(field),
+    )
+    if abs(result["mean"]) > 0.5 * result["std"] and valid >= FEW_STABLE_POINTS:
+        feedback.pushWarning(
+            tr(
+                "The stable areas moved by {:.3f} m on average: a registration offset. "
+                "Consider CORRECT_BIAS, or registering the clouds better."
+            ).format(result["mean"])
         )
-        self.run_engine(report.write, path)
+    return result, statistics
+
+
+def stable_polygons(algorithm, source, units, context, feedback):
+    """The polygons' parts as engine rings in the cloud's CRS, the feature of each part,
+    and the features' names."""
+    if QgsWkbTypes.geometryType(source.wkbType()) != QgsWkbTypes.PolygonGeometry:
+        raise QgsProcessingException(
+            algorithm.tr(
+                "The stable areas must be polygons, but the layer holds {}. Draw the stable "
+                "areas as polygons."
+            ).format(QgsWkbTypes.displayString(source.wkbType()))
+        )
+    import numpy as np
+
+    request = QgsFeatureRequest()
+    if units.crs.isValid():
+        request.setDestinationCrs(units.crs, context.transformContext())
+    elif source.sourceCrs().isValid():
+        feedback.pushWarning(
+            algorithm.tr("The cloud has no CRS: the polygons are used in their own CRS.")
+        )
+    polygons, part_owner, names = [], [], []
+    for feature in source.getFeatures(request):
+        geometry = feature.geometry()
+        if geometry.isEmpty():
+            continue
+        geometry = QgsGeometry(geometry.constGet().segmentize())
+        geometry.convertToMultiType()
+        index = len(names)
+        names.append(str(feature.id()))
+        for part in geometry.asMultiPolygon():
+            rings = [np.array([(p.x(), p.y()) for p in ring], dtype=float) for ring in part]
+            polygons.append(rings)
+            part_owner.append(index)
+    if not names:
+        raise QgsProcessingException(
+            algorithm.tr("The stable-area layer has no polygon: draw at least one.")
+        )
+    return polygons, part_owner, names
+
+
+def lod_report(algorithm, source, lod_settings, result, statistics, names, stable_values):
+    """Histogram of the stable distances with mean and ±σ, statistics per polygon."""
+    from ..slope_change_provider.report import Report
+
+    field = lod_settings["field"]
+    report = Report(algorithm.tr("Level of Detection"), subtitle=source)
+    report.add_parameters({**lod_settings, "level of detection (m)": result["lod"]})
+    mean, std = result["mean"], result["std"]
+    report.add_histogram(
+        field,
+        stable_values,
+        "m",
+        lines={
+            "mean": mean,
+            "−σ": mean - std,
+            "+σ": mean + std,
+            "−LoD": -result["lod"],
+            "+LoD": result["lod"],
+        },
+        diverging=True,
+    )
+    columns = ["points", "valid", "no_data", "mean", "std", "rmse", "p95_abs", "median"]
+    rows = [
+        [algorithm.tr("polygon {}").format(name)] + [_cell(part[c]) for c in columns]
+        for name, part in zip(names, statistics["polygons"])
+    ]
+    rows.append(
+        [algorithm.tr("all stable areas")] + [_cell(statistics["overall"][c]) for c in columns]
+    )
+    report.add_table(
+        [algorithm.tr("area")] + columns,
+        rows,
+        caption=algorithm.tr(
+            "Statistics of '{}' (m) per stable polygon and overall. A polygon whose σ or "
+            "mean stands out from the others is probably not stable."
+        ).format(field),
+    )
+    return report
 
 
 def _cell(value):

@@ -62,33 +62,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.REFERENCE, self.tr("Reference cloud (e.g. first survey)"))
         self.add_point_cloud_input(self.COMPARED, self.tr("Compared cloud (e.g. later survey)"))
-        add_normal_parameters(self)
-        self.add_length(
-            self.BASE_HALF_SIDE, self.tr("Prism base half-side r (m)"), 0.5, minimum=1e-6
-        )
-        self.add_length(
-            self.MAX_LENGTH,
-            self.tr("Prism length Za (m; change up to ±Za/2 is found)"),
-            5.0,
-            minimum=1e-6,
-        )
-        self.add_length(
-            self.AVERAGE_HALF_SIDE,
-            self.tr("Averaging cube half-side Ra (m; 0 = no averaging)"),
-            1.0,
-        )
-        self.addParameter(
-            QgsProcessingParameterEnum(
-                self.NORMAL_MODE,
-                self.tr("Direction of measurement"),
-                options=[
-                    self.tr("Local normal (thesis)"),
-                    self.tr("Vertical (DEM of difference)"),
-                ],
-                defaultValue=0,
-            )
-        )
-        self.add_length(self.REGISTRATION_ERROR, self.tr("Registration error (m)"), 0.0)
+        add_distance_parameters(self)
         self.add_crs_override()
         self.add_point_cloud_output(self.OUTPUT, self.tr("Normal distances"))
         self.add_report_output()
@@ -104,18 +78,9 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
-        from ..slope_change_provider.engine.morphometry import morphometry
-        from ..slope_change_provider.engine.normal_distance import normal_distance
         from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
 
-        settings = read_normal_parameters(self, parameters, context)
-        settings.update(
-            base_half_side=self.parameterAsDouble(parameters, self.BASE_HALF_SIDE, context),
-            max_length=self.parameterAsDouble(parameters, self.MAX_LENGTH, context),
-            average_half_side=self.parameterAsDouble(parameters, self.AVERAGE_HALF_SIDE, context),
-            normal_mode=NORMAL_MODES[self.parameterAsEnum(parameters, self.NORMAL_MODE, context)],
-            registration_error=self.parameterAsDouble(parameters, self.REGISTRATION_ERROR, context),
-        )
+        settings = read_distance_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, self.OUTPUT, context)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         reference_path = self.point_cloud_path(parameters, self.REFERENCE, context)
@@ -128,56 +93,20 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         compared_units = self.cloud_units(
             compared, parameters, context, feedback, self.tr("compared")
         )
-        self.check_same_crs(units, compared_units)
-        reference_xyz = units.to_metres(reference.xyz)
-        compared_xyz = compared_units.to_metres(compared.xyz)
         feedback.pushInfo(
             self.tr("Reference: {:,} points; compared: {:,} points").format(reference.n, compared.n)
         )
-
-        if settings["normal_mode"] == "vertical":
-            attributes = {}
-            normals = np.zeros((reference.n, 3))
-            normals[:, 2] = 1.0
-        else:
-            attributes = self.reference_morphometry(reference, settings, feedback)
-            if attributes is None:
-                feedback.pushInfo(self.tr("Fitting the reference's local planes"))
-                attributes = self.run_engine(
-                    morphometry,
-                    reference_xyz,
-                    settings["cube_half_side"],
-                    settings["min_points"],
-                    settings["orientation"],
-                    sensor_in_metres(settings, units),
-                    progress.sub(0.1, 0.4),
-                )
-            normals = np.column_stack(
-                [attributes["normal_x"], attributes["normal_y"], attributes["normal_z"]]
-            ).astype(float)
-
-        feedback.pushInfo(self.tr("Measuring along the normals in the prisms"))
-        distances = self.run_engine(
-            normal_distance,
-            reference_xyz,
-            compared_xyz,
-            normals,
-            settings["base_half_side"],
-            settings["max_length"],
-            settings["average_half_side"],
-            settings["registration_error"],
-            progress.sub(0.4, 0.85),
+        attributes = measure_change(
+            self,
+            reference,
+            compared,
+            units,
+            compared_units,
+            settings,
+            progress.sub(0.1, 0.85),
+            feedback,
         )
-        measured = np.isfinite(distances["distance"])
-        if not measured.any():
-            raise QgsProcessingException(
-                self.tr(
-                    "No reference point found any compared point in its prism: the clouds do "
-                    "not overlap. Check that both clouds are in the same CRS and cover the same "
-                    "area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, "
-                    "y {:.1f}–{:.1f}), or lengthen the prism (Za)."
-                ).format(*_extent(reference.xyz), *_extent(compared.xyz))
-            )
+        measured = np.isfinite(attributes["distance"])
         no_data = int((~measured).sum())
         if no_data:
             feedback.pushWarning(
@@ -186,7 +115,6 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
                     "their distance is no-data (a gap, an occlusion, or change beyond ±Za/2)."
                 ).format(no_data, reference.n)
             )
-        attributes.update(distances)
         self.run_engine(
             write_point_cloud,
             output_path,
@@ -196,8 +124,8 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
             crs_wkt=units.wkt,
             progress=progress.sub(0.85, 0.98),
         )
-        median = float(np.nanmedian(distances["distance"]))
-        significant = int(distances["significant"].sum())
+        median = float(np.nanmedian(attributes["distance"]))
+        significant = int(attributes["significant"].sum())
         feedback.pushInfo(
             self.tr("Median distance {:.3f} m; {:,} points beyond their lod95").format(
                 median, significant
@@ -227,39 +155,135 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
             "MEDIAN_DISTANCE": median,
         }
 
-    def reference_morphometry(self, reference, settings, feedback):
-        """The reference's Morphometry attributes when it is a Morphometry output made with
-        the same R, N_min and orientation; None when they have to be computed."""
-        metadata = reference.metadata or {}
-        names = ("normal_x", "normal_y", "normal_z") + tuple(MORPHOMETRY_UNITS)
-        if metadata.get("algorithm") not in ("morphometry", "normaldistance"):
-            return None
-        if any(metadata.get(key) != settings[key] for key in NORMAL_SETTINGS):
-            feedback.pushInfo(
-                self.tr(
-                    "The reference is a Morphometry output made with other parameters: its "
-                    "planes are computed again with R = {} m."
-                ).format(settings["cube_half_side"])
-            )
-            return None
-        if not all(name in reference.attributes for name in names):
-            return None
-        feedback.pushInfo(self.tr("Reusing the reference's Morphometry normals"))
-        return {name: reference.attributes[name] for name in names}
 
-    def check_same_crs(self, units, compared_units):
-        """Refuse two clouds in different CRSs: distances across them would be meaningless."""
-        first, second = units.crs, compared_units.crs
-        if first.isValid() and second.isValid() and first != second:
-            raise QgsProcessingException(
-                self.tr(
-                    "The reference cloud is in {} but the compared cloud is in {}. Reproject one "
-                    "of them so that both use the same CRS (e.g. with PDAL or CloudCompare), or "
-                    "set the CRS parameter if a file's CRS is wrong."
-                ).format(
-                    first.authid() or first.description(), second.authid() or second.description()
-                )
+def add_distance_parameters(algorithm):
+    """R, N_min, orientation, r, Za, Ra, direction and registration error (the comparison's
+    parameters), shared by Normal Distance and Change Series."""
+    tr = algorithm.tr
+    add_normal_parameters(algorithm)
+    algorithm.add_length(
+        NormalDistanceAlgorithm.BASE_HALF_SIDE, tr("Prism base half-side r (m)"), 0.5, minimum=1e-6
+    )
+    algorithm.add_length(
+        NormalDistanceAlgorithm.MAX_LENGTH,
+        tr("Prism length Za (m; change up to ±Za/2 is found)"),
+        5.0,
+        minimum=1e-6,
+    )
+    algorithm.add_length(
+        NormalDistanceAlgorithm.AVERAGE_HALF_SIDE,
+        tr("Averaging cube half-side Ra (m; 0 = no averaging)"),
+        1.0,
+    )
+    algorithm.addParameter(
+        QgsProcessingParameterEnum(
+            NormalDistanceAlgorithm.NORMAL_MODE,
+            tr("Direction of measurement"),
+            options=[tr("Local normal (thesis)"), tr("Vertical (DEM of difference)")],
+            defaultValue=0,
+        )
+    )
+    algorithm.add_length(
+        NormalDistanceAlgorithm.REGISTRATION_ERROR, tr("Registration error (m)"), 0.0
+    )
+
+
+def read_distance_parameters(algorithm, parameters, context):
+    """The values of :func:`add_distance_parameters` as a plain dict (stored in the output)."""
+    number = algorithm.parameterAsDouble
+    settings = read_normal_parameters(algorithm, parameters, context)
+    settings.update(
+        base_half_side=number(parameters, NormalDistanceAlgorithm.BASE_HALF_SIDE, context),
+        max_length=number(parameters, NormalDistanceAlgorithm.MAX_LENGTH, context),
+        average_half_side=number(parameters, NormalDistanceAlgorithm.AVERAGE_HALF_SIDE, context),
+        normal_mode=NORMAL_MODES[
+            algorithm.parameterAsEnum(parameters, NormalDistanceAlgorithm.NORMAL_MODE, context)
+        ],
+        registration_error=number(parameters, NormalDistanceAlgorithm.REGISTRATION_ERROR, context),
+    )
+    return settings
+
+
+def measure_change(
+    algorithm, reference, compared, units, compared_units, settings, progress, feedback
+):
+    """Morphometry (or vertical normals) of ``reference`` and the normal distances to
+    ``compared``: the attributes of a Normal Distance output, all in metres."""
+    import numpy as np
+
+    from ..slope_change_provider.engine.morphometry import morphometry
+    from ..slope_change_provider.engine.normal_distance import normal_distance
+
+    tr = algorithm.tr
+    algorithm.check_same_crs(units, compared_units)
+    reference_xyz = units.to_metres(reference.xyz)
+    if settings["normal_mode"] == "vertical":
+        attributes = {}
+        normals = np.zeros((reference.n, 3))
+        normals[:, 2] = 1.0
+    else:
+        attributes = reference_morphometry(algorithm, reference, settings, feedback)
+        if attributes is None:
+            feedback.pushInfo(tr("Fitting the reference's local planes"))
+            attributes = algorithm.run_engine(
+                morphometry,
+                reference_xyz,
+                settings["cube_half_side"],
+                settings["min_points"],
+                settings["orientation"],
+                sensor_in_metres(settings, units),
+                progress.sub(0.0, 0.4),
             )
+        normals = np.column_stack(
+            [attributes["normal_x"], attributes["normal_y"], attributes["normal_z"]]
+        ).astype(float)
+    feedback.pushInfo(tr("Measuring along the normals in the prisms"))
+    distances = algorithm.run_engine(
+        normal_distance,
+        reference_xyz,
+        compared_units.to_metres(compared.xyz),
+        normals,
+        settings["base_half_side"],
+        settings["max_length"],
+        settings["average_half_side"],
+        settings["registration_error"],
+        progress.sub(0.4, 1.0),
+    )
+    if not np.isfinite(distances["distance"]).any():
+        raise QgsProcessingException(
+            tr(
+                "No reference point found any compared point in its prism: the clouds {} and {} "
+                "do not overlap. Check that both clouds are in the same CRS and cover the same "
+                "area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, "
+                "y {:.1f}–{:.1f}), or lengthen the prism (Za)."
+            ).format(
+                reference.source, compared.source, *_extent(reference.xyz), *_extent(compared.xyz)
+            )
+        )
+    attributes.update(distances)
+    return attributes
+
+
+def reference_morphometry(algorithm, reference, settings, feedback):
+    """The reference's Morphometry attributes when it is a Morphometry output made with
+    the same R, N_min and orientation; None when they have to be computed."""
+    tr = algorithm.tr
+    metadata = reference.metadata or {}
+    names = ("normal_x", "normal_y", "normal_z") + tuple(MORPHOMETRY_UNITS)
+    if metadata.get("algorithm") not in ("morphometry", "normaldistance"):
+        return None
+    if any(metadata.get(key) != settings[key] for key in NORMAL_SETTINGS):
+        feedback.pushInfo(
+            tr(
+                "The reference is a Morphometry output made with other parameters: its "
+                "planes are computed again with R = {} m."
+            ).format(settings["cube_half_side"])
+        )
+        return None
+    if not all(name in reference.attributes for name in names):
+        return None
+    feedback.pushInfo(tr("Reusing the reference's Morphometry normals"))
+    return {name: reference.attributes[name] for name in names}
 
 
 def _extent(xyz):
