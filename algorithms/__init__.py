@@ -3,6 +3,7 @@
 
 def algorithm_classes():
     """The algorithm classes the provider offers, in toolbox order."""
+    from .change_series import ChangeSeriesAlgorithm
     from .cluster_zones import ClusterZonesAlgorithm
     from .level_of_detection import LevelOfDetectionAlgorithm
     from .morphometry import MorphometryAlgorithm
@@ -13,4 +14,5 @@ def algorithm_classes():
         NormalDistanceAlgorithm,
         LevelOfDetectionAlgorithm,
         ClusterZonesAlgorithm,
+        ChangeSeriesAlgorithm,
     ]

@@ -294,13 +294,13 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         self.run_engine(report.write, path)
 
 
-def add_clustering_parameters(algorithm):
-    """Clustering method, F, DBSCAN's neighbours, minimum zone size and outline: shared by
-    Cluster Zones and Change Series."""
+def add_clustering_parameters(algorithm, method_name=ClusterZonesAlgorithm.METHOD):
+    """Clustering method (parameter ``method_name``), F, DBSCAN's neighbours, minimum zone
+    size and outline: shared by Cluster Zones and Change Series."""
     tr = algorithm.tr
     algorithm.addParameter(
         QgsProcessingParameterEnum(
-            ClusterZonesAlgorithm.METHOD,
+            method_name,
             tr("Clustering"),
             options=[
                 tr("Linkage: F × mean nearest-neighbour distance (thesis)"),
@@ -349,7 +349,9 @@ def add_clustering_parameters(algorithm):
     algorithm.addParameter(concave_ratio)
 
 
-def read_clustering_parameters(algorithm, parameters, context):
+def read_clustering_parameters(
+    algorithm, parameters, context, method_name=ClusterZonesAlgorithm.METHOD
+):
     """The values of :func:`add_clustering_parameters`, checked, as a plain dict."""
     factor = algorithm.parameterAsDouble(parameters, ClusterZonesAlgorithm.FACTOR, context)
     if factor <= 0:
@@ -361,7 +363,7 @@ def read_clustering_parameters(algorithm, parameters, context):
         )
     enum = algorithm.parameterAsEnum
     return {
-        "method": METHODS[enum(parameters, ClusterZonesAlgorithm.METHOD, context)],
+        "method": METHODS[enum(parameters, method_name, context)],
         "factor": factor,
         "min_neighbours": algorithm.parameterAsInt(
             parameters, ClusterZonesAlgorithm.MIN_NEIGHBOURS, context

@@ -129,9 +129,9 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         }
 
 
-def add_lod_parameters(algorithm):
-    """Stable areas, distance field, LoD method, user value and bias correction: shared by
-    Level of Detection and Change Series."""
+def add_lod_parameters(algorithm, method_name=LevelOfDetectionAlgorithm.METHOD):
+    """Stable areas, distance field, LoD method (parameter ``method_name``), user value and
+    bias correction: shared by Level of Detection and Change Series."""
     tr = algorithm.tr
     algorithm.addParameter(
         QgsProcessingParameterFeatureSource(
@@ -148,7 +148,7 @@ def add_lod_parameters(algorithm):
     )
     algorithm.addParameter(
         QgsProcessingParameterEnum(
-            LevelOfDetectionAlgorithm.METHOD,
+            method_name,
             tr("Level of detection"),
             options=[
                 tr("Standard deviation σ of the stable distances (thesis)"),
@@ -177,11 +177,11 @@ def add_lod_parameters(algorithm):
     )
 
 
-def read_lod_parameters(algorithm, parameters, context):
+def read_lod_parameters(
+    algorithm, parameters, context, method_name=LevelOfDetectionAlgorithm.METHOD
+):
     """The values of :func:`add_lod_parameters` (but the polygons) as a plain dict."""
-    method = METHODS[
-        algorithm.parameterAsEnum(parameters, LevelOfDetectionAlgorithm.METHOD, context)
-    ]
+    method = METHODS[algorithm.parameterAsEnum(parameters, method_name, context)]
     user_value = None
     if method == "user":
         if parameters.get(LevelOfDetectionAlgorithm.LOD_VALUE) in (None, ""):

@@ -73,10 +73,14 @@ def qgis_process_env(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def qgis_process(qgis_process_env):
-    """Run ``qgis_process --json run ALG -- KEY=VALUE...``; returns (exit code, json, stderr)."""
+    """Run ``qgis_process --json run ALG -- KEY=VALUE...``; returns (exit code, json, stderr).
+    A list value repeats its key (``EPOCHS=a EPOCHS=b``), as qgis_process builds lists."""
 
     def run(algorithm, **parameters):
-        arguments = [f"{key}={value}" for key, value in parameters.items()]
+        arguments = []
+        for key, value in parameters.items():
+            values = value if isinstance(value, (list, tuple)) else [value]
+            arguments += [f"{key}={item}" for item in values]
         completed = subprocess.run(
             ["qgis_process", "--json", "run", algorithm, "--", *arguments],
             env=qgis_process_env,

@@ -1,0 +1,576 @@
+"""Processing algorithm ``slopechange:changeseries``: many epochs, zones followed over time."""
+
+import datetime
+import os
+
+from qgis.core import (
+    QgsFeature,
+    QgsFeatureSink,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterString,
+    QgsWkbTypes,
+)
+
+from .base import SlopeChangeAlgorithm, new_field
+from .cluster_zones import (
+    KIND,
+    add_clustering_parameters,
+    find_zones,
+    read_clustering_parameters,
+    style_zones,
+    zone_feature,
+    zone_fields,
+)
+from .level_of_detection import (
+    LevelOfDetectionAlgorithm,
+    add_lod_parameters,
+    compute_lod,
+    distance_field,
+    read_lod_parameters,
+    stable_point_index,
+)
+from .normal_distance import add_distance_parameters, measure_change, read_distance_parameters
+
+MODES = ["reference", "previous"]
+LOD_SCOPES = ["period", "shared"]
+
+#: the evolution table's fields and types, in order (engine.series.evolution_rows)
+EVOLUTION_FIELDS = {
+    "track_id": "int",
+    "period": "string",
+    "start_date": "string",
+    "end_date": "string",
+    "days": "int",
+    "zone_id": "int",
+    "sign": "int",
+    "n_points": "int",
+    "area_m2": "double",
+    "mean_dist": "double",
+    "volume_m3": "double",
+    "rate_m_per_day": "double",
+    "rate_mm_per_h": "double",
+    "cumulative_dist": "double",
+    "alert": "string",
+    "lod": "double",
+}
+
+#: fields the zones layer of a series has before the usual zone fields
+PERIOD_FIELDS = {
+    "period": "string",
+    "track_id": "int",
+    "start_date": "string",
+    "end_date": "string",
+}
+
+
+class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
+    """A reference and several later epochs: change, zones and rates period by period."""
+
+    REFERENCE = "REFERENCE"
+    EPOCHS = "EPOCHS"
+    DATES = "DATES"
+    MODE = "MODE"
+    LOD_METHOD = "LOD_METHOD"
+    LOD_SCOPE = "LOD_SCOPE"
+    CLUSTER_METHOD = "CLUSTER_METHOD"
+    PRE_ALARM_RATE = "PRE_ALARM_RATE"
+    ALARM_RATE = "ALARM_RATE"
+    OUTPUT_FOLDER = "OUTPUT_FOLDER"
+    ZONES = "ZONES"
+    EVOLUTION = "EVOLUTION"
+
+    def name(self):
+        return "changeseries"
+
+    def displayName(self):
+        return self.tr("Change Series")
+
+    def tags(self):
+        return self.tr(
+            "epochs,series,monitoring,rate,velocity,early warning,alert,time,zones,landslide"
+        ).split(",")
+
+    def shortHelpString(self):
+        return self.tr(CHANGE_SERIES_HELP)
+
+    def initAlgorithm(self, config=None):
+        self.add_point_cloud_input(self.REFERENCE, self.tr("Reference cloud (first survey)"))
+        self.addParameter(
+            QgsProcessingParameterMultipleLayers(
+                self.EPOCHS, self.tr("Later surveys (point cloud files)"), QgsProcessing.TypeFile
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterString(
+                self.DATES,
+                self.tr(
+                    "Survey dates YYYY-MM-DD, reference first, then the later surveys in the "
+                    "order given (empty: read from the files' headers)"
+                ),
+                optional=True,
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterEnum(
+                self.MODE,
+                self.tr("Periods"),
+                options=[
+                    self.tr("Each survey against the reference (thesis periods A, B, C…)"),
+                    self.tr("Each survey against the one before"),
+                ],
+                defaultValue=0,
+            )
+        )
+        add_distance_parameters(self)
+        add_lod_parameters(self, self.LOD_METHOD)
+        self.addParameter(
+            QgsProcessingParameterEnum(
+                self.LOD_SCOPE,
+                self.tr("Level of detection"),
+                options=[
+                    self.tr("One per period (from that period's stable distances)"),
+                    self.tr("One for the whole series (all periods' stable distances pooled)"),
+                ],
+                defaultValue=0,
+            )
+        )
+        add_clustering_parameters(self, self.CLUSTER_METHOD)
+        for name, description in (
+            (self.PRE_ALARM_RATE, self.tr("Pre-alarm rate (mm/h; empty: no alert levels)")),
+            (self.ALARM_RATE, self.tr("Alarm rate (mm/h)")),
+        ):
+            self.addParameter(
+                QgsProcessingParameterNumber(
+                    name,
+                    description,
+                    QgsProcessingParameterNumber.Double,
+                    optional=True,
+                    minValue=0.0,
+                )
+            )
+        self.add_crs_override()
+        self.addParameter(
+            QgsProcessingParameterFolderDestination(
+                self.OUTPUT_FOLDER, self.tr("Folder for the period clouds")
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterFeatureSink(
+                self.ZONES, self.tr("Zones of every period"), QgsProcessing.TypeVectorPolygon
+            )
+        )
+        self.addParameter(
+            QgsProcessingParameterFeatureSink(
+                self.EVOLUTION, self.tr("Zone evolution table"), QgsProcessing.TypeVector
+            )
+        )
+        self.add_report_output()
+        self.addOutput(QgsProcessingOutputNumber("PERIODS", self.tr("Periods")))
+        self.addOutput(QgsProcessingOutputNumber("TRACKS", self.tr("Zones followed")))
+
+    def run_algorithm(self, parameters, context, feedback):
+        import numpy as np
+
+        from ..slope_change_provider.engine.series import (
+            epoch_order,
+            evolution_rows,
+            make_periods,
+            track_zones,
+        )
+        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+
+        distance_settings = read_distance_parameters(self, parameters, context)
+        lod_settings = read_lod_parameters(self, parameters, context, self.LOD_METHOD)
+        cluster_settings = read_clustering_parameters(
+            self, parameters, context, self.CLUSTER_METHOD
+        )
+        mode = MODES[self.parameterAsEnum(parameters, self.MODE, context)]
+        shared_lod = LOD_SCOPES[self.parameterAsEnum(parameters, self.LOD_SCOPE, context)] == (
+            "shared"
+        )
+        pre_alarm = self.optional_number(parameters, self.PRE_ALARM_RATE, context)
+        alarm = self.optional_number(parameters, self.ALARM_RATE, context)
+        folder = self.parameterAsString(parameters, self.OUTPUT_FOLDER, context)
+        report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
+        paths = [self.point_cloud_path(parameters, self.REFERENCE, context)]
+        paths += [
+            os.path.abspath(path)
+            for path in self.parameterAsFileList(parameters, self.EPOCHS, context)
+        ]
+        if len(paths) < 2:
+            raise QgsProcessingException(
+                self.tr("Give at least one later survey (EPOCHS) to compare with the reference.")
+            )
+        for path in paths:
+            if not os.path.isfile(path):
+                raise QgsProcessingException(
+                    self.tr("The survey file {} does not exist. Check the path.").format(path)
+                )
+        os.makedirs(folder, exist_ok=True)
+        progress = self.progress(feedback)
+        source = self.parameterAsSource(parameters, LevelOfDetectionAlgorithm.STABLE_AREAS, context)
+
+        # read the headers' dates (and check every file) before the long work starts
+        clouds = {}
+        dates = self.survey_dates(parameters, context, paths, clouds, progress.sub(0.0, 0.05))
+        order = self.run_engine(epoch_order, dates)
+        if order[0] != 0:
+            raise QgsProcessingException(
+                self.tr(
+                    "The survey {} ({}) is older than the reference {} ({}): the reference must be "
+                    "the first survey. Give the oldest survey as REFERENCE, or correct DATES."
+                ).format(paths[order[0]], dates[order[0]], paths[0], dates[0])
+            )
+        if order != sorted(order):
+            feedback.pushInfo(
+                self.tr("The later surveys were not in date order; they are taken in date order.")
+            )
+        paths = [paths[index] for index in order]
+        dates = [dates[index] for index in order]
+        periods = make_periods(dates, mode)
+        feedback.pushInfo(
+            self.tr("{} periods: {}").format(
+                len(periods),
+                "; ".join(f"{p.label} {p.start} → {p.end} ({p.days} days)" for p in periods),
+            )
+        )
+
+        # pass 1: the normal distances of every period, and their stable distances
+        field = lod_settings["field"]
+        period_files, stable_values = [], []
+        for number, period in enumerate(periods):
+            step = progress.sub(
+                0.05 + 0.6 * number / len(periods), 0.05 + 0.6 * (number + 1) / len(periods)
+            )
+            feedback.pushInfo(
+                self.tr("Period {}: {} → {}").format(
+                    period.label, paths[period.reference], paths[period.compared]
+                )
+            )
+            reference = self.cloud(paths[period.reference], clouds, step.sub(0.0, 0.1))
+            compared = self.cloud(paths[period.compared], clouds, step.sub(0.1, 0.2))
+            units = self.cloud_units(reference, parameters, context, feedback, self.tr("reference"))
+            compared_units = self.cloud_units(
+                compared, parameters, context, feedback, self.tr("compared")
+            )
+            attributes = measure_change(
+                self,
+                reference,
+                compared,
+                units,
+                compared_units,
+                distance_settings,
+                step.sub(0.2, 0.85),
+                feedback,
+            )
+            path = os.path.join(folder, f"distances_{period.label}.copc.laz")
+            self.run_engine(
+                write_point_cloud,
+                path,
+                reference,
+                attributes,
+                metadata={
+                    "algorithm": "normaldistance",
+                    "compared": paths[period.compared],
+                    "period": period.label,
+                    **distance_settings,
+                },
+                crs_wkt=units.wkt,
+                progress=step.sub(0.85, 1.0),
+            )
+            period_files.append(path)
+            polygon_index, names = stable_point_index(
+                self, reference, units, source, lod_settings, context, feedback, step
+            )
+            values = attributes[field].astype(float) if field in attributes else None
+            if values is None:
+                raise QgsProcessingException(
+                    self.tr(
+                        "Normal Distance writes no attribute '{}': choose avg_distance or distance."
+                    ).format(field)
+                )
+            stable_values.append((values, polygon_index, names))
+            if mode == "previous":
+                clouds.pop(paths[period.reference], None)
+
+        # the levels of detection
+        if shared_lod:
+            pooled = np.concatenate([v for v, _, _ in stable_values])
+            pooled_index = np.concatenate([np.where(i >= 0, 0, -1) for _, i, _ in stable_values])
+            result, _ = compute_lod(
+                self,
+                pooled,
+                pooled_index,
+                [self.tr("all periods")] if source else [],
+                lod_settings,
+                feedback,
+            )
+            lods = [float(result["lod"])] * len(periods)
+        else:
+            lods = []
+            for period, (values, polygon_index, names) in zip(periods, stable_values):
+                feedback.pushInfo(self.tr("Level of detection of period {}").format(period.label))
+                result, _ = compute_lod(self, values, polygon_index, names, lod_settings, feedback)
+                lods.append(float(result["lod"]))
+        stable_values.clear()
+
+        # pass 2: the zones of every period, followed across periods
+        zones_per_period, points_per_period, units_per_period = [], [], []
+        for number, (period, path) in enumerate(zip(periods, period_files)):
+            step = progress.sub(
+                0.65 + 0.25 * number / len(periods), 0.65 + 0.25 * (number + 1) / len(periods)
+            )
+            cloud = self.run_engine(read_point_cloud, path, step.sub(0.0, 0.3))
+            units = self.cloud_units(cloud, parameters, context, feedback, self.tr("period"))
+            values = distance_field(self, cloud, field)
+            result = find_zones(
+                self, cloud, units, values, lods[number], cluster_settings, step.sub(0.3, 1.0)
+            )
+            feedback.pushInfo(
+                self.tr("Period {}: LoD {:.3f} m, {} zones").format(
+                    period.label, lods[number], len(result.zones)
+                )
+            )
+            xyz = units.to_metres(cloud.xyz)
+            zones_per_period.append(result.zones)
+            points_per_period.append([(zone.sign, xyz[zone.member_index]) for zone in result.zones])
+            units_per_period.append(units)
+        tolerance = 2.0 * distance_settings["base_half_side"]
+        track_ids = track_zones(points_per_period, tolerance)
+        points_per_period.clear()
+        rows = evolution_rows(periods, zones_per_period, track_ids, lods, mode, pre_alarm, alarm)
+
+        zones_id = self.write_zones(
+            parameters,
+            context,
+            periods,
+            zones_per_period,
+            track_ids,
+            units_per_period,
+            lods,
+            cluster_settings["factor"],
+        )
+        evolution_id = self.write_evolution(parameters, context, rows)
+        if report_path:
+            self.series_report(
+                report_path,
+                paths,
+                dates,
+                periods,
+                lods,
+                rows,
+                settings={
+                    "mode": mode,
+                    **distance_settings,
+                    **lod_settings,
+                    **cluster_settings,
+                    "pre_alarm_mm_per_h": pre_alarm,
+                    "alarm_mm_per_h": alarm,
+                },
+            )
+        feedback.setProgress(100)
+        return {
+            self.OUTPUT_FOLDER: folder,
+            self.ZONES: zones_id,
+            self.EVOLUTION: evolution_id,
+            "REPORT": report_path,
+            "PERIODS": len(periods),
+            "TRACKS": max((max(ids) for ids in track_ids if ids), default=0),
+        }
+
+    def optional_number(self, parameters, name, context):
+        """A number parameter's value, None when left empty."""
+        if parameters.get(name) in (None, ""):
+            return None
+        return self.parameterAsDouble(parameters, name, context)
+
+    def cloud(self, path, clouds, progress):
+        """The cloud at ``path``, read once and kept in ``clouds``."""
+        from ..slope_change_provider.pointcloud_io import read_point_cloud
+
+        if path not in clouds:
+            clouds[path] = self.run_engine(read_point_cloud, path, progress)
+        return clouds[path]
+
+    def survey_dates(self, parameters, context, paths, clouds, progress):
+        """The survey date of each file: from DATES, else from the file's header."""
+        from ..slope_change_provider.pointcloud_io import survey_date
+
+        text = self.parameterAsString(parameters, self.DATES, context).strip()
+        if text:
+            parts = [part for part in text.replace(";", ",").replace(" ", ",").split(",") if part]
+            if len(parts) != len(paths):
+                raise QgsProcessingException(
+                    self.tr(
+                        "DATES has {} dates but there are {} surveys (the reference and {} "
+                        "later ones): give one date YYYY-MM-DD per survey, the reference first."
+                    ).format(len(parts), len(paths), len(paths) - 1)
+                )
+            try:
+                return [datetime.date.fromisoformat(part) for part in parts]
+            except ValueError:
+                raise QgsProcessingException(
+                    self.tr("The dates must be written YYYY-MM-DD (got '{}').").format(text)
+                ) from None
+        dates = []
+        for number, path in enumerate(paths):
+            cloud = self.cloud(
+                path, clouds, progress.sub(number / len(paths), (number + 1) / len(paths))
+            )
+            date = survey_date(cloud)
+            if date is None:
+                raise QgsProcessingException(
+                    self.tr(
+                        "The survey {} has no date in its header: give every survey's date in "
+                        "DATES (YYYY-MM-DD, the reference first)."
+                    ).format(path)
+                )
+            dates.append(date)
+        return dates
+
+    def write_zones(
+        self, parameters, context, periods, zones_per_period, track_ids, units, lods, factor
+    ):
+        """All periods' zones in one layer, with their period and track."""
+        fields = zone_fields(PERIOD_FIELDS)
+        sink, zones_id = self.parameterAsSink(
+            parameters, self.ZONES, context, fields, QgsWkbTypes.PolygonZ, units[0].crs
+        )
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, self.ZONES))
+        for period, zones, ids, period_units, lod in zip(
+            periods, zones_per_period, track_ids, units, lods
+        ):
+            extra = {
+                "period": period.label,
+                "start_date": period.start.isoformat(),
+                "end_date": period.end.isoformat(),
+            }
+            for zone, track in zip(zones, ids):
+                feature = zone_feature(
+                    fields, zone, period_units, lod, factor, {**extra, "track_id": track}
+                )
+                sink.addFeature(feature, QgsFeatureSink.FastInsert)
+        sink.flushBuffer()
+        del sink
+        style_zones(zones_id, context)
+        return zones_id
+
+    def write_evolution(self, parameters, context, rows):
+        """The zone evolution table (no geometry)."""
+        from qgis.core import QgsCoordinateReferenceSystem, QgsFields
+
+        fields = QgsFields()
+        for name, kind in EVOLUTION_FIELDS.items():
+            fields.append(new_field(name, kind))
+        sink, table_id = self.parameterAsSink(
+            parameters,
+            self.EVOLUTION,
+            context,
+            fields,
+            QgsWkbTypes.NoGeometry,
+            QgsCoordinateReferenceSystem(),
+        )
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, self.EVOLUTION))
+        for row in rows:
+            feature = QgsFeature(fields)
+            feature.setAttributes([_value(row[name]) for name in EVOLUTION_FIELDS])
+            sink.addFeature(feature, QgsFeatureSink.FastInsert)
+        return table_id
+
+    def series_report(self, path, paths, dates, periods, lods, rows, settings):
+        """Periods, the evolution sheet and each zone's cumulative displacement over time."""
+        from ..slope_change_provider.report import Report
+
+        report = Report(
+            self.tr("Change Series"), subtitle=", ".join(os.path.basename(p) for p in paths)
+        )
+        report.add_parameters(settings)
+        report.add_table(
+            [self.tr("survey"), self.tr("date")],
+            [[os.path.basename(p), d.isoformat()] for p, d in zip(paths, dates)],
+            caption=self.tr("Surveys in date order"),
+        )
+        report.add_table(
+            [
+                self.tr("period"),
+                self.tr("from"),
+                self.tr("to"),
+                self.tr("days"),
+                self.tr("LoD (m)"),
+            ],
+            [
+                [p.label, p.start.isoformat(), p.end.isoformat(), p.days, round(lod, 4)]
+                for p, lod in zip(periods, lods)
+            ],
+            caption=self.tr("Periods"),
+        )
+        headers = list(EVOLUTION_FIELDS)
+        report.add_table(
+            headers,
+            [[_cell(row[name]) for name in headers] for row in rows],
+            caption=self.tr(
+                "Zone evolution: rate = mean distance ÷ days of the period; cumulative = "
+                "displacement since the first survey; {} = detachment / depletion, {} = "
+                "deformation / accumulation."
+            ).format(-1, 1),
+        )
+        series = {}
+        for row in rows:
+            label = self.tr("zone {} ({})").format(row["track_id"], KIND[row["sign"]].split(" ")[0])
+            x, y = series.setdefault(label, ([dates[0]], [0.0]))
+            x.append(datetime.date.fromisoformat(row["end_date"]))
+            y.append(row["cumulative_dist"])
+        if series:
+            report.add_line_chart(
+                series,
+                self.tr("survey date"),
+                self.tr("cumulative mean displacement (m)"),
+                caption=self.tr("Cumulative displacement of each zone followed across periods"),
+            )
+        else:
+            report.add_paragraph(self.tr("No zone exceeds the level of detection in any period."))
+        self.run_engine(report.write, path)
+
+
+def _value(value):
+    if isinstance(value, float) and value != value:
+        return None
+    return value
+
+
+def _cell(value):
+    return round(value, 4) if isinstance(value, float) else value
+
+
+CHANGE_SERIES_HELP = """
+<p>Runs the thesis' framework on a <b>series of surveys</b> (San Leo had five scans, each
+compared with the first: periods A–D): for every period the normal distances (as Normal
+Distance) and the zones (as Cluster Zones), under a level of detection from the stable areas
+(per period, or one pooled over the whole series) or given by the user; then it follows each
+zone across the periods and computes its <b>rate</b>.</p>
+<p><b>Surveys</b>: the reference (the first survey) and the later surveys, as files. Their
+dates come from the files' headers (LAS creation date) or from <b>DATES</b>
+(YYYY-MM-DD, the reference first, then the later surveys in the order given). Later surveys
+out of date order are taken in date order; a survey older than the reference is refused.</p>
+<p><b>Periods</b>: each survey against the reference (cumulative change, the thesis), or each
+against the one before (incremental change; the cumulative displacement is then the sum).</p>
+<p><b>Zone evolution table</b> (one row per zone and period): track_id (the same zone across
+periods, matched by overlap of their points), period, dates, days, area_m2, mean_dist,
+volume_m3, <b>rate_m_per_day</b> = mean_dist ÷ days, <b>rate_mm_per_h</b>, cumulative_dist
+and the <b>alert</b> level: with rate thresholds (mm/h) each zone and period is "ordinary",
+"pre-alarm" (|rate| above the pre-alarm rate) or "alarm" (above the alarm rate) — the
+Calatabiano early-warning levels (pre-alarm 0.5–1.0 mm/h, alarm above 1.0 mm/h).</p>
+<p><b>Outputs</b>: a folder with each period's Normal Distance cloud (distances_A.copc.laz…),
+the zones of every period in one layer (fields period and track_id added), the evolution
+table and a report with a line chart of each zone's cumulative displacement over time.</p>
+<p>A survey that does not overlap the reference is named in the error.</p>
+"""

@@ -1,0 +1,158 @@
+"""Epoch series: periods, zones followed across periods, rates and alert levels.
+
+San Leo had five scans, each compared with the first (the thesis' periods A–D, 5.1.4); an
+early-warning bulletin needs each zone's rate per period and its alert level (the
+Calatabiano procedure at the end of the thesis: ordinary, pre-alarm 0.5–1.0 mm/h, alarm
+above 1.0 mm/h).
+"""
+
+from __future__ import annotations
+
+import datetime
+import string
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+#: a zone joins a track when at least this fraction of one of them lies on the other
+MIN_OVERLAP = 0.2
+
+
+@dataclass
+class Period:
+    """One comparison of the series: epoch ``reference`` against epoch ``compared``."""
+
+    label: str
+    reference: int
+    compared: int
+    start: datetime.date
+    end: datetime.date
+
+    @property
+    def days(self) -> int:
+        """Length of the period in days."""
+        return (self.end - self.start).days
+
+
+def epoch_order(dates: list[datetime.date]) -> list[int]:
+    """Indices of the epochs sorted by survey date; ValueError when two share a date."""
+    order = sorted(range(len(dates)), key=lambda index: dates[index])
+    for first, second in zip(order, order[1:]):
+        if dates[first] == dates[second]:
+            raise ValueError(
+                f"Two epochs have the same survey date ({dates[first].isoformat()}): a rate "
+                "needs time between them. Check the dates (DATES parameter or file headers)."
+            )
+    return order
+
+
+def make_periods(dates: list[datetime.date], mode: str) -> list[Period]:
+    """The periods of epochs already in date order: each against the first (``"reference"``,
+    the thesis' periods A, B, C…) or each against the one before (``"previous"``)."""
+    if mode not in ("reference", "previous"):
+        raise ValueError(f"Unknown series mode '{mode}': use 'reference' or 'previous'.")
+    periods = []
+    for index in range(1, len(dates)):
+        reference = 0 if mode == "reference" else index - 1
+        periods.append(Period(_label(index - 1), reference, index, dates[reference], dates[index]))
+    return periods
+
+
+def _label(index: int) -> str:
+    """A, B, …, Z, AA, AB, …"""
+    letters = string.ascii_uppercase
+    return letters[index] if index < 26 else _label(index // 26 - 1) + letters[index % 26]
+
+
+def zone_overlap(first: np.ndarray, second: np.ndarray, tolerance: float) -> float:
+    """The larger of the fractions of each zone's points (n, 3) lying within ``tolerance``
+    (m) of the other zone's points: 1 when one zone covers the other."""
+    if len(first) == 0 or len(second) == 0:
+        return 0.0
+    near_second = np.isfinite(cKDTree(second).query(first, distance_upper_bound=tolerance)[0])
+    near_first = np.isfinite(cKDTree(first).query(second, distance_upper_bound=tolerance)[0])
+    return float(max(near_second.mean(), near_first.mean()))
+
+
+def track_zones(
+    zones_per_period: list[list[tuple[int, np.ndarray]]], tolerance: float
+) -> list[list[int]]:
+    """Follow zones across periods: for each period, the track id (1, 2, …) of each of its
+    zones, given as ``(sign, points)``. A zone continues the track of the same sign whose
+    latest zone it overlaps most (at least MIN_OVERLAP, see :func:`zone_overlap`); each
+    track takes at most one zone per period; the others start new tracks."""
+    tracks: list[tuple[int, np.ndarray]] = []  # sign and latest points of each track
+    ids_per_period = []
+    for zones in zones_per_period:
+        candidates = []
+        for zone_index, (sign, points) in enumerate(zones):
+            for track_index, (track_sign, track_points) in enumerate(tracks):
+                if track_sign == sign:
+                    overlap = zone_overlap(points, track_points, tolerance)
+                    if overlap >= MIN_OVERLAP:
+                        candidates.append((-overlap, zone_index, track_index))
+        ids = [0] * len(zones)
+        taken = set()
+        for _, zone_index, track_index in sorted(candidates):
+            if ids[zone_index] == 0 and track_index not in taken:
+                ids[zone_index] = track_index + 1
+                taken.add(track_index)
+        for zone_index, (sign, points) in enumerate(zones):
+            if ids[zone_index] == 0:
+                tracks.append((sign, points))
+                ids[zone_index] = len(tracks)
+            else:
+                tracks[ids[zone_index] - 1] = (sign, points)
+        ids_per_period.append(ids)
+    return ids_per_period
+
+
+def alert_level(rate_mm_per_hour: float, pre_alarm: float | None, alarm: float | None) -> str:
+    """ "alarm" when |rate| (mm/h) exceeds ``alarm``, "pre-alarm" above ``pre_alarm``, else
+    "ordinary"; "" when no threshold is given (Calatabiano levels, thesis annex)."""
+    if pre_alarm is None and alarm is None:
+        return ""
+    speed = abs(rate_mm_per_hour)
+    if alarm is not None and speed > alarm:
+        return "alarm"
+    if pre_alarm is not None and speed > pre_alarm:
+        return "pre-alarm"
+    return "ordinary"
+
+
+def evolution_rows(periods, zones_per_period, track_ids, lods, mode, pre_alarm=None, alarm=None):
+    """The zone evolution table: one row per zone and period with its area (m²), mean
+    distance (m), volume (m³), rate (m/day and mm/h: mean distance ÷ the period's days),
+    cumulative displacement since the first epoch (m), alert level and the period's LoD (m)."""
+    rows = []
+    cumulative: dict[int, float] = {}
+    for period, zones, ids, lod in zip(periods, zones_per_period, track_ids, lods):
+        for zone, track in zip(zones, ids):
+            rate_per_day = zone.mean_dist / period.days
+            rate_per_hour = rate_per_day * 1000.0 / 24.0
+            if mode == "reference":
+                cumulative[track] = zone.mean_dist
+            else:
+                cumulative[track] = cumulative.get(track, 0.0) + zone.mean_dist
+            rows.append(
+                {
+                    "track_id": track,
+                    "period": period.label,
+                    "start_date": period.start.isoformat(),
+                    "end_date": period.end.isoformat(),
+                    "days": period.days,
+                    "zone_id": zone.zone_id,
+                    "sign": zone.sign,
+                    "n_points": zone.n_points,
+                    "area_m2": zone.area_m2,
+                    "mean_dist": zone.mean_dist,
+                    "volume_m3": zone.volume_m3,
+                    "rate_m_per_day": rate_per_day,
+                    "rate_mm_per_h": rate_per_hour,
+                    "cumulative_dist": cumulative[track],
+                    "alert": alert_level(rate_per_hour, pre_alarm, alarm),
+                    "lod": lod,
+                }
+            )
+    return rows

@@ -1,0 +1,173 @@
+"""Change Series and the workflow model through qgis_process, on the bundled sample."""
+
+import csv
+import os
+from pathlib import Path
+
+import laspy
+import pytest
+from conftest import SAMPLE
+
+EPOCH_2021 = os.path.join(SAMPLE, "mountain_2021.laz")
+EPOCH_2022 = os.path.join(SAMPLE, "mountain_2022.laz")
+EPOCH_2023 = os.path.join(SAMPLE, "mountain_2023.laz")
+STABLE = os.path.join(SAMPLE, "stable_areas.geojson")
+SAMPLE_PARAMETERS = {
+    "CUBE_HALF_SIDE": 3,
+    "BASE_HALF_SIDE": 2,
+    "MAX_LENGTH": 8,
+    "AVERAGE_HALF_SIDE": 3,
+    "FACTOR": 2,
+    "MIN_ZONE_POINTS": 50,
+    "STABLE_AREAS": STABLE,
+    "LOD_METHOD": 3,
+    "LOD_VALUE": 0.3,
+}
+
+
+def _series(qgis_process, folder, epochs, **parameters):
+    arguments = {**SAMPLE_PARAMETERS, **parameters}
+    arguments.update(
+        OUTPUT_FOLDER=folder,
+        ZONES=os.path.join(folder, "zones.gpkg"),
+        EVOLUTION=os.path.join(folder, "evolution.csv"),
+        REPORT=os.path.join(folder, "series.html"),
+    )
+    return qgis_process(
+        "slopechange:changeseries", REFERENCE=EPOCH_2021, EPOCHS=list(epochs), **arguments
+    )
+
+
+@pytest.fixture(scope="module")
+def series_against_reference(qgis_process, tmp_path_factory):
+    """2021 against 2023 and 2022 (given out of date order), with alert thresholds."""
+    folder = str(tmp_path_factory.mktemp("series"))
+    code, result, stderr = _series(
+        qgis_process, folder, [EPOCH_2023, EPOCH_2022], PRE_ALARM_RATE=0.01, ALARM_RATE=0.05
+    )
+    assert code == 0, stderr
+    with open(os.path.join(folder, "evolution.csv"), encoding="utf-8") as table:
+        rows = list(csv.DictReader(table))
+    return folder, result, rows
+
+
+def test_periods_are_in_date_order_and_rates_are_distance_over_days(series_against_reference):
+    folder, result, rows = series_against_reference
+    assert result["results"]["PERIODS"] == 2
+    assert [row["end_date"] for row in rows] == sorted(row["end_date"] for row in rows)
+    assert {(row["period"], row["end_date"], int(row["days"])) for row in rows} == {
+        ("A", "2022-06-01", 365),
+        ("B", "2023-06-01", 730),
+    }
+    for row in rows:
+        rate = float(row["mean_dist"]) / int(row["days"])
+        assert float(row["rate_m_per_day"]) == pytest.approx(rate)
+        assert float(row["rate_mm_per_h"]) == pytest.approx(rate * 1000 / 24)
+    for name in ("distances_A.copc.laz", "distances_B.copc.laz", "zones.gpkg", "series.html"):
+        assert os.path.exists(os.path.join(folder, name))
+    assert "<svg" in Path(folder, "series.html").read_text(encoding="utf-8")
+
+
+def test_the_scar_and_the_bulge_are_followed_and_grow(series_against_reference):
+    _, _, rows = series_against_reference
+    by_track = {}
+    for row in rows:
+        by_track.setdefault(row["track_id"], {})[row["period"]] = row
+    followed = [periods for periods in by_track.values() if set(periods) == {"A", "B"}]
+    scar = min(followed, key=lambda periods: float(periods["A"]["mean_dist"]))
+    bulge = max(followed, key=lambda periods: float(periods["A"]["mean_dist"]))
+    assert int(scar["A"]["sign"]) == -1 and int(bulge["A"]["sign"]) == 1
+    # truth (resources/sample/README.md): the scar deepens from 2 to 3 m, the bulge 1.5 to 2 m
+    assert float(scar["B"]["mean_dist"]) < float(scar["A"]["mean_dist"]) < 0
+    assert float(bulge["B"]["mean_dist"]) > float(bulge["A"]["mean_dist"]) > 0
+    assert float(scar["B"]["area_m2"]) > float(scar["A"]["area_m2"])
+    # alert levels from the rate thresholds (mm/h)
+    for periods in followed:
+        for row in periods.values():
+            speed = abs(float(row["rate_mm_per_h"]))
+            expected = "alarm" if speed > 0.05 else "pre-alarm" if speed > 0.01 else "ordinary"
+            assert row["alert"] == expected
+
+
+def test_each_against_the_previous_sums_the_displacements(qgis_process, tmp_path):
+    code, _, stderr = _series(qgis_process, str(tmp_path), [EPOCH_2022, EPOCH_2023], MODE=1)
+    assert code == 0, stderr
+    with open(tmp_path / "evolution.csv", encoding="utf-8") as table:
+        rows = list(csv.DictReader(table))
+    assert {row["start_date"] for row in rows if row["period"] == "B"} == {"2022-06-01"}
+    by_track = {}
+    for row in rows:
+        by_track.setdefault(row["track_id"], []).append(row)
+    for track_rows in by_track.values():
+        total = 0.0
+        for row in track_rows:
+            total += float(row["mean_dist"])
+            assert float(row["cumulative_dist"]) == pytest.approx(total)
+
+
+def test_a_survey_older_than_the_reference_is_refused(qgis_process, tmp_path):
+    code, _, stderr = _series(
+        qgis_process, str(tmp_path), [EPOCH_2022], DATES="2022-06-01,2020-01-01"
+    )
+    assert code == 1
+    assert "older than the reference" in stderr and "Traceback" not in stderr
+
+
+def test_an_epoch_that_does_not_overlap_is_named(qgis_process, tmp_path):
+    far = laspy.read(EPOCH_2022)
+    moved = far.x + 5000.0
+    far.change_scaling(offsets=far.header.offsets + [5000.0, 0.0, 0.0])
+    far.x = moved
+    far_path = str(tmp_path / "far_away_2022.laz")
+    far.write(far_path)
+    folder = tmp_path / "out"
+    folder.mkdir()
+    code, _, stderr = _series(qgis_process, str(folder), [far_path])
+    assert code == 1
+    assert "far_away_2022.laz" in stderr and "do not overlap" in stderr
+
+
+def test_dates_must_match_the_surveys(qgis_process, tmp_path):
+    code, _, stderr = _series(qgis_process, str(tmp_path), [EPOCH_2022], DATES="2021-06-01")
+    assert code == 1 and "one date" in stderr
+
+
+def test_workflow_model_runs_from_the_toolbox_id(qgis_process, tmp_path):
+    from osgeo import ogr
+
+    zones = str(tmp_path / "zones.gpkg")
+    code, result, stderr = qgis_process(
+        "slopechange:workflow",
+        reference=EPOCH_2021,
+        compared=EPOCH_2022,
+        stable_areas=STABLE,
+        cube_half_side=3,
+        base_half_side=2,
+        max_length=8,
+        average_half_side=3,
+        factor=2,
+        lod_method=3,
+        lod_value=0.3,
+        min_zone_points=50,
+        zones=zones,
+        normal_distances_cloud=str(tmp_path / "nd.copc.laz"),
+        cluster_zones_report=str(tmp_path / "zones.html"),
+    )
+    assert code == 0, stderr
+    source = ogr.Open(zones)  # the layer lives only as long as its data source
+    signs = sorted(feature.GetField("sign") for feature in source.GetLayer(0))
+    assert signs == [-1, 1]
+    assert os.path.exists(tmp_path / "nd.copc.laz") and os.path.exists(tmp_path / "zones.html")
+
+
+def test_workflow_model_file_opens_in_the_model_designer(qgis_app):
+    from processing.modeler.ModelerDialog import ModelerDialog
+    from qgis.core import QgsApplication, QgsProcessingModelAlgorithm
+
+    registered = QgsApplication.processingRegistry().algorithmById("slopechange:workflow")
+    assert registered is not None
+    model = QgsProcessingModelAlgorithm()
+    assert model.fromFile(registered.sourceFilePath())
+    assert model.validate()[0]
+    dialog = ModelerDialog.create(model)
+    assert dialog.model().childAlgorithms().keys() == model.childAlgorithms().keys()
