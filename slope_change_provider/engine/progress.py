@@ -45,7 +45,7 @@ class Progress:
         if self.canceled():
             raise Canceled()
 
-    def sub(self, start: float, end: float) -> "Progress":
+    def sub(self, start: float, end: float) -> Progress:
         """The part ``[start, end]`` (fractions of this slice) as a slice of its own."""
         span = self.end - self.start
         return Progress(

@@ -1,0 +1,280 @@
+"""Screenshots of Slope Change in the QGIS desktop; run by scripts/desktop_screenshots.sh.
+
+Runs inside QGIS (``qgis --code``): the sample job (Morphometry → Normal Distance → Cluster
+Zones on the mountain epochs, skipped when its outputs exist), then the Processing toolbox,
+each algorithm's dialog and the styled result on the map, saved as PNG files, and exits.
+Folders come from the environment: SLOPE_CHANGE_REPO, SLOPE_CHANGE_SCREENSHOTS and
+SLOPE_CHANGE_OUTPUT (sample job outputs and ``desktop_screenshots.log``).
+"""
+
+import os
+import time
+import traceback
+
+from qgis.core import QgsApplication, QgsPointCloudLayer, QgsProject, QgsVectorLayer
+from qgis.PyQt.QtCore import QEventLoop, QSize, Qt, QTimer
+from qgis.utils import iface, plugins
+
+REPO = os.environ["SLOPE_CHANGE_REPO"]
+SCREENSHOTS = os.environ["SLOPE_CHANGE_SCREENSHOTS"]
+OUTPUT = os.environ["SLOPE_CHANGE_OUTPUT"]
+LOG = os.path.join(OUTPUT, "desktop_screenshots.log")
+SAMPLE = os.path.join(REPO, "resources", "sample")
+STYLES = os.path.join(REPO, "resources", "styles")
+WINDOW = QSize(1600, 1000)
+CANVAS_WIDTH = 1000  # px of the saved canvas image (keeps the PNG small)
+
+REFERENCE = os.path.join(SAMPLE, "mountain_2021.laz")
+COMPARED = os.path.join(SAMPLE, "mountain_2022.laz")
+MORPHOMETRY = os.path.join(OUTPUT, "morphometry_2021.copc.laz")
+DISTANCES = os.path.join(OUTPUT, "distance_2021_2022.copc.laz")
+ZONES = os.path.join(OUTPUT, "zones_2021_2022.gpkg")
+
+#: the sample job with the recommended parameters (resources/sample/README.md)
+JOB = [
+    (
+        "slopechange:morphometry",
+        {"INPUT": REFERENCE, "CUBE_HALF_SIDE": 3, "MIN_POINTS": 10, "OUTPUT": MORPHOMETRY},
+    ),
+    (
+        "slopechange:normaldistance",
+        {
+            "REFERENCE": MORPHOMETRY,
+            "COMPARED": COMPARED,
+            "CUBE_HALF_SIDE": 3,
+            "MIN_POINTS": 10,
+            "BASE_HALF_SIDE": 2,
+            "MAX_LENGTH": 8,
+            "AVERAGE_HALF_SIDE": 3,
+            "OUTPUT": DISTANCES,
+        },
+    ),
+    (
+        "slopechange:clusterzones",
+        {
+            "INPUT": DISTANCES,
+            "LOD": 0.3,
+            "FACTOR": 2,
+            "MIN_ZONE_POINTS": 10,
+            "ZONES": ZONES,
+        },
+    ),
+]
+
+STABLE_AREAS = os.path.join(SAMPLE, "stable_areas.geojson")
+
+#: what each algorithm's dialog is opened with: the sample job's inputs
+DIALOG_PARAMETERS = {
+    "slopechange:morphometry": JOB[0][1],
+    "slopechange:normaldistance": {**JOB[1][1], "REFERENCE": REFERENCE},
+    "slopechange:levelofdetection": {"INPUT": DISTANCES, "STABLE_AREAS": STABLE_AREAS},
+    "slopechange:clusterzones": JOB[2][1],
+    "slopechange:changeseries": {
+        "REFERENCE": REFERENCE,
+        "CUBE_HALF_SIDE": 3,
+        "BASE_HALF_SIDE": 2,
+        "MAX_LENGTH": 8,
+        "AVERAGE_HALF_SIDE": 3,
+        "FACTOR": 2,
+    },
+    "slopechange:workflow": {
+        "reference": REFERENCE,
+        "compared": COMPARED,
+        "stable_areas": STABLE_AREAS,
+        "cube_half_side": 3,
+        "base_half_side": 2,
+        "max_length": 8,
+        "average_half_side": 3,
+        "factor": 2,
+        "lod_method": 3,
+        "lod_value": 0.3,
+        "min_zone_points": 10,
+    },
+}
+
+
+def log(message):
+    """Append ``message`` to the log file and print it."""
+    print(message, flush=True)
+    with open(LOG, "a", encoding="utf-8") as stream:
+        stream.write(message + "\n")
+
+
+def settle(seconds=0.5):
+    """Let Qt process events (layouts, paints) for ``seconds``."""
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        QgsApplication.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 50)
+        time.sleep(0.02)
+
+
+def save(widget, name, width=None):
+    """Save a screenshot of ``widget`` as ``name``.png, scaled down to ``width`` px if wider."""
+    image = widget.grab().toImage()
+    if width and image.width() > width:
+        image = image.scaledToWidth(width, Qt.TransformationMode.SmoothTransformation)
+    path = os.path.join(SCREENSHOTS, f"{name}.png")
+    if not image.save(path, "PNG"):
+        raise RuntimeError(f"could not write {path}")
+    log(f"screenshot {path} ({image.width()}x{image.height()})")
+    return path
+
+
+def run_sample_job():
+    """Morphometry, Normal Distance and Cluster Zones, unless their outputs are there."""
+    import processing
+
+    for algorithm, parameters in JOB:
+        outputs = [parameters.get("OUTPUT"), parameters.get("ZONES")]
+        if all(os.path.exists(path) for path in outputs if path):
+            log(f"{algorithm}: outputs exist, not run again")
+            continue
+        start = time.monotonic()
+        processing.run(algorithm, parameters)
+        log(f"{algorithm}: {time.monotonic() - start:.1f} s")
+
+
+def show_toolbox():
+    """The Morphometry output (slope) on the map and the toolbox filtered on Slope Change."""
+    add_cloud(MORPHOMETRY, "Morphometry 2021 (slope)", "slope.qml")
+    zoom_to(MORPHOMETRY)
+    toolbox = plugins["processing"].toolbox
+    toolbox.setUserVisible(True)
+    toolbox.searchBox.setText("slopechange")
+    toolbox.algorithmTree.expandAll()
+    wait_for_canvas()
+
+
+def grab_dialogs():
+    """Open each algorithm's dialog with the sample inputs and save a screenshot of it."""
+    import processing
+
+    provider = QgsApplication.processingRegistry().providerById("slopechange")
+    for algorithm in provider.algorithms():
+        dialog = processing.createAlgorithmDialog(
+            algorithm.id(), DIALOG_PARAMETERS.get(algorithm.id(), {})
+        )
+        dialog.resize(1100, 800)
+        dialog.show()
+        settle(1.0)
+        save(dialog, f"dialog_{algorithm.name()}")
+        dialog.close()
+        dialog.deleteLater()
+        settle(0.2)
+
+
+def add_cloud(path, name, style):
+    """Add the COPC file ``path`` to the project styled with resources/styles/``style``."""
+    cloud = QgsPointCloudLayer(path, name, "copc")
+    if not cloud.isValid():
+        raise RuntimeError(f"cannot load {path} as a point cloud layer")
+    message, ok = cloud.loadNamedStyle(os.path.join(STYLES, style))
+    if not ok:
+        raise RuntimeError(f"{style}: {message}")
+    QgsProject.instance().setCrs(cloud.crs())
+    QgsProject.instance().addMapLayer(cloud)
+    return cloud
+
+
+def zoom_to(path):
+    """Zoom the map canvas to the extent of the layer whose source is ``path``."""
+    layer = next(
+        layer for layer in QgsProject.instance().mapLayers().values() if layer.source() == path
+    )
+    extent = layer.extent()
+    extent.scale(1.05)
+    iface.mapCanvas().setExtent(extent)
+
+
+def load_results():
+    """The distance cloud (distance.qml) and the zones (their stored style) on the map."""
+    project = QgsProject.instance()
+    project.removeAllMapLayers()
+    add_cloud(DISTANCES, "Normal distance 2021 → 2022", "distance.qml")
+    zones = QgsVectorLayer(ZONES, "Zones (LoD 0.3 m)", "ogr")
+    if not zones.isValid():
+        raise RuntimeError(f"cannot load {ZONES}")
+    if zones.renderer().type() != "RuleRenderer":
+        log("zones layer has no stored style: loading zones.qml")
+        zones.loadNamedStyle(os.path.join(STYLES, "zones.qml"))
+    project.addMapLayer(zones)
+    zoom_to(DISTANCES)
+    wait_for_canvas()
+
+
+def wait_for_canvas(timeout=60.0):
+    """Refresh the map canvas and wait until it has finished rendering."""
+    canvas = iface.mapCanvas()
+    finished = []
+
+    def on_refreshed():
+        finished.append(True)
+
+    canvas.mapCanvasRefreshed.connect(on_refreshed)
+    try:
+        canvas.refreshAllLayers()
+        end = time.monotonic() + timeout
+        while not finished and time.monotonic() < end:
+            QgsApplication.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 100)
+            time.sleep(0.05)
+    finally:
+        canvas.mapCanvasRefreshed.disconnect(on_refreshed)
+    if not finished:
+        raise RuntimeError(f"the map canvas did not finish rendering in {timeout:.0f} s")
+    canvas.waitWhileRendering()
+    settle(1.0)
+
+
+def save_canvas():
+    """The rendered map alone (no frame), at most CANVAS_WIDTH pixels wide."""
+    return save(iface.mapCanvas().viewport(), "map", CANVAS_WIDTH)
+
+
+def save_window(name):
+    """The whole main window, without message bar notices (e.g. no network for fonts)."""
+    iface.messageBar().clearWidgets()
+    settle()
+    return save(iface.mainWindow(), name)
+
+
+def take_screenshots():
+    """Every step; an error is logged and QGIS exits in any case."""
+    try:
+        window = iface.mainWindow()
+        window.move(0, 0)
+        window.resize(WINDOW)
+        settle(1.0)
+        run_sample_job()
+        show_toolbox()
+        save_window("toolbox")
+        grab_dialogs()
+        load_results()
+        save_window("map_window")
+        save_canvas()
+        log("done")
+    except Exception:  # noqa: BLE001 (any failure must reach the log, then QGIS must exit)
+        log("ERROR " + traceback.format_exc())
+    finally:
+        QTimer.singleShot(0, quit_qgis)
+
+
+def quit_qgis():
+    """Close the project unsaved and exit; force the event loop to end if that hangs."""
+    QTimer.singleShot(30000, force_quit)
+    iface.newProject(False)
+    QgsProject.instance().setDirty(False)
+    iface.actionExit().trigger()
+
+
+def force_quit():
+    """Last resort when a dialog blocks the exit."""
+    log("ERROR QGIS did not exit within 30 s: forcing it")
+    QgsApplication.exit(1)
+
+
+os.makedirs(SCREENSHOTS, exist_ok=True)
+os.makedirs(OUTPUT, exist_ok=True)
+if os.path.exists(LOG):
+    os.remove(LOG)
+# ``qgis --code`` runs this file before the event loop starts: begin once QGIS is up.
+QTimer.singleShot(2000, take_screenshots)
