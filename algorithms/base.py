@@ -106,6 +106,11 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
     def icon(self):
         return QIcon(ICON_PATH)
 
+    def format_help(self, text):
+        """``text`` (HTML) translated and on one line: the dialog makes a paragraph of every
+        line, which would break sentences written over several lines."""
+        return " ".join(self.tr(text).split())
+
     def helpUrl(self):
         return "https://github.com/slope-change/slope-change#algorithms"
 

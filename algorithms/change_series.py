@@ -98,7 +98,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         ).split(",")
 
     def shortHelpString(self):
-        return self.tr(CHANGE_SERIES_HELP)
+        return self.format_help(CHANGE_SERIES_HELP)
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.REFERENCE, self.tr("Reference cloud (first survey)"))

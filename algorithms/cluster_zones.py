@@ -93,7 +93,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         ).split(",")
 
     def shortHelpString(self):
-        return self.tr(CLUSTER_ZONES_HELP)
+        return self.format_help(CLUSTER_ZONES_HELP)
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.INPUT, self.tr("Normal Distance output"))

@@ -46,7 +46,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         ).split(",")
 
     def shortHelpString(self):
-        return self.tr(LEVEL_OF_DETECTION_HELP)
+        return self.format_help(LEVEL_OF_DETECTION_HELP)
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.INPUT, self.tr("Normal Distance output"))

@@ -43,7 +43,7 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
         ).split(",")
 
     def shortHelpString(self):
-        return self.tr(MORPHOMETRY_HELP)
+        return self.format_help(MORPHOMETRY_HELP)
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.INPUT, self.tr("Point cloud (reference survey)"))

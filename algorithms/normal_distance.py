@@ -57,7 +57,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         ).split(",")
 
     def shortHelpString(self):
-        return self.tr(NORMAL_DISTANCE_HELP)
+        return self.format_help(NORMAL_DISTANCE_HELP)
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.REFERENCE, self.tr("Reference cloud (e.g. first survey)"))

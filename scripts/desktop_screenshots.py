@@ -55,7 +55,7 @@ JOB = [
             "INPUT": DISTANCES,
             "LOD": 0.3,
             "FACTOR": 2,
-            "MIN_ZONE_POINTS": 10,
+            "MIN_ZONE_POINTS": 50,
             "ZONES": ZONES,
         },
     ),
@@ -88,7 +88,7 @@ DIALOG_PARAMETERS = {
         "factor": 2,
         "lod_method": 3,
         "lod_value": 0.3,
-        "min_zone_points": 10,
+        "min_zone_points": 50,
     },
 }
 

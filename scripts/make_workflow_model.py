@@ -126,9 +126,12 @@ def build_model():
         )
     )
     for index, parameter in enumerate(inputs):
+        if isinstance(parameter, QgsProcessingParameterNumber):
+            parameter.setMetadata({"widget_wrapper": {"decimals": 3}})
         component = QgsProcessingModelParameter(parameter.name())
         component.setPosition(QPointF(120 + 200 * (index % 4), 80 + 60 * (index // 4)))
         model.addModelParameter(parameter, component)
+    model.setParameterOrder([parameter.name() for parameter in inputs])
 
     _child(
         model,

@@ -1,6 +1,6 @@
 <!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>
 <qgis version="3.40.6-Bratislava" styleCategories="Symbology">
-  <renderer maximumScreenError="0.29999999999999999" horizontalTriangleFilterUnit="MM" horizontalTriangleFilterThreshold="5" type="ramp" min="0" pointSymbol="0" renderAsTriangles="0" horizontalTriangleFilter="0" max="360" pointSize="0.80000000000000004" drawOrder2d="0" attribute="azimuth" maximumScreenErrorUnit="MM" pointSizeUnit="MM" pointSizeMapUnitScale="3x:0,0,0,0,0,0">
+  <renderer maximumScreenError="0.29999999999999999" horizontalTriangleFilterUnit="MM" horizontalTriangleFilterThreshold="5" type="ramp" min="0" pointSymbol="0" renderAsTriangles="0" horizontalTriangleFilter="0" max="360" pointSize="1.4" drawOrder2d="0" attribute="azimuth" maximumScreenErrorUnit="MM" pointSizeUnit="MM" pointSizeMapUnitScale="3x:0,0,0,0,0,0">
     <colorrampshader labelPrecision="6" clip="0" classificationMode="2" maximumValue="360" colorRampType="INTERPOLATED" minimumValue="0">
       <colorramp type="gradient" name="[source]">
         <Option type="Map">
