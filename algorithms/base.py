@@ -25,7 +25,9 @@ from qgis.PyQt.QtCore import QCoreApplication, QMetaType, QVariant
 from qgis.PyQt.QtGui import QIcon
 
 from ..slope_change_provider.dependencies import install_hint, missing_packages
-from ..slope_change_provider.provider import ICON_PATH
+from ..slope_change_provider.provider import ICON_PATH, PLUGIN_DIR
+
+HELP_DIR = os.path.join(PLUGIN_DIR, "resources", "help")
 
 #: file endings read as point clouds without any QGIS provider (see pointcloud_io)
 POINT_CLOUD_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts")
@@ -91,8 +93,29 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         self._point_cloud_inputs = []
 
     # --- identity -------------------------------------------------------------------------
+    #: set by each algorithm: its id, the name shown, comma-separated search tags; the help
+    #: text is resources/help/<id>.html
+    ALGORITHM_ID = ""
+    DISPLAY_NAME = ""
+    TAGS = ""
+
     def tr(self, text):
         return QCoreApplication.translate(type(self).__name__, text)
+
+    def name(self):
+        return self.ALGORITHM_ID
+
+    def displayName(self):
+        return self.tr(self.DISPLAY_NAME)
+
+    def tags(self):
+        return self.tr(self.TAGS).split(",")
+
+    def shortHelpString(self):
+        """resources/help/<id>.html on one line: the dialog makes a paragraph of every line."""
+        path = os.path.join(HELP_DIR, f"{self.ALGORITHM_ID}.html")
+        with open(path, encoding="utf-8") as help_file:
+            return " ".join(self.tr(help_file.read()).split())
 
     def createInstance(self):
         return type(self)()
@@ -105,11 +128,6 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def icon(self):
         return QIcon(ICON_PATH)
-
-    def format_help(self, text):
-        """``text`` (HTML) translated and on one line: the dialog makes a paragraph of every
-        line, which would break sentences written over several lines."""
-        return " ".join(self.tr(text).split())
 
     def helpUrl(self):
         return "https://github.com/slope-change/slope-change#algorithms"

@@ -86,19 +86,9 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
     ZONES = "ZONES"
     EVOLUTION = "EVOLUTION"
 
-    def name(self):
-        return "changeseries"
-
-    def displayName(self):
-        return self.tr("Change Series")
-
-    def tags(self):
-        return self.tr(
-            "epochs,series,monitoring,rate,velocity,early warning,alert,time,zones,landslide"
-        ).split(",")
-
-    def shortHelpString(self):
-        return self.format_help(CHANGE_SERIES_HELP)
+    ALGORITHM_ID = "changeseries"
+    DISPLAY_NAME = "Change Series"
+    TAGS = "epochs,series,monitoring,rate,velocity,early warning,alert,time,zones,landslide"
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.REFERENCE, self.tr("Reference cloud (first survey)"))
@@ -549,28 +539,3 @@ def _value(value):
 
 def _cell(value):
     return round(value, 4) if isinstance(value, float) else value
-
-
-CHANGE_SERIES_HELP = """
-<p>Runs the thesis' framework on a <b>series of surveys</b> (San Leo had five scans, each
-compared with the first: periods A–D): for every period the normal distances (as Normal
-Distance) and the zones (as Cluster Zones), under a level of detection from the stable areas
-(per period, or one pooled over the whole series) or given by the user; then it follows each
-zone across the periods and computes its <b>rate</b>.</p>
-<p><b>Surveys</b>: the reference (the first survey) and the later surveys, as files. Their
-dates come from the files' headers (LAS creation date) or from <b>DATES</b>
-(YYYY-MM-DD, the reference first, then the later surveys in the order given). Later surveys
-out of date order are taken in date order; a survey older than the reference is refused.</p>
-<p><b>Periods</b>: each survey against the reference (cumulative change, the thesis), or each
-against the one before (incremental change; the cumulative displacement is then the sum).</p>
-<p><b>Zone evolution table</b> (one row per zone and period): track_id (the same zone across
-periods, matched by overlap of their points), period, dates, days, area_m2, mean_dist,
-volume_m3, <b>rate_m_per_day</b> = mean_dist ÷ days, <b>rate_mm_per_h</b>, cumulative_dist
-and the <b>alert</b> level: with rate thresholds (mm/h) each zone and period is "ordinary",
-"pre-alarm" (|rate| above the pre-alarm rate) or "alarm" (above the alarm rate) — the
-Calatabiano early-warning levels (pre-alarm 0.5–1.0 mm/h, alarm above 1.0 mm/h).</p>
-<p><b>Outputs</b>: a folder with each period's Normal Distance cloud (distances_A.copc.laz…),
-the zones of every period in one layer (fields period and track_id added), the evolution
-table and a report with a line chart of each zone's cumulative displacement over time.</p>
-<p>A survey that does not overlap the reference is named in the error.</p>
-"""

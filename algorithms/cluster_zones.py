@@ -81,19 +81,9 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
     ZONES = "ZONES"
     OUTPUT = "OUTPUT"
 
-    def name(self):
-        return "clusterzones"
-
-    def displayName(self):
-        return self.tr("Cluster Zones")
-
-    def tags(self):
-        return self.tr(
-            "cluster,zones,hazard map,detachment,deformation,area,volume,rockfall,landslide"
-        ).split(",")
-
-    def shortHelpString(self):
-        return self.format_help(CLUSTER_ZONES_HELP)
+    ALGORITHM_ID = "clusterzones"
+    DISPLAY_NAME = "Cluster Zones"
+    TAGS = "cluster,zones,hazard map,detachment,deformation,area,volume,rockfall,landslide"
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.INPUT, self.tr("Normal Distance output"))
@@ -489,31 +479,3 @@ def _optional(cloud, name):
 def _number(value):
     value = float(value)
     return None if value != value else value
-
-
-CLUSTER_ZONES_HELP = """
-<p>Groups the points whose change exceeds the <b>level of detection</b> into zones and
-writes each zone as a polygon with its area and attributes (thesis 4.3, Routine 2).</p>
-<p>Points with |field| &gt; LoD are split into a <b>negative</b> and a <b>positive</b> set
-and each set is clustered. <b>Linkage</b> (the thesis' method, made independent of the point
-order): two points belong to one zone when a chain of significant points joins them with no
-gap longer than F × the mean nearest-neighbour distance of the significant points (single
-linkage). <b>DBSCAN</b> also asks each core point to have a minimum number of neighbours
-within that distance, so isolated noisy points (vegetation, Ricasoli) do not bridge zones.
-Zones with fewer points than the minimum are dropped and counted in the report.</p>
-<p><b>Area</b> (thesis 4.3.2): the zone's points are rotated into their own best-fit plane
-(SVD), outlined by a hull in that plane and triangulated (Delaunay, Heron's formula):
-<b>area_m2</b> is the true surface area, which on a cliff is far larger than the planimetric
-<b>map_area_m2</b>. The convex hull is the thesis'; the concave hull (ratio 0–1, 1 = convex)
-follows irregular zones more closely. The outline is written as a 3D polygon (PolygonZ) lying
-on the zone's plane, so it drapes on the cliff in QGIS 3D.</p>
-<p><b>Attributes</b>: zone_id, sign (+1/−1), kind (with the first survey as reference,
-negative = "detachment / depletion", positive = "deformation / accumulation"; if the reference
-is the later survey the reverse holds), n_points, area_m2, map_area_m2, mean/min/max_dist,
-mean_dx/dy/dz, volume_m3 (area × mean distance, signed: a first estimate), azimuth and slope
-of the zone's plane, mean roughness and density (when the input has them), centroid, and the
-LoD and F used.</p>
-<p>A LoD above every distance gives an empty zones layer and a log line, not an error.
-Zones whose points are collinear are reported, not drawn.</p>
-<p>The zones load styled: negative in blues, positive in reds, graded by area.</p>
-"""

@@ -34,19 +34,9 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
     CORRECT_BIAS = "CORRECT_BIAS"
     OUTPUT = "OUTPUT"
 
-    def name(self):
-        return "levelofdetection"
-
-    def displayName(self):
-        return self.tr("Level of Detection")
-
-    def tags(self):
-        return self.tr(
-            "lod,level of detection,threshold,noise,stable areas,uncertainty,registration"
-        ).split(",")
-
-    def shortHelpString(self):
-        return self.format_help(LEVEL_OF_DETECTION_HELP)
+    ALGORITHM_ID = "levelofdetection"
+    DISPLAY_NAME = "Level of Detection"
+    TAGS = "lod,level of detection,threshold,noise,stable areas,uncertainty,registration"
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.INPUT, self.tr("Normal Distance output"))
@@ -408,33 +398,3 @@ def distance_field(algorithm, cloud, field):
             )
         )
     return cloud.attributes[field].astype(np.float64)
-
-
-LEVEL_OF_DETECTION_HELP = """
-<p>Computes the <b>level of detection</b> (LoD): the smallest change that is real and not
-noise, from areas that you know did not move between the surveys, drawn as polygons
-(thesis 4.2; at San Leo the thesis took the standard deviation of the averaged distances on
-the stable areas: 0.13 m).</p>
-<p><b>Input</b>: a Normal Distance output. <b>Field</b>: the distance attribute to use
-(avg_distance by default; distance or any numeric attribute).</p>
-<p><b>Methods</b>: σ of the stable distances (the thesis); 1.96 σ (95 % confidence); the 95th
-percentile of |distance| on the stable areas (robust to a few outliers); or a user value,
-for sites without stable ground (Ricasoli, 0.2 m chosen by hand).</p>
-<p><b>Stable areas</b>: a polygon layer in any CRS (reprojected to the cloud's); use
-"Selected features only" to try a subset. Points are selected by the polygons in <i>map
-view</i> (x, y) and count once where polygons overlap. <b>On a vertical cliff</b> a polygon
-drawn in map view selects every point of the face above and below it: draw stable polygons on
-gently sloping ground, or as thin polygons along the foot or the top of a face that did not
-move, and look at the per-polygon table of the report — a polygon whose mean or σ stands out
-is not stable.</p>
-<p>With fewer than 30 stable points the algorithm still runs but warns that the LoD is
-unreliable.</p>
-<p><b>Bias</b>: the mean of the stable distances is reported; a mean far from 0 reveals a
-registration offset. With "Subtract the mean" the LoD is computed on the corrected distances,
-and the optional output cloud holds the corrected field.</p>
-<p><b>Outputs</b>: LOD (a number a model can pass to Cluster Zones), STABLE_POINTS, MEAN, STD,
-RMSE; the report (histogram of the stable distances with mean and ±σ lines, statistics per
-polygon and overall); optionally a cloud with <i>stable</i> (1 inside a stable polygon) and
-<i>significant</i> (|field| &gt; LoD, replacing Normal Distance's per-point flag) so that you can
-look at what passes the threshold before clustering.</p>
-"""

@@ -31,19 +31,9 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
     SENSOR_POSITION = "SENSOR_POSITION"
     OUTPUT = "OUTPUT"
 
-    def name(self):
-        return "morphometry"
-
-    def displayName(self):
-        return self.tr("Morphometry")
-
-    def tags(self):
-        return self.tr(
-            "point cloud,lidar,normals,azimuth,dip direction,slope,roughness,density,svd,cliff"
-        ).split(",")
-
-    def shortHelpString(self):
-        return self.format_help(MORPHOMETRY_HELP)
+    ALGORITHM_ID = "morphometry"
+    DISPLAY_NAME = "Morphometry"
+    TAGS = "point cloud,lidar,normals,azimuth,dip direction,slope,roughness,density,svd,cliff"
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.INPUT, self.tr("Point cloud (reference survey)"))
@@ -204,35 +194,3 @@ def sensor_in_metres(settings, units):
     import numpy as np
 
     return units.to_metres(np.asarray([settings["sensor_position"]], dtype=float))[0]
-
-
-MORPHOMETRY_HELP = """
-<p>For every point of the cloud, fits a plane by least squares (SVD, thesis eqs. 7–13) to its
-neighbours inside an axis-aligned <b>cube of half-side R</b> centred on it, and writes a point
-cloud with the input's dimensions plus:</p>
-<ul>
-<li><b>normal_x, normal_y, normal_z</b>: unit normal of the plane, oriented upward (or towards
-the sensor position when asked — use that for overhangs seen from a terrestrial scanner);</li>
-<li><b>azimuth</b>: <i>dip direction</i> of the plane, degrees clockwise from grid north (0–360):
-the direction of the horizontal component of the upward normal, i.e. the direction the slope
-faces and falls towards. A plane dipping 40° towards the north-east has azimuth 45; a vertical
-face looking west has azimuth 270; a horizontal plane has azimuth 0;</li>
-<li><b>slope</b>: dip angle, degrees from horizontal (0–90): 0 horizontal, 90 vertical;</li>
-<li><b>roughness</b>: standard deviation of the neighbours' distances to the plane (m);</li>
-<li><b>density</b>: neighbours per cubic metre of the cube, neighbours / (2R)³;</li>
-<li><b>neighbours</b>: the number of points in the cube, the point itself included.</li>
-</ul>
-<p>Points with fewer than <b>N_min</b> neighbours get no-data (NaN) attributes.</p>
-<p>The thesis' equations 14–15 leave open which vector the angles are taken from; this
-plugin follows the geological convention above (dip direction and dip of the plane).</p>
-<p><b>Choosing R</b>: large enough that the plane is not disturbed by small-scale roughness
-(about 10–20 points in the cube at least), small enough to follow the slope's shape. The
-thesis used R = 1 m on a TLS rock cliff (San Leo) and 0.5 m on a UAV earth slope (Ricasoli).
-For airborne lidar at about 1 point/m² use R ≈ 3 m.</p>
-<p><b>Input</b>: a point cloud layer, or a LAS/LAZ (1.2–1.4), COPC or ASCII text file
-(x y z [more columns], with or without a header) — also in QGIS builds without PDAL.
-Coordinates must be in a projected CRS in metres; heights in feet (compound CRS) are converted.</p>
-<p><b>Output</b>: chosen by extension: <i>.copc.laz</i> (default; loads in every QGIS), .las,
-.laz, or .txt for CloudCompare. The report shows histograms of each attribute and their
-statistics.</p>
-"""

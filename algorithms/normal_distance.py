@@ -45,19 +45,9 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
     REGISTRATION_ERROR = "REGISTRATION_ERROR"
     OUTPUT = "OUTPUT"
 
-    def name(self):
-        return "normaldistance"
-
-    def displayName(self):
-        return self.tr("Normal Distance")
-
-    def tags(self):
-        return self.tr(
-            "point cloud,change detection,m3c2,distance,normal,prism,lidar,landslide,rockfall"
-        ).split(",")
-
-    def shortHelpString(self):
-        return self.format_help(NORMAL_DISTANCE_HELP)
+    ALGORITHM_ID = "normaldistance"
+    DISPLAY_NAME = "Normal Distance"
+    TAGS = "point cloud,change detection,m3c2,distance,normal,prism,lidar,landslide,rockfall"
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(self.REFERENCE, self.tr("Reference cloud (e.g. first survey)"))
@@ -288,39 +278,3 @@ def reference_morphometry(algorithm, reference, settings, feedback):
 
 def _extent(xyz):
     return xyz[:, 0].min(), xyz[:, 0].max(), xyz[:, 1].min(), xyz[:, 1].max()
-
-
-NORMAL_DISTANCE_HELP = """
-<p>Measures the change between a <b>reference</b> and a <b>compared</b> survey along the
-reference's local normals, for every reference point (thesis 4.1.2.2).</p>
-<p>The normal of each reference point is the best-fit plane of its neighbourhood cube of
-half-side <b>R</b> (as in Morphometry; when the reference is a Morphometry output made with the
-same R, N_min and orientation, its normals are reused). The compared points inside a
-<b>square prism</b> — base 2r × 2r perpendicular to the normal (sides along the plane's strike
-and dip), axis along the normal through the reference point, full length <b>Za</b> centred on
-it, so change up to ±Za/2 is found — are averaged to their barycentre.</p>
-<ul>
-<li><b>distance</b>: signed distance from the reference point to that barycentre along the
-normal (m); positive in the normal's direction (upward, or towards the sensor);</li>
-<li><b>distance_x, distance_y, distance_z</b>: its components along the map axes;</li>
-<li><b>avg_distance</b>: the mean distance of the reference points in a cube of half-side
-<b>Ra</b> (the thesis' noise-reducing average; Ra = 0 switches it off);</li>
-<li><b>compared_points</b>, <b>reference_points</b>: points of each cloud in the prism;
-<b>spread_compared</b>, <b>spread_reference</b>: their standard deviation along the normal;</li>
-<li><b>lod95</b> = 1.96·(√(σ₁²/n₁ + σ₂²/n₂) + registration error) and <b>significant</b>
-(|distance| &gt; lod95), as in M3C2 (Lague et al. 2013).</li>
-</ul>
-<p>An empty prism gives no-data (NaN), never 0 — the thesis' grey points.</p>
-<p><b>Sign</b>: with the first survey as reference, a detachment scar or loss of material is
-negative and a bulge, deformation or deposit is positive; with the later survey as reference
-the signs are reversed.</p>
-<p><b>Difference from M3C2</b>: M3C2 measures between the means of the reference and the
-compared points in a cylinder; here (as in the thesis) the distance starts at the original
-reference point, and the search volume is a square prism, not a cylinder.</p>
-<p><b>Vertical mode</b> measures along the vertical instead of the local normal (a DEM of
-difference without gridding, thesis 6.2): distance = change of height.</p>
-<p>Both clouds must be in the same projected CRS (in metres; heights in feet are converted).
-Clouds in different CRSs are refused: reproject one of them first.</p>
-<p>Thesis parameters: San Leo (TLS cliff) R = 1, r = 0.5, Za = 5, Ra = 1 m; Ricasoli (UAV)
-R = 0.5, r = 0.5, Za = 5, Ra = 1 m.</p>
-"""

@@ -23,6 +23,7 @@ INCLUDED = [
     "resources/icon.svg",
     "resources/icon.png",
     "resources/styles",
+    "resources/help",
     "resources/models",
 ]
 

@@ -7,6 +7,7 @@ Folders come from the environment: SLOPE_CHANGE_REPO, SLOPE_CHANGE_SCREENSHOTS a
 SLOPE_CHANGE_OUTPUT (sample job outputs and ``desktop_screenshots.log``).
 """
 
+import json
 import os
 import time
 import traceback
@@ -24,72 +25,47 @@ STYLES = os.path.join(REPO, "resources", "styles")
 WINDOW = QSize(1600, 1000)
 CANVAS_WIDTH = 1000  # px of the saved canvas image (keeps the PNG small)
 
-REFERENCE = os.path.join(SAMPLE, "mountain_2021.laz")
-COMPARED = os.path.join(SAMPLE, "mountain_2022.laz")
+#: the workflow model's inputs for the sample (resources/sample/README.md)
+with open(os.path.join(SAMPLE, "workflow.json"), encoding="utf-8") as _parameters:
+    WORKFLOW = json.load(_parameters)
+for _name in ("reference", "compared", "stable_areas"):
+    WORKFLOW[_name] = os.path.join(SAMPLE, WORKFLOW[_name])
+REFERENCE, COMPARED = WORKFLOW["reference"], WORKFLOW["compared"]
 MORPHOMETRY = os.path.join(OUTPUT, "morphometry_2021.copc.laz")
 DISTANCES = os.path.join(OUTPUT, "distance_2021_2022.copc.laz")
 ZONES = os.path.join(OUTPUT, "zones_2021_2022.gpkg")
+LENGTHS = {
+    "CUBE_HALF_SIDE": WORKFLOW["cube_half_side"],
+    "BASE_HALF_SIDE": WORKFLOW["base_half_side"],
+    "MAX_LENGTH": WORKFLOW["max_length"],
+    "AVERAGE_HALF_SIDE": WORKFLOW["average_half_side"],
+}
+CLUSTERING = {"FACTOR": WORKFLOW["factor"], "MIN_ZONE_POINTS": WORKFLOW["min_zone_points"]}
 
-#: the sample job with the recommended parameters (resources/sample/README.md)
+#: the sample job, the model's steps one by one
 JOB = [
     (
         "slopechange:morphometry",
-        {"INPUT": REFERENCE, "CUBE_HALF_SIDE": 3, "MIN_POINTS": 10, "OUTPUT": MORPHOMETRY},
+        {"INPUT": REFERENCE, "CUBE_HALF_SIDE": LENGTHS["CUBE_HALF_SIDE"], "OUTPUT": MORPHOMETRY},
     ),
     (
         "slopechange:normaldistance",
-        {
-            "REFERENCE": MORPHOMETRY,
-            "COMPARED": COMPARED,
-            "CUBE_HALF_SIDE": 3,
-            "MIN_POINTS": 10,
-            "BASE_HALF_SIDE": 2,
-            "MAX_LENGTH": 8,
-            "AVERAGE_HALF_SIDE": 3,
-            "OUTPUT": DISTANCES,
-        },
+        {"REFERENCE": MORPHOMETRY, "COMPARED": COMPARED, **LENGTHS, "OUTPUT": DISTANCES},
     ),
     (
         "slopechange:clusterzones",
-        {
-            "INPUT": DISTANCES,
-            "LOD": 0.3,
-            "FACTOR": 2,
-            "MIN_ZONE_POINTS": 50,
-            "ZONES": ZONES,
-        },
+        {"INPUT": DISTANCES, "LOD": WORKFLOW["lod_value"], **CLUSTERING, "ZONES": ZONES},
     ),
 ]
-
-STABLE_AREAS = os.path.join(SAMPLE, "stable_areas.geojson")
 
 #: what each algorithm's dialog is opened with: the sample job's inputs
 DIALOG_PARAMETERS = {
     "slopechange:morphometry": JOB[0][1],
     "slopechange:normaldistance": {**JOB[1][1], "REFERENCE": REFERENCE},
-    "slopechange:levelofdetection": {"INPUT": DISTANCES, "STABLE_AREAS": STABLE_AREAS},
+    "slopechange:levelofdetection": {"INPUT": DISTANCES, "STABLE_AREAS": WORKFLOW["stable_areas"]},
     "slopechange:clusterzones": JOB[2][1],
-    "slopechange:changeseries": {
-        "REFERENCE": REFERENCE,
-        "CUBE_HALF_SIDE": 3,
-        "BASE_HALF_SIDE": 2,
-        "MAX_LENGTH": 8,
-        "AVERAGE_HALF_SIDE": 3,
-        "FACTOR": 2,
-    },
-    "slopechange:workflow": {
-        "reference": REFERENCE,
-        "compared": COMPARED,
-        "stable_areas": STABLE_AREAS,
-        "cube_half_side": 3,
-        "base_half_side": 2,
-        "max_length": 8,
-        "average_half_side": 3,
-        "factor": 2,
-        "lod_method": 3,
-        "lod_value": 0.3,
-        "min_zone_points": 50,
-    },
+    "slopechange:changeseries": {"REFERENCE": REFERENCE, **LENGTHS, **CLUSTERING},
+    "slopechange:workflow": WORKFLOW,
 }
 
 

@@ -1,9 +1,10 @@
 """Run the workflow model on the bundled mountain sample with qgis_process; print a summary.
 
 The sample (resources/sample/README.md) is real airborne lidar of a mountain slope (2021) and
-a later epoch (2022) with a detachment scar and a bulge of known size. Parameters follow the
-sample's README: R = 3 m, r = 2 m, Za = 8 m, Ra = 3 m, F = 2, LoD 0.3 m chosen by hand (as
-the thesis did at Ricasoli), zones of at least 50 points.
+a later epoch (2022) with a detachment scar and a bulge of known size. The parameters are
+those of resources/sample/workflow.json, after the sample's README: R = 3 m, r = 2 m,
+Za = 8 m, Ra = 3 m, F = 2, LoD 0.3 m chosen by hand (as the thesis did at Ricasoli), zones
+of at least 50 points.
 """
 
 import json
@@ -18,19 +19,10 @@ SAMPLE = os.path.join(REPO, "resources", "sample")
 BUILD = os.path.join(REPO, "build")
 PLUGIN_NAME = "slope_change"
 
-WORKFLOW = {
-    "reference": os.path.join(SAMPLE, "mountain_2021.laz"),
-    "compared": os.path.join(SAMPLE, "mountain_2022.laz"),
-    "stable_areas": os.path.join(SAMPLE, "stable_areas.geojson"),
-    "cube_half_side": 3,
-    "base_half_side": 2,
-    "max_length": 8,
-    "average_half_side": 3,
-    "factor": 2,
-    "lod_method": 3,
-    "lod_value": 0.3,
-    "min_zone_points": 50,
-}
+with open(os.path.join(SAMPLE, "workflow.json"), encoding="utf-8") as _parameters:
+    WORKFLOW = json.load(_parameters)
+for _name in ("reference", "compared", "stable_areas"):
+    WORKFLOW[_name] = os.path.join(SAMPLE, WORKFLOW[_name])
 OUTPUTS = {
     "morphometry_cloud": "morphometry.copc.laz",
     "morphometry_report": "morphometry.html",
