@@ -14,6 +14,7 @@ from qgis.core import (
     QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingParameterCrs,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudDestination,
@@ -186,6 +187,24 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         )
         parameter.setMetadata({"widget_wrapper": {"decimals": 3}})
         self.addParameter(parameter)
+
+    def add_count(self, name, description, default, minimum):
+        """A whole number parameter (points, neighbours)."""
+        self.addParameter(
+            QgsProcessingParameterNumber(
+                name,
+                description,
+                QgsProcessingParameterNumber.Integer,
+                defaultValue=default,
+                minValue=minimum,
+            )
+        )
+
+    def add_choice(self, name, description, options, default=0):
+        """A choice among ``options`` (shown in this order; the value is the index)."""
+        self.addParameter(
+            QgsProcessingParameterEnum(name, description, options=options, defaultValue=default)
+        )
 
     def add_point_cloud_output(self, name, description):
         """A point cloud written by the plugin; the extension chooses COPC, LAS, LAZ or text."""

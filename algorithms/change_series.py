@@ -9,7 +9,6 @@ from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingOutputNumber,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterMultipleLayers,
@@ -107,29 +106,23 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                 optional=True,
             )
         )
-        self.addParameter(
-            QgsProcessingParameterEnum(
-                self.MODE,
-                self.tr("Periods"),
-                options=[
-                    self.tr("Each survey against the reference (thesis periods A, B, C…)"),
-                    self.tr("Each survey against the one before"),
-                ],
-                defaultValue=0,
-            )
+        self.add_choice(
+            self.MODE,
+            self.tr("Periods"),
+            [
+                self.tr("Each survey against the reference (thesis periods A, B, C…)"),
+                self.tr("Each survey against the one before"),
+            ],
         )
         add_distance_parameters(self)
         add_lod_parameters(self, self.LOD_METHOD)
-        self.addParameter(
-            QgsProcessingParameterEnum(
-                self.LOD_SCOPE,
-                self.tr("Level of detection"),
-                options=[
-                    self.tr("One per period (from that period's stable distances)"),
-                    self.tr("One for the whole series (all periods' stable distances pooled)"),
-                ],
-                defaultValue=0,
-            )
+        self.add_choice(
+            self.LOD_SCOPE,
+            self.tr("Level of detection"),
+            [
+                self.tr("One per period (from that period's stable distances)"),
+                self.tr("One for the whole series (all periods' stable distances pooled)"),
+            ],
         )
         add_clustering_parameters(self, self.CLUSTER_METHOD)
         for name, description in (

@@ -13,7 +13,6 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingLayerPostProcessorInterface,
     QgsProcessingOutputNumber,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudDestination,
@@ -288,45 +287,25 @@ def add_clustering_parameters(algorithm, method_name=ClusterZonesAlgorithm.METHO
     """Clustering method (parameter ``method_name``), F, DBSCAN's neighbours, minimum zone
     size and outline: shared by Cluster Zones and Change Series."""
     tr = algorithm.tr
-    algorithm.addParameter(
-        QgsProcessingParameterEnum(
-            method_name,
-            tr("Clustering"),
-            options=[
-                tr("Linkage: F × mean nearest-neighbour distance (thesis)"),
-                tr("DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)"),
-            ],
-            defaultValue=0,
-        )
+    algorithm.add_choice(
+        method_name,
+        tr("Clustering"),
+        [
+            tr("Linkage: F × mean nearest-neighbour distance (thesis)"),
+            tr("DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)"),
+        ],
     )
     algorithm.add_length(
         ClusterZonesAlgorithm.FACTOR, tr("Multiplication factor F"), 10.0, minimum=0.0
     )
-    algorithm.addParameter(
-        QgsProcessingParameterNumber(
-            ClusterZonesAlgorithm.MIN_NEIGHBOURS,
-            tr("DBSCAN: minimum neighbours of a core point"),
-            QgsProcessingParameterNumber.Integer,
-            defaultValue=5,
-            minValue=1,
-        )
+    algorithm.add_count(
+        ClusterZonesAlgorithm.MIN_NEIGHBOURS, tr("DBSCAN: minimum neighbours of a core point"), 5, 1
     )
-    algorithm.addParameter(
-        QgsProcessingParameterNumber(
-            ClusterZonesAlgorithm.MIN_ZONE_POINTS,
-            tr("Minimum points per zone"),
-            QgsProcessingParameterNumber.Integer,
-            defaultValue=10,
-            minValue=3,
-        )
-    )
-    algorithm.addParameter(
-        QgsProcessingParameterEnum(
-            ClusterZonesAlgorithm.HULL,
-            tr("Zone outline"),
-            options=[tr("Convex hull (thesis)"), tr("Concave hull")],
-            defaultValue=0,
-        )
+    algorithm.add_count(ClusterZonesAlgorithm.MIN_ZONE_POINTS, tr("Minimum points per zone"), 10, 3)
+    algorithm.add_choice(
+        ClusterZonesAlgorithm.HULL,
+        tr("Zone outline"),
+        [tr("Convex hull (thesis)"), tr("Concave hull")],
     )
     concave_ratio = QgsProcessingParameterNumber(
         ClusterZonesAlgorithm.CONCAVE_RATIO,

@@ -7,7 +7,6 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterBoolean,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudDestination,
@@ -136,18 +135,15 @@ def add_lod_parameters(algorithm, method_name=LevelOfDetectionAlgorithm.METHOD):
             LevelOfDetectionAlgorithm.FIELD, tr("Distance attribute"), defaultValue="avg_distance"
         )
     )
-    algorithm.addParameter(
-        QgsProcessingParameterEnum(
-            method_name,
-            tr("Level of detection"),
-            options=[
-                tr("Standard deviation σ of the stable distances (thesis)"),
-                tr("1.96 σ (95 % confidence)"),
-                tr("95th percentile of |distance| on the stable areas"),
-                tr("User value"),
-            ],
-            defaultValue=0,
-        )
+    algorithm.add_choice(
+        method_name,
+        tr("Level of detection"),
+        [
+            tr("Standard deviation σ of the stable distances (thesis)"),
+            tr("1.96 σ (95 % confidence)"),
+            tr("95th percentile of |distance| on the stable areas"),
+            tr("User value"),
+        ],
     )
     algorithm.addParameter(
         QgsProcessingParameterNumber(

@@ -3,8 +3,6 @@
 from qgis.core import (
     QgsProcessingException,
     QgsProcessingOutputNumber,
-    QgsProcessingParameterEnum,
-    QgsProcessingParameterNumber,
     QgsProcessingParameterString,
 )
 
@@ -123,22 +121,13 @@ def add_normal_parameters(algorithm):
         1.0,
         minimum=1e-6,
     )
-    algorithm.addParameter(
-        QgsProcessingParameterNumber(
-            MorphometryAlgorithm.MIN_POINTS,
-            tr("Minimum number of neighbours N_min"),
-            QgsProcessingParameterNumber.Integer,
-            defaultValue=10,
-            minValue=3,
-        )
+    algorithm.add_count(
+        MorphometryAlgorithm.MIN_POINTS, tr("Minimum number of neighbours N_min"), 10, 3
     )
-    algorithm.addParameter(
-        QgsProcessingParameterEnum(
-            MorphometryAlgorithm.NORMAL_ORIENTATION,
-            tr("Orientation of the normals"),
-            options=[tr("Upward"), tr("Towards the sensor position")],
-            defaultValue=0,
-        )
+    algorithm.add_choice(
+        MorphometryAlgorithm.NORMAL_ORIENTATION,
+        tr("Orientation of the normals"),
+        [tr("Upward"), tr("Towards the sensor position")],
     )
     algorithm.addParameter(
         QgsProcessingParameterString(

@@ -3,7 +3,6 @@
 from qgis.core import (
     QgsProcessingException,
     QgsProcessingOutputNumber,
-    QgsProcessingParameterEnum,
 )
 
 from .base import SlopeChangeAlgorithm
@@ -165,13 +164,10 @@ def add_distance_parameters(algorithm):
         tr("Averaging cube half-side Ra (m; 0 = no averaging)"),
         1.0,
     )
-    algorithm.addParameter(
-        QgsProcessingParameterEnum(
-            NormalDistanceAlgorithm.NORMAL_MODE,
-            tr("Direction of measurement"),
-            options=[tr("Local normal (thesis)"), tr("Vertical (DEM of difference)")],
-            defaultValue=0,
-        )
+    algorithm.add_choice(
+        NormalDistanceAlgorithm.NORMAL_MODE,
+        tr("Direction of measurement"),
+        [tr("Local normal (thesis)"), tr("Vertical (DEM of difference)")],
     )
     algorithm.add_length(
         NormalDistanceAlgorithm.REGISTRATION_ERROR, tr("Registration error (m)"), 0.0
