@@ -14,19 +14,10 @@ point, so shuffling the input does not change the zones nor their numbers.
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 from scipy.spatial import cKDTree
 
-# compiled kernels go to the user cache (the plugin folder may be read-only)
-os.environ.setdefault(
-    "NUMBA_CACHE_DIR",
-    os.path.join(
-        os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"), "slope_change", "numba"
-    ),
-)
-from numba import njit  # noqa: E402
+from .jit import jit
 
 _REACH = 2  # cells of side d/√3 within distance d of a cell: at most 2 cells away per axis
 _CELLS_PER_CHUNK = 1 << 16
@@ -90,7 +81,7 @@ class _CellGrid:
         return self.keys.size
 
 
-@njit(cache=True)
+@jit
 def _find(parent, i):
     root = i
     while parent[root] != root:
@@ -102,7 +93,7 @@ def _find(parent, i):
     return root
 
 
-@njit(cache=True)
+@jit
 def _any_pair_within(points, a0, a1, b0, b1, limit2):
     for i in range(a0, a1):
         xi, yi, zi = points[i, 0], points[i, 1], points[i, 2]
@@ -115,7 +106,7 @@ def _any_pair_within(points, a0, a1, b0, b1, limit2):
     return False
 
 
-@njit(cache=True)
+@jit
 def _link_cells(keys, start, points, dims, limit2, parent, c0, c1):
     """Union the cells c0..c1-1 with later cells holding a pair of points within the limit."""
     ny, nz = dims[1], dims[2]
@@ -147,7 +138,7 @@ def _link_cells(keys, start, points, dims, limit2, parent, c0, c1):
                     d += 1
 
 
-@njit(cache=True)
+@jit
 def _count_neighbours(keys, start, points, dims, limit2, enough, c0, c1, counts):
     """Neighbours within the limit of each point of cells c0..c1-1, counted up to enough."""
     ny, nz = dims[1], dims[2]
@@ -184,7 +175,7 @@ def _count_neighbours(keys, start, points, dims, limit2, enough, c0, c1, counts)
                     d += 1
 
 
-@njit(cache=True)
+@jit
 def _nearest_in_cells(query, cells, keys, start, points, dims, limit2):
     """Index (grid order) of the nearest grid point within the limit of each query, -1 if none;
     ties go to the lower index."""
@@ -242,7 +233,7 @@ def _components(grid: _CellGrid, distance: float, progress) -> np.ndarray:
     return np.repeat(_all_roots(parent), np.diff(grid.start))
 
 
-@njit(cache=True)
+@jit
 def _all_roots(parent):
     roots = np.empty(parent.shape[0], dtype=np.int64)
     for c in range(parent.shape[0]):

@@ -8,18 +8,9 @@ Leo the LoD is the standard deviation of the averaged distances on the stable ar
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 
-# compiled kernels go to the user cache (the plugin folder may be read-only)
-os.environ.setdefault(
-    "NUMBA_CACHE_DIR",
-    os.path.join(
-        os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"), "slope_change", "numba"
-    ),
-)
-from numba import njit  # noqa: E402
+from .jit import jit
 
 LOD_METHODS = ("std", "1.96std", "p95abs", "user")
 _POINTS_PER_CHUNK = 1 << 20
@@ -38,7 +29,7 @@ _STAT_KEYS = (
 )
 
 
-@njit(cache=True)
+@jit
 def _even_odd_inside(px, py, x1, y1, x2, y2, band_start, band_edges, band_height, y0):
     """Even-odd (crossing number) test of each point against the edges of one polygon.
 

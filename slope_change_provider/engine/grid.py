@@ -1,0 +1,313 @@
+"""Uniform cell grid over a point cloud and the numba search kernels built on it.
+
+Points are sorted by cell (cell number = column number × nz + iz), so the occupied cells of
+one vertical column of cells form one contiguous run of the sorted points. Columns are
+numbered tile by tile (tiles of 16 × 16 columns), so that the points a block of queries
+visits stay close in memory. A search region is visited column by column: a dense index of
+the columns (or two binary searches, for a sparse cloud over a huge extent) gives the run of
+points of a column between two cell heights, which the caller then filters exactly. No dense
+3-D cell index and no neighbour list is ever built: memory stays O(points).
+
+Both the neighbourhood cube (morphometry, cube averaging) and the square prism (normal
+distance) use this module; the numba kernels are compiled once and cached on disk.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import prange
+
+from .jit import KERNEL_LOCK, jit, parallel_jit
+from .progress import Progress
+
+#: Query points handed to one kernel call; one call takes well under 0.5 s.
+BLOCK_SIZE = 1 << 16
+
+#: Query points per parallel work item (scratch buffers are allocated once per item).
+CHUNK_SIZE = 256
+
+#: Cell size of cube searches, as a fraction of the cube's half-side R. Measured on the
+#: synthetic slope: cells of R/2 (5×5 columns) visit ~30 % fewer candidates than cells of R
+#: (3×3), for 15 % less time; the prism uses cells of its base half-side r.
+CUBE_CELL_FRACTION = 0.5
+
+_MAX_CELLS = 1 << 62
+
+#: Columns per side of a tile of the column numbering.
+_TILE = 16
+
+#: Columns always given a dense index (8 bytes each) on top of one per point.
+_DENSE_COLUMNS = 1 << 22
+
+
+@dataclass
+class Grid:
+    """Points of a cloud sorted by the cell of side ``cell_size`` (m) holding them."""
+
+    xyz: np.ndarray  # (n, 3) float64, the points in cell order
+    order: np.ndarray  # (n,) int64, index in the input of each sorted point
+    keys: np.ndarray  # (m,) int64, sorted numbers of the occupied cells
+    starts: np.ndarray  # (m + 1,) int64, first sorted point of each occupied cell
+    columns: np.ndarray  # (nx * ny + 1,) int64, first occupied cell of each column, or (0,)
+    origin: np.ndarray  # (3,) float64, lower corner of cell (0, 0, 0)
+    dims: np.ndarray  # (3,) int64, number of cells along x, y, z
+    cell_size: float
+
+    @property
+    def arrays(self) -> tuple:
+        """The arguments describing the grid, in the order the kernels take them."""
+        return (
+            self.xyz,
+            self.keys,
+            self.starts,
+            self.columns,
+            self.origin,
+            self.dims,
+            self.cell_size,
+        )
+
+
+@jit
+def _column_number(ix, iy, dims):
+    """Number of column (ix, iy), tile-major (``dims`` x and y are multiples of the tile)."""
+    return (
+        ((ix // _TILE) * (dims[1] // _TILE) + iy // _TILE) * (_TILE * _TILE)
+        + (ix % _TILE) * _TILE
+        + iy % _TILE
+    )
+
+
+@jit
+def _cell_numbers(xyz, origin, cell_size, dims):
+    keys = np.empty(xyz.shape[0], dtype=np.int64)
+    for i in range(xyz.shape[0]):
+        ix = np.int64(np.floor((xyz[i, 0] - origin[0]) / cell_size))
+        iy = np.int64(np.floor((xyz[i, 1] - origin[1]) / cell_size))
+        iz = np.int64(np.floor((xyz[i, 2] - origin[2]) / cell_size))
+        keys[i] = _column_number(ix, iy, dims) * dims[2] + iz
+    return keys
+
+
+@jit
+def _cell_runs(sorted_keys):
+    n = sorted_keys.shape[0]
+    count = 1 if n else 0
+    for i in range(1, n):
+        if sorted_keys[i] != sorted_keys[i - 1]:
+            count += 1
+    keys = np.empty(count, dtype=np.int64)
+    starts = np.empty(count + 1, dtype=np.int64)
+    j = 0
+    for i in range(n):
+        if i == 0 or sorted_keys[i] != sorted_keys[i - 1]:
+            keys[j] = sorted_keys[i]
+            starts[j] = i
+            j += 1
+    starts[count] = n
+    return keys, starts
+
+
+@parallel_jit
+def _gather_rows(xyz, order):
+    """``xyz[order]`` for (n, 3) points, in parallel (5× faster than numpy's indexing)."""
+    out = np.empty((order.shape[0], 3))
+    for i in prange(order.shape[0]):
+        j = order[i]
+        out[i, 0] = xyz[j, 0]
+        out[i, 1] = xyz[j, 1]
+        out[i, 2] = xyz[j, 2]
+    return out
+
+
+def bounds(*clouds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Lower and upper corners (3,) of the points of all ``clouds`` ((n, 3) each)."""
+    filled = [c for c in clouds if len(c)]
+    if not filled:
+        return np.zeros(3), np.zeros(3)
+    return (
+        np.min([c.min(axis=0) for c in filled], axis=0),
+        np.max([c.max(axis=0) for c in filled], axis=0),
+    )
+
+
+def build_grid(xyz: np.ndarray, cell_size: float, corners=None) -> Grid:
+    """Sort the points ``xyz`` (n, 3) by cells of side ``cell_size`` (m).
+
+    ``corners`` (lower, upper), covering ``xyz``, puts several clouds on the same cells.
+    """
+    if not cell_size > 0:
+        raise ValueError("The cell size must be positive.")
+    xyz = np.ascontiguousarray(xyz, dtype=np.float64)
+    origin, upper = bounds(xyz) if corners is None else corners
+    dims = (np.floor((upper - origin) / cell_size) + 1).astype(np.int64)
+    dims[:2] = -(-dims[:2] // _TILE) * _TILE
+    if float(np.prod(dims.astype(np.float64))) >= _MAX_CELLS:
+        raise ValueError("The cloud is too large for this cell size.")
+    keys = _cell_numbers(xyz, origin, float(cell_size), dims)
+    order = np.argsort(keys, kind="stable")
+    keys = keys[order]
+    cell_keys, starts = _cell_runs(keys)
+    del keys
+    column_count = int(dims[0] * dims[1])
+    if column_count <= xyz.shape[0] + _DENSE_COLUMNS:
+        columns = np.searchsorted(cell_keys, np.arange(column_count + 1) * dims[2])
+    else:  # sparse cloud over a huge extent: columns are found by binary search
+        columns = np.empty(0, dtype=np.int64)
+    with KERNEL_LOCK:
+        sorted_xyz = _gather_rows(xyz, order)
+    return Grid(sorted_xyz, order, cell_keys, starts, columns, origin, dims, float(cell_size))
+
+
+@jit
+def _cell_index(value, origin, cell_size, size):
+    """Index of the cell holding coordinate ``value``, clamped to ``[-1, size]``."""
+    i = np.floor((value - origin) / cell_size)
+    if i < -1.0:
+        return np.int64(-1)
+    if i > size:
+        return np.int64(size)
+    return np.int64(i)
+
+
+@jit
+def _column_run(keys, starts, columns, dims, ix, iy, iz_low, iz_high):
+    """Sorted-point run ``(first, end)`` of column (ix, iy) between two cell heights."""
+    column = _column_number(ix, iy, dims)
+    low = column * dims[2] + iz_low
+    high = column * dims[2] + iz_high
+    if columns.shape[0] == 0:
+        a = np.searchsorted(keys, low, side="left")
+        b = np.searchsorted(keys, high, side="right")
+        return starts[a], starts[b]
+    a = columns[column]
+    b = columns[column + 1]
+    if b - a > 8:  # tall column (cliff): binary search within it
+        return (
+            starts[a + np.searchsorted(keys[a:b], low, side="left")],
+            starts[a + np.searchsorted(keys[a:b], high, side="right")],
+        )
+    while a < b and keys[a] < low:
+        a += 1
+    first = a
+    while a < b and keys[a] <= high:
+        a += 1
+    return starts[first], starts[a]
+
+
+@jit
+def box_runs(keys, starts, columns, origin, dims, cell_size, low, high, runs):
+    """Point runs of the cells overlapping the box ``[low, high]``; returns their count."""
+    ix0 = max(_cell_index(low[0], origin[0], cell_size, dims[0]), 0)
+    ix1 = min(_cell_index(high[0], origin[0], cell_size, dims[0]), dims[0] - 1)
+    iy0 = max(_cell_index(low[1], origin[1], cell_size, dims[1]), 0)
+    iy1 = min(_cell_index(high[1], origin[1], cell_size, dims[1]), dims[1] - 1)
+    iz0 = max(_cell_index(low[2], origin[2], cell_size, dims[2]), 0)
+    iz1 = min(_cell_index(high[2], origin[2], cell_size, dims[2]), dims[2] - 1)
+    count = 0
+    if iz0 > iz1:
+        return 0
+    for ix in range(ix0, ix1 + 1):
+        for iy in range(iy0, iy1 + 1):
+            first, end = _column_run(keys, starts, columns, dims, ix, iy, iz0, iz1)
+            if end > first:
+                runs[count, 0] = first
+                runs[count, 1] = end
+                count += 1
+    return count
+
+
+def box_scratch_rows(half_side: float, cell_size: float) -> int:
+    """Rows of the ``runs`` buffer :func:`box_runs` needs for a cube of ``half_side``."""
+    per_axis = int(np.floor(2.0 * half_side * (1.0 + 1e-6) / cell_size)) + 3
+    return per_axis * per_axis
+
+
+def prism_scratch_rows(half_base: float, half_length: float, cell_size: float) -> int:
+    """Rows of the buffers :func:`prism_columns` needs for a prism of these half sizes."""
+    return box_scratch_rows(half_base * np.sqrt(2.0) + half_length, cell_size)
+
+
+@jit
+def prism_columns(origin, dims, cell_size, p, n, u, v, half_base, half_length, z_low, z_high):
+    """Columns of cells crossed by the prism centred on ``p``, with a height range each.
+
+    The prism has axis ``n``, square base of half-side ``half_base`` spanned by ``u`` and
+    ``v`` (all unit vectors) and half-length ``half_length``. It is cut along its axis into
+    segments one cell long; each column receives the union of the height ranges of the
+    segment bounding boxes overlapping it, so only cells near the prism's thin hull are
+    visited, not the whole bounding box of the prism. Fills ``z_low``/``z_high`` (empty
+    columns get z_low > z_high) and returns the column block ``(ix0, iy0, ny, count)``.
+    """
+    ex = half_base * (abs(u[0]) + abs(v[0]))
+    ey = half_base * (abs(u[1]) + abs(v[1]))
+    ez = half_base * (abs(u[2]) + abs(v[2]))
+    pad = 1e-6 * cell_size
+    hx = ex + half_length * abs(n[0]) + pad
+    hy = ey + half_length * abs(n[1]) + pad
+    ix0 = max(_cell_index(p[0] - hx, origin[0], cell_size, dims[0]), 0)
+    ix1 = min(_cell_index(p[0] + hx, origin[0], cell_size, dims[0]), dims[0] - 1)
+    iy0 = max(_cell_index(p[1] - hy, origin[1], cell_size, dims[1]), 0)
+    iy1 = min(_cell_index(p[1] + hy, origin[1], cell_size, dims[1]), dims[1] - 1)
+    ny = max(iy1 - iy0 + 1, 0)
+    count = max(ix1 - ix0 + 1, 0) * ny
+    for c in range(count):
+        z_low[c] = dims[2]
+        z_high[c] = -1
+    segments = max(np.int64(np.ceil(2.0 * half_length / cell_size)), np.int64(1))
+    step = 2.0 * half_length / segments
+    sx = ex + 0.5 * step * abs(n[0]) + pad
+    sy = ey + 0.5 * step * abs(n[1]) + pad
+    sz = ez + 0.5 * step * abs(n[2]) + pad
+    for s in range(segments):
+        t = -half_length + (s + 0.5) * step
+        cx = p[0] + t * n[0]
+        cy = p[1] + t * n[1]
+        cz = p[2] + t * n[2]
+        kz0 = max(_cell_index(cz - sz, origin[2], cell_size, dims[2]), 0)
+        kz1 = min(_cell_index(cz + sz, origin[2], cell_size, dims[2]), dims[2] - 1)
+        if kz0 > kz1:
+            continue
+        kx0 = max(_cell_index(cx - sx, origin[0], cell_size, dims[0]), ix0)
+        kx1 = min(_cell_index(cx + sx, origin[0], cell_size, dims[0]), ix1)
+        ky0 = max(_cell_index(cy - sy, origin[1], cell_size, dims[1]), iy0)
+        ky1 = min(_cell_index(cy + sy, origin[1], cell_size, dims[1]), iy1)
+        for ix in range(kx0, kx1 + 1):
+            for iy in range(ky0, ky1 + 1):
+                c = (ix - ix0) * ny + iy - iy0
+                z_low[c] = min(z_low[c], kz0)
+                z_high[c] = max(z_high[c], kz1)
+    return ix0, iy0, ny, count
+
+
+@jit
+def column_runs(keys, starts, columns, dims, block, z_low, z_high, runs):
+    """Point runs of the columns of ``block`` (from :func:`prism_columns`) between their
+    heights ``z_low``/``z_high``; returns their count."""
+    ix0, iy0, ny, count = block
+    found = 0
+    for c in range(count):
+        if z_low[c] <= z_high[c]:
+            first, end = _column_run(
+                keys, starts, columns, dims, ix0 + c // ny, iy0 + c % ny, z_low[c], z_high[c]
+            )
+            if end > first:
+                runs[found, 0] = first
+                runs[found, 1] = end
+                found += 1
+    return found
+
+
+def run_blocks(kernel, count: int, arguments: tuple, progress: Progress | None) -> None:
+    """Call ``kernel(*arguments, first, end)`` over ``count`` queries in blocks.
+
+    The kernel call holds :data:`KERNEL_LOCK`; ``progress.step`` runs between blocks, so a
+    cancellation is seen within one block (well under a second).
+    """
+    for first in range(0, count, BLOCK_SIZE):
+        end = min(first + BLOCK_SIZE, count)
+        with KERNEL_LOCK:
+            kernel(*arguments, first, end)
+        if progress is not None:
+            progress.step(end / count)

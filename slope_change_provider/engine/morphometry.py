@@ -1,0 +1,252 @@
+"""Point cloud analysis (thesis 4.1.2.1): local plane of the neighbourhood cube.
+
+For every point the neighbours in the axis-aligned cube of half-side ``cube_half_side``
+(the thesis' "search neighbourhood cube", Figure 15a) are fitted with a least-squares plane
+through their centroid (SVD, eqs 7–12), which gives the local normal, the azimuth (dip
+direction) and slope of the plane (eqs 13–15), the roughness and the point density.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import prange
+
+from .grid import (
+    CHUNK_SIZE,
+    CUBE_CELL_FRACTION,
+    box_runs,
+    box_scratch_rows,
+    build_grid,
+    run_blocks,
+)
+from .jit import jit, parallel_jit
+from .progress import Progress
+
+#: Planes steeper than 90° minus this angle (degrees) count as vertical faces: their azimuth
+#: is the facing direction of the oriented normal, not the (unstable) upward dip direction.
+VERTICAL_TOLERANCE_DEG = 1.0
+
+
+@jit
+def smallest_eigenvector(c):
+    """Smallest eigenvalue, middle eigenvalue and unit eigenvector of the smallest eigenvalue
+    of the symmetric 3×3 matrix ``c``.
+
+    Cyclic Jacobi rotations, accurate to rounding for eigenvectors of separated eigenvalues.
+    """
+    a = c.copy()
+    v = np.eye(3)
+    for _sweep in range(50):
+        off = a[0, 1] ** 2 + a[0, 2] ** 2 + a[1, 2] ** 2
+        diag = a[0, 0] ** 2 + a[1, 1] ** 2 + a[2, 2] ** 2
+        if off <= 1e-36 * diag or off == 0.0:
+            break
+        for p, q in ((0, 1), (0, 2), (1, 2)):
+            if a[p, q] == 0.0:
+                continue
+            theta = (a[q, q] - a[p, p]) / (2.0 * a[p, q])
+            t = np.sign(theta) / (abs(theta) + np.sqrt(theta * theta + 1.0))
+            if theta == 0.0:
+                t = 1.0
+            cs = 1.0 / np.sqrt(t * t + 1.0)
+            sn = t * cs
+            for k in range(3):
+                akp = a[k, p]
+                akq = a[k, q]
+                a[k, p] = cs * akp - sn * akq
+                a[k, q] = sn * akp + cs * akq
+            for k in range(3):
+                apk = a[p, k]
+                aqk = a[q, k]
+                a[p, k] = cs * apk - sn * aqk
+                a[q, k] = sn * apk + cs * aqk
+            for k in range(3):
+                vkp = v[k, p]
+                vkq = v[k, q]
+                v[k, p] = cs * vkp - sn * vkq
+                v[k, q] = sn * vkp + cs * vkq
+    j = 0
+    if a[1, 1] < a[j, j]:
+        j = 1
+    if a[2, 2] < a[j, j]:
+        j = 2
+    middle = min(a[(j + 1) % 3, (j + 1) % 3], a[(j + 2) % 3, (j + 2) % 3])
+    return a[j, j], middle, v[:, j].copy()
+
+
+@parallel_jit
+def _plane_fit_kernel(
+    gxyz,
+    keys,
+    starts,
+    columns,
+    origin,
+    dims,
+    cell_size,
+    half_side,
+    min_points,
+    rows,
+    normal,
+    rough,
+    counts,
+    first,
+    end,
+):
+    pad = 1e-6 * cell_size
+    items = (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
+    for item in prange(items):
+        runs = np.empty((rows, 2), dtype=np.int64)
+        low = np.empty(3)
+        high = np.empty(3)
+        scatter = np.empty((3, 3))
+        for i in range(first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)):
+            px = gxyz[i, 0]
+            py = gxyz[i, 1]
+            pz = gxyz[i, 2]
+            for k in range(3):
+                low[k] = gxyz[i, k] - half_side - pad
+                high[k] = gxyz[i, k] + half_side + pad
+            nruns = box_runs(keys, starts, columns, origin, dims, cell_size, low, high, runs)
+            m = 0
+            sx = sy = sz = 0.0
+            sxx = sxy = sxz = syy = syz = szz = 0.0
+            for r in range(nruns):
+                for j in range(runs[r, 0], runs[r, 1]):
+                    dx = gxyz[j, 0] - px
+                    dy = gxyz[j, 1] - py
+                    dz = gxyz[j, 2] - pz
+                    if abs(dx) <= half_side and abs(dy) <= half_side and abs(dz) <= half_side:
+                        m += 1
+                        sx += dx
+                        sy += dy
+                        sz += dz
+                        sxx += dx * dx
+                        sxy += dx * dy
+                        sxz += dx * dz
+                        syy += dy * dy
+                        syz += dy * dz
+                        szz += dz * dz
+            counts[i] = m
+            if m < min_points:
+                for k in range(3):
+                    normal[i, k] = np.nan
+                rough[i] = np.nan
+                continue
+            scatter[0, 0] = sxx - sx * sx / m
+            scatter[0, 1] = scatter[1, 0] = sxy - sx * sy / m
+            scatter[0, 2] = scatter[2, 0] = sxz - sx * sz / m
+            scatter[1, 1] = syy - sy * sy / m
+            scatter[1, 2] = scatter[2, 1] = syz - sy * sz / m
+            scatter[2, 2] = szz - sz * sz / m
+            smallest, middle, vec = smallest_eigenvector(scatter)
+            if not middle > 1e-12 * (scatter[0, 0] + scatter[1, 1] + scatter[2, 2]):
+                # Neighbours in one spot or on one line: no plane.
+                for k in range(3):
+                    normal[i, k] = np.nan
+                rough[i] = np.nan
+                continue
+            for k in range(3):
+                normal[i, k] = vec[k]
+            # λ_min is the residual sum of squares of the plane (distances have mean 0).
+            rough[i] = np.sqrt(max(smallest, 0.0) / (m - 1))
+
+
+def orient_normals(normals, xyz, orientation="up", sensor_position=None) -> np.ndarray:
+    """Flip unit normals (n, 3) into the chosen half-space (thesis 4.1.2.2, sign convention).
+
+    ``"up"``: n_z ≥ 0. ``"sensor"``: n · (sensor_position − p) ≥ 0, i.e. towards the
+    scanner at ``sensor_position`` (x, y, z in cloud units). NaN normals stay NaN.
+    """
+    normals = np.array(normals, dtype=np.float64, copy=True)
+    if orientation == "up":
+        flip = normals[:, 2] < 0
+    elif orientation == "sensor":
+        if sensor_position is None:
+            raise ValueError("Orientation towards the sensor needs the sensor position.")
+        towards = np.asarray(sensor_position, dtype=np.float64).reshape(1, 3) - xyz
+        flip = np.einsum("ij,ij->i", normals, towards) < 0
+    else:
+        raise ValueError(f"Unknown normal orientation {orientation!r}: use 'up' or 'sensor'.")
+    normals[flip] *= -1.0
+    return normals
+
+
+def azimuth_slope(normals) -> tuple[np.ndarray, np.ndarray]:
+    """Azimuth (dip direction) and slope in degrees of planes of unit normals (n, 3).
+
+    Geological convention, a well-defined form of thesis eqs 14–15: with the normal turned
+    upward (n_z ≥ 0), azimuth = atan2(n_x, n_y), clockwise from grid north (+y), in
+    [0, 360), i.e. the direction the plane dips towards; slope = acos(|n_z|) in [0, 90].
+    Faces within :data:`VERTICAL_TOLERANCE_DEG` of vertical keep the given (oriented)
+    normal's horizontal direction, the facing direction (a face looking west: 270). A
+    horizontal plane has slope 0 and azimuth 0. NaN normals give NaN.
+    """
+    normals = np.asarray(normals, dtype=np.float64)
+    nx, ny, nz = normals[:, 0], normals[:, 1], normals[:, 2]
+    vertical = np.abs(nz) < np.sin(np.radians(VERTICAL_TOLERANCE_DEG))
+    sign = np.where((nz < 0) & ~vertical, -1.0, 1.0)
+    ex, ey = sign * nx, sign * ny
+    azimuth = np.degrees(np.arctan2(ex, ey)) % 360.0
+    azimuth[(azimuth >= 360.0) | ((ex == 0) & (ey == 0))] = 0.0
+    slope = np.degrees(np.arccos(np.clip(np.abs(nz), 0.0, 1.0)))
+    return azimuth, slope
+
+
+def morphometry(
+    xyz,
+    cube_half_side,
+    min_points=10,
+    orientation="up",
+    sensor_position=None,
+    progress: Progress | None = None,
+) -> dict[str, np.ndarray]:
+    """Normals, azimuth, slope, roughness and density of a cloud (thesis 4.1.2.1).
+
+    ``xyz`` (n, 3) in metres; the neighbours of p are the points q (p included) with
+    |q − p| ≤ ``cube_half_side`` along each axis. Normal: eigenvector of the smallest
+    eigenvalue of the neighbours' scatter matrix about their centroid, the right singular
+    vector of the smallest singular value of the centred neighbours (eqs 7–12), oriented by
+    :func:`orient_normals`. ``azimuth``/``slope`` (degrees): :func:`azimuth_slope`
+    (eqs 14–15). ``roughness`` (m): standard deviation (ddof 1) of the neighbours' distances
+    to the plane, sqrt(λ_min / (n − 1)). ``density`` (points/m³): neighbours / (2R)³.
+    ``neighbours`` (int32) counts p itself. Fewer than ``min_points`` neighbours (at least 3
+    are always needed), or neighbours all on one line, give NaN in every float attribute.
+    """
+    xyz = np.ascontiguousarray(xyz, dtype=np.float64)
+    half_side = float(cube_half_side)
+    if not half_side > 0:
+        raise ValueError("The cube half-side must be positive.")
+    progress = progress or Progress()
+    count = xyz.shape[0]
+    grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side)
+    progress.step(0.05)
+    normal = np.empty((count, 3))
+    rough = np.empty(count)
+    counts = np.empty(count, dtype=np.int32)
+    rows = box_scratch_rows(half_side, grid.cell_size)
+    arguments = (*grid.arrays, half_side, max(int(min_points), 3), rows, normal, rough, counts)
+    run_blocks(_plane_fit_kernel, count, arguments, progress.sub(0.05, 0.95))
+    order = grid.order
+    del grid
+    normals = np.empty_like(normal)
+    normals[order] = normal
+    del normal
+    normals = orient_normals(normals, xyz, orientation, sensor_position)
+    azimuth, slope = azimuth_slope(normals)
+    neighbours = np.empty(count, dtype=np.int32)
+    neighbours[order] = counts
+    roughness = np.empty(count, dtype=np.float32)
+    roughness[order] = rough
+    density = (neighbours / (2.0 * half_side) ** 3).astype(np.float32)
+    density[np.isnan(roughness)] = np.nan
+    progress.step(1.0)
+    return {
+        "normal_x": normals[:, 0].astype(np.float32),
+        "normal_y": normals[:, 1].astype(np.float32),
+        "normal_z": normals[:, 2].astype(np.float32),
+        "azimuth": azimuth.astype(np.float32),
+        "slope": slope.astype(np.float32),
+        "roughness": roughness,
+        "density": density,
+        "neighbours": neighbours,
+    }

@@ -1,0 +1,294 @@
+"""Point cloud comparison along the local normal (thesis 4.1.2.2) and cube averaging.
+
+For every reference point p with normal n, the compared points inside a square prism
+(parallelepiped) of base half-side r and full length Za along n, centred on p, give the
+distance from p to their barycentre along n (Figure 16, eqs 16–17: the rotation into the
+local frame of the cluster). The same prism on the reference cloud gives the reference
+spread, and the level of detection follows Lague et al. (2013). Distances are then averaged
+in a cube of half-side Ra (thesis: "average cube half-side").
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import prange
+
+from .grid import (
+    CHUNK_SIZE,
+    CUBE_CELL_FRACTION,
+    bounds,
+    box_runs,
+    box_scratch_rows,
+    build_grid,
+    column_runs,
+    prism_columns,
+    prism_scratch_rows,
+    run_blocks,
+)
+from .jit import jit, parallel_jit
+from .progress import Progress
+
+#: Two-sided 95 % quantile of the normal distribution (Lague et al., 2013).
+Z95 = 1.96
+
+
+@jit
+def prism_axes(n, u, v):
+    """Fill the base axes ``u``, ``v`` (3,) of the prism of unit axis ``n`` (3,): u = n × z
+    normalised (the horizontal strike direction; +x when n is vertical), v = n × u."""
+    horizontal = np.hypot(n[0], n[1])
+    if horizontal > 1e-12:
+        u[0] = n[1] / horizontal
+        u[1] = -n[0] / horizontal
+    else:
+        u[0] = 1.0
+        u[1] = 0.0
+    u[2] = 0.0
+    v[0] = n[1] * u[2] - n[2] * u[1]
+    v[1] = n[2] * u[0] - n[0] * u[2]
+    v[2] = n[0] * u[1] - n[1] * u[0]
+
+
+@jit
+def _prism_stats(xyz, runs, count, p, n, u, v, half_base, half_length):
+    """Count, mean and standard deviation (ddof 1) along n of the prism points among the
+    ``count`` candidate runs of one cloud."""
+    inside = 0
+    s1 = 0.0
+    s2 = 0.0
+    for r in range(count):
+        for j in range(runs[r, 0], runs[r, 1]):
+            dx = xyz[j, 0] - p[0]
+            dy = xyz[j, 1] - p[1]
+            dz = xyz[j, 2] - p[2]
+            t = dx * n[0] + dy * n[1] + dz * n[2]
+            if abs(t) > half_length:
+                continue
+            if abs(dx * u[0] + dy * u[1] + dz * u[2]) > half_base:
+                continue
+            if abs(dx * v[0] + dy * v[1] + dz * v[2]) > half_base:
+                continue
+            inside += 1
+            s1 += t
+            s2 += t * t
+    mean = np.nan
+    spread = np.nan
+    if inside > 0:
+        mean = s1 / inside
+    if inside > 1:
+        spread = np.sqrt(max(s2 - s1 * mean, 0.0) / (inside - 1))
+    return inside, mean, spread
+
+
+@parallel_jit
+def _prism_kernel(
+    origin, dims, cell_size, rxyz, rkeys, rstarts, rcolumns, cxyz, ckeys, cstarts, ccolumns,
+    normals, half_base, half_length, rows, distance, n_compared, n_reference, spread_compared,
+    spread_reference, first, end,
+):  # fmt: skip
+    items = (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
+    for item in prange(items):
+        runs = np.empty((rows, 2), dtype=np.int64)
+        zl = np.empty(rows, dtype=np.int64)
+        zh = np.empty(rows, dtype=np.int64)
+        n = np.empty(3)
+        u = np.empty(3)
+        v = np.empty(3)
+        for i in range(first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)):
+            p = rxyz[i]
+            norm = np.sqrt(normals[i, 0] ** 2 + normals[i, 1] ** 2 + normals[i, 2] ** 2)
+            if not norm > 0.0:  # NaN normal (too few neighbours) or zero
+                distance[i] = spread_compared[i] = spread_reference[i] = np.nan
+                n_compared[i] = n_reference[i] = 0
+                continue
+            for k in range(3):
+                n[k] = normals[i, k] / norm
+            prism_axes(n, u, v)
+            # Both clouds are on the same cells: the prism's columns serve both.
+            block = prism_columns(
+                origin, dims, cell_size, p, n, u, v, half_base, half_length, zl, zh
+            )
+            found = column_runs(ckeys, cstarts, ccolumns, dims, block, zl, zh, runs)
+            count, mean, spread = _prism_stats(
+                cxyz, runs, found, p, n, u, v, half_base, half_length
+            )
+            n_compared[i] = count
+            distance[i] = mean
+            spread_compared[i] = spread
+            found = column_runs(rkeys, rstarts, rcolumns, dims, block, zl, zh, runs)
+            count, mean, spread = _prism_stats(
+                rxyz, runs, found, p, n, u, v, half_base, half_length
+            )
+            n_reference[i] = count
+            spread_reference[i] = spread
+
+
+def level_of_detection(spread_reference, n_reference, spread_compared, n_compared, error=0.0):
+    """Level of detection at 95 % (m), Lague et al. (2013) eq. 1:
+    1.96 · (sqrt(σ₁²/n₁ + σ₂²/n₂) + registration error). NaN where a spread is NaN."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sigma = np.sqrt(
+            np.asarray(spread_reference, dtype=np.float64) ** 2 / n_reference
+            + np.asarray(spread_compared, dtype=np.float64) ** 2 / n_compared
+        )
+    return Z95 * (sigma + error)
+
+
+@parallel_jit
+def _cube_average_kernel(
+    gxyz, keys, starts, columns, origin, dims, cell_size, half_side, rows, values, mean, first, end
+):
+    pad = 1e-6 * cell_size
+    items = (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
+    for item in prange(items):
+        runs = np.empty((rows, 2), dtype=np.int64)
+        low = np.empty(3)
+        high = np.empty(3)
+        for i in range(first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)):
+            for k in range(3):
+                low[k] = gxyz[i, k] - half_side - pad
+                high[k] = gxyz[i, k] + half_side + pad
+            nruns = box_runs(keys, starts, columns, origin, dims, cell_size, low, high, runs)
+            px = gxyz[i, 0]
+            py = gxyz[i, 1]
+            pz = gxyz[i, 2]
+            total = 0.0
+            count = 0
+            for r in range(nruns):
+                for j in range(runs[r, 0], runs[r, 1]):
+                    if (
+                        abs(gxyz[j, 0] - px) <= half_side
+                        and abs(gxyz[j, 1] - py) <= half_side
+                        and abs(gxyz[j, 2] - pz) <= half_side
+                        and not np.isnan(values[j])
+                    ):
+                        total += values[j]
+                        count += 1
+            mean[i] = total / count if count > 0 else np.nan
+
+
+def cube_average(xyz, values, half_side, progress: Progress | None = None) -> np.ndarray:
+    """Mean (float64) of the non-NaN ``values`` of the points in the cube of ``half_side``
+    (m) around each point (thesis 4.1.2.2, "average cube half-side" Ra; the point itself
+    included); NaN where there is none. ``half_side`` 0 returns a copy of ``values``."""
+    values = np.asarray(values, dtype=np.float64)
+    if half_side <= 0:
+        return values.copy()
+    progress = progress or Progress()
+    half_side = float(half_side)
+    grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side)
+    progress.step(0.1)
+    sorted_mean = np.empty(values.shape[0])
+    rows = box_scratch_rows(half_side, grid.cell_size)
+    arguments = (*grid.arrays, half_side, rows, values[grid.order], sorted_mean)
+    run_blocks(_cube_average_kernel, values.shape[0], arguments, progress.sub(0.1, 1.0))
+    mean = np.empty_like(sorted_mean)
+    mean[grid.order] = sorted_mean
+    return mean
+
+
+def normal_distance(
+    reference_xyz,
+    compared_xyz,
+    normals,
+    base_half_side,
+    max_length,
+    average_half_side,
+    registration_error=0.0,
+    progress: Progress | None = None,
+) -> dict[str, np.ndarray]:
+    """Distances along the normals from the reference to the compared cloud (thesis 4.1.2.2).
+
+    For reference point p with unit normal n (``normals`` (n, 3), oriented), a point q is in
+    the prism when |(q−p)·u| ≤ r, |(q−p)·v| ≤ r and |(q−p)·n| ≤ Za/2, with r =
+    ``base_half_side`` (m), Za = ``max_length`` (m, full length centred on p) and u, v from
+    :func:`prism_axes` (the local frame of eqs 16–17). ``distance`` (m) = n · (barycentre of
+    the compared prism points − p), positive along n, NaN for an empty prism; unlike M3C2 it
+    starts at p, not at the reference barycentre. ``distance_x/y/z`` = distance · n.
+    ``compared_points``/``reference_points``: prism counts in each cloud;
+    ``spread_compared``/``spread_reference``: their standard deviation along n (ddof 1, NaN
+    below 2 points); ``lod95``: :func:`level_of_detection` with ``registration_error`` (m);
+    ``significant`` = |distance| > lod95; ``avg_distance``: :func:`cube_average` of the
+    distances with half-side ``average_half_side`` Ra (m). NaN normals give NaN and 0 counts.
+    """
+    reference_xyz = np.ascontiguousarray(reference_xyz, dtype=np.float64)
+    compared_xyz = np.ascontiguousarray(compared_xyz, dtype=np.float64)
+    normals = np.asarray(normals, dtype=np.float64)
+    half_base = float(base_half_side)
+    half_length = 0.5 * float(max_length)
+    if not (half_base > 0 and half_length > 0):
+        raise ValueError("The prism base half-side and length must be positive.")
+    if normals.shape != reference_xyz.shape:
+        raise ValueError("There must be one normal (x, y, z) per reference point.")
+    progress = progress or Progress()
+    count = reference_xyz.shape[0]
+    corners = bounds(reference_xyz, compared_xyz)
+    reference = build_grid(reference_xyz, half_base, corners)
+    progress.step(0.03)
+    compared = build_grid(compared_xyz, half_base, corners)
+    progress.step(0.06)
+    sorted_normals = np.ascontiguousarray(normals[reference.order])
+    distance = np.empty(count)
+    n_compared = np.empty(count, dtype=np.int32)
+    n_reference = np.empty(count, dtype=np.int32)
+    spread_compared = np.empty(count)
+    spread_reference = np.empty(count)
+    rows = prism_scratch_rows(half_base, half_length, half_base)
+    arguments = (
+        reference.origin,
+        reference.dims,
+        half_base,
+        *reference.arrays[:4],
+        *compared.arrays[:4],
+        sorted_normals,
+        half_base,
+        half_length,
+        rows,
+        distance,
+        n_compared,
+        n_reference,
+        spread_compared,
+        spread_reference,
+    )
+    run_blocks(_prism_kernel, count, arguments, progress.sub(0.06, 0.8))
+    del sorted_normals, compared
+    order = reference.order
+    del reference
+    result = {}
+    for name, values in (
+        ("distance", distance),
+        ("compared_points", n_compared),
+        ("reference_points", n_reference),
+        ("spread_compared", spread_compared),
+        ("spread_reference", spread_reference),
+    ):
+        result[name] = np.empty_like(values)
+        result[name][order] = values
+    del distance, n_compared, n_reference, spread_compared, spread_reference, order
+    distance = result["distance"]
+    lod95 = level_of_detection(
+        result["spread_reference"],
+        result["reference_points"],
+        result["spread_compared"],
+        result["compared_points"],
+        float(registration_error),
+    )
+    with np.errstate(invalid="ignore"):
+        significant = (np.abs(distance) > lod95).astype(np.uint8)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        unit = normals / np.linalg.norm(normals, axis=1, keepdims=True)
+    average = cube_average(reference_xyz, distance, average_half_side, progress.sub(0.8, 1.0))
+    progress.step(1.0)
+    return {
+        "distance": distance.astype(np.float32),
+        "distance_x": (distance * unit[:, 0]).astype(np.float32),
+        "distance_y": (distance * unit[:, 1]).astype(np.float32),
+        "distance_z": (distance * unit[:, 2]).astype(np.float32),
+        "compared_points": result["compared_points"],
+        "reference_points": result["reference_points"],
+        "spread_reference": result["spread_reference"].astype(np.float32),
+        "spread_compared": result["spread_compared"].astype(np.float32),
+        "lod95": lod95.astype(np.float32),
+        "significant": significant,
+        "avg_distance": average.astype(np.float32),
+    }
