@@ -21,6 +21,11 @@ SAMPLE = os.path.join(REPO, "resources", "sample")
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
+#: for tests on the real clouds of ../shared/data (beside the repository in CI)
+needs_shared_data = pytest.mark.skipif(
+    not os.path.isdir(SHARED_DATA), reason="the shared data folder is not beside the repository"
+)
+
 
 def _link_plugin():
     os.makedirs(BUILD, exist_ok=True)

@@ -6,10 +6,11 @@ import os
 
 import numpy as np
 import pytest
+from conftest import SHARED_DATA, needs_shared_data
 
 from slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
 
-DATA = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(__file__))), "shared", "data")
+DATA = SHARED_DATA
 HEXBIN = os.path.join(DATA, "pdal_hexbin_crop_mountain_als", "hexbin-crop.las")
 AUTZEN = os.path.join(DATA, "pdal_autzen_bmx_2010_2023", "autzen-bmx-2010.las")
 
@@ -32,6 +33,7 @@ def many_points(n):
     return cloud
 
 
+@needs_shared_data
 @pytest.mark.parametrize("source", ["hexbin", "autzen", "octree"])
 def test_copc_loads_in_qgis(qgis, tmp_path, source):
     from qgis.core import QgsCoordinateReferenceSystem, QgsPointCloudLayer

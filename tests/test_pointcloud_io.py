@@ -10,6 +10,7 @@ import struct
 import laspy
 import numpy as np
 import pytest
+from conftest import SHARED_DATA, needs_shared_data
 
 from slope_change_provider import copc
 from slope_change_provider.engine.progress import Canceled, Progress
@@ -24,7 +25,7 @@ from slope_change_provider.pointcloud_io import (
     write_point_cloud,
 )
 
-DATA = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(__file__))), "shared", "data")
+DATA = SHARED_DATA
 HEXBIN = os.path.join(DATA, "pdal_hexbin_crop_mountain_als", "hexbin-crop.las")
 AUTZEN = os.path.join(DATA, "pdal_autzen_bmx_2010_2023", "autzen-bmx-2010.las")
 OUTCROP = os.path.join(DATA, "cloudcompare_qcompass_rock_outcrop", "example_data.laz")
@@ -175,6 +176,7 @@ def test_metadata_and_crs_default_to_the_input(tmp_path):
     assert written.crs_wkt == UTM42
 
 
+@needs_shared_data
 @pytest.mark.parametrize("path", [HEXBIN, AUTZEN, OUTCROP])
 def test_real_files_round_trip_through_copc(tmp_path, path):
     source = read_point_cloud(path)
@@ -188,6 +190,7 @@ def test_real_files_round_trip_through_copc(tmp_path, path):
     np.testing.assert_array_equal(np.sort(points.X), np.sort(laspy.read(path).X))
 
 
+@needs_shared_data
 def test_real_file_crs_units_and_dates():
     hexbin, autzen = read_point_cloud(HEXBIN), read_point_cloud(AUTZEN)
     assert 'AUTHORITY["EPSG","32642"]' in hexbin.crs_wkt
@@ -197,6 +200,7 @@ def test_real_file_crs_units_and_dates():
     assert hexbin.attributes["classification"].shape == (hexbin.n,)
 
 
+@needs_shared_data
 def test_crs_from_geotiff_keys_only(tmp_path):
     pytest.importorskip("pyproj")
     data = laspy.read(HEXBIN)
