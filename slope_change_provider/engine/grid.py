@@ -132,11 +132,15 @@ def bounds(*clouds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     )
 
 
-def build_grid(xyz: np.ndarray, cell_size: float, corners=None) -> Grid:
+def build_grid(
+    xyz: np.ndarray, cell_size: float, corners=None, progress: Progress | None = None
+) -> Grid:
     """Sort the points ``xyz`` (n, 3) by cells of side ``cell_size`` (m).
 
     ``corners`` (lower, upper), covering ``xyz``, puts several clouds on the same cells.
+    ``progress`` is stepped between the phases (about 0.5 s apart at 10 M points).
     """
+    progress = progress or Progress()
     if not cell_size > 0:
         raise ValueError("The cell size must be positive.")
     xyz = np.ascontiguousarray(xyz, dtype=np.float64)
@@ -146,7 +150,9 @@ def build_grid(xyz: np.ndarray, cell_size: float, corners=None) -> Grid:
     if float(np.prod(dims.astype(np.float64))) >= _MAX_CELLS:
         raise ValueError("The cloud is too large for this cell size.")
     keys = _cell_numbers(xyz, origin, float(cell_size), dims)
+    progress.step(0.2)
     order = np.argsort(keys, kind="stable")
+    progress.step(0.6)
     keys = keys[order]
     cell_keys, starts = _cell_runs(keys)
     del keys
@@ -155,8 +161,10 @@ def build_grid(xyz: np.ndarray, cell_size: float, corners=None) -> Grid:
         columns = np.searchsorted(cell_keys, np.arange(column_count + 1) * dims[2])
     else:  # sparse cloud over a huge extent: columns are found by binary search
         columns = np.empty(0, dtype=np.int64)
+    progress.step(0.8)
     with KERNEL_LOCK:
         sorted_xyz = _gather_rows(xyz, order)
+    progress.step(1.0)
     return Grid(sorted_xyz, order, cell_keys, starts, columns, origin, dims, float(cell_size))
 
 

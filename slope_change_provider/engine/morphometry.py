@@ -218,8 +218,7 @@ def morphometry(
         raise ValueError("The cube half-side must be positive.")
     progress = progress or Progress()
     count = xyz.shape[0]
-    grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side)
-    progress.step(0.05)
+    grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side, progress=progress.sub(0.0, 0.05))
     normal = np.empty((count, 3))
     rough = np.empty(count)
     counts = np.empty(count, dtype=np.int32)
