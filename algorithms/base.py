@@ -27,6 +27,7 @@ from qgis.PyQt.QtGui import QIcon
 
 from ..slope_change_provider.dependencies import install_hint, missing_packages
 from ..slope_change_provider.provider import ICON_PATH, PLUGIN_DIR
+from .compat import DOUBLE, INTEGER, WKT_PREFERRED
 
 HELP_DIR = os.path.join(PLUGIN_DIR, "resources", "help")
 
@@ -66,7 +67,7 @@ class CloudUnits:
         """The CRS as WKT for the output file, None when unknown."""
         if not self.crs.isValid():
             return None
-        return self.crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED)
+        return self.crs.toWkt(WKT_PREFERRED)
 
     @property
     def is_metric(self):
@@ -180,7 +181,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         parameter = QgsProcessingParameterNumber(
             name,
             description,
-            QgsProcessingParameterNumber.Double,
+            DOUBLE,
             defaultValue=default,
             optional=optional,
             minValue=minimum,
@@ -194,7 +195,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             QgsProcessingParameterNumber(
                 name,
                 description,
-                QgsProcessingParameterNumber.Integer,
+                INTEGER,
                 defaultValue=default,
                 minValue=minimum,
             )
@@ -285,7 +286,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
         crs = self.parameterAsCrs(parameters, "CRS", context)
         if crs.isValid():
-            wkt = crs.toWkt(QgsCoordinateReferenceSystem.WKT_PREFERRED)
+            wkt = crs.toWkt(WKT_PREFERRED)
         else:
             wkt = cloud.crs_wkt
             crs = QgsCoordinateReferenceSystem.fromWkt(wkt) if wkt else crs

@@ -5,8 +5,6 @@ import os
 
 from qgis.core import (
     QgsFeature,
-    QgsFeatureSink,
-    QgsProcessing,
     QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterFeatureSink,
@@ -14,7 +12,6 @@ from qgis.core import (
     QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber,
     QgsProcessingParameterString,
-    QgsWkbTypes,
 )
 
 from .base import SlopeChangeAlgorithm, new_field
@@ -27,6 +24,7 @@ from .cluster_zones import (
     zone_feature,
     zone_fields,
 )
+from .compat import DOUBLE, FAST_INSERT, FILES, NO_GEOMETRY, POLYGON_LAYER, POLYGON_Z, TABLE
 from .level_of_detection import (
     LevelOfDetectionAlgorithm,
     add_lod_parameters,
@@ -93,7 +91,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         self.add_point_cloud_input(self.REFERENCE, self.tr("Reference cloud (first survey)"))
         self.addParameter(
             QgsProcessingParameterMultipleLayers(
-                self.EPOCHS, self.tr("Later surveys (point cloud files)"), QgsProcessing.TypeFile
+                self.EPOCHS, self.tr("Later surveys (point cloud files)"), FILES
             )
         )
         self.addParameter(
@@ -133,7 +131,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                 QgsProcessingParameterNumber(
                     name,
                     description,
-                    QgsProcessingParameterNumber.Double,
+                    DOUBLE,
                     optional=True,
                     minValue=0.0,
                 )
@@ -146,12 +144,12 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         )
         self.addParameter(
             QgsProcessingParameterFeatureSink(
-                self.ZONES, self.tr("Zones of every period"), QgsProcessing.TypeVectorPolygon
+                self.ZONES, self.tr("Zones of every period"), POLYGON_LAYER
             )
         )
         self.addParameter(
             QgsProcessingParameterFeatureSink(
-                self.EVOLUTION, self.tr("Zone evolution table"), QgsProcessing.TypeVector
+                self.EVOLUTION, self.tr("Zone evolution table"), TABLE
             )
         )
         self.add_report_output()
@@ -424,7 +422,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         """All periods' zones in one layer, with their period and track."""
         fields = zone_fields(PERIOD_FIELDS)
         sink, zones_id = self.parameterAsSink(
-            parameters, self.ZONES, context, fields, QgsWkbTypes.PolygonZ, units[0].crs
+            parameters, self.ZONES, context, fields, POLYGON_Z, units[0].crs
         )
         if sink is None:
             raise QgsProcessingException(self.invalidSinkError(parameters, self.ZONES))
@@ -440,7 +438,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                 feature = zone_feature(
                     fields, zone, period_units, lod, factor, {**extra, "track_id": track}
                 )
-                sink.addFeature(feature, QgsFeatureSink.FastInsert)
+                sink.addFeature(feature, FAST_INSERT)
         sink.flushBuffer()
         del sink
         style_zones(zones_id, context)
@@ -458,7 +456,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             self.EVOLUTION,
             context,
             fields,
-            QgsWkbTypes.NoGeometry,
+            NO_GEOMETRY,
             QgsCoordinateReferenceSystem(),
         )
         if sink is None:
@@ -466,7 +464,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         for row in rows:
             feature = QgsFeature(fields)
             feature.setAttributes([_value(row[name]) for name in EVOLUTION_FIELDS])
-            sink.addFeature(feature, QgsFeatureSink.FastInsert)
+            sink.addFeature(feature, FAST_INSERT)
         return table_id
 
     def series_report(self, path, paths, dates, periods, lods, rows, settings):

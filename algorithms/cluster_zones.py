@@ -4,12 +4,10 @@ import os
 
 from qgis.core import (
     QgsFeature,
-    QgsFeatureSink,
     QgsFields,
     QgsGeometry,
     QgsLineString,
     QgsPolygon,
-    QgsProcessing,
     QgsProcessingException,
     QgsProcessingLayerPostProcessorInterface,
     QgsProcessingOutputNumber,
@@ -18,11 +16,11 @@ from qgis.core import (
     QgsProcessingParameterPointCloudDestination,
     QgsProcessingParameterString,
     QgsProcessingUtils,
-    QgsWkbTypes,
 )
 
 from ..slope_change_provider.provider import PLUGIN_DIR
 from .base import SlopeChangeAlgorithm, new_field
+from .compat import DOUBLE, FAST_INSERT, POLYGON_LAYER, POLYGON_Z
 from .level_of_detection import distance_field
 
 METHODS = ["linkage", "dbscan"]
@@ -95,9 +93,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         add_clustering_parameters(self)
         self.add_crs_override()
         self.addParameter(
-            QgsProcessingParameterFeatureSink(
-                self.ZONES, self.tr("Zones"), QgsProcessing.TypeVectorPolygon
-            )
+            QgsProcessingParameterFeatureSink(self.ZONES, self.tr("Zones"), POLYGON_LAYER)
         )
         self.addParameter(
             QgsProcessingParameterPointCloudDestination(
@@ -141,14 +137,14 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
 
         fields = zone_fields()
         sink, zones_id = self.parameterAsSink(
-            parameters, self.ZONES, context, fields, QgsWkbTypes.PolygonZ, units.crs
+            parameters, self.ZONES, context, fields, POLYGON_Z, units.crs
         )
         if sink is None:
             raise QgsProcessingException(self.invalidSinkError(parameters, self.ZONES))
         for zone in result.zones:
             sink.addFeature(
                 zone_feature(fields, zone, units, lod, settings["factor"]),
-                QgsFeatureSink.FastInsert,
+                FAST_INSERT,
             )
         sink.flushBuffer()
         del sink
@@ -310,7 +306,7 @@ def add_clustering_parameters(algorithm, method_name=ClusterZonesAlgorithm.METHO
     concave_ratio = QgsProcessingParameterNumber(
         ClusterZonesAlgorithm.CONCAVE_RATIO,
         tr("Concave hull ratio (0 = tightest, 1 = convex)"),
-        QgsProcessingParameterNumber.Double,
+        DOUBLE,
         defaultValue=0.3,
         minValue=0.0,
         maxValue=1.0,

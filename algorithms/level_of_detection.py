@@ -3,7 +3,6 @@
 from qgis.core import (
     QgsFeatureRequest,
     QgsGeometry,
-    QgsProcessing,
     QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterBoolean,
@@ -15,6 +14,7 @@ from qgis.core import (
 )
 
 from .base import SlopeChangeAlgorithm
+from .compat import DOUBLE, POLYGON_GEOMETRY, POLYGON_LAYER
 
 METHODS = ["std", "1.96std", "p95abs", "user"]
 
@@ -126,7 +126,7 @@ def add_lod_parameters(algorithm, method_name=LevelOfDetectionAlgorithm.METHOD):
         QgsProcessingParameterFeatureSource(
             LevelOfDetectionAlgorithm.STABLE_AREAS,
             tr("Stable areas (polygons)"),
-            [QgsProcessing.TypeVectorPolygon],
+            [POLYGON_LAYER],
             optional=True,
         )
     )
@@ -149,7 +149,7 @@ def add_lod_parameters(algorithm, method_name=LevelOfDetectionAlgorithm.METHOD):
         QgsProcessingParameterNumber(
             LevelOfDetectionAlgorithm.LOD_VALUE,
             tr("User level of detection (m)"),
-            QgsProcessingParameterNumber.Double,
+            DOUBLE,
             optional=True,
             minValue=0.0,
         )
@@ -293,7 +293,7 @@ def compute_lod(algorithm, values, polygon_index, names, lod_settings, feedback)
 def stable_polygons(algorithm, source, units, context, feedback):
     """The polygons' parts as engine rings in the cloud's CRS, the feature of each part,
     and the features' names."""
-    if QgsWkbTypes.geometryType(source.wkbType()) != QgsWkbTypes.PolygonGeometry:
+    if QgsWkbTypes.geometryType(source.wkbType()) != POLYGON_GEOMETRY:
         raise QgsProcessingException(
             algorithm.tr(
                 "The stable areas must be polygons, but the layer holds {}. Draw the stable "

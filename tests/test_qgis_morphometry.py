@@ -179,7 +179,7 @@ def test_runs_in_a_background_task_like_the_gui(qgis_app, north_east_plane, tmp_
 
     task.executed.connect(finished)
     QgsApplication.taskManager().addTask(task)
-    loop.exec_()
+    loop.exec()
     assert outcome["ok"]
     assert os.path.exists(output)
 
