@@ -32,7 +32,7 @@ from .compat import DOUBLE, INTEGER, WKT_PREFERRED
 HELP_DIR = os.path.join(PLUGIN_DIR, "resources", "help")
 
 #: file endings read as point clouds without any QGIS provider (see pointcloud_io)
-POINT_CLOUD_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts")
+POINT_CLOUD_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts", ".json", ".vpc")
 
 #: file dialog filter for point cloud inputs
 POINT_CLOUD_FILTER = "Point clouds (*.las *.laz *.copc.laz *.txt *.csv *.xyz *.asc)"

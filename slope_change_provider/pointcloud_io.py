@@ -76,10 +76,16 @@ def output_format(path: str) -> str:
 
 
 def read_point_cloud(path: str, progress: Progress | None = None) -> PointCloud:
-    """Read a LAS/LAZ/COPC or ASCII text point cloud completely into memory."""
+    """Read a LAS/LAZ/COPC or ASCII text point cloud completely into memory; also an
+    Entwine Point Tile (``ept.json``, LAZ data) or a virtual point cloud (``.vpc``): the
+    point cloud layers that QGIS opens without PDAL."""
     if not os.path.isfile(path):
         raise PointCloudError(f"The point cloud file '{path}' does not exist. Check the path.")
-    cloud = (_read_text if output_format(path) == "text" else _read_las)(path, progress)
+    name = os.path.basename(path).lower()
+    if name.endswith(".json") or name.endswith(".vpc"):
+        cloud = _read_collection(path, progress)
+    else:
+        cloud = (_read_text if output_format(path) == "text" else _read_las)(path, progress)
     if cloud.n == 0:
         raise PointCloudError(f"The point cloud '{path}' contains no points.")
     return cloud
@@ -130,6 +136,58 @@ def _read_las(path: str, progress: Progress | None) -> PointCloud:
             "copy or export it again."
         )
     return PointCloud(xyz, attributes, _crs_wkt(header), _metadata(header), path, header)
+
+
+def _collection_files(path: str) -> tuple[list[str], str | None]:
+    """The LAS/LAZ/COPC files of an EPT (``ept.json``) or a VPC, and the CRS it declares."""
+    try:
+        with open(path, encoding="utf-8") as stream:
+            description = json.load(stream)
+    except (OSError, ValueError) as error:
+        raise PointCloudError(
+            f"'{path}' is not a readable EPT or VPC description ({error})."
+        ) from error
+    folder = os.path.dirname(os.path.abspath(path))
+    if "features" in description:  # virtual point cloud: a STAC item collection
+        files, wkt = [], None
+        for feature in description["features"]:
+            for asset in feature.get("assets", {}).values():
+                files.append(os.path.join(folder, asset["href"]))
+            wkt = wkt or feature.get("properties", {}).get("proj:wkt2")
+        return files, wkt
+    if description.get("dataType") != "laszip":
+        raise PointCloudError(
+            f"'{path}' is an EPT with '{description.get('dataType')}' data; only LAZ data "
+            "(dataType laszip) can be read. Convert it to COPC (e.g. with untwine or PDAL)."
+        )
+    data = os.path.join(folder, "ept-data")
+    files = (
+        sorted(os.path.join(data, name) for name in os.listdir(data) if name.endswith(".laz"))
+        if os.path.isdir(data)
+        else []
+    )
+    return files, description.get("srs", {}).get("wkt")
+
+
+def _read_collection(path: str, progress: Progress | None) -> PointCloud:
+    """All the points of an EPT or a VPC, as one cloud (dimensions common to all files)."""
+    files, wkt = _collection_files(path)
+    if not files:
+        raise PointCloudError(f"'{path}' lists no point data file.")
+    parts = []
+    for number, name in enumerate(files):
+        part_progress = None
+        if progress is not None:
+            part_progress = progress.sub(number / len(files), (number + 1) / len(files))
+        parts.append(_read_las(name, part_progress))
+    names = [name for name in parts[0].attributes if all(name in p.attributes for p in parts)]
+    return PointCloud(
+        np.concatenate([part.xyz for part in parts]),
+        {name: np.concatenate([part.attributes[name] for part in parts]) for name in names},
+        wkt or parts[0].crs_wkt,
+        parts[0].metadata,
+        path,
+    )
 
 
 def _all_vlrs(header: laspy.LasHeader) -> list:

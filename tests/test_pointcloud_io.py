@@ -450,3 +450,45 @@ def test_metadata_vlr_is_plain_json(tmp_path):
     vlrs = [v for v in laspy.open(out).header.vlrs if v.user_id == "SlopeChange"]
     assert len(vlrs) == 1 and vlrs[0].record_id == 1
     assert json.loads(vlrs[0].record_data) == {"cube_size_m": 2.0}
+
+
+def _write_tiles(folder, cloud, count):
+    """``cloud`` split into ``count`` LAZ files in ``folder``; returns their names."""
+    os.makedirs(folder, exist_ok=True)
+    names = []
+    for number, part in enumerate(np.array_split(np.arange(cloud.n), count)):
+        tile = PointCloud(
+            cloud.xyz[part], {k: v[part] for k, v in cloud.attributes.items()}, None, {}, ""
+        )
+        names.append(f"{number}-0-0-0.laz")
+        write_point_cloud(os.path.join(folder, names[-1]), tile, {}, crs_wkt=None)
+    return names
+
+
+def test_entwine_point_tiles_and_virtual_point_clouds_are_read_whole(tmp_path):
+    import json
+
+    source = read_point_cloud(synthetic_las(str(tmp_path / "in.las"), 5000))
+    wkt = 'PROJCS["WGS 84 / UTM zone 33N"]'
+    _write_tiles(tmp_path / "ept" / "ept-data", source, 3)
+    (tmp_path / "ept" / "ept.json").write_text(
+        json.dumps({"dataType": "laszip", "srs": {"wkt": wkt}}), encoding="utf-8"
+    )
+    names = _write_tiles(tmp_path / "vpc", source, 2)
+    features = [
+        {"assets": {"data": {"href": name}}, "properties": {"proj:wkt2": wkt}} for name in names
+    ]
+    (tmp_path / "vpc" / "cloud.vpc").write_text(
+        json.dumps({"type": "FeatureCollection", "features": features}), encoding="utf-8"
+    )
+    for path in (tmp_path / "ept" / "ept.json", tmp_path / "vpc" / "cloud.vpc"):
+        cloud = read_point_cloud(str(path))
+        assert cloud.n == source.n and cloud.crs_wkt == wkt
+        assert np.allclose(np.sort(cloud.xyz[:, 0]), np.sort(source.xyz[:, 0]), atol=1e-3)
+        assert "intensity" in cloud.attributes
+        output = str(path) + ".copc.laz"
+        write_point_cloud(output, cloud, {"distance": np.zeros(cloud.n, np.float32)})
+        assert read_point_cloud(output).n == source.n
+    (tmp_path / "ept" / "ept.json").write_text('{"dataType": "binary"}', encoding="utf-8")
+    with pytest.raises(PointCloudError, match="only LAZ data"):
+        read_point_cloud(str(tmp_path / "ept" / "ept.json"))
