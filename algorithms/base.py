@@ -13,6 +13,7 @@ from qgis.core import (
     QgsField,
     QgsProcessingAlgorithm,
     QgsProcessingException,
+    QgsProcessingLayerPostProcessorInterface,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFileDestination,
@@ -30,6 +31,7 @@ from ..slope_change_provider.provider import ICON_PATH, PLUGIN_DIR
 from .compat import DOUBLE, INTEGER, WKT_PREFERRED
 
 HELP_DIR = os.path.join(PLUGIN_DIR, "resources", "help")
+STYLES_DIR = os.path.join(PLUGIN_DIR, "resources", "styles")
 
 #: file endings read as point clouds without any QGIS provider (see pointcloud_io)
 POINT_CLOUD_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts", ".json", ".vpc")
@@ -372,6 +374,32 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
                     "into tiles and run the tiles one by one."
                 )
             ) from None
+
+
+class LayerStyler(QgsProcessingLayerPostProcessorInterface):
+    """Applies a QML style of resources/styles to an output when QGIS loads it."""
+
+    def __init__(self, style_path):
+        super().__init__()
+        self.style_path = style_path
+
+    def postProcessLayer(self, layer, context, feedback):
+        if layer is not None and layer.isValid():
+            layer.loadNamedStyle(self.style_path)
+            layer.triggerRepaint()
+
+
+#: one styler per style, alive as long as the plugin (QGIS keeps only a pointer to it)
+_STYLERS = {}
+
+
+def style_on_load(context, output, style_name):
+    """Style ``output`` with resources/styles/``style_name`` when QGIS loads it on completion
+    (the toolbox does; ``qgis_process`` does not load outputs)."""
+    if output and context.willLoadLayerOnCompletion(output):
+        if style_name not in _STYLERS:
+            _STYLERS[style_name] = LayerStyler(os.path.join(STYLES_DIR, style_name))
+        context.layerToLoadOnCompletionDetails(output).setPostProcessor(_STYLERS[style_name])
 
 
 def _looks_like_path(value):

@@ -9,7 +9,6 @@ from qgis.core import (
     QgsLineString,
     QgsPolygon,
     QgsProcessingException,
-    QgsProcessingLayerPostProcessorInterface,
     QgsProcessingOutputNumber,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterNumber,
@@ -18,14 +17,13 @@ from qgis.core import (
     QgsProcessingUtils,
 )
 
-from ..slope_change_provider.provider import PLUGIN_DIR
-from .base import SlopeChangeAlgorithm, new_field
+from .base import STYLES_DIR, SlopeChangeAlgorithm, new_field, style_on_load
 from .compat import DOUBLE, FAST_INSERT, POLYGON_LAYER, POLYGON_Z
 from .level_of_detection import distance_field
 
 METHODS = ["linkage", "dbscan"]
 HULLS = ["convex", "concave"]
-ZONES_STYLE = os.path.join(PLUGIN_DIR, "resources", "styles", "zones.qml")
+ZONES_STYLE = os.path.join(STYLES_DIR, "zones.qml")
 
 KIND = {-1: "detachment / depletion", 1: "deformation / accumulation"}
 
@@ -423,18 +421,6 @@ def zone_totals(zones):
     return totals
 
 
-class ZonesStyler(QgsProcessingLayerPostProcessorInterface):
-    """Applies resources/styles/zones.qml to the zones layer when QGIS loads it."""
-
-    def postProcessLayer(self, layer, context, feedback):
-        if layer is not None and layer.isValid():
-            layer.loadNamedStyle(ZONES_STYLE)
-            layer.triggerRepaint()
-
-
-_STYLER = ZonesStyler()
-
-
 def style_zones(zones_id, context):
     """Style the zones: stored as the default style of a file output, and on loading."""
     layer = QgsProcessingUtils.mapLayerFromString(zones_id, context)
@@ -442,8 +428,7 @@ def style_zones(zones_id, context):
         layer.loadNamedStyle(ZONES_STYLE)
         if layer.dataProvider().name() == "ogr":
             layer.saveStyleToDatabase("zones", "Slope Change zones", True, "")
-    if context.willLoadLayerOnCompletion(zones_id):
-        context.layerToLoadOnCompletionDetails(zones_id).setPostProcessor(_STYLER)
+    style_on_load(context, zones_id, "zones.qml")
 
 
 def _optional(cloud, name):

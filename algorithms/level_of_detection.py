@@ -13,7 +13,7 @@ from qgis.core import (
     QgsWkbTypes,
 )
 
-from .base import SlopeChangeAlgorithm
+from .base import SlopeChangeAlgorithm, style_on_load
 from .compat import DOUBLE, POLYGON_GEOMETRY, POLYGON_LAYER
 
 METHODS = ["std", "1.96std", "p95abs", "user"]
@@ -95,6 +95,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
                 crs_wkt=units.wkt,
                 progress=progress.sub(0.6, 0.95),
             )
+        style_on_load(context, output_path, "distance.qml")
         if report_path:
             report = lod_report(
                 self,

@@ -6,7 +6,7 @@ from qgis.core import (
     QgsProcessingParameterString,
 )
 
-from .base import SlopeChangeAlgorithm
+from .base import SlopeChangeAlgorithm, style_on_load
 
 ORIENTATIONS = ["up", "sensor"]
 
@@ -93,6 +93,7 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
             crs_wkt=units.wkt,
             progress=progress.sub(0.85, 0.98),
         )
+        style_on_load(context, output_path, "slope.qml")
         if report_path:
             self.write_report(
                 report_path,

@@ -5,7 +5,7 @@ from qgis.core import (
     QgsProcessingOutputNumber,
 )
 
-from .base import SlopeChangeAlgorithm
+from .base import SlopeChangeAlgorithm, style_on_load
 from .morphometry import (
     MORPHOMETRY_UNITS,
     add_normal_parameters,
@@ -113,6 +113,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
             crs_wkt=units.wkt,
             progress=progress.sub(0.85, 0.98),
         )
+        style_on_load(context, output_path, "distance.qml")
         median = float(np.nanmedian(attributes["distance"]))
         significant = int(attributes["significant"].sum())
         feedback.pushInfo(

@@ -244,3 +244,20 @@ def test_bad_input_through_qgis_process_exits_1(qgis_process, bad_inputs, case, 
     assert words in stderr.lower()
     assert "Traceback" not in stderr
     assert os.listdir(tmp_path) == []
+
+
+def test_outputs_load_styled_when_the_toolbox_loads_them(qgis_app, north_east_plane, tmp_path):
+    import processing
+    from qgis.core import QgsProcessingOutputLayerDefinition, QgsProject
+
+    # as the dialog passes an output with "Open output file after running" ticked
+    output = QgsProcessingOutputLayerDefinition(
+        str(tmp_path / "styled.copc.laz"), QgsProject.instance()
+    )
+    result = processing.runAndLoadResults(ALGORITHM, {"INPUT": north_east_plane, "OUTPUT": output})
+    assert result["OUTPUT"].endswith("styled.copc.laz")
+    layer = QgsProject.instance().mapLayersByName("Morphometry")[0]
+    assert layer is not None and layer.isValid()
+    assert layer.renderer().type() == "ramp"
+    assert layer.renderer().attribute() == "slope"
+    QgsProject.instance().removeMapLayer(layer)
