@@ -51,7 +51,11 @@ def series_against_reference(qgis_process, tmp_path_factory):
     return folder, result, rows
 
 
-def test_periods_are_in_date_order_and_rates_are_distance_over_days(series_against_reference):
+def test_periods_are_in_date_order_and_rates_are_distance_over_days(
+    qgis_app, series_against_reference
+):
+    from qgis.core import QgsPointCloudLayer, QgsVectorLayer
+
     folder, result, rows = series_against_reference
     assert result["results"]["PERIODS"] == 2
     assert [row["end_date"] for row in rows] == sorted(row["end_date"] for row in rows)
@@ -65,6 +69,12 @@ def test_periods_are_in_date_order_and_rates_are_distance_over_days(series_again
         assert float(row["rate_mm_per_h"]) == pytest.approx(rate * 1000 / 24)
     for name in ("distances_A.copc.laz", "distances_B.copc.laz", "zones.gpkg", "series.html"):
         assert os.path.exists(os.path.join(folder, name))
+    cloud = QgsPointCloudLayer(os.path.join(folder, "distances_B.copc.laz"), "B", "copc")
+    assert cloud.isValid() and cloud.crs().authid() == "EPSG:32642"
+    zones = QgsVectorLayer(os.path.join(folder, "zones.gpkg"), "zones", "ogr")
+    assert zones.isValid() and zones.crs().authid() == "EPSG:32642"
+    assert {"period", "track_id", "area_m2"} <= set(zones.fields().names())
+    assert zones.featureCount() == len(rows)
     assert "<svg" in Path(folder, "series.html").read_text(encoding="utf-8")
 
 
