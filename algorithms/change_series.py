@@ -178,6 +178,13 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         )
         pre_alarm = self.optional_number(parameters, self.PRE_ALARM_RATE, context)
         alarm = self.optional_number(parameters, self.ALARM_RATE, context)
+        if pre_alarm is not None and alarm is not None and pre_alarm >= alarm:
+            raise QgsProcessingException(
+                self.tr(
+                    "The pre-alarm rate ({} mm/h) must be below the alarm rate ({} mm/h); "
+                    "Calatabiano used 0.5 and 1.0 mm/h."
+                ).format(pre_alarm, alarm)
+            )
         folder = self.parameterAsString(parameters, self.OUTPUT_FOLDER, context)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         paths = [self.point_cloud_path(parameters, self.REFERENCE, context)]

@@ -137,6 +137,13 @@ def test_an_epoch_that_does_not_overlap_is_named(qgis_process, tmp_path):
     assert "far_away_2022.laz" in stderr and "do not overlap" in stderr
 
 
+def test_alarm_thresholds_must_be_in_order(qgis_process, tmp_path):
+    code, _, stderr = _series(
+        qgis_process, str(tmp_path), [EPOCH_2022], PRE_ALARM_RATE=2, ALARM_RATE=1
+    )
+    assert code == 1 and "must be below the alarm rate" in stderr
+
+
 def test_dates_must_match_the_surveys(qgis_process, tmp_path):
     code, _, stderr = _series(qgis_process, str(tmp_path), [EPOCH_2022], DATES="2021-06-01")
     assert code == 1 and "one date" in stderr

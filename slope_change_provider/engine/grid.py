@@ -132,6 +132,35 @@ def bounds(*clouds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     )
 
 
+#: Point pairs a cube search may visit before it is refused as a mistaken size (at a few
+#: hundred million pairs per second here, about 5–10 minutes).
+MAX_CUBE_PAIRS = 1e11
+
+
+def check_cube_size(xyz, half_side, what, samples=64, subset=200_000):
+    """Refuse (ValueError) a cube of ``half_side`` (m) holding so many points that the search
+    would run for a very long time, e.g. R typed in centimetres. The mean count in the cube
+    around ``samples`` random points, counted on a random ``subset`` of the cloud and scaled
+    up, times the number of points must stay below MAX_CUBE_PAIRS."""
+    count = xyz.shape[0]
+    if float(count) * count <= MAX_CUBE_PAIRS:
+        return
+    rng = np.random.default_rng(0)
+    candidates = xyz[rng.choice(count, min(subset, count), replace=False)]
+    inside = [
+        np.count_nonzero(np.all(np.abs(candidates - point) <= half_side, axis=1))
+        for point in xyz[rng.choice(count, samples, replace=False)]
+    ]
+    neighbours = float(np.mean(inside)) * count / candidates.shape[0]
+    if neighbours * count > MAX_CUBE_PAIRS:
+        raise ValueError(
+            f"With a {what} of {half_side:g} m each point has about {neighbours:,.0f} neighbours: "
+            f"the search would visit about {neighbours * count:.1e} pairs of points and run for a "
+            f"very long time. Choose a smaller {what} (10 to a few hundred neighbours is usual; "
+            "the thesis used 0.5–1 m on TLS and UAV clouds)."
+        )
+
+
 def build_grid(
     xyz: np.ndarray, cell_size: float, corners=None, progress: Progress | None = None
 ) -> Grid:

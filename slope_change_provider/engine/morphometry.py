@@ -17,6 +17,7 @@ from .grid import (
     box_runs,
     box_scratch_rows,
     build_grid,
+    check_cube_size,
     run_blocks,
 )
 from .jit import jit, parallel_jit
@@ -216,6 +217,7 @@ def morphometry(
     half_side = float(cube_half_side)
     if not half_side > 0:
         raise ValueError("The cube half-side must be positive.")
+    check_cube_size(xyz, half_side, "neighbourhood cube half-side R")
     progress = progress or Progress()
     count = xyz.shape[0]
     grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side, progress=progress.sub(0.0, 0.05))

@@ -20,6 +20,7 @@ from .grid import (
     box_runs,
     box_scratch_rows,
     build_grid,
+    check_cube_size,
     column_runs,
     prism_columns,
     prism_scratch_rows,
@@ -176,6 +177,7 @@ def cube_average(xyz, values, half_side, progress: Progress | None = None) -> np
         return values.copy()
     progress = progress or Progress()
     half_side = float(half_side)
+    check_cube_size(xyz, half_side, "averaging cube half-side Ra")
     grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side, progress=progress.sub(0.0, 0.1))
     sorted_mean = np.empty(values.shape[0])
     rows = box_scratch_rows(half_side, grid.cell_size)
