@@ -205,9 +205,9 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         progress = self.progress(feedback)
         source = self.parameterAsSource(parameters, LevelOfDetectionAlgorithm.STABLE_AREAS, context)
 
-        # read the headers' dates (and check every file) before the long work starts
+        # the dates come from DATES or the headers, before the long work starts
         clouds = {}
-        dates = self.survey_dates(parameters, context, paths, clouds, progress.sub(0.0, 0.05))
+        dates = self.survey_dates(parameters, context, paths)
         order = self.run_engine(epoch_order, dates)
         if order[0] != 0:
             raise QgsProcessingException(
@@ -285,8 +285,8 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                     ).format(field)
                 )
             stable_values.append((values, polygon_index, names))
-            if mode == "previous":
-                clouds.pop(paths[period.reference], None)
+            # keep in memory only the cloud the next period reads again
+            clouds.pop(paths[period.reference if mode == "previous" else period.compared], None)
 
         # the levels of detection
         if shared_lod:
@@ -387,9 +387,9 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             clouds[path] = self.run_engine(read_point_cloud, path, progress)
         return clouds[path]
 
-    def survey_dates(self, parameters, context, paths, clouds, progress):
+    def survey_dates(self, parameters, context, paths):
         """The survey date of each file: from DATES, else from the file's header."""
-        from ..slope_change_provider.pointcloud_io import survey_date
+        from ..slope_change_provider.pointcloud_io import file_survey_date
 
         text = self.parameterAsString(parameters, self.DATES, context).strip()
         if text:
@@ -408,11 +408,8 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                     self.tr("The dates must be written YYYY-MM-DD (got '{}').").format(text)
                 ) from None
         dates = []
-        for number, path in enumerate(paths):
-            cloud = self.cloud(
-                path, clouds, progress.sub(number / len(paths), (number + 1) / len(paths))
-            )
-            date = survey_date(cloud)
+        for path in paths:
+            date = self.run_engine(file_survey_date, path)
             if date is None:
                 raise QgsProcessingException(
                     self.tr(

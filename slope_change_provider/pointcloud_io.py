@@ -280,6 +280,18 @@ def survey_date(cloud: PointCloud) -> datetime.date | None:
     return cloud._header.creation_date if cloud._header is not None else None
 
 
+def file_survey_date(path: str) -> datetime.date | None:
+    """The survey date in the header of the LAS/LAZ/COPC file ``path``, read without its
+    points; None for other files or when the header has none."""
+    if not path.lower().endswith((".las", ".laz")):
+        return None
+    try:
+        with laspy.open(path) as reader:
+            return reader.header.creation_date
+    except (laspy.LaspyException, OSError, ValueError) as error:
+        raise PointCloudError(f"'{path}' is not a readable LAS/LAZ file ({error}).") from error
+
+
 def vertical_unit_factor(crs_wkt: str | None) -> tuple[float, float]:
     """Metres per coordinate unit of (x/y, z) for a WKT1/WKT2 CRS; (1.0, 1.0) if unknown.
 

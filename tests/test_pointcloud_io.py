@@ -17,6 +17,7 @@ from slope_change_provider.engine.progress import Canceled, Progress
 from slope_change_provider.pointcloud_io import (
     PointCloud,
     PointCloudError,
+    file_survey_date,
     is_geographic,
     output_format,
     read_point_cloud,
@@ -126,6 +127,7 @@ def test_las_round_trip_keeps_points_dims_and_adds_results(
     assert written.metadata == {"run": "test", "cube": 1.5}
     assert written.crs_wkt == UTM42
     assert survey_date(written) == datetime.date(2021, 6, 30)
+    assert file_survey_date(path) == datetime.date(2021, 6, 30)
     header = laspy.open(path).header
     expected_format = (
         point_format if extension != "copc.laz" else {1: 6, 3: 7}.get(point_format, point_format)
