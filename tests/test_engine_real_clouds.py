@@ -1,0 +1,45 @@
+"""Morphometry of real clouds against the independent PCA estimates in their READMEs.
+
+The READMEs of ../shared/data give slope statistics from PCA normals in a sphere (outcrop:
+r = 0.10 m; mountain ground: r = 3.9 m). A cube of the same half-side holds a little more
+(a cube is 1.9 times the sphere's volume), so the figures agree to a degree or two, and the
+roughness is slightly larger.
+"""
+
+import os
+
+import numpy as np
+import pytest
+from conftest import SHARED_DATA, needs_shared_data
+
+from slope_change_provider.engine.morphometry import morphometry
+from slope_change_provider.pointcloud_io import read_point_cloud
+
+CASES = {
+    # README figures: median slope, 90th percentile, share steeper than 30°, median roughness (m)
+    "outcrop": (
+        "cloudcompare_qcompass_rock_outcrop/example_data.laz",
+        0.10,
+        30.5,
+        53.7,
+        0.51,
+        0.005,
+    ),
+    "mountain": ("pdal_hexbin_crop_mountain_als/hexbin-crop.las", 3.9, 25.7, 34.7, 0.26, 0.09),
+}
+
+
+@needs_shared_data
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_slopes_agree_with_the_readme_estimates(case):
+    path, half_side, median, p90, steep, roughness = CASES[case]
+    cloud = read_point_cloud(os.path.join(SHARED_DATA, path))
+    xyz = cloud.xyz
+    if "classification" in cloud.attributes and case == "mountain":
+        xyz = xyz[cloud.attributes["classification"] == 2]  # ground, as the README
+    result = morphometry(xyz, half_side)
+    slope = result["slope"][np.isfinite(result["slope"])]
+    assert np.median(slope) == pytest.approx(median, abs=2.0)
+    assert np.percentile(slope, 90) == pytest.approx(p90, abs=3.0)
+    assert np.mean(slope > 30) == pytest.approx(steep, abs=0.05)
+    assert np.nanmedian(result["roughness"]) == pytest.approx(roughness, rel=0.35)
