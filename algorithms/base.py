@@ -267,10 +267,20 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def point_cloud_output(self, parameters, name, context, required=True):
         """Where to write the point cloud output ``name``; a temporary COPC file when a
-        required output was left empty (as a model does with outputs nobody asked for)."""
+        required output was left empty (as a model does with outputs nobody asked for).
+        A path with an unknown extension or in a missing folder is refused before any work."""
+        from ..slope_change_provider.pointcloud_io import output_format
+
         path = self.parameterAsOutputLayer(parameters, name, context)
         if not path and required:
             path = QgsProcessingUtils.generateTempFilename(f"{name}.copc.laz", context)
+        if path:
+            self.run_engine(output_format, path)  # an unknown extension stops before the work
+            folder = os.path.dirname(os.path.abspath(path))
+            if not os.path.isdir(folder):
+                raise QgsProcessingException(
+                    self.tr("The output folder {} does not exist. Create it first.").format(folder)
+                )
         return path
 
     def require_dependencies(self):

@@ -261,3 +261,16 @@ def test_outputs_load_styled_when_the_toolbox_loads_them(qgis_app, north_east_pl
     assert layer.renderer().type() == "ramp"
     assert layer.renderer().attribute() == "slope"
     QgsProject.instance().removeMapLayer(layer)
+
+
+@pytest.mark.parametrize(
+    "name, words", [("out.shp", "unknown point cloud extension"), ("no/out.las", "does not exist")]
+)
+def test_a_wrong_output_is_refused_before_the_work(
+    qgis_app, north_east_plane, tmp_path, name, words
+):
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException, match=words):
+        _run({"INPUT": north_east_plane, "OUTPUT": str(tmp_path / name)})
+    assert os.listdir(tmp_path) == []
