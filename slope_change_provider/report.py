@@ -28,8 +28,8 @@ body{font-family:Helvetica,Arial,sans-serif;margin:2em auto;max-width:60em;color
 line-height:1.4;padding:0 1em}
 h1{margin-bottom:0.1em}p.subtitle{color:#555;margin-top:0}
 h2{border-bottom:1px solid #ccc;padding-bottom:0.2em;margin-top:1.6em}
-table{border-collapse:collapse;margin:0.8em 0;font-size:0.9em}
-th,td{border:1px solid #ccc;padding:0.25em 0.6em;text-align:right}
+table{border-collapse:collapse;margin:0.8em 0;font-size:0.9em;display:block;overflow-x:auto}
+th,td{border:1px solid #ccc;padding:0.25em 0.6em;text-align:right;white-space:nowrap}
 th{background:#f0f0f0}td.text,th.text{text-align:left}
 figure{margin:1em 0}figcaption,caption{color:#555;font-size:0.9em;caption-side:bottom;
 text-align:left;padding-top:0.3em}
