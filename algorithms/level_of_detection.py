@@ -370,6 +370,13 @@ def lod_report(algorithm, source, lod_settings, result, statistics, names, stabl
     return report
 
 
+def _polygon_name(feature):
+    """The polygon's ``name`` attribute when the layer has one, else its feature id."""
+    if feature.fields().indexOf("name") >= 0 and feature["name"] not in (None, ""):
+        return f"{feature['name']} ({feature.id()})"
+    return str(feature.id())
+
+
 def _cell(value):
     return value if isinstance(value, (int, str)) else round(float(value), 4)
 

@@ -295,11 +295,15 @@ class Report:
             px = ax.x(value)
             colour = _MARKER_COLOURS[k % len(_MARKER_COLOURS)]
             ty = 12 + 14 * k
+            # labels of lines in the right half end at their line, so none leaves the chart
+            right = px > ax.x0 + 0.5 * (ax.x1 - ax.x0)
+            anchor, tx = ("end", px - 3) if right else ("start", px + 3)
             body.append(
                 f'<line class="marker" x1="{px:.2f}" y1="{ax.y0:.1f}" x2="{px:.2f}" '
                 f'y2="{ty + 3:.1f}" stroke="{colour}" stroke-width="1.5" '
-                f'stroke-dasharray="5,3"/><text x="{px + 3:.2f}" y="{ty:.1f}" fill="{colour}" '
-                f'style="fill:{colour}">{_esc(text)} = {_esc(format_number(value, unit))}</text>'
+                f'stroke-dasharray="5,3"/><text x="{tx:.2f}" y="{ty:.1f}" fill="{colour}" '
+                f'text-anchor="{anchor}" style="fill:{colour}">'
+                f"{_esc(text)} = {_esc(format_number(value, unit))}</text>"
             )
         caption = (
             f"Histogram of {label}: {format_number(int(finite.size))} values in {len(counts)} "
