@@ -45,6 +45,8 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
+        import numpy as np
+
         from ..slope_change_provider.engine.morphometry import morphometry
         from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
 
@@ -68,20 +70,36 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
             sensor_in_metres(settings, units),
             progress.sub(0.1, 0.85),
         )
-        no_data = int((attributes["neighbours"] < settings["min_points"]).sum())
-        if no_data == cloud.n:
+        sparse = int((attributes["neighbours"] < settings["min_points"]).sum())
+        no_data = int(np.isnan(attributes["normal_x"]).sum())
+        if sparse == cloud.n:
             raise QgsProcessingException(
                 self.tr(
                     "No point has {} neighbours within {} m: the cloud is too sparse for this "
                     "cube. Increase the cube half-side R or lower the minimum number of points."
                 ).format(settings["min_points"], settings["cube_half_side"])
             )
-        if no_data:
+        if no_data == cloud.n:
+            raise QgsProcessingException(
+                self.tr(
+                    "No plane could be fitted: around every point the neighbours lie on one "
+                    "line or at one spot (duplicated or gridded points?). Check the cloud, or "
+                    "increase the cube half-side R."
+                )
+            )
+        if sparse:
             feedback.pushWarning(
                 self.tr(
                     "{:,} of {:,} points have fewer than {} neighbours in the cube: their "
                     "attributes are no-data."
-                ).format(no_data, cloud.n, settings["min_points"])
+                ).format(sparse, cloud.n, settings["min_points"])
+            )
+        if no_data > sparse:
+            feedback.pushWarning(
+                self.tr(
+                    "{:,} points have neighbours on one line or at one spot only: their "
+                    "attributes are no-data."
+                ).format(no_data - sparse)
             )
         feedback.pushInfo(self.tr("Writing {}").format(output_path))
         self.run_engine(

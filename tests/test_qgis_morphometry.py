@@ -196,6 +196,7 @@ def _bad_inputs(folder):
         4326,
     )
     sparse = write_las(folder / "sparse.las", np.arange(300.0).reshape(100, 3) * 100.0)
+    one_spot = write_las(folder / "one_spot.las", np.tile(plane_points(0, 0, n=1), (50, 1)))
     plane = write_las(folder / "plane.las", plane_points(10, 0, n=500))
     return {
         "missing file": ({"INPUT": str(folder / "nowhere.las")}, "does not exist"),
@@ -204,6 +205,7 @@ def _bad_inputs(folder):
         "geographic CRS": ({"INPUT": geographic}, "geographic"),
         "R zero": ({"INPUT": plane, "CUBE_HALF_SIDE": 0}, "at least"),
         "isolated points": ({"INPUT": sparse}, "too sparse"),
+        "all points at one spot": ({"INPUT": one_spot}, "one spot"),
     }
 
 
@@ -221,6 +223,7 @@ def bad_inputs(tmp_path_factory):
         "geographic CRS",
         "R zero",
         "isolated points",
+        "all points at one spot",
     ],
 )
 def test_bad_input_gives_a_clear_message_and_no_output(qgis_app, bad_inputs, case, tmp_path):
