@@ -268,7 +268,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
     def point_cloud_output(self, parameters, name, context, required=True):
         """Where to write the point cloud output ``name``; a temporary COPC file when a
         required output was left empty (as a model does with outputs nobody asked for).
-        A path with an unknown extension or in a missing folder is refused before any work."""
+        A path with an unknown extension is refused before any work (see also
+        :meth:`check_outputs`)."""
         from ..slope_change_provider.pointcloud_io import output_format
 
         path = self.parameterAsOutputLayer(parameters, name, context)
@@ -276,11 +277,6 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             path = QgsProcessingUtils.generateTempFilename(f"{name}.copc.laz", context)
         if path:
             self.run_engine(output_format, path)  # an unknown extension stops before the work
-            folder = os.path.dirname(os.path.abspath(path))
-            if not os.path.isdir(folder):
-                raise QgsProcessingException(
-                    self.tr("The output folder {} does not exist. Create it first.").format(folder)
-                )
         return path
 
     def require_dependencies(self):
@@ -384,6 +380,57 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
                     "into tiles and run the tiles one by one."
                 )
             ) from None
+        except OSError as error:
+            raise QgsProcessingException(
+                self.tr(
+                    "{}: {}. Check that the file or folder exists and that you may write there."
+                ).format(error.strerror or error, error.filename or "")
+            ) from None
+
+    def layer_path(self, parameters, name, context):
+        """The file behind a vector layer input, '' when there is none."""
+        layer = self.parameterAsVectorLayer(parameters, name, context)
+        return layer.source().split("|")[0] if layer is not None else ""
+
+    def check_outputs(self, parameters, context, inputs, outputs=()):
+        """Refuse, before any work, an output that would write over an input, a report that
+        is not HTML, and an output folder that is missing or read-only. ``inputs`` are file
+        paths; ``outputs`` are parameter names of file outputs (REPORT is always checked)."""
+        written = {}
+        for name in (*outputs, "REPORT"):
+            if name not in parameters or not self.parameterDefinition(name):
+                continue
+            path = self.parameterAsOutputLayer(parameters, name, context) or ""
+            if name == "REPORT":
+                path = self.parameterAsFileOutput(parameters, name, context)
+                if path and not path.lower().endswith((".html", ".htm")):
+                    raise QgsProcessingException(
+                        self.tr("The report {} must be an .html file.").format(path)
+                    )
+            if path and not path.startswith(("memory:", "ogr:", "postgres:", "TEMPORARY")):
+                written[name] = os.path.realpath(path.split("|")[0])
+        sources = {os.path.realpath(path) for path in inputs if path}
+        for name, path in written.items():
+            if path in sources:
+                raise QgsProcessingException(
+                    self.tr(
+                        "The output {} would write over the input {}. Choose another file name "
+                        "for {}."
+                    ).format(name, path, self.parameterDefinition(name).description())
+                )
+            folder = os.path.dirname(path)
+            if not os.path.isdir(folder):
+                raise QgsProcessingException(
+                    self.tr("The output folder {} does not exist. Create it first.").format(folder)
+                )
+            if not os.access(folder, os.W_OK):
+                raise QgsProcessingException(
+                    self.tr("The output folder {} is read-only: choose another one.").format(folder)
+                )
+        if len(set(written.values())) < len(written):
+            raise QgsProcessingException(
+                self.tr("Two outputs have the same file name: give each output its own file.")
+            )
 
 
 class LayerStyler(QgsProcessingLayerPostProcessorInterface):

@@ -201,7 +201,12 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                 raise QgsProcessingException(
                     self.tr("The survey file {} does not exist. Check the path.").format(path)
                 )
-        os.makedirs(folder, exist_ok=True)
+        stable_path = self.layer_path(parameters, LevelOfDetectionAlgorithm.STABLE_AREAS, context)
+        self.check_outputs(parameters, context, [*paths, stable_path], [self.ZONES, self.EVOLUTION])
+        if os.path.exists(folder) and not os.path.isdir(folder):
+            raise QgsProcessingException(
+                self.tr("The output folder {} is a file: choose a folder.").format(folder)
+            )
         progress = self.progress(feedback)
         source = self.parameterAsSource(parameters, LevelOfDetectionAlgorithm.STABLE_AREAS, context)
 
@@ -230,139 +235,163 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             )
         )
 
-        # pass 1: the normal distances of every period, and their stable distances
-        field = lod_settings["field"]
-        period_files, stable_values = [], []
-        for number, period in enumerate(periods):
-            step = progress.sub(
-                0.05 + 0.6 * number / len(periods), 0.05 + 0.6 * (number + 1) / len(periods)
-            )
-            feedback.pushInfo(
-                self.tr("Period {}: {} → {}").format(
-                    period.label, paths[period.reference], paths[period.compared]
+        created_folder = not os.path.isdir(folder)
+        os.makedirs(folder, exist_ok=True)
+        period_files = []  # written by this run: removed again if it fails
+        try:
+            # pass 1: the normal distances of every period, and their stable distances
+            field = lod_settings["field"]
+            stable_values = []
+            for number, period in enumerate(periods):
+                step = progress.sub(
+                    0.05 + 0.6 * number / len(periods), 0.05 + 0.6 * (number + 1) / len(periods)
                 )
-            )
-            reference = self.cloud(paths[period.reference], clouds, step.sub(0.0, 0.1))
-            compared = self.cloud(paths[period.compared], clouds, step.sub(0.1, 0.2))
-            units = self.cloud_units(reference, parameters, context, feedback, self.tr("reference"))
-            compared_units = self.cloud_units(
-                compared, parameters, context, feedback, self.tr("compared")
-            )
-            attributes = measure_change(
-                self,
-                reference,
-                compared,
-                units,
-                compared_units,
-                distance_settings,
-                step.sub(0.2, 0.85),
-                feedback,
-            )
-            path = os.path.join(folder, f"distances_{period.label}.copc.laz")
-            self.run_engine(
-                write_point_cloud,
-                path,
-                reference,
-                attributes,
-                metadata={
-                    "algorithm": "normaldistance",
-                    "compared": paths[period.compared],
-                    "period": period.label,
-                    **distance_settings,
-                },
-                crs_wkt=units.wkt,
-                progress=step.sub(0.85, 1.0),
-            )
-            period_files.append(path)
-            polygon_index, names = stable_point_index(
-                self, reference, units, source, lod_settings, context, feedback, step
-            )
-            values = attributes[field].astype(float) if field in attributes else None
-            if values is None:
-                raise QgsProcessingException(
-                    self.tr(
-                        "Normal Distance writes no attribute '{}': choose avg_distance or distance."
-                    ).format(field)
+                feedback.pushInfo(
+                    self.tr("Period {}: {} → {}").format(
+                        period.label, paths[period.reference], paths[period.compared]
+                    )
                 )
-            stable_values.append((values, polygon_index, names))
-            # keep in memory only the cloud the next period reads again
-            clouds.pop(paths[period.reference if mode == "previous" else period.compared], None)
-
-        # the levels of detection
-        if shared_lod:
-            pooled = np.concatenate([v for v, _, _ in stable_values])
-            pooled_index = np.concatenate([np.where(i >= 0, 0, -1) for _, i, _ in stable_values])
-            result, _ = compute_lod(
-                self,
-                pooled,
-                pooled_index,
-                [self.tr("all periods")] if source else [],
-                lod_settings,
-                feedback,
-            )
-            lods = [float(result["lod"])] * len(periods)
-        else:
-            lods = []
-            for period, (values, polygon_index, names) in zip(periods, stable_values):
-                feedback.pushInfo(self.tr("Level of detection of period {}").format(period.label))
-                result, _ = compute_lod(self, values, polygon_index, names, lod_settings, feedback)
-                lods.append(float(result["lod"]))
-        stable_values.clear()
-
-        # pass 2: the zones of every period, followed across periods
-        zones_per_period, points_per_period, units_per_period = [], [], []
-        for number, (period, path) in enumerate(zip(periods, period_files)):
-            step = progress.sub(
-                0.65 + 0.25 * number / len(periods), 0.65 + 0.25 * (number + 1) / len(periods)
-            )
-            cloud = self.run_engine(read_point_cloud, path, step.sub(0.0, 0.3))
-            units = self.cloud_units(cloud, parameters, context, feedback, self.tr("period"))
-            values = distance_field(self, cloud, field)
-            result = find_zones(
-                self, cloud, units, values, lods[number], cluster_settings, step.sub(0.3, 1.0)
-            )
-            feedback.pushInfo(
-                self.tr("Period {}: LoD {:.3f} m, {} zones").format(
-                    period.label, lods[number], len(result.zones)
+                reference = self.cloud(paths[period.reference], clouds, step.sub(0.0, 0.1))
+                compared = self.cloud(paths[period.compared], clouds, step.sub(0.1, 0.2))
+                units = self.cloud_units(
+                    reference, parameters, context, feedback, self.tr("reference")
                 )
-            )
-            xyz = units.to_metres(cloud.xyz)
-            zones_per_period.append(result.zones)
-            points_per_period.append([(zone.sign, xyz[zone.member_index]) for zone in result.zones])
-            units_per_period.append(units)
-        tolerance = 2.0 * distance_settings["base_half_side"]
-        track_ids = track_zones(points_per_period, tolerance)
-        points_per_period.clear()
-        rows = evolution_rows(periods, zones_per_period, track_ids, lods, mode, pre_alarm, alarm)
+                compared_units = self.cloud_units(
+                    compared, parameters, context, feedback, self.tr("compared")
+                )
+                attributes = measure_change(
+                    self,
+                    reference,
+                    compared,
+                    units,
+                    compared_units,
+                    distance_settings,
+                    step.sub(0.2, 0.85),
+                    feedback,
+                )
+                path = os.path.join(folder, f"distances_{period.label}.copc.laz")
+                self.run_engine(
+                    write_point_cloud,
+                    path,
+                    reference,
+                    attributes,
+                    metadata={
+                        "algorithm": "normaldistance",
+                        "compared": paths[period.compared],
+                        "period": period.label,
+                        **distance_settings,
+                    },
+                    crs_wkt=units.wkt,
+                    progress=step.sub(0.85, 1.0),
+                )
+                period_files.append(path)
+                polygon_index, names = stable_point_index(
+                    self, reference, units, source, lod_settings, context, feedback, step
+                )
+                values = attributes[field].astype(float) if field in attributes else None
+                if values is None:
+                    raise QgsProcessingException(
+                        self.tr(
+                            "Normal Distance writes no attribute '{}': choose avg_distance or "
+                            "distance."
+                        ).format(field)
+                    )
+                stable_values.append((values, polygon_index, names))
+                # keep in memory only the cloud the next period reads again
+                clouds.pop(paths[period.reference if mode == "previous" else period.compared], None)
 
-        zones_id = self.write_zones(
-            parameters,
-            context,
-            periods,
-            zones_per_period,
-            track_ids,
-            units_per_period,
-            lods,
-            cluster_settings["factor"],
-        )
-        evolution_id = self.write_evolution(parameters, context, rows)
-        if report_path:
-            self.series_report(
-                report_path,
-                paths,
-                dates,
+            # the levels of detection
+            if shared_lod:
+                pooled = np.concatenate([v for v, _, _ in stable_values])
+                pooled_index = np.concatenate(
+                    [np.where(i >= 0, 0, -1) for _, i, _ in stable_values]
+                )
+                result, _ = compute_lod(
+                    self,
+                    pooled,
+                    pooled_index,
+                    [self.tr("all periods")] if source else [],
+                    lod_settings,
+                    feedback,
+                )
+                lods = [float(result["lod"])] * len(periods)
+            else:
+                lods = []
+                for period, (values, polygon_index, names) in zip(periods, stable_values):
+                    feedback.pushInfo(
+                        self.tr("Level of detection of period {}").format(period.label)
+                    )
+                    result, _ = compute_lod(
+                        self, values, polygon_index, names, lod_settings, feedback
+                    )
+                    lods.append(float(result["lod"]))
+            stable_values.clear()
+
+            # pass 2: the zones of every period, followed across periods
+            zones_per_period, points_per_period, units_per_period = [], [], []
+            for number, (period, path) in enumerate(zip(periods, period_files)):
+                step = progress.sub(
+                    0.65 + 0.25 * number / len(periods), 0.65 + 0.25 * (number + 1) / len(periods)
+                )
+                cloud = self.run_engine(read_point_cloud, path, step.sub(0.0, 0.3))
+                units = self.cloud_units(cloud, parameters, context, feedback, self.tr("period"))
+                values = distance_field(self, cloud, field)
+                result = find_zones(
+                    self, cloud, units, values, lods[number], cluster_settings, step.sub(0.3, 1.0)
+                )
+                feedback.pushInfo(
+                    self.tr("Period {}: LoD {:.3f} m, {} zones").format(
+                        period.label, lods[number], len(result.zones)
+                    )
+                )
+                xyz = units.to_metres(cloud.xyz)
+                zones_per_period.append(result.zones)
+                points_per_period.append(
+                    [(zone.sign, xyz[zone.member_index]) for zone in result.zones]
+                )
+                units_per_period.append(units)
+            tolerance = 2.0 * distance_settings["base_half_side"]
+            track_ids = track_zones(points_per_period, tolerance)
+            points_per_period.clear()
+            rows = evolution_rows(
+                periods, zones_per_period, track_ids, lods, mode, pre_alarm, alarm
+            )
+
+            zones_id = self.write_zones(
+                parameters,
+                context,
                 periods,
+                zones_per_period,
+                track_ids,
+                units_per_period,
                 lods,
-                rows,
-                settings={
-                    "mode": mode,
-                    **distance_settings,
-                    **lod_settings,
-                    **cluster_settings,
-                    "pre_alarm_mm_per_h": pre_alarm,
-                    "alarm_mm_per_h": alarm,
-                },
+                cluster_settings["factor"],
             )
+            evolution_id = self.write_evolution(parameters, context, rows)
+            if report_path:
+                self.series_report(
+                    report_path,
+                    paths,
+                    dates,
+                    periods,
+                    lods,
+                    rows,
+                    settings={
+                        "mode": mode,
+                        **distance_settings,
+                        **lod_settings,
+                        **cluster_settings,
+                        "pre_alarm_mm_per_h": pre_alarm,
+                        "alarm_mm_per_h": alarm,
+                    },
+                )
+        except BaseException:
+            for path in period_files:
+                if os.path.exists(path):
+                    os.remove(path)
+            if created_folder and not os.listdir(folder):
+                os.rmdir(folder)
+            raise
         feedback.setProgress(100)
         return {
             self.OUTPUT_FOLDER: folder,

@@ -122,6 +122,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         lod = self.parameterAsDouble(parameters, self.LOD, context)
         settings = read_clustering_parameters(self, parameters, context)
         input_path = self.point_cloud_path(parameters, self.INPUT, context)
+        self.check_outputs(parameters, context, [input_path], [self.OUTPUT, self.ZONES])
         output_path = self.point_cloud_output(parameters, self.OUTPUT, context, required=False)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         progress = self.progress(feedback)

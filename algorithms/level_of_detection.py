@@ -69,6 +69,8 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         output_path = self.point_cloud_output(parameters, self.OUTPUT, context, required=False)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         input_path = self.point_cloud_path(parameters, self.INPUT, context)
+        stable_path = self.layer_path(parameters, self.STABLE_AREAS, context)
+        self.check_outputs(parameters, context, [input_path, stable_path], [self.OUTPUT])
         progress = self.progress(feedback)
 
         cloud = self.run_engine(read_point_cloud, input_path, progress.sub(0.0, 0.3))

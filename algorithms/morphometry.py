@@ -54,6 +54,7 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
         output_path = self.point_cloud_output(parameters, self.OUTPUT, context)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         input_path = self.point_cloud_path(parameters, self.INPUT, context)
+        self.check_outputs(parameters, context, [input_path], [self.OUTPUT])
         progress = self.progress(feedback)
 
         feedback.pushInfo(self.tr("Reading {}").format(input_path))

@@ -74,6 +74,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         reference_path = self.point_cloud_path(parameters, self.REFERENCE, context)
         compared_path = self.point_cloud_path(parameters, self.COMPARED, context)
+        self.check_outputs(parameters, context, [reference_path, compared_path], [self.OUTPUT])
         progress = self.progress(feedback)
 
         reference = self.run_engine(read_point_cloud, reference_path, progress.sub(0.0, 0.05))

@@ -182,3 +182,80 @@ def test_missing_packages_give_the_install_command_not_a_crash(qgis_process_env,
     assert "laspy" in completed.stderr and "pip install" in completed.stderr
     assert "Traceback" not in completed.stderr
     assert not output.exists()
+
+
+def test_no_output_may_write_over_an_input(qgis_app, tmp_path):
+    import shutil
+
+    from qgis.core import QgsProcessingException
+
+    reference = str(shutil.copy(os.path.join(SAMPLE, "mountain_2021.laz"), tmp_path / "ref.laz"))
+    compared = str(shutil.copy(os.path.join(SAMPLE, "mountain_2022.laz"), tmp_path / "cmp.laz"))
+    before = {path: os.path.getsize(path) for path in (reference, compared)}
+    cases = [
+        (
+            "morphometry",
+            {"INPUT": reference, "OUTPUT": str(tmp_path / "m.las"), "REPORT": reference},
+        ),
+        ("normaldistance", {"REFERENCE": reference, "COMPARED": compared, "OUTPUT": compared}),
+        (
+            "morphometry",
+            {
+                "INPUT": reference,
+                "OUTPUT": str(tmp_path / "m.las"),
+                "REPORT": str(tmp_path / "m.las"),
+            },
+        ),
+    ]
+    for algorithm, parameters in cases:
+        with pytest.raises(
+            QgsProcessingException, match="write over the input|same file name|must be an .html"
+        ):
+            _run(algorithm, parameters)
+    assert {path: os.path.getsize(path) for path in (reference, compared)} == before
+    assert sorted(os.listdir(tmp_path)) == ["cmp.laz", "ref.laz"]
+
+
+def test_a_report_in_a_missing_folder_stops_before_any_output(qgis_app, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    source = write_las(tmp_path / "plane.las", plane_points(25, 300, n=2000))
+    output = tmp_path / "out.las"
+    with pytest.raises(QgsProcessingException, match="does not exist"):
+        _run(
+            "morphometry",
+            {"INPUT": source, "OUTPUT": str(output), "REPORT": str(tmp_path / "nope" / "r.html")},
+        )
+    with pytest.raises(QgsProcessingException, match="must be an .html"):
+        _run(
+            "morphometry",
+            {"INPUT": source, "OUTPUT": str(output), "REPORT": str(tmp_path / "r.txt")},
+        )
+    assert not output.exists()
+
+
+def test_a_series_that_fails_in_a_later_period_leaves_nothing(qgis_app, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    far = plane_points(0, 0, n=500) + [9000.0, 0.0, 0.0]
+    far_path = write_las(tmp_path / "far.las", far, epsg=32642)
+    folder = tmp_path / "series"
+    with pytest.raises(QgsProcessingException, match="do not overlap"):
+        _run(
+            "changeseries",
+            {
+                "REFERENCE": os.path.join(SAMPLE, "mountain_2021.laz"),
+                "EPOCHS": [os.path.join(SAMPLE, "mountain_2022.laz"), far_path],
+                "DATES": "2021-06-01,2022-06-01,2023-06-01",
+                "CUBE_HALF_SIDE": 3,
+                "BASE_HALF_SIDE": 2,
+                "MAX_LENGTH": 8,
+                "LOD_METHOD": 3,
+                "LOD_VALUE": 0.3,
+                "OUTPUT_FOLDER": str(folder),
+                "ZONES": str(tmp_path / "z.gpkg"),
+                "EVOLUTION": str(tmp_path / "e.csv"),
+            },
+        )
+    assert not folder.exists()
+    assert sorted(os.listdir(tmp_path)) == ["far.las"]
