@@ -26,6 +26,7 @@ DISTANCE_UNITS = {
     "spread_reference": "m",
     "spread_compared": "m",
     "lod95": "m",
+    "lod95_point": "m",
 }
 
 #: the Morphometry settings that must match for its normals to be reused
@@ -61,6 +62,11 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         )
         self.addOutput(
             QgsProcessingOutputNumber("SIGNIFICANT_POINTS", self.tr("Points with |d| > lod95"))
+        )
+        self.addOutput(
+            QgsProcessingOutputNumber(
+                "SIGNIFICANT_POINT_POINTS", self.tr("Points with |d| > lod95_point")
+            )
         )
         self.addOutput(QgsProcessingOutputNumber("MEDIAN_DISTANCE", self.tr("Median distance")))
 
@@ -117,9 +123,17 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         style_on_load(context, output_path, "distance.qml")
         median = float(np.nanmedian(attributes["distance"]))
         significant = int(attributes["significant"].sum())
+        significant_point = int(attributes["significant_point"].sum())
         feedback.pushInfo(
-            self.tr("Median distance {:.3f} m; {:,} points beyond their lod95").format(
-                median, significant
+            self.tr(
+                "Median distance {:.3f} m; {:,} points beyond lod95 (M3C2's formula, {:.0%}) and "
+                "{:,} beyond lod95_point (the uncertainty of a distance from the point, {:.0%})"
+            ).format(
+                median,
+                significant,
+                significant / max(reference.n, 1),
+                significant_point,
+                significant_point / max(reference.n, 1),
             )
         )
         if report_path:
@@ -133,7 +147,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
                 settings,
                 attributes,
                 report_units,
-                histograms=["distance", "avg_distance", "lod95"],
+                histograms=["distance", "avg_distance", "lod95", "lod95_point"],
                 diverging=("distance", "avg_distance"),
             )
         feedback.setProgress(100)
@@ -143,6 +157,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
             "POINTS": reference.n,
             "NO_DATA_POINTS": no_data,
             "SIGNIFICANT_POINTS": significant,
+            "SIGNIFICANT_POINT_POINTS": significant_point,
             "MEDIAN_DISTANCE": median,
         }
 

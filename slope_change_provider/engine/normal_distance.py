@@ -135,6 +135,19 @@ def level_of_detection(spread_reference, n_reference, spread_compared, n_compare
     return Z95 * (sigma + error)
 
 
+def point_level_of_detection(spread_reference, spread_compared, n_compared, error=0.0):
+    """Level of detection at 95 % (m) of this tool's distance, which starts at the reference
+    point itself rather than at the mean of the reference points (thesis 4.1.2.2): the
+    point's own scatter σ₁ counts whole, 1.96 · (sqrt(σ₁² + σ₂²/n₂) + registration error).
+    NaN where a spread is NaN."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sigma = np.sqrt(
+            np.asarray(spread_reference, dtype=np.float64) ** 2
+            + np.asarray(spread_compared, dtype=np.float64) ** 2 / n_compared
+        )
+    return Z95 * (sigma + error)
+
+
 @parallel_jit
 def _cube_average_kernel(
     gxyz, keys, starts, columns, origin, dims, cell_size, half_side, rows, values, mean, first, end
@@ -209,8 +222,11 @@ def normal_distance(
     ``compared_points``/``reference_points``: prism counts in each cloud;
     ``spread_compared``/``spread_reference``: their standard deviation along n (ddof 1, NaN
     below 2 points); ``lod95``: :func:`level_of_detection` with ``registration_error`` (m);
-    ``significant`` = |distance| > lod95; ``avg_distance``: :func:`cube_average` of the
-    distances with half-side ``average_half_side`` Ra (m). NaN normals give NaN and 0 counts.
+    ``significant`` = |distance| > lod95 (M3C2's convention); ``lod95_point``:
+    :func:`point_level_of_detection`, the matching threshold for a distance that starts at
+    the point, and ``significant_point`` = |distance| > lod95_point; ``avg_distance``:
+    :func:`cube_average` of the distances with half-side ``average_half_side`` Ra (m).
+    NaN normals give NaN and 0 counts.
     """
     reference_xyz = np.ascontiguousarray(reference_xyz, dtype=np.float64)
     compared_xyz = np.ascontiguousarray(compared_xyz, dtype=np.float64)
@@ -272,8 +288,15 @@ def normal_distance(
         result["compared_points"],
         float(registration_error),
     )
+    lod95_point = point_level_of_detection(
+        result["spread_reference"],
+        result["spread_compared"],
+        result["compared_points"],
+        float(registration_error),
+    )
     with np.errstate(invalid="ignore"):
         significant = (np.abs(distance) > lod95).astype(np.uint8)
+        significant_point = (np.abs(distance) > lod95_point).astype(np.uint8)
     with np.errstate(divide="ignore", invalid="ignore"):
         unit = normals / np.linalg.norm(normals, axis=1, keepdims=True)
     average = cube_average(reference_xyz, distance, average_half_side, progress.sub(0.8, 1.0))
@@ -288,6 +311,8 @@ def normal_distance(
         "spread_reference": result["spread_reference"].astype(np.float32),
         "spread_compared": result["spread_compared"].astype(np.float32),
         "lod95": lod95.astype(np.float32),
+        "lod95_point": lod95_point.astype(np.float32),
         "significant": significant,
+        "significant_point": significant_point,
         "avg_distance": average.astype(np.float32),
     }
