@@ -85,7 +85,10 @@ def build_model():
         ),
         QgsProcessingParameterFile("compared", "Compared cloud (later survey)", fileFilter=FILTER),
         QgsProcessingParameterVectorLayer(
-            "stable_areas", "Stable areas (polygons)", [QgsProcessing.TypeVectorPolygon]
+            "stable_areas",
+            "Stable areas (polygons; not needed with a user LoD)",
+            [QgsProcessing.TypeVectorPolygon],
+            optional=True,
         ),
     ]
     for name, (description, default) in LENGTHS.items():

@@ -67,6 +67,7 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         model = cls()
         model.fromFile(path)
         model.setSourceFilePath(path)
+        model.updateDestinationParameters()  # the model's outputs, for help and qgis_process
         return model
 
     def name(self):
