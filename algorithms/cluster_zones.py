@@ -1,6 +1,7 @@
 """Processing algorithm ``slopechange:clusterzones`` (thesis 4.3, Routine 2)."""
 
 import os
+import shutil
 
 from qgis.core import (
     QgsFeature,
@@ -193,12 +194,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
                 )
             )
         if not result.zones:
-            feedback.pushInfo(
-                self.tr(
-                    "No zone: no change exceeds the level of detection of {} m in '{}'. The zones "
-                    "layer is empty."
-                ).format(settings["lod"], settings["field"])
-            )
+            feedback.pushInfo(no_zone_reason(self, result, settings))
 
     def zones_report(self, path, source, settings, result, totals):
         """The thesis' tables 3–4 as one table, zones per sign and a bar chart of areas."""
@@ -206,6 +202,29 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
 
         report = Report(self.tr("Cluster Zones"), subtitle=source)
         report.add_parameters(settings)
+        report.add_table(
+            [
+                self.tr("sign"),
+                self.tr("significant points"),
+                self.tr("link distance (m)"),
+                self.tr("zones"),
+                self.tr("clusters dropped (too small)"),
+            ],
+            [
+                [
+                    KIND[sign],
+                    result.n_significant[sign],
+                    round(float(result.link_distance[sign]), 3),
+                    sum(1 for zone in result.zones if zone.sign == sign),
+                    result.dropped_small[sign],
+                ]
+                for sign in (-1, 1)
+            ],
+            caption=self.tr(
+                "Clustering: link distance = F × mean nearest-neighbour distance of the "
+                "significant points of that sign"
+            ),
+        )
         report.add_table(
             [self.tr("sign"), self.tr("zones"), self.tr("area (m²)"), self.tr("volume (m³)")],
             [
@@ -268,7 +287,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
                 caption=self.tr("Area of each zone (blue: negative, red: positive)"),
             )
         else:
-            report.add_paragraph(self.tr("No zone exceeds the level of detection."))
+            report.add_paragraph(no_zone_reason(self, result, settings))
         if result.degenerate:
             report.add_table(
                 [self.tr("points"), self.tr("why it was not drawn")],
@@ -411,6 +430,19 @@ def zone_attributes(zone, units, lod, factor):
     return values
 
 
+def no_zone_reason(algorithm, result, settings):
+    """Why a run found no zone, in words."""
+    if sum(result.n_significant.values()) == 0:
+        return algorithm.tr(
+            "No zone: no change exceeds the level of detection of {} m in '{}'. The zones layer "
+            "is empty."
+        ).format(settings["lod"], settings["field"])
+    return algorithm.tr(
+        "No zone: the {:,} significant points form only clusters smaller than {} points, which "
+        "were dropped. Lower the minimum points per zone or raise F. The zones layer is empty."
+    ).format(sum(result.n_significant.values()), settings["min_zone_points"])
+
+
 def zone_totals(zones):
     """Number, area (m²) and volume (m³) of the zones of each sign."""
     totals = {}
@@ -423,12 +455,16 @@ def zone_totals(zones):
 
 
 def style_zones(zones_id, context):
-    """Style the zones: stored as the default style of a file output, and on loading."""
+    """Style the zones: stored as the default style of a file output (in a GeoPackage, or as
+    a .qml beside another file), and applied when QGIS loads them."""
     layer = QgsProcessingUtils.mapLayerFromString(zones_id, context)
     if layer is not None and layer.isValid():
         layer.loadNamedStyle(ZONES_STYLE)
-        if layer.dataProvider().name() == "ogr":
+        if layer.dataProvider().storageType() == "GPKG":
             layer.saveStyleToDatabase("zones", "Slope Change zones", True, "")
+        elif layer.dataProvider().name() == "ogr":  # e.g. a shapefile: a .qml beside it
+            path = layer.source().split("|")[0]
+            shutil.copyfile(ZONES_STYLE, os.path.splitext(path)[0] + ".qml")
     style_on_load(context, zones_id, "zones.qml")
 
 
