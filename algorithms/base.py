@@ -233,6 +233,10 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             if name in self._point_cloud_inputs and isinstance(value, str) and value:
                 if os.path.isfile(value):
                     continue
+                if os.path.isdir(value) and not value.lower().endswith(".json"):
+                    return False, self.tr(
+                        "{} is a folder; give a point cloud file (for an EPT, its ept.json)."
+                    ).format(value)
                 if _looks_like_path(value) and not _is_layer(value, context):
                     return False, self.tr(
                         "The point cloud file {} does not exist. Check the path and the name."
@@ -243,12 +247,22 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def _rejection(self, definition, value):
         """Why ``value`` is not acceptable for ``definition``, in words."""
-        if isinstance(definition, QgsProcessingParameterNumber) and value not in (None, ""):
-            return self.tr("{}: {} is out of range; it must be at least {:g}.").format(
-                definition.description(), value, definition.minimum()
-            )
         if value in (None, ""):
             return self.tr("{} is required: give it a value.").format(definition.description())
+        if isinstance(definition, QgsProcessingParameterNumber):
+            try:
+                float(value)
+            except (TypeError, ValueError):
+                return self.tr("{}: '{}' is not a number.").format(definition.description(), value)
+            low, high = definition.minimum(), definition.maximum()
+            bounds = self.tr("at least {:g}").format(low) if low > -1e300 else ""
+            if high < 1e300:
+                bounds = self.tr("between {:g} and {:g}").format(low, high)
+            if low == 1e-6:
+                bounds = self.tr("greater than 0")
+            return self.tr("{}: {} is out of range; it must be {}.").format(
+                definition.description(), value, bounds
+            )
         return self.tr("Incorrect parameter value for {}: {}").format(
             definition.description(), value
         )

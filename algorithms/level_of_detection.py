@@ -296,6 +296,10 @@ def compute_lod(algorithm, values, polygon_index, names, lod_settings, feedback)
 def stable_polygons(algorithm, source, units, context, feedback):
     """The polygons' parts as engine rings in the cloud's CRS, the feature of each part,
     and the features' names."""
+    if source.featureCount() == 0:
+        raise QgsProcessingException(
+            algorithm.tr("The stable-area layer has no feature: draw at least one polygon.")
+        )
     if QgsWkbTypes.geometryType(source.wkbType()) != POLYGON_GEOMETRY:
         raise QgsProcessingException(
             algorithm.tr(

@@ -170,20 +170,33 @@ def test_user_value(qgis_app, changed_cloud):
     "parameters, words",
     [
         ({"STABLE_AREAS": "far"}, "extent"),
-        ({"STABLE_AREAS": "lines"}, "polygon"),
+        ({"STABLE_AREAS": "lines"}, "must be polygons"),
+        ({"STABLE_AREAS": "empty"}, "no feature"),
         ({"FIELD": "nothing_like_this"}, "no attribute"),
         ({"METHOD": 3}, "lod_value"),
     ],
 )
 def test_lod_bad_input(qgis_app, changed_cloud, parameters, words):
-    from qgis.core import QgsProcessingException, QgsVectorLayer
+    from qgis.core import (
+        QgsFeature,
+        QgsGeometry,
+        QgsPointXY,
+        QgsProcessingException,
+        QgsVectorLayer,
+    )
 
     layers = {
         "far": _polygon_layer([_box(1000, 1000, 1010, 1010)]),
         "stable": _polygon_layer(STABLE),
     }
     lines = QgsVectorLayer("LineString?crs=EPSG:32633", "lines", "memory")
+    line = QgsFeature()
+    line.setGeometry(
+        QgsGeometry.fromPolylineXY([QgsPointXY(*ORIGIN[:2]), QgsPointXY(*ORIGIN[:2] + 5)])
+    )
+    lines.dataProvider().addFeature(line)
     layers["lines"] = lines
+    layers["empty"] = QgsVectorLayer("Polygon?crs=EPSG:32633", "empty", "memory")
     given = {"INPUT": changed_cloud, "STABLE_AREAS": layers["stable"]}
     given.update({k: layers.get(v, v) if k == "STABLE_AREAS" else v for k, v in parameters.items()})
     with pytest.raises(QgsProcessingException) as error:

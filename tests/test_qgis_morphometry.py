@@ -203,9 +203,11 @@ def _bad_inputs(folder):
         "empty cloud": ({"INPUT": str(empty)}, "no point"),
         "text without numbers": ({"INPUT": str(no_numbers)}, "number"),
         "geographic CRS": ({"INPUT": geographic}, "geographic"),
-        "R zero": ({"INPUT": plane, "CUBE_HALF_SIDE": 0}, "at least"),
+        "R zero": ({"INPUT": plane, "CUBE_HALF_SIDE": 0}, "greater than 0"),
         "isolated points": ({"INPUT": sparse}, "too sparse"),
         "all points at one spot": ({"INPUT": one_spot}, "one spot"),
+        "R not a number": ({"INPUT": plane, "CUBE_HALF_SIDE": "abc"}, "not a number"),
+        "a folder": ({"INPUT": str(folder)}, "is a folder"),
     }
 
 
@@ -224,6 +226,8 @@ def bad_inputs(tmp_path_factory):
         "R zero",
         "isolated points",
         "all points at one spot",
+        "R not a number",
+        "a folder",
     ],
 )
 def test_bad_input_gives_a_clear_message_and_no_output(qgis_app, bad_inputs, case, tmp_path):

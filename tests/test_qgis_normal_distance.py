@@ -180,8 +180,14 @@ def bad_pairs(shifted_pair):
     return {
         "no overlap": ({"REFERENCE": reference, "COMPARED": far}, "do not overlap"),
         "different CRS": ({"REFERENCE": reference, "COMPARED": other_crs}, "reproject"),
-        "r zero": ({"REFERENCE": reference, "COMPARED": compared, "BASE_HALF_SIDE": 0}, "least"),
-        "Za negative": ({"REFERENCE": reference, "COMPARED": compared, "MAX_LENGTH": -1}, "least"),
+        "r zero": (
+            {"REFERENCE": reference, "COMPARED": compared, "BASE_HALF_SIDE": 0},
+            "greater than 0",
+        ),
+        "Za negative": (
+            {"REFERENCE": reference, "COMPARED": compared, "MAX_LENGTH": -1},
+            "greater than 0",
+        ),
         "empty compared": ({"REFERENCE": reference, "COMPARED": empty}, "no point"),
     }
 
