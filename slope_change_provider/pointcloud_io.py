@@ -246,6 +246,13 @@ def _read_text(path: str, progress: Progress | None) -> PointCloud:
     lower = [name.lower() for name in names]
     xyz_columns = [lower.index(a) if a in lower else i for i, a in enumerate("xyz")]
     xyz = np.ascontiguousarray(table[:, xyz_columns])
+    broken = ~np.isfinite(xyz).all(axis=1)
+    if broken.any():
+        first = int(np.argmax(broken)) + 1 + (1 if has_header else 0)
+        raise PointCloudError(
+            f"'{path}' has {int(broken.sum()):,} points whose x, y or z is not a number (nan, "
+            f"inf or empty), the first on line {first}. Remove those lines and run again."
+        )
     attributes = {
         name: np.ascontiguousarray(table[:, i])
         for i, name in enumerate(names)

@@ -494,3 +494,10 @@ def test_entwine_point_tiles_and_virtual_point_clouds_are_read_whole(tmp_path):
     (tmp_path / "ept" / "ept.json").write_text('{"dataType": "binary"}', encoding="utf-8")
     with pytest.raises(PointCloudError, match="only LAZ data"):
         read_point_cloud(str(tmp_path / "ept" / "ept.json"))
+
+
+def test_text_points_without_numbers_are_named(tmp_path):
+    path = tmp_path / "holes.txt"
+    path.write_text("x y z\n1 2 3\n4 nan 6\n7 8 9\n", encoding="utf-8")
+    with pytest.raises(PointCloudError, match="1 points whose x, y or z is not a number.*line 3"):
+        read_point_cloud(str(path))
