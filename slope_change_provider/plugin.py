@@ -4,6 +4,10 @@ from qgis.core import QgsApplication
 
 from .provider import SlopeChangeProvider
 
+#: the registered providers, kept alive here: QGIS holds only the C++ side, so a script that
+#: drops the plugin object must not take the Python algorithms down with it
+_REGISTERED = []
+
 
 class SlopeChangePlugin:
     """Adds the provider to the Processing registry (GUI and ``qgis_process``)."""
@@ -17,6 +21,7 @@ class SlopeChangePlugin:
         if self.provider is None:
             self.provider = SlopeChangeProvider()
             QgsApplication.processingRegistry().addProvider(self.provider)
+            _REGISTERED.append(self.provider)
 
     def initGui(self):
         """Desktop start-up: the provider is all the plugin adds."""
@@ -26,4 +31,5 @@ class SlopeChangePlugin:
         """Remove the provider when the plugin is disabled or reloaded."""
         if self.provider is not None:
             QgsApplication.processingRegistry().removeProvider(self.provider)
+            _REGISTERED.remove(self.provider)
             self.provider = None

@@ -259,3 +259,31 @@ def test_a_series_that_fails_in_a_later_period_leaves_nothing(qgis_app, tmp_path
         )
     assert not folder.exists()
     assert sorted(os.listdir(tmp_path)) == ["far.las"]
+
+
+def test_a_script_may_drop_the_plugin_object(tmp_path):
+    """``classFactory(None).initProcessing()`` without keeping the plugin, as scripts do."""
+    import sys
+
+    from conftest import BUILD
+
+    script = tmp_path / "script.py"
+    script.write_text(
+        "import gc, os, sys\n"
+        f"sys.path.insert(0, {BUILD!r}); sys.path.append('/usr/share/qgis/python/plugins')\n"
+        "from qgis.testing import start_app\n"
+        "app = start_app()\n"
+        "from processing.core.Processing import Processing\n"
+        "Processing.initialize()\n"
+        "import processing, slope_change\n"
+        "slope_change.classFactory(None).initProcessing()\n"
+        "gc.collect()\n"
+        f"result = processing.run('slopechange:morphometry', {{'INPUT': {AUTZEN_2010!r}, "
+        f"'CUBE_HALF_SIDE': 3, 'OUTPUT': {str(tmp_path / 'out.las')!r}}})\n"
+        "print('POINTS', result['POINTS'])\n",
+        encoding="utf-8",
+    )
+    completed = subprocess.run(
+        [sys.executable, str(script)], capture_output=True, text=True, timeout=300
+    )
+    assert "POINTS 829" in completed.stdout, completed.stderr[-2000:]
