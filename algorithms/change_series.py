@@ -54,6 +54,9 @@ EVOLUTION_FIELDS = {
     "rate_m_per_day": "double",
     "rate_mm_per_h": "double",
     "cumulative_dist": "double",
+    "interval_days": "int",
+    "interval_change": "double",
+    "interval_rate_mm_per_h": "double",
     "alert": "string",
     "lod": "double",
 }

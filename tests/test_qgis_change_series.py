@@ -91,10 +91,15 @@ def test_the_scar_and_the_bulge_are_followed_and_grow(series_against_reference):
     assert float(scar["B"]["mean_dist"]) < float(scar["A"]["mean_dist"]) < 0
     assert float(bulge["B"]["mean_dist"]) > float(bulge["A"]["mean_dist"]) > 0
     assert float(scar["B"]["area_m2"]) > float(scar["A"]["area_m2"])
-    # alert levels from the rate thresholds (mm/h)
+    # alert levels follow the latest speed: the change since the previous epoch ÷ its days
+    scar_b = scar["B"]
+    assert int(scar_b["interval_days"]) == 365
+    step = float(scar_b["mean_dist"]) - float(scar["A"]["mean_dist"])
+    assert float(scar_b["interval_change"]) == pytest.approx(step)
+    assert float(scar_b["interval_rate_mm_per_h"]) == pytest.approx(step / 365 * 1000 / 24)
     for periods in followed:
         for row in periods.values():
-            speed = abs(float(row["rate_mm_per_h"]))
+            speed = abs(float(row["interval_rate_mm_per_h"]))
             expected = "alarm" if speed > 0.05 else "pre-alarm" if speed > 0.01 else "ordinary"
             assert row["alert"] == expected
 

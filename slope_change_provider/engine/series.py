@@ -124,17 +124,28 @@ def alert_level(rate_mm_per_hour: float, pre_alarm: float | None, alarm: float |
 def evolution_rows(periods, zones_per_period, track_ids, lods, mode, pre_alarm=None, alarm=None):
     """The zone evolution table: one row per zone and period with its area (m²), mean
     distance (m), volume (m³), rate (m/day and mm/h: mean distance ÷ the period's days),
-    cumulative displacement since the first epoch (m), alert level and the period's LoD (m)."""
+    cumulative displacement since the first epoch (m), the change since the zone's previous
+    epoch with its rate (mm/h), the alert level of that latest rate, and the period's LoD (m).
+
+    Against the reference, a period's rate averages everything since the first survey; the
+    interval rate is the current speed, which is what an alert must follow."""
     rows = []
     cumulative: dict[int, float] = {}
+    last_seen: dict[int, datetime.date] = {}
     for period, zones, ids, lod in zip(periods, zones_per_period, track_ids, lods):
         for zone, track in zip(zones, ids):
             rate_per_day = zone.mean_dist / period.days
-            rate_per_hour = rate_per_day * 1000.0 / 24.0
+            before = cumulative.get(track, 0.0)
+            since = last_seen.get(track, period.start)
             if mode == "reference":
                 cumulative[track] = zone.mean_dist
+                interval_days = (period.end - since).days
             else:
-                cumulative[track] = cumulative.get(track, 0.0) + zone.mean_dist
+                cumulative[track] = before + zone.mean_dist
+                interval_days = period.days
+            interval_change = cumulative[track] - before
+            interval_rate = interval_change / interval_days * 1000.0 / 24.0
+            last_seen[track] = period.end
             rows.append(
                 {
                     "track_id": track,
@@ -149,9 +160,12 @@ def evolution_rows(periods, zones_per_period, track_ids, lods, mode, pre_alarm=N
                     "mean_dist": zone.mean_dist,
                     "volume_m3": zone.volume_m3,
                     "rate_m_per_day": rate_per_day,
-                    "rate_mm_per_h": rate_per_hour,
+                    "rate_mm_per_h": rate_per_day * 1000.0 / 24.0,
                     "cumulative_dist": cumulative[track],
-                    "alert": alert_level(rate_per_hour, pre_alarm, alarm),
+                    "interval_days": interval_days,
+                    "interval_change": interval_change,
+                    "interval_rate_mm_per_h": interval_rate,
+                    "alert": alert_level(interval_rate, pre_alarm, alarm),
                     "lod": lod,
                 }
             )
