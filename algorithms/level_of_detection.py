@@ -18,6 +18,9 @@ from .compat import DOUBLE, POLYGON_GEOMETRY, POLYGON_LAYER
 
 METHODS = ["std", "1.96std", "p95abs", "user"]
 
+#: the distance attributes Normal Distance writes (m)
+DISTANCE_FIELDS = ("avg_distance", "distance", "distance_x", "distance_y", "distance_z")
+
 #: fewer stable points than this give a warning: the statistics are unreliable
 FEW_STABLE_POINTS = 30
 
@@ -76,6 +79,13 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         cloud = self.run_engine(read_point_cloud, input_path, progress.sub(0.0, 0.3))
         units = self.cloud_units(cloud, parameters, context, feedback, self.tr("input"))
         values = distance_field(self, cloud, field)
+        if field not in DISTANCE_FIELDS:
+            feedback.pushWarning(
+                self.tr(
+                    "'{}' is not one of Normal Distance's distances ({}): the level of detection "
+                    "is in the units of '{}'."
+                ).format(field, ", ".join(DISTANCE_FIELDS), field)
+            )
         source = self.parameterAsSource(parameters, self.STABLE_AREAS, context)
         polygon_index, names = stable_point_index(
             self, cloud, units, source, lod_settings, context, feedback, progress.sub(0.3, 0.6)
@@ -270,6 +280,11 @@ def compute_lod(algorithm, values, polygon_index, names, lod_settings, feedback)
         user_value=lod_settings["user_value"],
         correct_bias=lod_settings["correct_bias"],
     )
+    if not names:
+        feedback.pushInfo(
+            tr("Level of detection {:.4f} m (user value; no stable areas)").format(result["lod"])
+        )
+        return result, statistics
     feedback.pushInfo(
         tr(
             "Stable points: {:,}; mean {:.4f} m, σ {:.4f} m, RMSE {:.4f} m → level of "
