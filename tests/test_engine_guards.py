@@ -7,7 +7,7 @@ import pytest
 
 from slope_change_provider.engine.grid import MAX_CUBE_PAIRS, check_cube_size
 from slope_change_provider.engine.morphometry import morphometry
-from slope_change_provider.engine.normal_distance import cube_average
+from slope_change_provider.engine.normal_distance import cube_average, normal_distance
 
 
 @pytest.fixture(scope="module")
@@ -22,6 +22,9 @@ def test_a_huge_cube_is_refused_quickly(dense_cloud):
         morphometry(dense_cloud, 100.0)
     with pytest.raises(ValueError, match="averaging cube half-side Ra"):
         cube_average(dense_cloud, np.zeros(len(dense_cloud)), 100.0)
+    with pytest.raises(ValueError, match="prism size"):
+        normals = np.tile([0.0, 0.0, 1.0], (len(dense_cloud), 1))
+        normal_distance(dense_cloud, dense_cloud, normals, 100.0, 5.0, 0.0)
     assert time.perf_counter() - start < 10
 
 

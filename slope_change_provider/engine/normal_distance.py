@@ -239,6 +239,7 @@ def normal_distance(
         raise ValueError("There must be one normal (x, y, z) per reference point.")
     progress = progress or Progress()
     count = reference_xyz.shape[0]
+    check_cube_size(compared_xyz, max(half_base, half_length), "prism size max(r, Za/2)")
     corners = bounds(reference_xyz, compared_xyz)
     reference = build_grid(reference_xyz, half_base, corners, progress.sub(0.0, 0.03))
     compared = build_grid(compared_xyz, half_base, corners, progress.sub(0.03, 0.06))
