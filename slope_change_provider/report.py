@@ -75,8 +75,9 @@ def format_number(value: object, unit: str = "") -> str:
 
 def _cell(value: object) -> str:
     """One ``<td>``: numbers right-aligned and formatted, anything else escaped on the left."""
-    if isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(
-        value, (bool, np.bool_)
+    if value is None or (
+        isinstance(value, (int, float, np.integer, np.floating))
+        and not isinstance(value, (bool, np.bool_))
     ):
         return f"<td>{_esc(format_number(value))}</td>"
     return f'<td class="text">{_esc(value)}</td>'

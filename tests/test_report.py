@@ -198,3 +198,11 @@ def test_svg_coordinates_are_numbers():
     text = _full_report().html()
     for value in re.findall(r' (?:x|y|width|height)="([^"]*)"', text):
         assert float(value) == float(value)  # no nan
+
+
+def test_no_data_cells_show_a_dash():
+    report = Report("t")
+    report.add_summary_table({"a": np.full(4, np.nan, dtype=np.float32)}, {"a": "m"})
+    report.add_table(["x"], [[None]])
+    text = report.html()
+    assert "None" not in text and text.count("<td>—</td>") >= 10
