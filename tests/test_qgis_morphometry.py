@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from clouds import plane_points, read_las, write_las
+from models import build_model
 
 ALGORITHM = "slopechange:morphometry"
 ATTRIBUTES = [
@@ -108,43 +109,24 @@ def test_sensor_orientation_turns_the_normals(qgis_app, north_east_plane, tmp_pa
 
 def test_dialog_builds_and_algorithm_goes_into_a_model(qgis_app, north_east_plane, tmp_path):
     from processing.gui.AlgorithmDialog import AlgorithmDialog
-    from qgis.core import (
-        QgsApplication,
-        QgsProcessingContext,
-        QgsProcessingFeedback,
-        QgsProcessingModelAlgorithm,
-        QgsProcessingModelChildAlgorithm,
-        QgsProcessingModelChildParameterSource,
-        QgsProcessingModelOutput,
-        QgsProcessingModelParameter,
-        QgsProcessingParameterPointCloudLayer,
-    )
+    from qgis.core import QgsApplication, QgsProcessingContext, QgsProcessingFeedback
 
     algorithm = QgsApplication.processingRegistry().createAlgorithmById(ALGORITHM)
     dialog = AlgorithmDialog(algorithm)
     wrappers = dialog.mainWidget().wrappers
     assert {"INPUT", "CUBE_HALF_SIDE", "MIN_POINTS", "OUTPUT", "REPORT"} <= set(wrappers)
 
-    model = QgsProcessingModelAlgorithm("morphometry model", "test")
-    model.addModelParameter(
-        QgsProcessingParameterPointCloudLayer("cloud", "cloud"),
-        QgsProcessingModelParameter("cloud"),
+    model = build_model(
+        ["cloud"],
+        [
+            (
+                "morphometry",
+                ALGORITHM,
+                {"INPUT": ("input", "cloud"), "CUBE_HALF_SIDE": 1.0},
+                "cloud_out",
+            )
+        ],
     )
-    child = QgsProcessingModelChildAlgorithm(ALGORITHM)
-    child.setChildId("morphometry")
-    child.addParameterSources(
-        "INPUT", [QgsProcessingModelChildParameterSource.fromModelParameter("cloud")]
-    )
-    child.addParameterSources(
-        "CUBE_HALF_SIDE", [QgsProcessingModelChildParameterSource.fromStaticValue(1.0)]
-    )
-    output = QgsProcessingModelOutput("cloud_out", "morphometry")
-    output.setChildOutputName("OUTPUT")
-    child.setModelOutputs({"cloud_out": output})
-    model.addChildAlgorithm(child)
-    model.updateDestinationParameters()
-    ok, errors = model.validate()
-    assert ok, errors
 
     destination = str(tmp_path / "model.copc.laz")
     context, feedback = QgsProcessingContext(), QgsProcessingFeedback()

@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from clouds import plane_normal, plane_points, read_las, write_las
+from models import build_model
 
 ALGORITHM = "slopechange:normaldistance"
 OFFSET = 0.30  # m along the normal
@@ -94,45 +95,24 @@ def test_qgis_process_json(qgis_process, shifted_pair, tmp_path):
 
 
 def test_model_morphometry_then_normal_distance(qgis_app, shifted_pair, tmp_path):
-    from qgis.core import (
-        QgsProcessingContext,
-        QgsProcessingFeedback,
-        QgsProcessingModelAlgorithm,
-        QgsProcessingModelChildAlgorithm,
-        QgsProcessingModelChildParameterSource,
-        QgsProcessingModelOutput,
-        QgsProcessingModelParameter,
-        QgsProcessingParameterPointCloudLayer,
-    )
+    from qgis.core import QgsProcessingContext, QgsProcessingFeedback
 
     reference, compared, _ = shifted_pair
-    model = QgsProcessingModelAlgorithm("routine 1", "test")
-    for name in ("reference", "compared"):
-        model.addModelParameter(
-            QgsProcessingParameterPointCloudLayer(name, name), QgsProcessingModelParameter(name)
-        )
-    morphometry = QgsProcessingModelChildAlgorithm("slopechange:morphometry")
-    morphometry.setChildId("morphometry")
-    morphometry.addParameterSources(
-        "INPUT", [QgsProcessingModelChildParameterSource.fromModelParameter("reference")]
+    model = build_model(
+        ["reference", "compared"],
+        [
+            ("morphometry", "slopechange:morphometry", {"INPUT": ("input", "reference")}, None),
+            (
+                "distance",
+                ALGORITHM,
+                {
+                    "REFERENCE": ("child", "morphometry", "OUTPUT"),
+                    "COMPARED": ("input", "compared"),
+                },
+                "distances",
+            ),
+        ],
     )
-    model.addChildAlgorithm(morphometry)
-    distance = QgsProcessingModelChildAlgorithm(ALGORITHM)
-    distance.setChildId("distance")
-    distance.addParameterSources(
-        "REFERENCE",
-        [QgsProcessingModelChildParameterSource.fromChildOutput("morphometry", "OUTPUT")],
-    )
-    distance.addParameterSources(
-        "COMPARED", [QgsProcessingModelChildParameterSource.fromModelParameter("compared")]
-    )
-    output = QgsProcessingModelOutput("distances", "distances")
-    output.setChildOutputName("OUTPUT")
-    distance.setModelOutputs({"distances": output})
-    model.addChildAlgorithm(distance)
-    model.updateDestinationParameters()
-    ok, errors = model.validate()
-    assert ok, errors
 
     destination = str(tmp_path / "model.copc.laz")
     results, ok = model.run(
