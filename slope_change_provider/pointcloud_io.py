@@ -439,7 +439,8 @@ def write_point_cloud(
     progress = progress or Progress()
     with atomic_destination(path) as temporary:
         if kind == "text":
-            _write_text(temporary, cloud, new_attributes, progress)
+            separator = "," if path.lower().endswith(".csv") else " "
+            _write_text(temporary, cloud, new_attributes, progress, separator)
             return
         header, columns = _las_layout(cloud, new_attributes, kind, metadata, crs_wkt)
 
@@ -579,22 +580,31 @@ def _point_records(
 
 
 def _write_text(
-    path: str, cloud: PointCloud, new_attributes: dict[str, np.ndarray], progress: Progress
+    path: str,
+    cloud: PointCloud,
+    new_attributes: dict[str, np.ndarray],
+    progress: Progress,
+    separator: str = " ",
 ) -> None:
-    """Space-separated text, header line ``x y z name ...``, NaN as ``nan``."""
+    """Text with a header line ``x y z name ...``, NaN as ``nan``; coordinates with as many
+    decimals as the input's LAS scale holds (at least 0.1 mm)."""
     columns = {**cloud.attributes, **new_attributes}
-    names, formats = ["x", "y", "z"], ["%.4f"] * 3
+    decimals = 4
+    if cloud._header is not None:
+        finest = float(np.min(cloud._header.scales))
+        decimals = int(min(max(np.ceil(-np.log10(finest) - 1e-9), 4), 8))
+    names, formats = ["x", "y", "z"], [f"%.{decimals}f"] * 3
     for name, values in columns.items():
         names.append(re.sub(r"\s+", "_", name))
         formats.append(
             {"f": "%.10g" if values.dtype.itemsize > 4 else "%.7g"}.get(values.dtype.kind, "%d")
         )
     with open(path, "w", encoding="utf-8") as out:
-        out.write(" ".join(names) + "\n")
+        out.write(separator.join(names) + "\n")
         for start in range(0, cloud.n, CHUNK_POINTS):
             part = slice(start, start + CHUNK_POINTS)
             table = np.column_stack(
                 [cloud.xyz[part]] + [v[part].astype(np.float64) for v in columns.values()]
             )
-            np.savetxt(out, table, fmt=formats, delimiter=" ")
+            np.savetxt(out, table, fmt=formats, delimiter=separator)
             progress.step(min(start + CHUNK_POINTS, cloud.n) / cloud.n)

@@ -501,3 +501,15 @@ def test_text_points_without_numbers_are_named(tmp_path):
     path.write_text("x y z\n1 2 3\n4 nan 6\n7 8 9\n", encoding="utf-8")
     with pytest.raises(PointCloudError, match="1 points whose x, y or z is not a number.*line 3"):
         read_point_cloud(str(path))
+
+
+def test_csv_output_is_comma_separated_and_keeps_the_input_precision(tmp_path):
+    cloud = read_point_cloud(synthetic_las(str(tmp_path / "in.las"), 100))
+    path = str(tmp_path / "out.csv")
+    write_point_cloud(path, cloud, {"distance": np.zeros(cloud.n, np.float32)})
+    with open(path, encoding="utf-8") as text:
+        header = text.readline().strip().split(",")
+    assert header[:3] == ["x", "y", "z"] and "distance" in header
+    again = read_point_cloud(path)
+    scale = float(np.min(cloud._header.scales))
+    assert np.allclose(np.sort(again.xyz[:, 0]), np.sort(cloud.xyz[:, 0]), atol=scale)
