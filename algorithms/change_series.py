@@ -238,6 +238,19 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             )
         )
 
+        # stable points of each reference, once; the first survey's before any long work
+        stable_cache = {}
+        first = self.cloud(paths[0], clouds, progress.sub(0.0, 0.05))
+        self.stable_index(
+            paths[0],
+            first,
+            self.cloud_units(first, parameters, context, feedback, self.tr("reference")),
+            source,
+            lod_settings,
+            context,
+            feedback,
+            stable_cache,
+        )
         created_folder = not os.path.isdir(folder)
         os.makedirs(folder, exist_ok=True)
         period_files = []  # written by this run: removed again if it fails
@@ -288,8 +301,15 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                     progress=step.sub(0.85, 1.0),
                 )
                 period_files.append(path)
-                polygon_index, names = stable_point_index(
-                    self, reference, units, source, lod_settings, context, feedback, step
+                polygon_index, names = self.stable_index(
+                    paths[period.reference],
+                    reference,
+                    units,
+                    source,
+                    lod_settings,
+                    context,
+                    feedback,
+                    stable_cache,
                 )
                 values = attributes[field].astype(float) if field in attributes else None
                 if values is None:
@@ -404,6 +424,15 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             "PERIODS": len(periods),
             "TRACKS": max((max(ids) for ids in track_ids if ids), default=0),
         }
+
+    def stable_index(self, path, cloud, units, source, lod_settings, context, feedback, cache):
+        """The stable polygon of each point of the reference ``cloud`` read from ``path``
+        (see level_of_detection.stable_point_index), computed once per reference."""
+        if path not in cache:
+            cache[path] = stable_point_index(
+                self, cloud, units, source, lod_settings, context, feedback, None
+            )
+        return cache[path]
 
     def optional_number(self, parameters, name, context):
         """A number parameter's value, None when left empty."""

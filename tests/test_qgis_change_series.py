@@ -193,3 +193,32 @@ def test_workflow_model_file_opens_in_the_model_designer(qgis_app):
     assert model.validate()[0]
     dialog = ModelerDialog.create(model)
     assert dialog.model().childAlgorithms().keys() == model.childAlgorithms().keys()
+
+
+def test_stable_areas_that_miss_the_surveys_stop_the_series_at_once(qgis_process, tmp_path):
+    import json
+
+    far = tmp_path / "far.geojson"
+    ring = [[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]]
+    far.write_text(
+        json.dumps(
+            {
+                "type": "FeatureCollection",
+                "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::32642"}},
+                "features": [
+                    {
+                        "type": "Feature",
+                        "properties": {},
+                        "geometry": {"type": "Polygon", "coordinates": [ring]},
+                    }
+                ],
+            }
+        ),
+        encoding="utf-8",
+    )
+    folder = tmp_path / "series"
+    code, _, stderr = _series(
+        qgis_process, str(folder), [EPOCH_2022], STABLE_AREAS=str(far), LOD_METHOD=0
+    )
+    assert code == 1 and "None of the 1 stable-area polygons" in stderr
+    assert not folder.exists()
