@@ -204,57 +204,68 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                 raise QgsProcessingException(
                     self.tr("The survey file {} does not exist. Check the path.").format(path)
                 )
-        stable_path = self.layer_path(parameters, LevelOfDetectionAlgorithm.STABLE_AREAS, context)
-        self.check_outputs(parameters, context, [*paths, stable_path], [self.ZONES, self.EVOLUTION])
         if os.path.exists(folder) and not os.path.isdir(folder):
             raise QgsProcessingException(
                 self.tr("The output folder {} is a file: choose a folder.").format(folder)
             )
-        progress = self.progress(feedback)
-        source = self.parameterAsSource(parameters, LevelOfDetectionAlgorithm.STABLE_AREAS, context)
-
-        # the dates come from DATES or the headers, before the long work starts
-        clouds = {}
-        dates = self.survey_dates(parameters, context, paths)
-        order = self.run_engine(epoch_order, dates)
-        if order[0] != 0:
-            raise QgsProcessingException(
-                self.tr(
-                    "The survey {} ({}) is older than the reference {} ({}): the reference must be "
-                    "the first survey. Give the oldest survey as REFERENCE, or correct DATES."
-                ).format(paths[order[0]], dates[order[0]], paths[0], dates[0])
-            )
-        if order != sorted(order):
-            feedback.pushInfo(
-                self.tr("The later surveys were not in date order; they are taken in date order.")
-            )
-        paths = [paths[index] for index in order]
-        dates = [dates[index] for index in order]
-        periods = make_periods(dates, mode)
-        feedback.pushInfo(
-            self.tr("{} periods: {}").format(
-                len(periods),
-                "; ".join(f"{p.label} {p.start} → {p.end} ({p.days} days)" for p in periods),
-            )
-        )
-
-        # stable points of each reference, once; the first survey's before any long work
-        stable_cache = {}
-        first = self.cloud(paths[0], clouds, progress.sub(0.0, 0.05))
-        self.stable_index(
-            paths[0],
-            first,
-            self.cloud_units(first, parameters, context, feedback, self.tr("reference")),
-            source,
-            lod_settings,
-            context,
-            feedback,
-            stable_cache,
-        )
+        # the folder first, so that ZONES and EVOLUTION may lie in it; all below is undone
+        # if the run fails
         created_folder = not os.path.isdir(folder)
         os.makedirs(folder, exist_ok=True)
         period_files = []  # written by this run: removed again if it fails
         try:
+            stable_path = self.layer_path(
+                parameters, LevelOfDetectionAlgorithm.STABLE_AREAS, context
+            )
+            self.check_outputs(
+                parameters, context, [*paths, stable_path], [self.ZONES, self.EVOLUTION]
+            )
+            progress = self.progress(feedback)
+            source = self.parameterAsSource(
+                parameters, LevelOfDetectionAlgorithm.STABLE_AREAS, context
+            )
+
+            # the dates come from DATES or the headers, before the long work starts
+            clouds = {}
+            dates = self.survey_dates(parameters, context, paths)
+            order = self.run_engine(epoch_order, dates)
+            if order[0] != 0:
+                raise QgsProcessingException(
+                    self.tr(
+                        "The survey {} ({}) is older than the reference {} ({}): the reference "
+                        "must be the first survey. Give the oldest survey as REFERENCE, or "
+                        "correct DATES."
+                    ).format(paths[order[0]], dates[order[0]], paths[0], dates[0])
+                )
+            if order != sorted(order):
+                feedback.pushInfo(
+                    self.tr(
+                        "The later surveys were not in date order; they are taken in date order."
+                    )
+                )
+            paths = [paths[index] for index in order]
+            dates = [dates[index] for index in order]
+            periods = make_periods(dates, mode)
+            feedback.pushInfo(
+                self.tr("{} periods: {}").format(
+                    len(periods),
+                    "; ".join(f"{p.label} {p.start} → {p.end} ({p.days} days)" for p in periods),
+                )
+            )
+
+            # stable points of each reference, once; the first survey's before any long work
+            stable_cache = {}
+            first = self.cloud(paths[0], clouds, progress.sub(0.0, 0.05))
+            self.stable_index(
+                paths[0],
+                first,
+                self.cloud_units(first, parameters, context, feedback, self.tr("reference")),
+                source,
+                lod_settings,
+                context,
+                feedback,
+                stable_cache,
+            )
             # pass 1: the normal distances of every period, and their stable distances
             field = lod_settings["field"]
             stable_values = []
