@@ -21,6 +21,7 @@ class SlopeChangePlugin:
         if self.provider is None:
             self.provider = SlopeChangeProvider()
             QgsApplication.processingRegistry().addProvider(self.provider)
+            self.provider.attach_models()
             _REGISTERED.append(self.provider)
 
     def initGui(self):

@@ -47,6 +47,15 @@ class SlopeChangeProvider(QgsProcessingProvider):
             self.addAlgorithm(algorithm_class())
         self.addAlgorithm(WorkflowModel.from_file(WORKFLOW_MODEL))
 
+    def attach_models(self):
+        """Load the workflow model again once the provider is registered: while the provider
+        loads, the model's steps (this provider's algorithms) cannot be found yet, so its
+        outputs would be missing from its help."""
+        workflow = self.algorithm("workflow")
+        if workflow is not None:
+            workflow.fromFile(WORKFLOW_MODEL)
+            workflow.updateDestinationParameters()
+
     def defaultPointCloudFileExtension(self):
         # COPC loads as a point cloud layer in every QGIS build, with or without PDAL.
         return "copc.laz"

@@ -188,6 +188,9 @@ def test_workflow_model_file_opens_in_the_model_designer(qgis_app):
 
     registered = QgsApplication.processingRegistry().algorithmById("slopechange:workflow")
     assert registered is not None
+    assert {"zones", "normal_distances_cloud", "cluster_zones_report"} <= {
+        output.name() for output in registered.outputDefinitions()
+    }
     model = QgsProcessingModelAlgorithm()
     assert model.fromFile(registered.sourceFilePath())
     assert model.validate()[0]
