@@ -36,9 +36,6 @@ STYLES_DIR = os.path.join(PLUGIN_DIR, "resources", "styles")
 #: file endings read as point clouds without any QGIS provider (see pointcloud_io)
 POINT_CLOUD_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts", ".json", ".vpc")
 
-#: file dialog filter for point cloud inputs
-POINT_CLOUD_FILTER = "Point clouds (*.las *.laz *.copc.laz *.txt *.csv *.xyz *.asc)"
-
 
 def new_field(name, kind):
     """A ``QgsField`` of ``kind`` "int", "double" or "string", typed for QGIS 3.34 to 4."""
@@ -51,6 +48,12 @@ def new_field(name, kind):
     else:
         types = {"int": QVariant.Int, "double": QVariant.Double, "string": QVariant.String}
     return QgsField(name, types[kind])
+
+
+def attribute_value(value):
+    """``value`` for a QGIS attribute: numpy numbers as Python numbers, NaN as NULL."""
+    value = value.item() if hasattr(value, "item") else value
+    return None if isinstance(value, float) and value != value else value
 
 
 class CloudUnits:

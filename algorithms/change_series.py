@@ -14,7 +14,7 @@ from qgis.core import (
     QgsProcessingParameterString,
 )
 
-from .base import SlopeChangeAlgorithm, new_field
+from .base import SlopeChangeAlgorithm, attribute_value, new_field
 from .cluster_zones import (
     KIND,
     add_clustering_parameters,
@@ -539,7 +539,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             raise QgsProcessingException(self.invalidSinkError(parameters, self.EVOLUTION))
         for row in rows:
             feature = QgsFeature(fields)
-            feature.setAttributes([_value(row[name]) for name in EVOLUTION_FIELDS])
+            feature.setAttributes([attribute_value(row[name]) for name in EVOLUTION_FIELDS])
             sink.addFeature(feature, FAST_INSERT)
         return table_id
 
@@ -565,7 +565,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                 self.tr("LoD (m)"),
             ],
             [
-                [p.label, p.start.isoformat(), p.end.isoformat(), p.days, round(lod, 4)]
+                [p.label, p.start.isoformat(), p.end.isoformat(), p.days, lod]
                 for p, lod in zip(periods, lods)
             ],
             caption=self.tr("Periods"),
@@ -573,7 +573,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         headers = list(EVOLUTION_FIELDS)
         report.add_table(
             headers,
-            [[_cell(row[name]) for name in headers] for row in rows],
+            [[row[name] for name in headers] for row in rows],
             caption=self.tr(
                 "Zone evolution: rate = mean distance ÷ days of the period; cumulative = "
                 "displacement since the first survey; {} = detachment / depletion, {} = "
@@ -596,13 +596,3 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         else:
             report.add_paragraph(self.tr("No zone exceeds the level of detection in any period."))
         self.run_engine(report.write, path)
-
-
-def _value(value):
-    if isinstance(value, float) and value != value:
-        return None
-    return value
-
-
-def _cell(value):
-    return round(value, 4) if isinstance(value, float) else value

@@ -18,7 +18,7 @@ from qgis.core import (
     QgsProcessingUtils,
 )
 
-from .base import STYLES_DIR, SlopeChangeAlgorithm, new_field, style_on_load
+from .base import STYLES_DIR, SlopeChangeAlgorithm, attribute_value, new_field, style_on_load
 from .compat import DOUBLE, FAST_INSERT, POLYGON_LAYER, POLYGON_Z
 from .level_of_detection import distance_field
 
@@ -214,7 +214,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
                 [
                     KIND[sign],
                     result.n_significant[sign],
-                    round(float(result.link_distance[sign]), 3),
+                    result.link_distance[sign],
                     sum(1 for zone in result.zones if zone.sign == sign),
                     result.dropped_small[sign],
                 ]
@@ -261,19 +261,16 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
                 zone.zone_id,
                 KIND[zone.sign],
                 zone.n_points,
-                *[
-                    round(float(v), 3)
-                    for v in (
-                        zone.area_m2,
-                        zone.map_area_m2,
-                        zone.volume_m3,
-                        zone.mean_dist,
-                        zone.min_dist,
-                        zone.max_dist,
-                        zone.azimuth,
-                        zone.slope,
-                    )
-                ],
+                *(
+                    zone.area_m2,
+                    zone.map_area_m2,
+                    zone.volume_m3,
+                    zone.mean_dist,
+                    zone.min_dist,
+                    zone.max_dist,
+                    zone.azimuth,
+                    zone.slope,
+                ),
             ]
             for zone in result.zones
         ]
@@ -415,7 +412,7 @@ def zone_attributes(zone, units, lod, factor):
     import numpy as np
 
     centroid = units.to_file_units(np.asarray([zone.centroid]))[0]
-    values = {name: _number(getattr(zone, name)) for name in ZONE_MEASURES}
+    values = {name: attribute_value(getattr(zone, name)) for name in ZONE_MEASURES}
     values.update(
         zone_id=int(zone.zone_id),
         sign=int(zone.sign),
@@ -471,8 +468,3 @@ def style_zones(zones_id, context):
 def _optional(cloud, name):
     values = cloud.attributes.get(name)
     return None if values is None else values.astype(float)
-
-
-def _number(value):
-    value = float(value)
-    return None if value != value else value

@@ -374,12 +374,10 @@ def lod_report(algorithm, source, lod_settings, result, statistics, names, stabl
     )
     columns = ["points", "valid", "no_data", "mean", "std", "rmse", "p95_abs", "median"]
     rows = [
-        [algorithm.tr("polygon {}").format(name)] + [_cell(part[c]) for c in columns]
+        [algorithm.tr("polygon {}").format(name)] + [part[c] for c in columns]
         for name, part in zip(names, statistics["polygons"])
     ]
-    rows.append(
-        [algorithm.tr("all stable areas")] + [_cell(statistics["overall"][c]) for c in columns]
-    )
+    rows.append([algorithm.tr("all stable areas")] + [statistics["overall"][c] for c in columns])
     report.add_table(
         [algorithm.tr("area")] + columns,
         rows,
@@ -396,10 +394,6 @@ def _polygon_name(feature):
     if feature.fields().indexOf("name") >= 0 and feature["name"] not in (None, ""):
         return f"{feature['name']} ({feature.id()})"
     return str(feature.id())
-
-
-def _cell(value):
-    return value if isinstance(value, (int, str)) else round(float(value), 4)
 
 
 def distance_field(algorithm, cloud, field):
