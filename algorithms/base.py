@@ -14,6 +14,7 @@ from qgis.core import (
     QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingOutputNumber,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFileDestination,
@@ -212,9 +213,19 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             QgsProcessingParameterEnum(name, description, options=options, defaultValue=default)
         )
 
-    def add_point_cloud_output(self, name, description):
-        """A point cloud written by the plugin; the extension chooses COPC, LAS, LAZ or text."""
-        self.addParameter(QgsProcessingParameterPointCloudDestination(name, description))
+    def add_point_cloud_output(self, name, description, optional=False):
+        """A point cloud written by the plugin; the extension chooses COPC, LAS, LAZ or text.
+        An optional one is written only when asked for."""
+        self.addParameter(
+            QgsProcessingParameterPointCloudDestination(
+                name, description, optional=optional, createByDefault=not optional
+            )
+        )
+
+    def add_number_outputs(self, outputs):
+        """Number outputs (a model can pass them on), from {name: description}."""
+        for name, description in outputs.items():
+            self.addOutput(QgsProcessingOutputNumber(name, description))
 
     def add_report_output(self):
         """``REPORT``: the HTML report shown in the Results Viewer."""

@@ -6,7 +6,6 @@ import os
 from qgis.core import (
     QgsFeature,
     QgsProcessingException,
-    QgsProcessingOutputNumber,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterMultipleLayers,
@@ -156,8 +155,9 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             )
         )
         self.add_report_output()
-        self.addOutput(QgsProcessingOutputNumber("PERIODS", self.tr("Periods")))
-        self.addOutput(QgsProcessingOutputNumber("TRACKS", self.tr("Zones followed")))
+        self.add_number_outputs(
+            {"PERIODS": self.tr("Periods"), "TRACKS": self.tr("Zones followed")}
+        )
 
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np

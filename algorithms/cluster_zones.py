@@ -10,10 +10,8 @@ from qgis.core import (
     QgsLineString,
     QgsPolygon,
     QgsProcessingException,
-    QgsProcessingOutputNumber,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterNumber,
-    QgsProcessingParameterPointCloudDestination,
     QgsProcessingParameterString,
     QgsProcessingUtils,
 )
@@ -94,25 +92,19 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         self.addParameter(
             QgsProcessingParameterFeatureSink(self.ZONES, self.tr("Zones"), POLYGON_LAYER)
         )
-        self.addParameter(
-            QgsProcessingParameterPointCloudDestination(
-                self.OUTPUT,
-                self.tr("Cloud with zone_id"),
-                optional=True,
-                createByDefault=False,
-            )
-        )
+        self.add_point_cloud_output(self.OUTPUT, self.tr("Cloud with zone_id"), optional=True)
         self.add_report_output()
-        for name, description in (
-            ("ZONE_COUNT", self.tr("Zones")),
-            ("NEGATIVE_ZONES", self.tr("Negative zones (detachment / depletion)")),
-            ("POSITIVE_ZONES", self.tr("Positive zones (deformation / accumulation)")),
-            ("NEGATIVE_AREA", self.tr("Total area of the negative zones (m²)")),
-            ("POSITIVE_AREA", self.tr("Total area of the positive zones (m²)")),
-            ("NEGATIVE_VOLUME", self.tr("Total volume of the negative zones (m³)")),
-            ("POSITIVE_VOLUME", self.tr("Total volume of the positive zones (m³)")),
-        ):
-            self.addOutput(QgsProcessingOutputNumber(name, description))
+        self.add_number_outputs(
+            {
+                "ZONE_COUNT": self.tr("Zones"),
+                "NEGATIVE_ZONES": self.tr("Negative zones (detachment / depletion)"),
+                "POSITIVE_ZONES": self.tr("Positive zones (deformation / accumulation)"),
+                "NEGATIVE_AREA": self.tr("Total area of the negative zones (m²)"),
+                "POSITIVE_AREA": self.tr("Total area of the positive zones (m²)"),
+                "NEGATIVE_VOLUME": self.tr("Total volume of the negative zones (m³)"),
+                "POSITIVE_VOLUME": self.tr("Total volume of the positive zones (m³)"),
+            }
+        )
 
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np

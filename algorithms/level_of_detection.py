@@ -4,11 +4,9 @@ from qgis.core import (
     QgsFeatureRequest,
     QgsGeometry,
     QgsProcessingException,
-    QgsProcessingOutputNumber,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterNumber,
-    QgsProcessingParameterPointCloudDestination,
     QgsProcessingParameterString,
     QgsWkbTypes,
 )
@@ -44,23 +42,19 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         self.add_point_cloud_input(self.INPUT, self.tr("Normal Distance output"))
         add_lod_parameters(self)
         self.add_crs_override()
-        self.addParameter(
-            QgsProcessingParameterPointCloudDestination(
-                self.OUTPUT,
-                self.tr("Cloud with stable and significant flags"),
-                optional=True,
-                createByDefault=False,
-            )
+        self.add_point_cloud_output(
+            self.OUTPUT, self.tr("Cloud with stable and significant flags"), optional=True
         )
         self.add_report_output()
-        for name, description in (
-            ("LOD", self.tr("Level of detection (m)")),
-            ("STABLE_POINTS", self.tr("Stable points used")),
-            ("MEAN", self.tr("Mean stable distance (m)")),
-            ("STD", self.tr("Standard deviation of the stable distances (m)")),
-            ("RMSE", self.tr("RMSE of the stable distances (m)")),
-        ):
-            self.addOutput(QgsProcessingOutputNumber(name, description))
+        self.add_number_outputs(
+            {
+                "LOD": self.tr("Level of detection (m)"),
+                "STABLE_POINTS": self.tr("Stable points used"),
+                "MEAN": self.tr("Mean stable distance (m)"),
+                "STD": self.tr("Standard deviation of the stable distances (m)"),
+                "RMSE": self.tr("RMSE of the stable distances (m)"),
+            }
+        )
 
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np

@@ -2,7 +2,6 @@
 
 from qgis.core import (
     QgsProcessingException,
-    QgsProcessingOutputNumber,
     QgsProcessingParameterString,
 )
 
@@ -39,9 +38,11 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
         self.add_crs_override()
         self.add_point_cloud_output(self.OUTPUT, self.tr("Morphometry"))
         self.add_report_output()
-        self.addOutput(QgsProcessingOutputNumber("POINTS", self.tr("Points")))
-        self.addOutput(
-            QgsProcessingOutputNumber("NO_DATA_POINTS", self.tr("Points with too few neighbours"))
+        self.add_number_outputs(
+            {
+                "POINTS": self.tr("Points"),
+                "NO_DATA_POINTS": self.tr("Points with too few neighbours"),
+            }
         )
 
     def run_algorithm(self, parameters, context, feedback):

@@ -2,7 +2,6 @@
 
 from qgis.core import (
     QgsProcessingException,
-    QgsProcessingOutputNumber,
 )
 
 from .base import SlopeChangeAlgorithm, style_on_load
@@ -56,19 +55,15 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         self.add_crs_override()
         self.add_point_cloud_output(self.OUTPUT, self.tr("Normal distances"))
         self.add_report_output()
-        self.addOutput(QgsProcessingOutputNumber("POINTS", self.tr("Reference points")))
-        self.addOutput(
-            QgsProcessingOutputNumber("NO_DATA_POINTS", self.tr("Points with an empty prism"))
+        self.add_number_outputs(
+            {
+                "POINTS": self.tr("Reference points"),
+                "NO_DATA_POINTS": self.tr("Points with an empty prism"),
+                "SIGNIFICANT_POINTS": self.tr("Points with |d| > lod95"),
+                "SIGNIFICANT_POINT_POINTS": self.tr("Points with |d| > lod95_point"),
+                "MEDIAN_DISTANCE": self.tr("Median distance"),
+            }
         )
-        self.addOutput(
-            QgsProcessingOutputNumber("SIGNIFICANT_POINTS", self.tr("Points with |d| > lod95"))
-        )
-        self.addOutput(
-            QgsProcessingOutputNumber(
-                "SIGNIFICANT_POINT_POINTS", self.tr("Points with |d| > lod95_point")
-            )
-        )
-        self.addOutput(QgsProcessingOutputNumber("MEDIAN_DISTANCE", self.tr("Median distance")))
 
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
