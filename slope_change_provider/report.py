@@ -35,7 +35,20 @@ figure{margin:1em 0}figcaption,caption{color:#555;font-size:0.9em;caption-side:b
 text-align:left;padding-top:0.3em}
 svg text{font-family:Helvetica,Arial,sans-serif;font-size:11px;fill:#222}
 footer{margin-top:3em;color:#888;font-size:0.8em}
+svg{max-width:100%;height:auto}
+@media print{@page{size:A4;margin:14mm 12mm}
+body{margin:0;max-width:none;padding:0;font-size:10pt}
+h2{page-break-before:always;break-before:page}h2.first{page-break-before:avoid;break-before:auto}
+table{display:table;width:100%;table-layout:auto;font-size:8pt;overflow:visible}
+th,td{white-space:normal;overflow-wrap:anywhere;padding:0.15em 0.3em}
+figure,tr{page-break-inside:avoid;break-inside:avoid}thead{display:table-header-group}
+table.print-part{display:table}table.wide{display:none}}
+table.print-part{display:none}
 """
+
+#: tables wider than this many columns are printed in parts of this many columns (the first,
+#: naming the row, repeated in each part), so that every part fits across an A4 page
+PRINT_COLUMNS = 9
 
 
 def _esc(text: object) -> str:
@@ -162,6 +175,75 @@ class _Axes:
         return out
 
 
+class _Rose:
+    """Polar drawing for a rose diagram: azimuths in degrees clockwise from north (up)."""
+
+    def __init__(self, centre: float, radius: float) -> None:
+        self.centre, self.radius = centre, radius
+
+    def point(self, azimuth: float, r: float) -> tuple[float, float]:
+        angle = math.radians(azimuth)
+        return self.centre + r * math.sin(angle), self.centre - r * math.cos(angle)
+
+    def circle(self, r: float) -> str:
+        c = self.centre
+        return f'<circle cx="{c}" cy="{c}" r="{r:.2f}" fill="none" stroke="#d0d0d0"/>'
+
+    def spoke(self, azimuth: float, r: float, style: str) -> str:
+        x, y = self.point(azimuth, r)
+        c = self.centre
+        return f'<line x1="{c}" y1="{c}" x2="{x:.2f}" y2="{y:.2f}" {style}/>'
+
+    def petal(self, start: float, end: float, r: float, count: int, tip: str) -> str:
+        (x0, y0), (x1, y1) = self.point(start, r), self.point(end, r)
+        c = self.centre
+        return (
+            f'<path class="petal" data-count="{int(count)}" d="M{c},{c} L{x0:.2f},{y0:.2f} '
+            f'A{r:.2f},{r:.2f} 0 0,1 {x1:.2f},{y1:.2f} Z" fill="{_PLAIN}" fill-opacity="0.8" '
+            f'stroke="#fff" stroke-width="0.5"><title>{_esc(tip)}</title></path>'
+        )
+
+
+def circular_statistics(degrees: np.ndarray) -> dict[str, float]:
+    """Circular statistics of directions in degrees clockwise from north (Mardia & Jupp
+    2000, §2.3): the mean direction θ̄ = atan2(mean sin θ, mean cos θ) in [0, 360)°, the mean
+    resultant length R̄ = |mean unit vector| in [0, 1], and the circular standard deviation
+    √(−2 ln R̄) in degrees. NaN values are left out; no direction (or R̄ = 0) gives NaN."""
+    arr = np.asarray(degrees, dtype=np.float64).ravel()
+    radians = np.radians(arr[np.isfinite(arr)])
+    if radians.size == 0:
+        return {"mean_direction": math.nan, "resultant_length": math.nan, "circular_std": math.nan}
+    sine, cosine = float(np.sin(radians).mean()), float(np.cos(radians).mean())
+    length = min(math.hypot(sine, cosine), 1.0)
+    if length < 1e-12:
+        return {"mean_direction": math.nan, "resultant_length": 0.0, "circular_std": math.inf}
+    return {
+        "mean_direction": math.degrees(math.atan2(sine, cosine)) % 360.0,
+        "resultant_length": length,
+        "circular_std": math.degrees(math.sqrt(-2.0 * math.log(length))),
+    }
+
+
+def _log_height(count: float) -> float:
+    """A frequency on a log axis; a count of 1 still shows as a short bar above the base."""
+    return math.log10(count) if count >= 1 else -0.3
+
+
+def _round_length(length: float) -> float:
+    """The largest 1, 2 or 5 × 10ᵏ not above ``length`` (a scale bar's length)."""
+    power = 10.0 ** math.floor(math.log10(length))
+    return max(m * power for m in (1, 2, 5) if m * power <= length * (1 + 1e-9))
+
+
+def _table(headers: list[str], rows: list[list], caption: str, css_class: str = "") -> str:
+    """A ``<table>`` element with its caption, header row and formatted cells."""
+    head = "".join(f'<th class="text">{_esc(h)}</th>' for h in headers)
+    body = "".join("<tr>" + "".join(_cell(v) for v in row) + "</tr>" for row in rows)
+    cap = f"<caption>{_esc(caption)}</caption>" if caption else ""
+    attribute = f' class="{css_class}"' if css_class else ""
+    return f"<table{attribute}>{cap}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+
+
 def _svg(width: int, height: int, body: Iterable[str], label: str) -> str:
     return (
         f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
@@ -195,8 +277,10 @@ class Report:
         self._parts: list[str] = []
 
     def add_heading(self, text: str) -> None:
-        """A section heading."""
-        self._parts.append(f"<h2>{_esc(text)}</h2>")
+        """A section heading; printed, every section after the first starts a new page."""
+        first = not any(part.startswith("<h2") for part in self._parts)
+        css_class = ' class="first"' if first else ""
+        self._parts.append(f"<h2{css_class}>{_esc(text)}</h2>")
 
     def add_paragraph(self, text: str) -> None:
         """A paragraph of plain text."""
@@ -245,12 +329,15 @@ class Report:
         bins: int = 50,
         lines: dict[str, float] | None = None,
         diverging: bool = False,
+        log_counts: bool = False,
     ) -> None:
         """Frequency histogram of ``values`` with labelled vertical ``lines`` (e.g. mean, ±σ).
 
         The bins are ``numpy.histogram(values, bins)`` of the finite values; NaN values are
         left out and counted in the caption. ``diverging`` colours bars blue below zero,
-        green around zero and red above, as for signed distances.
+        green around zero and red above, as for signed distances. ``log_counts`` draws the
+        frequencies on a logarithmic axis, so that the few points of a scar or a bulge in the
+        tails stay visible beside the noise peak.
         """
         arr = np.asarray(values, dtype=np.float64).ravel()
         finite = arr[np.isfinite(arr)]
@@ -268,24 +355,41 @@ class Report:
         hi = max([float(edges[-1])] + list(lines.values()))
         pad = 0.02 * (hi - lo)
         x_ticks = nice_ticks(lo, hi)
-        y_ticks = nice_ticks(0, float(counts.max()), 5)
-        y_top = max(float(counts.max()), y_ticks[-1] if y_ticks else 1.0) * 1.12
-        ax = _Axes(680, 320, 64, 20, 16 + 14 * len(lines), 44, (lo - pad, hi + pad), (0, y_top))
+        if log_counts:
+            height_of = _log_height
+            top_power = math.ceil(math.log10(max(float(counts.max()), 1.0)))
+            y_ticks = [float(power) for power in range(0, top_power + 1)]
+            y_range = (_log_height(0), max(float(top_power), 0.5) * 1.08)
+
+            def y_text(tick: float) -> str:
+                return format_number(10 ** int(round(tick)))
+
+        else:
+            height_of = float
+            y_ticks = nice_ticks(0, float(counts.max()), 5)
+            y_range = (0.0, max(float(counts.max()), y_ticks[-1] if y_ticks else 1.0) * 1.12)
+
+            def y_text(tick: float) -> str:
+                return format_number(int(round(tick)))
+
+        ax = _Axes(680, 320, 64, 20, 16 + 14 * len(lines), 44, (lo - pad, hi + pad), y_range)
         # colours saturate at the 99th percentile of |value|, so the tails stand out
         limit = float(np.percentile(np.abs(finite), 99)) or float(np.abs(edges).max())
         body = ax.frame(
             x_ticks,
             y_ticks,
             lambda t: format_number(float(t)),
-            lambda t: format_number(int(round(t))),
+            y_text,
             label,
-            "Frequency",
+            "Frequency (log scale)" if log_counts else "Frequency",
         )
         for i, count in enumerate(counts):
             left, right = float(edges[i]), float(edges[i + 1])
             colour = diverging_colour((left + right) / 2, limit) if diverging else _PLAIN
             x0, x1 = ax.x(left), ax.x(right)
-            y = ax.y(float(count))
+            if count == 0 and log_counts:
+                continue
+            y = ax.y(height_of(count))
             tip = f"{format_number(left)} to {format_number(right)}: {int(count)}"
             body.append(
                 f'<rect class="bar" data-count="{int(count)}" x="{x0:.2f}" y="{y:.2f}" '
@@ -312,16 +416,153 @@ class Report:
         )
         if missing:
             caption += f"; {format_number(int(missing))} no-data values ignored"
+        if log_counts:
+            caption += "; frequencies on a logarithmic axis"
         self._parts.append(_figure(_svg(ax.width, ax.height, body, caption), caption + "."))
+
+    def add_rose(self, name: str, degrees: np.ndarray, bins: int = 36) -> None:
+        """A rose diagram of directions in degrees clockwise from north (the azimuth, i.e.
+        dip direction) and a table of their :func:`circular_statistics`.
+
+        Petal areas are proportional to the counts (radius ∝ √count), so the eye compares
+        areas truthfully; the red line points along the mean direction, its length is the
+        mean resultant length R̄ (1: every point faces one way, 0: no preferred direction).
+        """
+        arr = np.asarray(degrees, dtype=np.float64).ravel()
+        finite = np.mod(arr[np.isfinite(arr)], 360.0)
+        if finite.size == 0:
+            self._parts.append(f"<p>No values of {_esc(name)} to plot (all no-data).</p>")
+            return
+        counts, edges = np.histogram(finite, bins=bins, range=(0.0, 360.0))
+        stats = circular_statistics(finite)
+        size, radius = 420, 170.0
+        rose = _Rose(size / 2, radius)
+        body = [rose.circle(radius * math.sqrt(share)) for share in (0.25, 0.5, 0.75, 1.0)]
+        for azimuth, label in ((0, "N"), (90, "E"), (180, "S"), (270, "W")):
+            body.append(rose.spoke(azimuth, radius, 'stroke="#d0d0d0"'))
+            x, y = rose.point(azimuth, radius + 16)
+            body.append(
+                f'<text x="{x:.1f}" y="{y + 4:.1f}" text-anchor="middle" font-weight="bold">'
+                f"{label}</text>"
+            )
+        peak = float(counts.max())
+        for count, start, end in zip(counts, edges[:-1], edges[1:]):
+            if count:
+                tip = f"{format_number(float(start))}° to {format_number(float(end))}°: {count}"
+                body.append(rose.petal(start, end, radius * math.sqrt(count / peak), count, tip))
+        if math.isfinite(stats["mean_direction"]):
+            length = radius * stats["resultant_length"]
+            body.append(
+                rose.spoke(
+                    stats["mean_direction"],
+                    length,
+                    'class="mean-direction" stroke="#c00000" stroke-width="2.5"',
+                )
+            )
+        caption = (
+            f"Rose diagram of {name}: {format_number(int(finite.size))} directions in {bins} "
+            f"sectors of {format_number(360.0 / bins)}°, petal area ∝ count; the red line is "
+            "the mean direction, its length the mean resultant length"
+        )
+        if arr.size > finite.size:
+            caption += f"; {format_number(int(arr.size - finite.size))} no-data values ignored"
+        self._parts.append(_figure(_svg(size, size, body, caption), caption + "."))
+        self.add_table(
+            ["Statistic", "Value"],
+            [
+                ["directions", int(finite.size)],
+                ["mean direction (°)", stats["mean_direction"]],
+                ["mean resultant length R̄", stats["resultant_length"]],
+                ["circular standard deviation (°)", stats["circular_std"]],
+            ],
+            caption=f"Circular statistics of {name} (an arithmetic mean of directions means "
+            "nothing: 350° and 10° average to 0°, not 180°)",
+        )
+
+    def add_zone_map(self, zones: Sequence[dict], crs_name: str = "", caption: str = "") -> None:
+        """A map of the zones in map view: each zone a polygon coloured by sign (blue
+        negative, red positive), darker the larger its area, labelled with its id; with a
+        north arrow (grid north), a scale bar and the CRS named.
+
+        Each zone is a dict with ``ring`` ((n, 2+) map coordinates in metres), ``sign``
+        (−1 or +1), ``area_m2`` and ``zone_id``.
+        """
+        caption = caption or "Map of the zones"
+        rings = [np.asarray(zone["ring"], dtype=float)[:, :2] for zone in zones]
+        if not rings:
+            self._parts.append(f"<p>{_esc(caption)}: no zone to map.</p>")
+            return
+        every = np.vstack(rings)
+        low, high = every.min(axis=0), every.max(axis=0)
+        extent = np.maximum(high - low, max(float((high - low).max()), 1e-9) * 1e-3)
+        width, height, margin, legend = 680, 480, 40, 30
+        scale = min((width - 2 * margin) / extent[0], (height - 2 * margin - legend) / extent[1])
+
+        def svg_points(ring: np.ndarray) -> list[tuple[float, float]]:
+            x = margin + (ring[:, 0] - low[0]) * scale
+            y = height - margin - legend - (ring[:, 1] - low[1]) * scale
+            return list(zip(x.tolist(), y.tolist()))
+
+        largest = max(float(zone["area_m2"]) for zone in zones) or 1.0
+        body = [f'<rect x="0" y="0" width="{width}" height="{height}" fill="#fafafa"/>']
+        labels = []
+        for zone, ring in zip(zones, rings):
+            share = math.sqrt(max(float(zone["area_m2"]), 0.0) / largest)
+            tone = _BLUE if int(zone["sign"]) < 0 else _RED
+            colour = "#{:02x}{:02x}{:02x}".format(*_mix((235, 235, 235), tone, 0.35 + 0.65 * share))
+            points = " ".join(f"{x:.2f},{y:.2f}" for x, y in svg_points(ring))
+            tip = f"zone {zone['zone_id']}: {format_number(float(zone['area_m2']), 'm²')}"
+            body.append(
+                f'<polygon class="zone" data-zone="{_esc(zone["zone_id"])}" points="{points}" '
+                f'fill="{colour}" stroke="#333" stroke-width="0.8"><title>{_esc(tip)}</title>'
+                "</polygon>"
+            )
+            ((cx, cy),) = svg_points(ring.mean(axis=0, keepdims=True))
+            labels.append(
+                f'<text x="{cx:.2f}" y="{cy + 4:.2f}" text-anchor="middle" font-weight="bold">'
+                f"{_esc(zone['zone_id'])}</text>"
+            )
+        body += labels
+        body.append(
+            f'<path class="north-arrow" d="M{width - 30},18 l8,24 l-8,-6 l-8,6 Z" fill="#222"/>'
+            f'<text x="{width - 30}" y="56" text-anchor="middle" font-weight="bold">N</text>'
+        )
+        bar = _round_length((width - 2 * margin) / scale / 4)
+        body.append(
+            f'<rect class="scale-bar" data-length="{bar:g}" x="{margin}" y="{height - 28}" '
+            f'width="{bar * scale:.2f}" height="6" fill="#222"/><text '
+            f'x="{margin + bar * scale / 2:.2f}" y="{height - 10}" text-anchor="middle">'
+            f"{_esc(format_number(bar, 'm'))}</text>"
+        )
+        if crs_name:
+            body.append(
+                f'<text x="{width - 8}" y="{height - 10}" text-anchor="end" fill="#555">'
+                f"{_esc(crs_name)}</text>"
+            )
+        text = f"{caption}: {len(rings)} zones in map view"
+        text += f" ({crs_name})" if crs_name else ""
+        text += "; blue: negative change, red: positive change, darker: larger area"
+        self._parts.append(_figure(_svg(width, height, body, text), text + "."))
 
     def add_table(self, headers: list[str], rows: list[list], caption: str = "") -> None:
         """A table; numeric cells are formatted and right-aligned, text is left-aligned."""
-        head = "".join(f'<th class="text">{_esc(h)}</th>' for h in headers)
-        body = "".join("<tr>" + "".join(_cell(v) for v in row) + "</tr>" for row in rows)
-        cap = f"<caption>{_esc(caption)}</caption>" if caption else ""
-        self._parts.append(
-            f"<table>{cap}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
-        )
+        if len(headers) <= PRINT_COLUMNS:
+            self._parts.append(_table(headers, rows, caption))
+            return
+        # wider than an A4 page: whole on screen (scrolling), in parts of columns in print
+        self._parts.append(_table(headers, rows, caption, "wide"))
+        step = PRINT_COLUMNS - 1
+        for start in range(1, len(headers), step):
+            columns = [0, *range(start, min(start + step, len(headers)))]
+            part = f"{caption} (columns {start + 1}–{columns[-1] + 1} of {len(headers)})"
+            self._parts.append(
+                _table(
+                    [headers[c] for c in columns],
+                    [[row[c] for c in columns] for row in rows],
+                    part.strip(),
+                    "print-part",
+                )
+            )
 
     def add_bar_chart(
         self,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import datetime
+import math
 import os
 import re
 from html.parser import HTMLParser
@@ -84,7 +85,8 @@ def test_write_produces_valid_html(tmp_path):
     checker = _parse(text)
     names = [t for t, _ in checker.tags]
     assert names.count("svg") == 3
-    assert names.count("table") == 3
+    tables = [a for t, a in checker.tags if t == "table"]
+    assert len([a for a in tables if a.get("class") != "print-part"]) == 3
     assert "polyline" in names and "circle" in names
     assert os.listdir(tmp_path) == ["report.html"]
 
@@ -206,3 +208,120 @@ def test_no_data_cells_show_a_dash():
     report.add_table(["x"], [[None]])
     text = report.html()
     assert "None" not in text and text.count("<td>—</td>") >= 10
+
+
+def _tables(checker: _Checker) -> list[dict]:
+    return [a for t, a in checker.tags if t == "table"]
+
+
+@pytest.mark.parametrize(
+    ("directions", "mean", "length"),
+    [
+        ([350.0, 10.0], 0.0, math.cos(math.radians(10.0))),
+        ([80.0, 100.0, 90.0], 90.0, (1 + 2 * math.cos(math.radians(10.0))) / 3),
+        ([170.0, 190.0], 180.0, math.cos(math.radians(10.0))),
+        ([260.0, 280.0], 270.0, math.cos(math.radians(10.0))),
+    ],
+)
+def test_circular_statistics_known_answers(directions, mean, length):
+    stats = report.circular_statistics(np.array(directions + [np.nan]))
+    assert (
+        min(abs(stats["mean_direction"] - mean), 360 - abs(stats["mean_direction"] - mean)) < 1e-9
+    )
+    assert stats["resultant_length"] == pytest.approx(length, abs=1e-12)
+    expected_std = math.degrees(math.sqrt(-2 * math.log(length)))
+    assert stats["circular_std"] == pytest.approx(expected_std, abs=1e-9)
+
+
+def test_circular_statistics_of_von_mises_sample():
+    rng = np.random.default_rng(3)
+    sample = np.degrees(rng.vonmises(math.radians(300.0), 4.0, 200_000)) % 360
+    stats = report.circular_statistics(sample)
+    assert abs(stats["mean_direction"] - 300.0) < 0.5
+    # R̄ of a von Mises with κ = 4 is I1(4)/I0(4) = 0.8635
+    assert stats["resultant_length"] == pytest.approx(0.8635, abs=0.003)
+
+
+def test_circular_statistics_of_opposite_directions_has_no_mean():
+    stats = report.circular_statistics(np.array([0.0, 180.0]))
+    assert math.isnan(stats["mean_direction"]) and stats["resultant_length"] == 0.0
+
+
+def test_rose_petals_count_every_direction_and_point_the_mean():
+    rng = np.random.default_rng(5)
+    values = np.concatenate([rng.normal(355, 8, 900) % 360, [np.nan] * 7])
+    rep = Report("r")
+    rep.add_rose("azimuth", values, bins=36)
+    checker = _parse(rep.html())
+    petals = [a for t, a in checker.tags if t == "path" and a.get("class") == "petal"]
+    expected, _ = np.histogram(values[np.isfinite(values)] % 360, bins=36, range=(0, 360))
+    assert sum(int(a["data-count"]) for a in petals) == 900 == expected.sum()
+    (arrow,) = [a for t, a in checker.tags if t == "line" and a.get("class") == "mean-direction"]
+    # the mean (≈ 355°, just west of north) points up and a little left of the centre
+    assert float(arrow["y2"]) < 210 - 100 and 190 < float(arrow["x2"]) < 210
+    text = "".join(checker.text)
+    assert "7 no-data values ignored" in text and "mean resultant length" in text
+
+
+def test_log_histogram_shows_the_tails():
+    rng = np.random.default_rng(9)
+    values = np.concatenate([rng.normal(0, 0.02, 100_000), np.full(3, 0.5)])
+    rep = Report("h")
+    rep.add_histogram("distance", values, "m", bins=50, log_counts=True)
+    checker = _parse(rep.html())
+    bars = [a for t, a in checker.tags if t == "rect" and "data-count" in a]
+    tail = [a for a in bars if a["data-count"] == "3"]
+    peak = max(bars, key=lambda a: int(a["data-count"]))
+    # on a log axis 3 points are a visible fraction of the peak's height (linear: 0.01 %)
+    assert float(tail[0]["height"]) > 0.05 * float(peak["height"])
+    assert "Frequency (log scale)" in "".join(checker.text)
+
+
+def test_zone_map_draws_each_zone_with_scale_bar_and_crs():
+    square = np.array([[0, 0], [10, 0], [10, 10], [0, 10]], dtype=float) + 500_000
+    zones = [
+        {"ring": square, "sign": -1, "area_m2": 100.0, "zone_id": 1},
+        {"ring": square + [40, 0], "sign": 1, "area_m2": 25.0, "zone_id": 2},
+    ]
+    rep = Report("z")
+    rep.add_zone_map(zones, crs_name="EPSG:32632")
+    checker = _parse(rep.html())
+    polygons = [a for t, a in checker.tags if t == "polygon"]
+    assert [a["data-zone"] for a in polygons] == ["1", "2"]
+    assert polygons[0]["fill"] != polygons[1]["fill"]
+    (bar,) = [a for t, a in checker.tags if t == "rect" and a.get("class") == "scale-bar"]
+    # 50 m across 600 px: 12 px per metre, the bar is a round length (10 m)
+    assert float(bar["data-length"]) == 10.0
+    assert float(bar["width"]) == pytest.approx(120.0)
+    xs = [float(p.split(",")[0]) for p in polygons[1]["points"].split()]
+    assert min(xs) == pytest.approx(40 + 40 * 12) and max(xs) == pytest.approx(640)
+    assert "EPSG:32632" in "".join(checker.text)
+
+
+def test_wide_tables_print_in_parts_that_keep_every_column():
+    headers = ["zone"] + [f"c{i}" for i in range(20)]
+    rows = [[f"z{r}"] + list(range(20)) for r in range(3)]
+    rep = Report("t")
+    rep.add_table(headers, rows, caption="zones")
+    checker = _parse(rep.html())
+    classes = [a.get("class") for a in _tables(checker)]
+    assert classes[0] == "wide" and set(classes[1:]) == {"print-part"}
+    assert all(len(h) <= report.PRINT_COLUMNS for h in _header_rows(rep.html())[1:])
+    printed = {h for header in _header_rows(rep.html())[1:] for h in header}
+    assert printed == set(headers)
+    assert "@media print" in rep.html() and "size:A4" in rep.html()
+
+
+def test_sections_after_the_first_start_a_new_printed_page():
+    rep = Report("t")
+    rep.add_heading("one")
+    rep.add_heading("two")
+    html_text = rep.html()
+    assert '<h2 class="first">one</h2>' in html_text and "<h2>two</h2>" in html_text
+
+
+def _header_rows(html_text: str) -> list[list[str]]:
+    return [
+        re.findall(r"<th[^>]*>(.*?)</th>", head)
+        for head in re.findall(r"<thead>(.*?)</thead>", html_text)
+    ]
