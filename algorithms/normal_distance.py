@@ -25,7 +25,7 @@ DISTANCE_UNITS = {
     "spread_reference": "m",
     "spread_compared": "m",
     "lod95": "m",
-    "lod95_point": "m",
+    "lod95_m3c2": "m",
 }
 
 #: the Morphometry settings that must match for its normals to be reused
@@ -60,7 +60,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
                 "POINTS": self.tr("Reference points"),
                 "NO_DATA_POINTS": self.tr("Points with an empty prism"),
                 "SIGNIFICANT_POINTS": self.tr("Points with |d| > lod95"),
-                "SIGNIFICANT_POINT_POINTS": self.tr("Points with |d| > lod95_point"),
+                "SIGNIFICANT_M3C2_POINTS": self.tr("Points with |d| > lod95_m3c2 (M3C2)"),
                 "MEDIAN_DISTANCE": self.tr("Median distance"),
             }
         )
@@ -118,17 +118,19 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         style_on_load(context, output_path, "distance.qml")
         median = float(np.nanmedian(attributes["distance"]))
         significant = int(attributes["significant"].sum())
-        significant_point = int(attributes["significant_point"].sum())
+        significant_m3c2 = int(attributes["significant_m3c2"].sum())
         feedback.pushInfo(
             self.tr(
-                "Median distance {:.3f} m; {:,} points beyond lod95 (M3C2's formula, {:.0%}) and "
-                "{:,} beyond lod95_point (the uncertainty of a distance from the point, {:.0%})"
+                "Median distance {:.3f} m; {:,} points significant (|distance| > lod95, its "
+                "95 % uncertainty: {:.1%}; on unchanged ground under white noise 4.8–5.0 %) and "
+                "{:,} beyond M3C2's mean-to-mean lod95_m3c2 ({:.1%}; for comparisons only: "
+                "on the same unchanged ground it flags 61.7–89.1 %)"
             ).format(
                 median,
                 significant,
                 significant / max(reference.n, 1),
-                significant_point,
-                significant_point / max(reference.n, 1),
+                significant_m3c2,
+                significant_m3c2 / max(reference.n, 1),
             )
         )
         if report_path:
@@ -142,7 +144,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
                 settings,
                 attributes,
                 report_units,
-                histograms=["distance", "avg_distance", "lod95", "lod95_point"],
+                histograms=["distance", "avg_distance", "lod95", "lod95_m3c2"],
                 diverging=("distance", "avg_distance"),
             )
         feedback.setProgress(100)
@@ -152,7 +154,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
             "POINTS": reference.n,
             "NO_DATA_POINTS": no_data,
             "SIGNIFICANT_POINTS": significant,
-            "SIGNIFICANT_POINT_POINTS": significant_point,
+            "SIGNIFICANT_M3C2_POINTS": significant_m3c2,
             "MEDIAN_DISTANCE": median,
         }
 

@@ -15,6 +15,7 @@ from slope_change_provider.engine.morphometry import morphometry  # noqa: E402
 from slope_change_provider.engine.normal_distance import (  # noqa: E402
     cube_average,
     level_of_detection,
+    m3c2_level_of_detection,
     normal_distance,
 )
 from slope_change_provider.engine.progress import Canceled, Progress  # noqa: E402
@@ -144,9 +145,16 @@ def test_nan_normals_give_nan_and_zero_counts():
     normals = np.tile([0.0, 0.0, 1.0], (len(reference), 1))
     normals[::7] = np.nan
     out = normal_distance(reference, reference + [0, 0, 0.1], normals, 0.5, 1.0, 0.0)
-    for name in ("distance", "distance_x", "spread_reference", "spread_compared", "lod95"):
+    for name in (
+        "distance",
+        "distance_x",
+        "spread_reference",
+        "spread_compared",
+        "lod95",
+        "lod95_m3c2",
+    ):
         assert np.all(np.isnan(out[name][::7])), name
-    for name in ("compared_points", "reference_points", "significant"):
+    for name in ("compared_points", "reference_points", "significant", "significant_m3c2"):
         assert np.all(out[name][::7] == 0), name
     assert not np.isnan(out["distance"][1])
 
@@ -160,14 +168,20 @@ def test_level_of_detection_by_hand():
     s1, n1 = float(out["spread_reference"][i]), int(out["reference_points"][i])
     s2, n2 = float(out["spread_compared"][i]), int(out["compared_points"][i])
     assert 0.015 < s1 < 0.025 and 0.025 < s2 < 0.035
-    hand = 1.96 * (np.sqrt(s1 * s1 / n1 + s2 * s2 / n2) + 0.01)
+    hand = 1.96 * (np.sqrt(s1 * s1 + s2 * s2 / n2) + 0.01)
     assert out["lod95"][i] == pytest.approx(hand, rel=1e-5)
-    assert level_of_detection(0.02, 50, 0.03, 40, 0.01) == pytest.approx(
+    m3c2 = 1.96 * (np.sqrt(s1 * s1 / n1 + s2 * s2 / n2) + 0.01)
+    assert out["lod95_m3c2"][i] == pytest.approx(m3c2, rel=1e-5)
+    assert m3c2_level_of_detection(0.02, 50, 0.03, 40, 0.01) == pytest.approx(
         1.96 * (np.sqrt(0.0004 / 50 + 0.0009 / 40) + 0.01)
     )
-    np.testing.assert_array_equal(
-        out["significant"], (np.abs(out["distance"]) > out["lod95"]).astype(np.uint8)
+    assert level_of_detection(0.02, 0.03, 40, 0.01) == pytest.approx(
+        1.96 * (np.sqrt(0.0004 + 0.0009 / 40) + 0.01)
     )
+    for flag, lod in (("significant", "lod95"), ("significant_m3c2", "lod95_m3c2")):
+        np.testing.assert_array_equal(
+            out[flag], (np.abs(out["distance"]) > out[lod]).astype(np.uint8)
+        )
 
 
 def test_cube_average_equals_brute_force():

@@ -44,6 +44,7 @@ def test_known_offset_along_the_normal(qgis_app, shifted_pair, tmp_path):
     assert layer.isValid() and layer.crs().authid() == "EPSG:32633"
     names = {attribute.name() for attribute in layer.attributes().attributes()}
     assert {"distance", "avg_distance", "distance_x", "lod95", "significant", "slope"} <= names
+    assert {"lod95_m3c2", "significant_m3c2"} <= names
 
     data = read_las(output)
     normal = plane_normal(30, 120)

@@ -4,8 +4,9 @@ For every reference point p with normal n, the compared points inside a square p
 (parallelepiped) of base half-side r and full length Za along n, centred on p, give the
 distance from p to their barycentre along n (Figure 16, eqs 16–17: the rotation into the
 local frame of the cluster). The same prism on the reference cloud gives the reference
-spread, and the level of detection follows Lague et al. (2013). Distances are then averaged
-in a cube of half-side Ra (thesis: "average cube half-side").
+spread; the level of detection is that of a distance from one point (the point's own
+scatter whole), with M3C2's mean-to-mean one (Lague et al. 2013) kept for comparison.
+Distances are then averaged in a cube of half-side Ra (thesis: "average cube half-side").
 """
 
 from __future__ import annotations
@@ -124,25 +125,28 @@ def _prism_kernel(
             spread_reference[i] = spread
 
 
-def level_of_detection(spread_reference, n_reference, spread_compared, n_compared, error=0.0):
-    """Level of detection at 95 % (m), Lague et al. (2013) eq. 1:
-    1.96 · (sqrt(σ₁²/n₁ + σ₂²/n₂) + registration error). NaN where a spread is NaN."""
+def level_of_detection(spread_reference, spread_compared, n_compared, error=0.0):
+    """Level of detection at 95 % (m) of this tool's distance, which starts at the reference
+    point itself rather than at the mean of the reference points (thesis 4.1.2.2): the
+    point's own scatter σ₁ counts whole, 1.96 · (sqrt(σ₁² + σ₂²/n₂) + registration error).
+    On unchanged ground with white noise 5 % of the points exceed it. NaN where a spread is
+    NaN."""
     with np.errstate(divide="ignore", invalid="ignore"):
         sigma = np.sqrt(
-            np.asarray(spread_reference, dtype=np.float64) ** 2 / n_reference
+            np.asarray(spread_reference, dtype=np.float64) ** 2
             + np.asarray(spread_compared, dtype=np.float64) ** 2 / n_compared
         )
     return Z95 * (sigma + error)
 
 
-def point_level_of_detection(spread_reference, spread_compared, n_compared, error=0.0):
-    """Level of detection at 95 % (m) of this tool's distance, which starts at the reference
-    point itself rather than at the mean of the reference points (thesis 4.1.2.2): the
-    point's own scatter σ₁ counts whole, 1.96 · (sqrt(σ₁² + σ₂²/n₂) + registration error).
-    NaN where a spread is NaN."""
+def m3c2_level_of_detection(spread_reference, n_reference, spread_compared, n_compared, error=0.0):
+    """M3C2's level of detection at 95 % (m), Lague et al. (2013) eq. 1:
+    1.96 · (sqrt(σ₁²/n₁ + σ₂²/n₂) + registration error), the uncertainty of a distance
+    between the two prism means (for comparisons with CloudCompare, PDAL, py4dgeo; far too
+    small for :func:`level_of_detection`'s distance). NaN where a spread is NaN."""
     with np.errstate(divide="ignore", invalid="ignore"):
         sigma = np.sqrt(
-            np.asarray(spread_reference, dtype=np.float64) ** 2
+            np.asarray(spread_reference, dtype=np.float64) ** 2 / n_reference
             + np.asarray(spread_compared, dtype=np.float64) ** 2 / n_compared
         )
     return Z95 * (sigma + error)
@@ -221,11 +225,12 @@ def normal_distance(
     starts at p, not at the reference barycentre. ``distance_x/y/z`` = distance · n.
     ``compared_points``/``reference_points``: prism counts in each cloud;
     ``spread_compared``/``spread_reference``: their standard deviation along n (ddof 1, NaN
-    below 2 points); ``lod95``: :func:`level_of_detection` with ``registration_error`` (m);
-    ``significant`` = |distance| > lod95 (M3C2's convention); ``lod95_point``:
-    :func:`point_level_of_detection`, the matching threshold for a distance that starts at
-    the point, and ``significant_point`` = |distance| > lod95_point; ``avg_distance``:
-    :func:`cube_average` of the distances with half-side ``average_half_side`` Ra (m).
+    below 2 points); ``lod95``: :func:`level_of_detection` with ``registration_error`` (m),
+    the 95 % uncertainty of ``distance``, and ``significant`` = |distance| > lod95;
+    ``lod95_m3c2``: :func:`m3c2_level_of_detection`, M3C2's mean-to-mean threshold, and
+    ``significant_m3c2`` = |distance| > lod95_m3c2 (for comparisons only); ``avg_distance``:
+    :func:`cube_average` of the distances with half-side ``average_half_side`` Ra (m), which
+    no flag qualifies (its uncertainty is that of an average: take it from stable areas).
     NaN normals give NaN and 0 counts.
     """
     reference_xyz = np.ascontiguousarray(reference_xyz, dtype=np.float64)
@@ -284,20 +289,20 @@ def normal_distance(
     distance = result["distance"]
     lod95 = level_of_detection(
         result["spread_reference"],
-        result["reference_points"],
         result["spread_compared"],
         result["compared_points"],
         float(registration_error),
     )
-    lod95_point = point_level_of_detection(
+    lod95_m3c2 = m3c2_level_of_detection(
         result["spread_reference"],
+        result["reference_points"],
         result["spread_compared"],
         result["compared_points"],
         float(registration_error),
     )
     with np.errstate(invalid="ignore"):
         significant = (np.abs(distance) > lod95).astype(np.uint8)
-        significant_point = (np.abs(distance) > lod95_point).astype(np.uint8)
+        significant_m3c2 = (np.abs(distance) > lod95_m3c2).astype(np.uint8)
     with np.errstate(divide="ignore", invalid="ignore"):
         unit = normals / np.linalg.norm(normals, axis=1, keepdims=True)
     average = cube_average(reference_xyz, distance, average_half_side, progress.sub(0.8, 1.0))
@@ -312,8 +317,8 @@ def normal_distance(
         "spread_reference": result["spread_reference"].astype(np.float32),
         "spread_compared": result["spread_compared"].astype(np.float32),
         "lod95": lod95.astype(np.float32),
-        "lod95_point": lod95_point.astype(np.float32),
+        "lod95_m3c2": lod95_m3c2.astype(np.float32),
         "significant": significant,
-        "significant_point": significant_point,
+        "significant_m3c2": significant_m3c2,
         "avg_distance": average.astype(np.float32),
     }
