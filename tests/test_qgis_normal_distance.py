@@ -83,6 +83,46 @@ def test_vertical_mode_measures_height_change(qgis_app, tmp_path):
     assert result["MEDIAN_DISTANCE"] == pytest.approx(0.25, abs=0.002)
 
 
+def test_a_long_thin_prism_on_a_dense_cloud_is_not_refused(qgis_app, tmp_path, monkeypatch):
+    """r = 0.5 m, Za = 10 m on a dense cloud (60,000 points on 8 m × 8 m, ~940 points/m²)
+    with the work limit lowered to 1e9 so that the cloud can stay small: the old guard (a
+    cube of half-side Za/2 = 5 m holds the whole cloud: 3.6e9 pairs) refuses it, the prism's
+    own work (about 5,500 visits per point, 3.3e8) is accepted."""
+    from slope_change.slope_change_provider.engine import grid
+
+    monkeypatch.setattr(grid, "MAX_CUBE_PAIRS", 1e9)
+    flat = plane_points(0, 0, n=60_000, size=8.0, noise=0.005, seed=6)
+    with pytest.raises(ValueError, match="neighbours"):
+        grid.check_cube_size(flat, 5.0, "prism size max(r, Za/2)")
+    reference = write_las(tmp_path / "dense.las", flat)
+    raised = plane_points(0, 0, n=60_000, size=8.0, noise=0.005, seed=7) + [0, 0, 0.1]
+    compared = write_las(tmp_path / "dense_raised.las", raised)
+    result = _run(
+        {
+            "REFERENCE": reference,
+            "COMPARED": compared,
+            "NORMAL_MODE": 1,
+            "BASE_HALF_SIDE": 0.5,
+            "MAX_LENGTH": 10.0,
+            "AVERAGE_HALF_SIDE": 0.0,
+            "OUTPUT": str(tmp_path / "dense_nd.las"),
+        }
+    )
+    assert result["MEDIAN_DISTANCE"] == pytest.approx(0.1, abs=0.002)
+    # a prism 10 times wider is still refused under the same limit
+    with pytest.raises(Exception, match="smaller prism base half-side r or length Za"):
+        _run(
+            {
+                "REFERENCE": reference,
+                "COMPARED": compared,
+                "NORMAL_MODE": 1,
+                "BASE_HALF_SIDE": 5.0,
+                "MAX_LENGTH": 10.0,
+                "OUTPUT": str(tmp_path / "wide.las"),
+            }
+        )
+
+
 def test_qgis_process_json(qgis_process, shifted_pair, tmp_path):
     reference, compared, _ = shifted_pair
     output = str(tmp_path / "nd.laz")

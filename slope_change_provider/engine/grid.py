@@ -319,6 +319,23 @@ def prism_columns(origin, dims, cell_size, p, n, u, v, half_base, half_length, z
 
 
 @jit
+def prism_axes(n, u, v):
+    """Fill the base axes ``u``, ``v`` (3,) of the prism of unit axis ``n`` (3,): u = n × z
+    normalised (the horizontal strike direction; +x when n is vertical), v = n × u."""
+    horizontal = np.hypot(n[0], n[1])
+    if horizontal > 1e-12:
+        u[0] = n[1] / horizontal
+        u[1] = -n[0] / horizontal
+    else:
+        u[0] = 1.0
+        u[1] = 0.0
+    u[2] = 0.0
+    v[0] = n[1] * u[2] - n[2] * u[1]
+    v[1] = n[2] * u[0] - n[0] * u[2]
+    v[2] = n[0] * u[1] - n[1] * u[0]
+
+
+@jit
 def column_runs(keys, starts, columns, dims, block, z_low, z_high, runs):
     """Point runs of the columns of ``block`` (from :func:`prism_columns`) between their
     heights ``z_low``/``z_high``; returns their count."""
@@ -348,3 +365,77 @@ def run_blocks(kernel, count: int, arguments: tuple, progress: Progress | None) 
             kernel(*arguments, first, end)
         if progress is not None:
             progress.step(end / count)
+
+
+@jit
+def _prism_candidates(grid_arrays, points, normals, half_base, half_length, rows):
+    """Candidate points the prism search visits (the runs of :func:`column_runs`) in one
+    grid for each of ``points`` (k, 3) with its ``normals`` (k, 3, unit)."""
+    _, keys, starts, columns, origin, dims, cell_size = grid_arrays
+    visited = np.zeros(points.shape[0])
+    runs = np.empty((rows, 2), dtype=np.int64)
+    z_low = np.empty(rows, dtype=np.int64)
+    z_high = np.empty(rows, dtype=np.int64)
+    u = np.empty(3)
+    v = np.empty(3)
+    for i in range(points.shape[0]):
+        n = normals[i]
+        prism_axes(n, u, v)
+        block = prism_columns(
+            origin, dims, cell_size, points[i], n, u, v, half_base, half_length, z_low, z_high
+        )
+        found = column_runs(keys, starts, columns, dims, block, z_low, z_high, runs)
+        for r in range(found):
+            visited[i] += runs[r, 1] - runs[r, 0]
+    return visited
+
+
+def prism_search_work(grids, points, normals, half_base, half_length, samples=256):
+    """Work of one prism search (base half-side ``half_base``, half-length ``half_length``,
+    m) over ``grids`` (the clouds searched, on cells of ``half_base``), as the search does
+    it: the cell columns of the prism's bounding block (at most :func:`prism_scratch_rows`,
+    scanned in each grid) plus the candidate points in the cells the prism crosses along
+    its normal, counted exactly for ``samples`` random ``points`` (k, 3) with their
+    ``normals`` (k, 3; NaN normals skipped) and averaged."""
+    cell_size = grids[0].cell_size
+    rows = prism_scratch_rows(half_base, half_length, cell_size)
+    columns = min(float(rows), float(grids[0].dims[0]) * float(grids[0].dims[1]))
+    work = len(grids) * columns
+    lengths = np.linalg.norm(normals, axis=1)
+    usable = np.flatnonzero(lengths > 0)
+    if not usable.size:
+        return work
+    pick = np.random.default_rng(0).choice(usable, min(samples, usable.size), replace=False)
+    unit = np.ascontiguousarray(normals[pick] / lengths[pick, None])
+    where = np.ascontiguousarray(points[pick], dtype=np.float64)
+    for grid in grids:
+        visited = _prism_candidates(grid.arrays, where, unit, half_base, half_length, rows)
+        work += float(np.mean(visited))
+    return work
+
+
+def check_prism_size(grids, points, normals, half_base, half_length, queries=None):
+    """Refuse (ValueError) a prism whose search would run for a very long time, e.g. r typed
+    in millimetres or Za in centimetres: :func:`prism_search_work` times ``queries``
+    (default: the number of ``points``) must stay below MAX_CUBE_PAIRS. The columns are
+    checked first, so that an absurd size is refused before any scratch buffer is made."""
+    queries = points.shape[0] if queries is None else int(queries)
+    columns = min(
+        float(prism_scratch_rows(half_base, half_length, grids[0].cell_size)),
+        float(grids[0].dims[0]) * float(grids[0].dims[1]),
+    )
+    total_points = float(sum(grid.xyz.shape[0] for grid in grids))
+    if queries * (len(grids) * columns + total_points) <= MAX_CUBE_PAIRS:
+        return
+    per_query = len(grids) * columns
+    if queries * per_query <= MAX_CUBE_PAIRS:
+        per_query = prism_search_work(grids, points, normals, half_base, half_length)
+    if queries * per_query > MAX_CUBE_PAIRS:
+        raise ValueError(
+            f"With a prism size of r = {half_base:g} m and Za = {2 * half_length:g} m the "
+            f"search of each of the {queries:,} points visits about {per_query:,.0f} points and "
+            f"cell columns: about {queries * per_query:.1e} in all, a very long run. Choose a "
+            "smaller prism base half-side r or length Za (r of a few point spacings, Za a "
+            "little more than twice the largest change; the thesis used r = 0.5 m and "
+            "Za = 5 m on TLS and UAV clouds)."
+        )

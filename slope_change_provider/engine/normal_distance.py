@@ -22,7 +22,9 @@ from .grid import (
     box_scratch_rows,
     build_grid,
     check_cube_size,
+    check_prism_size,
     column_runs,
+    prism_axes,
     prism_columns,
     prism_scratch_rows,
     run_blocks,
@@ -32,23 +34,6 @@ from .progress import Progress
 
 #: Two-sided 95 % quantile of the normal distribution (Lague et al., 2013).
 Z95 = 1.96
-
-
-@jit
-def prism_axes(n, u, v):
-    """Fill the base axes ``u``, ``v`` (3,) of the prism of unit axis ``n`` (3,): u = n × z
-    normalised (the horizontal strike direction; +x when n is vertical), v = n × u."""
-    horizontal = np.hypot(n[0], n[1])
-    if horizontal > 1e-12:
-        u[0] = n[1] / horizontal
-        u[1] = -n[0] / horizontal
-    else:
-        u[0] = 1.0
-        u[1] = 0.0
-    u[2] = 0.0
-    v[0] = n[1] * u[2] - n[2] * u[1]
-    v[1] = n[2] * u[0] - n[0] * u[2]
-    v[2] = n[0] * u[1] - n[1] * u[0]
 
 
 @jit
@@ -244,11 +229,11 @@ def normal_distance(
         raise ValueError("There must be one normal (x, y, z) per reference point.")
     progress = progress or Progress()
     count = reference_xyz.shape[0]
-    check_cube_size(compared_xyz, max(half_base, half_length), "prism size max(r, Za/2)")
     corners = bounds(reference_xyz, compared_xyz)
     reference = build_grid(reference_xyz, half_base, corners, progress.sub(0.0, 0.03))
     compared = build_grid(compared_xyz, half_base, corners, progress.sub(0.03, 0.06))
     sorted_normals = np.ascontiguousarray(normals[reference.order])
+    check_prism_size((reference, compared), reference.xyz, sorted_normals, half_base, half_length)
     distance = np.empty(count)
     n_compared = np.empty(count, dtype=np.int32)
     n_reference = np.empty(count, dtype=np.int32)
