@@ -165,6 +165,16 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
 
     def log_result(self, result, settings, feedback):
         """Tell the user what was found, dropped and not drawable."""
+        from ..slope_change_provider.engine.zones import WHOLE_ZONE_FACTOR
+
+        if settings["factor"] < WHOLE_ZONE_FACTOR:
+            feedback.pushWarning(
+                self.tr(
+                    "F = {:g} is below {:g}, the factor from which a randomly sampled zone of "
+                    "200–20,000 points stays one zone (with probability 95 %): zones may break "
+                    "into fragments and lose area. Use F ≥ {:g} (the thesis used 12.8–13)."
+                ).format(settings["factor"], WHOLE_ZONE_FACTOR, WHOLE_ZONE_FACTOR)
+            )
         for sign, label in ((-1, self.tr("negative")), (1, self.tr("positive"))):
             feedback.pushInfo(
                 self.tr(

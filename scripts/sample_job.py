@@ -3,7 +3,7 @@
 The sample (resources/sample/README.md) is real airborne lidar of a mountain slope (2021) and
 a later epoch (2022) with a detachment scar and a bulge of known size. The parameters are
 those of resources/sample/workflow.json, after the sample's README: R = 3 m, r = 2 m,
-Za = 8 m, Ra = 3 m, F = 2, LoD 0.3 m chosen by hand (as the thesis did at Ricasoli), zones
+Za = 8 m, Ra = 3 m, F = 5, LoD 0.3 m chosen by hand (as the thesis did at Ricasoli), zones
 of at least 50 points.
 """
 

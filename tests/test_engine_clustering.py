@@ -133,3 +133,22 @@ def test_bad_distances_and_cancel():
     assert single_linkage(np.zeros((0, 3)), 1.0).shape == (0,)
     with pytest.raises(Canceled):
         single_linkage(xyz, 0.2, Progress(is_canceled=lambda: True))
+
+
+def test_whole_zone_factor_keeps_random_discs_whole():
+    """Randomly sampled discs of 1,000 points: F = WHOLE_ZONE_FACTOR (4.3) leaves 95 % of them
+    one cluster, F = 2 (the percolation regime) breaks every one into fragments."""
+    from slope_change_provider.engine.zones import WHOLE_ZONE_FACTOR
+
+    rng = np.random.default_rng(13)
+    whole = {2.0: 0, WHOLE_ZONE_FACTOR: 0}
+    trials = 60
+    for _ in range(trials):
+        radius, angle = np.sqrt(rng.uniform(0, 1, 1000)), rng.uniform(0, 2 * np.pi, 1000)
+        x, y = radius * np.cos(angle), radius * np.sin(angle)
+        xyz = np.column_stack([x, y, 0.8 * x])  # a plane dipping 39°
+        spacing = mean_nearest_neighbour_distance(xyz)
+        for factor in whole:
+            whole[factor] += single_linkage(xyz, factor * spacing).max() == 0
+    assert whole[WHOLE_ZONE_FACTOR] >= 0.95 * trials
+    assert whole[2.0] == 0

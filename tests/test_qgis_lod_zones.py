@@ -322,3 +322,41 @@ def test_zones_through_qgis_process_json(qgis_process, changed_cloud, tmp_path):
     assert code == 0, stderr
     assert result["results"]["ZONE_COUNT"] == 2
     assert os.path.exists(path)
+
+
+def test_a_factor_below_the_whole_zone_threshold_is_warned(qgis_app, tmp_path):
+    """A scar of radius 10 m (314 m²) on randomly sampled ground (2 points/m²): F = 2 breaks
+    it into fragments that lose area, and the log says why; F = 5 finds it whole."""
+    from qgis.core import QgsProcessingFeedback, QgsVectorLayer
+
+    class Warnings(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.warnings = []
+
+        def pushWarning(self, text):
+            self.warnings.append(text)
+            super().pushWarning(text)
+
+    import processing
+
+    rng = np.random.default_rng(17)
+    xy = rng.uniform(-30, 30, (7200, 2))
+    values = np.where(np.hypot(xy[:, 0], xy[:, 1]) < 10.0, -1.0, 0.0).astype(np.float32)
+    xyz = np.column_stack([xy, np.zeros(len(xy))]) + ORIGIN
+    cloud = write_las(tmp_path / "random.las", xyz, epsg=32633, extra={"avg_distance": values})
+    areas = {}
+    for factor in (2.0, 5.0):
+        feedback = Warnings()
+        zones_path = str(tmp_path / f"zones_{factor:g}.gpkg")
+        processing.run(
+            "slopechange:clusterzones",
+            {"INPUT": cloud, "LOD": 0.5, "FACTOR": factor, "ZONES": zones_path},
+            feedback=feedback,
+        )
+        layer = QgsVectorLayer(zones_path, "zones", "ogr")
+        areas[factor] = [feature["area_m2"] for feature in layer.getFeatures()]
+        warned = any("below 4.3" in text for text in feedback.warnings)
+        assert warned == (factor < 4.3), feedback.warnings
+    assert len(areas[2.0]) > 1 and sum(areas[2.0]) < 0.9 * np.pi * 100
+    assert len(areas[5.0]) == 1 and areas[5.0][0] == pytest.approx(np.pi * 100, rel=0.08)

@@ -20,6 +20,11 @@ from .clustering import dbscan, mean_nearest_neighbour_distance, single_linkage
 HULLS = ("convex", "concave")
 CLUSTER_METHODS = ("linkage", "dbscan")
 SIGNS = (-1, 1)
+#: F below which single linkage breaks a randomly sampled zone into fragments: a disc of
+#: 200–20,000 uniformly sampled points is one cluster with probability ≥ 95 % from
+#: F = 4.0–4.3 (scripts/measure_linkage_threshold.py; the percolation threshold of an
+#: unbounded sample, ~2.4, is not enough). The thesis used F = 12.8–13.
+WHOLE_ZONE_FACTOR = 4.3
 #: share of each sign's progress: spacing, clustering, zones
 _SIGN_STAGES = ((0.0, 0.3), (0.3, 0.8), (0.8, 1.0))
 _COLLINEAR = "collinear or coincident points"
