@@ -54,7 +54,7 @@ class Octree:
     """
 
     center: np.ndarray  # (3,) file units
-    halfsize: float  # file units
+    halfsize: float  # file units; the cube's corner is the points' minimum
     spacing: float  # file units, distance between root node points
     order: np.ndarray  # (n,) int64
     keys: np.ndarray  # (nodes, 4) int32
@@ -64,23 +64,32 @@ class Octree:
 def build_octree(xyz: np.ndarray, progress: Progress | None = None) -> Octree:
     """Sort the points ``xyz`` (n, 3, file units) into a COPC octree (see module doc).
 
+    ``xyz`` must be the coordinates as stored (on the LAS grid). The root cube starts at
+    their minimum, its side is their largest extent (COPC readers such as copclib take it
+    from the header bounds), and every point lies in the cubes of its nodes as readers
+    compute them in floating point (corner + index × side / 2^depth, edges included).
     The points are sorted once along a Morton (Z-order) curve of the finest voxels, in
     which every node and every voxel of every depth is a run of consecutive points.
     """
     lo, hi = xyz.min(axis=0), xyz.max(axis=0)
-    center = (lo + hi) / 2.0
-    halfsize = max(float((hi - lo).max()) / 2.0, 1e-9) * (1.0 + 1e-9)
-    origin = center - halfsize
-    finest = 2.0 * halfsize / (1 << _FINEST_BITS)
+    side = float((hi - lo).max())
+    finest = (side or 1.0) / (1 << _FINEST_BITS)
+    top = (1 << _FINEST_BITS) - 1
     morton = np.zeros(len(xyz), dtype=np.uint64)
+    deepest = np.full(len(xyz), MAX_DEPTH, dtype=np.int8)  # deepest node that holds the point
     for axis in range(3):
-        cell = np.floor((xyz[:, axis] - origin[axis]) / finest)
-        cell = np.clip(cell, 0, (1 << _FINEST_BITS) - 1).astype(np.uint64)
-        morton |= _spread_bits(cell) << np.uint64(2 - axis)
+        values = xyz[:, axis]
+        cell = np.clip(np.floor((values - lo[axis]) / finest), 0, top)
+        cell -= cell * finest + lo[axis] > values  # below the cell's lower edge
+        cell += ((cell + 1) * finest + lo[axis] < values) & (cell < top)  # above its upper
+        _limit_at_upper_edges(values, cell, lo[axis], side, deepest)
+        morton |= _spread_bits(cell.astype(np.uint64)) << np.uint64(2 - axis)
     order = np.argsort(morton)
+    deepest = deepest[order]
     morton = morton[order]
     node_of = np.empty(len(xyz), dtype=np.int64)  # by position along the curve
-    keys: list[np.ndarray] = []
+    keys: list[np.ndarray] = []  # of the nodes of each depth
+    created = 0  # nodes of the depths done
     position = np.arange(len(xyz))  # points not yet in a node
     for depth in range(MAX_DEPTH + 1):
         code = morton[position]
@@ -95,7 +104,9 @@ def build_octree(xyz: np.ndarray, progress: Progress | None = None) -> Octree:
         voxel_code = code >> np.uint64(3 * (_FINEST_BITS - depth - _GRID_BITS))
         stays[1:] |= voxel_code[1:] != voxel_code[:-1]  # first point of each voxel
         stays[0] = True
-        node_of[position[stays]] = len(keys) + dense[stays]
+        stays |= deepest[position] <= depth
+        node_of[position[stays]] = created + dense[stays]
+        created += len(starts)
         node_xyz = [_compact_bits(node_code[starts] >> np.uint64(2 - axis)) for axis in range(3)]
         corner = np.column_stack(node_xyz).astype(np.int32)
         keys.append(np.hstack([np.full((len(starts), 1), depth, dtype=np.int32), corner]))
@@ -108,13 +119,27 @@ def build_octree(xyz: np.ndarray, progress: Progress | None = None) -> Octree:
     counts = np.bincount(node_of, minlength=len(all_keys))
     used = counts > 0
     return Octree(
-        center=center,
-        halfsize=halfsize,
-        spacing=2.0 * halfsize / GRID,
+        center=lo + side / 2.0,
+        halfsize=side / 2.0,
+        spacing=side / GRID,
         order=order[_stable_argsort(node_of, len(all_keys))],
         keys=all_keys[used],
         counts=counts[used],
     )
+
+
+def _limit_at_upper_edges(values, cell, corner, side, deepest):
+    """Lower ``deepest`` for the points of the last finest cell of a node that lie above the
+    node's upper edge as readers compute it (lower edge + side, rounded twice): they stay in
+    the parent node."""
+    edge = np.arange(len(values))
+    for depth in range(MAX_DEPTH, 0, -1):  # each depth's edge cells are among the deeper's
+        cells = float(1 << (_FINEST_BITS - depth))  # finest cells per node side
+        edge = edge[(cell[edge] + 1) % cells == 0]
+        step = side / (1 << depth)
+        upper = (np.floor(cell[edge] / cells) * step + corner) + step
+        above = edge[values[edge] > upper]
+        deepest[above] = np.minimum(deepest[above], depth - 1)
 
 
 def _stable_argsort(values: np.ndarray, bound: int) -> np.ndarray:
@@ -165,8 +190,11 @@ def write_copc(
     if header.point_format.id not in (6, 7, 8) or str(header.version) != "1.4":
         raise ValueError("COPC needs LAS 1.4 with point format 6, 7 or 8")
     progress = progress or Progress()
-    octree = build_octree(xyz, progress.sub(0.0, 0.3))
-    lo, hi = xyz.min(axis=0), xyz.max(axis=0)
+    scales, offsets = header.scales, header.offsets
+    stored = np.round((xyz - offsets) / scales) * scales + offsets  # as readers compute them
+    octree = build_octree(stored, progress.sub(0.0, 0.3))
+    header.mins, header.maxs = stored.min(axis=0), stored.max(axis=0)
+    del stored
     laz_vlr = lazrs.LazVlr.new_for_compression(
         header.point_format.id, header.point_format.num_extra_bytes, True
     )
@@ -175,10 +203,6 @@ def write_copc(
     header.vlrs.append(laspy.vlrs.known.LasZipVlr(laz_vlr.record_data()))
     header.are_points_compressed = True
     header.point_count = len(xyz)
-    scales, offsets = header.scales, header.offsets
-    header.mins, header.maxs = (
-        np.round((v - offsets) / scales) * scales + offsets for v in (lo, hi)
-    )
     by_return = np.zeros(16, dtype=np.int64)
     gps_range = [np.inf, -np.inf]
     writing = progress.sub(0.3, 1.0)

@@ -249,6 +249,19 @@ def test_octree_nodes_nest_and_sample_coarse_to_fine():
     assert tree.counts[0] <= copc.GRID**3
 
 
+def test_octree_points_lie_in_their_node_cubes_at_every_depth():
+    rng = np.random.default_rng(4)
+    x, y = rng.uniform(0, 100, (2, 600_000))
+    xyz = np.column_stack([x, y, 0.3 * x + np.sin(y)])
+    tree = copc.build_octree(xyz)
+    assert tree.keys[:, 0].max() >= 2
+    key = tree.keys[np.repeat(np.arange(len(tree.counts)), tree.counts)]
+    side = 2.0 * tree.halfsize / 2.0 ** key[:, :1]
+    low = tree.center - tree.halfsize + key[:, 1:] * side
+    points = xyz[tree.order]
+    assert ((points >= low - 1e-9) & (points <= low + side + 1e-9)).all()
+
+
 @pytest.mark.parametrize(
     "text,names",
     [
