@@ -14,6 +14,7 @@ import itertools
 import json
 import os
 import re
+import struct
 import warnings
 from dataclasses import dataclass, field
 
@@ -32,6 +33,11 @@ _DROPPED_VLRS = ("LasZipVlr", "ExtraBytesVlr", "CopcInfoVlr", "CopcHierarchyVlr"
 # point format written for COPC (point formats 6-8 only) by input point format
 _COPC_POINT_FORMAT = {0: 6, 1: 6, 2: 7, 3: 7, 4: 6, 5: 7, 6: 6, 7: 7, 8: 8, 9: 6, 10: 8}
 _SCAN_ANGLE_STEP = 0.006  # degrees per unit of the LAS 1.4 scan_angle
+_RANGE_BITS = (
+    laspy.vlrs.known.ExtraBytesStruct.MIN_BIT_MASK | laspy.vlrs.known.ExtraBytesStruct.MAX_BIT_MASK
+)
+_VLR_HEADER = struct.Struct("<H16sHH32s")
+_WKT1_KEYWORDS = ("PROJCS[", "GEOGCS[", "GEOCCS[", "COMPD_CS[", "VERT_CS[", "LOCAL_CS[")
 _EXACT_UNITS = {"us survey foot": 1200.0 / 3937.0, "foot": 0.3048, "metre": 1.0, "meter": 1.0}
 
 
@@ -435,27 +441,71 @@ def write_point_cloud(
             "Install it with: pip install lazrs"
         )
     metadata = cloud.metadata if metadata is None else metadata
-    crs_wkt = cloud.crs_wkt if crs_wkt is None else crs_wkt
+    crs_wkt = _output_wkt(crs_wkt, cloud.crs_wkt)
     progress = progress or Progress()
-    with atomic_destination(path) as temporary:
-        if kind == "text":
-            separator = "," if path.lower().endswith(".csv") else " "
-            _write_text(temporary, cloud, new_attributes, progress, separator)
-            return
-        header, columns = _las_layout(cloud, new_attributes, kind, metadata, crs_wkt)
+    try:
+        with atomic_destination(path) as temporary:
+            if kind == "text":
+                separator = "," if path.lower().endswith(".csv") else " "
+                _write_text(temporary, cloud, new_attributes, progress, separator)
+            else:
+                _write_las(temporary, kind, cloud, new_attributes, metadata, crs_wkt, progress)
+    except (OSError, RuntimeError, laspy.LaspyException) as error:  # LazrsError: RuntimeError
+        reason = error.strerror if isinstance(error, OSError) and error.strerror else error
+        raise PointCloudError(
+            f"'{path}' could not be written ({reason}): the disk is probably full, or the "
+            "file is larger than this folder allows. Free some space or choose another folder."
+        ) from error
 
-        def records(index: np.ndarray | slice) -> laspy.ScaleAwarePointRecord:
-            return _point_records(header, columns, cloud.xyz, index)
 
-        if kind == "copc":
-            from . import copc  # needs lazrs, checked above
+def _write_las(path, kind, cloud, new_attributes, metadata, crs_wkt, progress):
+    """Write the LAS, LAZ or COPC file of :func:`write_point_cloud` at ``path``."""
+    header, columns = _las_layout(cloud, new_attributes, kind, metadata, crs_wkt)
+    ranges = _ExtraBytesRanges(header)
 
-            copc.write_copc(temporary, header, cloud.xyz, records, progress)
-            return
-        with laspy.open(temporary, mode="w", header=header, do_compress=kind == "laz") as out:
-            for start in range(0, cloud.n, CHUNK_POINTS):
-                out.write_points(records(slice(start, start + CHUNK_POINTS)))
-                progress.step(min(start + CHUNK_POINTS, cloud.n) / cloud.n)
+    def records(index: np.ndarray | slice) -> laspy.ScaleAwarePointRecord:
+        record = _point_records(header, columns, cloud.xyz, index)
+        ranges.grow(record)
+        return record
+
+    if kind == "copc":
+        from . import copc  # needs lazrs, checked above
+
+        copc.write_copc(path, header, cloud.xyz, records, progress)
+        return
+    with laspy.open(path, mode="w", header=header, do_compress=kind == "laz") as out:
+        for start in range(0, cloud.n, CHUNK_POINTS):
+            out.write_points(records(slice(start, start + CHUNK_POINTS)))
+            progress.step(min(start + CHUNK_POINTS, cloud.n) / cloud.n)
+    ranges.rewrite(path)  # laspy's writer fills its own ranges, wrong for NaN no-data
+
+
+def _output_wkt(crs_wkt: str | None, input_wkt: str | None) -> str | None:
+    """The WKT to store: the input's own text when ``crs_wkt`` is None or the same CRS (kept
+    byte for byte), otherwise ``crs_wkt`` in WKT1, the OGC 2001 WKT that LAS 1.4 cites: a
+    WKT2 is converted (kept when GDAL's osr is missing or the CRS has no WKT1 form)."""
+    if crs_wkt is None or crs_wkt == input_wkt:
+        return input_wkt
+    try:
+        from osgeo import gdal, osr
+    except ImportError:
+        return crs_wkt
+    gdal.PushErrorHandler("CPLQuietErrorHandler")
+    try:
+        given = osr.SpatialReference()
+        if given.ImportFromWkt(crs_wkt) != 0:
+            return crs_wkt
+        if input_wkt:
+            source = osr.SpatialReference()
+            if source.ImportFromWkt(input_wkt) == 0 and source.IsSame(given):
+                return input_wkt
+        if crs_wkt.lstrip().upper().startswith(_WKT1_KEYWORDS):
+            return crs_wkt
+        return given.ExportToWkt() or crs_wkt
+    except RuntimeError:  # osr.UseExceptions() was called: a WKT osr cannot read or write
+        return crs_wkt
+    finally:
+        gdal.PopErrorHandler()
 
 
 def _las_layout(
@@ -475,6 +525,9 @@ def _las_layout(
     standard = set(header.point_format.dimension_names)
 
     columns = {**cloud.attributes, **new_attributes}
+    if source is None:  # text: each point is the first of one return (LAS needs 1-15)
+        for name in ("return_number", "number_of_returns"):
+            columns.setdefault(name, np.ones(cloud.n, np.uint8))
     if "scan_angle" in standard and "scan_angle_rank" in columns and "scan_angle" not in columns:
         columns["scan_angle"] = np.round(columns["scan_angle_rank"] / _SCAN_ANGLE_STEP)
     if source is not None:  # standard dimensions the output point format lacks are dropped
@@ -516,7 +569,8 @@ def _las_layout(
         header.scales, header.offsets = _text_scales_offsets(cloud.xyz)
     if crs_wkt:
         header.vlrs.append(laspy.vlrs.known.WktCoordinateSystemVlr(crs_wkt))
-        header.global_encoding.wkt = version == "1.4"
+    # LAS 1.4 point formats 6-10 must flag WKT even without a CRS
+    header.global_encoding.wkt = version == "1.4" and (bool(crs_wkt) or point_format >= 6)
     if metadata:
         payload = json.dumps(metadata).encode("utf-8")
         if len(payload) > 65535:
@@ -526,6 +580,58 @@ def _las_layout(
         )
     header.generating_software = "Slope Change (QGIS)"
     return header, columns
+
+
+class _ExtraBytesRanges:
+    """The real minimum and maximum of each extra-bytes dimension over the points written
+    (NaN no-data ignored), kept up to date in the header's descriptors; a dimension with
+    no value yet declares no range."""
+
+    def __init__(self, header: laspy.LasHeader):
+        vlrs = header.vlrs.get("ExtraBytesVlr")
+        self.vlr = vlrs[0] if vlrs else None
+        self.low: dict[str, np.ndarray] = {}
+        self.high: dict[str, np.ndarray] = {}
+        for descriptor in self.vlr.extra_bytes_structs if self.vlr else []:
+            descriptor.options &= ~_RANGE_BITS
+
+    def grow(self, record: laspy.ScaleAwarePointRecord) -> None:
+        """Widen the ranges to the values (as stored) of ``record``."""
+        if self.vlr is None or not len(record):
+            return
+        for descriptor in self.vlr.extra_bytes_structs:
+            name = descriptor.format_name()
+            raw = np.asarray(record.array[name]).reshape(len(record), -1)
+            wide = {"f": np.float64, "i": np.int64, "u": np.uint64}[raw.dtype.kind]
+            low = np.fmin.reduce(raw, axis=0).astype(wide)  # fmin and fmax skip NaN
+            high = np.fmax.reduce(raw, axis=0).astype(wide)
+            if name in self.low:
+                low, high = np.fmin(low, self.low[name]), np.fmax(high, self.high[name])
+            self.low[name], self.high[name] = low, high
+            if np.isnan(low.astype(np.float64)).any():  # an element without any value yet
+                continue
+            count = len(low)
+            np.frombuffer(descriptor._min, dtype=wide)[:count] = low
+            np.frombuffer(descriptor._max, dtype=wide)[:count] = high
+            descriptor.options |= _RANGE_BITS
+
+    def rewrite(self, path: str) -> None:
+        """Write the descriptors over those of the LAS/LAZ file ``path`` (same size)."""
+        if self.vlr is None:
+            return
+        data = self.vlr.record_data_bytes()
+        with open(path, "r+b") as stream:
+            head = stream.read(104)
+            (header_size,) = struct.unpack_from("<H", head, 94)
+            (count,) = struct.unpack_from("<I", head, 100)
+            stream.seek(header_size)
+            for _ in range(count):
+                _, user, record_id, length, _ = _VLR_HEADER.unpack(stream.read(_VLR_HEADER.size))
+                if user.rstrip(b"\0") == b"LASF_Spec" and record_id == 4 and length == len(data):
+                    stream.write(data)
+                    return
+                stream.seek(length, os.SEEK_CUR)
+        raise RuntimeError("the extra-bytes descriptors were not found again in the file")
 
 
 def _extra_bytes(name: str, values: np.ndarray, description: str) -> laspy.ExtraBytesParams:

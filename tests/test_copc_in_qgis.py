@@ -56,3 +56,54 @@ def test_copc_loads_in_qgis(qgis, tmp_path, source):
     lo, hi = cloud.xyz.min(axis=0), cloud.xyz.max(axis=0)
     assert extent.xMinimum() == pytest.approx(lo[0], abs=0.01)
     assert extent.yMaximum() == pytest.approx(hi[1], abs=0.01)
+
+
+@pytest.fixture(scope="module")
+def slope_copc(tmp_path_factory):
+    """A 1.2 M-point COPC with a three-level octree (see test_copc_independent)."""
+    from test_copc_independent import computed_results, textured_slope
+
+    cloud = textured_slope(1_200_000)
+    path = str(tmp_path_factory.mktemp("qgis_copc") / "slope.copc.laz")
+    write_point_cloud(path, cloud, computed_results(cloud.n))
+    return path, cloud
+
+
+@pytest.mark.parametrize(
+    "box",
+    [
+        (431050.0005, 5210020.0005, 431120.0005, 5210090.0005),
+        (431149.9995, 5210149.9995, 431151.5005, 5210151.5005),
+        (431290.0005, 5210010.0005, 431300.0005, 5210299.0005),
+    ],
+)
+def test_qgis_identify_in_a_box_finds_every_point_of_the_box(qgis, slope_copc, box):
+    """QGIS culls octree nodes by their cubes: a point outside its node's cube is missed."""
+    from qgis.core import QgsDoubleRange, QgsGeometry, QgsPointCloudLayer, QgsRectangle
+
+    path, cloud = slope_copc
+    layer = QgsPointCloudLayer(path, "slope", "copc")
+    assert layer.isValid(), layer.error().summary()
+    rectangle = QgsGeometry.fromRect(QgsRectangle(*box))
+    points = layer.dataProvider().identify(1e-9, rectangle, QgsDoubleRange(), 10_000_000)
+    x, y = np.round(cloud.xyz[:, 0], 3), np.round(cloud.xyz[:, 1], 3)
+    inside = (x >= box[0]) & (x <= box[2]) & (y >= box[1]) & (y <= box[3])
+    assert inside.sum() > 0 and len(points) == inside.sum()
+    np.testing.assert_allclose(np.sort([p["X"] for p in points]), np.sort(x[inside]), atol=1e-6)
+
+
+@needs_shared_data
+@pytest.mark.parametrize("source", [HEXBIN, AUTZEN])
+def test_input_wkt1_is_kept_when_the_algorithms_pass_qgis_wkt2(qgis, tmp_path, source):
+    from qgis.core import Qgis, QgsCoordinateReferenceSystem
+
+    cloud = read_point_cloud(source)
+    qgis_wkt = QgsCoordinateReferenceSystem.fromWkt(cloud.crs_wkt).toWkt(
+        Qgis.CrsWktVariant.Preferred
+    )
+    assert qgis_wkt != cloud.crs_wkt
+    path = str(tmp_path / "out.copc.laz")
+    write_point_cloud(path, cloud, {}, crs_wkt=qgis_wkt)
+    with open(path, "rb") as stream:
+        assert cloud.crs_wkt.encode() in stream.read(100_000)
+    assert read_point_cloud(path).crs_wkt == cloud.crs_wkt
