@@ -141,7 +141,7 @@ def _read_las(path: str, progress: Progress | None) -> PointCloud:
             f"'{path}' announces {n} points but holds {done}. The file is probably truncated; "
             "copy or export it again."
         )
-    return PointCloud(xyz, attributes, _crs_wkt(header), _metadata(header), path, header)
+    return PointCloud(xyz, attributes, _crs_wkt(header), _metadata(header, path), path, header)
 
 
 def _collection_files(path: str) -> tuple[list[str], str | None]:
@@ -153,26 +153,60 @@ def _collection_files(path: str) -> tuple[list[str], str | None]:
         raise PointCloudError(
             f"'{path}' is not a readable EPT or VPC description ({error})."
         ) from error
-    folder = os.path.dirname(os.path.abspath(path))
-    if "features" in description:  # virtual point cloud: a STAC item collection
-        files, wkt = [], None
-        for feature in description["features"]:
-            for asset in feature.get("assets", {}).values():
-                files.append(os.path.join(folder, asset["href"]))
-            wkt = wkt or feature.get("properties", {}).get("proj:wkt2")
-        return files, wkt
-    if description.get("dataType") != "laszip":
+    if not isinstance(description, dict):
         raise PointCloudError(
-            f"'{path}' is an EPT with '{description.get('dataType')}' data; only LAZ data "
+            f"'{path}' holds a JSON {type(description).__name__}, not the JSON object of an "
+            "EPT (ept.json) or a virtual point cloud (.vpc). Check that it is the right file."
+        )
+    folder = os.path.dirname(os.path.abspath(path))
+    if "features" in description or path.lower().endswith(".vpc"):
+        return _vpc_files(path, description, folder)
+    if "dataType" not in description:
+        raise PointCloudError(
+            f"'{path}' has no 'dataType': it is neither an Entwine Point Tile description "
+            "(ept.json) nor a virtual point cloud (.vpc). Check that it is the right file."
+        )
+    if description["dataType"] != "laszip":
+        raise PointCloudError(
+            f"'{path}' is an EPT with '{description['dataType']}' data; only LAZ data "
             "(dataType laszip) can be read. Convert it to COPC (e.g. with untwine or PDAL)."
         )
+    srs = description.get("srs", {})
+    if not isinstance(srs, dict):
+        raise PointCloudError(f"'{path}' has an 'srs' that is not a JSON object, as EPT needs.")
     data = os.path.join(folder, "ept-data")
     files = (
         sorted(os.path.join(data, name) for name in os.listdir(data) if name.endswith(".laz"))
         if os.path.isdir(data)
         else []
     )
-    return files, description.get("srs", {}).get("wkt")
+    return files, srs.get("wkt")
+
+
+def _vpc_files(path: str, description: dict, folder: str) -> tuple[list[str], str | None]:
+    """The data files and CRS of a virtual point cloud: a STAC FeatureCollection whose
+    features (STAC items) have assets with an ``href``."""
+    features = description.get("features")
+    if description.get("type") != "FeatureCollection" or not isinstance(features, list):
+        raise PointCloudError(
+            f"'{path}' is not a virtual point cloud: it must be a GeoJSON FeatureCollection "
+            "with a list of features (as written by PDAL's build_vpc or QGIS)."
+        )
+    files, wkt = [], None
+    for number, feature in enumerate(features, start=1):
+        assets = feature.get("assets") if isinstance(feature, dict) else None
+        if not isinstance(assets, dict) or not all(
+            isinstance(asset, dict) and isinstance(asset.get("href"), str)
+            for asset in assets.values()
+        ):
+            raise PointCloudError(
+                f"Feature {number} of '{path}' is not a STAC item whose assets each have an "
+                "'href' (the path of its point cloud file). Build the VPC again."
+            )
+        files += [os.path.join(folder, asset["href"]) for asset in assets.values()]
+        properties = feature.get("properties")
+        wkt = wkt or (properties.get("proj:wkt2") if isinstance(properties, dict) else None)
+    return files, wkt
 
 
 def _read_collection(path: str, progress: Progress | None) -> PointCloud:
@@ -213,13 +247,20 @@ def _crs_wkt(header: laspy.LasHeader) -> str | None:
     return crs.to_wkt() if crs is not None else None
 
 
-def _metadata(header: laspy.LasHeader) -> dict:
+def _metadata(header: laspy.LasHeader, path: str) -> dict:
     for vlr in _all_vlrs(header):
         if vlr.user_id == METADATA_USER_ID and vlr.record_id == METADATA_RECORD_ID:
             try:
-                return json.loads(bytes(vlr.record_data).decode("utf-8"))
+                metadata = json.loads(bytes(vlr.record_data).decode("utf-8"))
             except (UnicodeDecodeError, json.JSONDecodeError):
-                return {}
+                metadata = None
+            if not isinstance(metadata, dict):
+                raise PointCloudError(
+                    f"'{path}' has a Slope Change metadata record that is not a JSON object; "
+                    "another program changed it. Use the file as Slope Change wrote it, or "
+                    "write it again without that record (e.g. export it from CloudCompare)."
+                )
+            return metadata
     return {}
 
 

@@ -526,3 +526,35 @@ def test_csv_output_is_comma_separated_and_keeps_the_input_precision(tmp_path):
     again = read_point_cloud(path)
     scale = float(np.min(cloud._header.scales))
     assert np.allclose(np.sort(again.xyz[:, 0]), np.sort(cloud.xyz[:, 0]), atol=scale)
+
+
+def test_structures_read_from_files_are_checked(tmp_path):
+    source = read_point_cloud(synthetic_las(str(tmp_path / "in.las"), 100))
+    data = laspy.read(str(tmp_path / "in.las"))
+    for payload in (b"[1, 2]", b"not json {"):
+        data.header.vlrs = [laspy.VLR("SlopeChange", 1, "Slope Change metadata", payload)]
+        data.write(str(tmp_path / "listed.las"))
+        with pytest.raises(PointCloudError, match="listed.las.*metadata record.*JSON object"):
+            read_point_cloud(str(tmp_path / "listed.las"))
+    names = _write_tiles(tmp_path / "ept" / "ept-data", source, 1)
+    cases = {
+        "ept/ept.json": ('[{"dataType": "laszip"}]', "ept.json' holds a JSON list"),
+        "ept/ept2.json": ('{"srs": {"wkt": ""}}', "has no 'dataType'"),
+        "ept/ept3.json": ('{"dataType": "laszip", "srs": "EPSG:2056"}', "'srs' that is not"),
+        "ept/cloud.vpc": ('{"type": "Feature", "features": {}}', "FeatureCollection"),
+        "ept/cloud2.vpc": (
+            json.dumps({"type": "FeatureCollection", "features": [{"assets": {"data": {}}}]}),
+            "Feature 1 of .* assets each have an 'href'",
+        ),
+        "ept/cloud3.vpc": (
+            json.dumps({"type": "FeatureCollection", "features": ["0-0-0-0.laz"]}),
+            "Feature 1 of .*STAC item",
+        ),
+    }
+    for name, (text, message) in cases.items():
+        (tmp_path / name).write_text(text, encoding="utf-8")
+        with pytest.raises(PointCloudError, match=message):
+            read_point_cloud(str(tmp_path / name))
+    good = {"type": "FeatureCollection", "features": [{"assets": {"d": {"href": names[0]}}}]}
+    (tmp_path / "ept" / "ept-data" / "good.vpc").write_text(json.dumps(good), encoding="utf-8")
+    assert read_point_cloud(str(tmp_path / "ept" / "ept-data" / "good.vpc")).n == 100
