@@ -292,3 +292,36 @@ def test_full_disk_while_writing_gives_a_plain_message_and_leaves_nothing(tmp_pa
     assert kind == "PointCloudError", completed.stdout
     assert "result." in message and "disk" in message and "\n" not in message.strip()
     assert os.listdir(tmp_path) == []
+
+
+def _file_size_limit(limit_bytes):
+    """For a child process: files may not grow beyond ``limit_bytes`` (EFBIG, as a full disk)."""
+    import resource
+    import signal
+
+    def apply():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit_bytes, limit_bytes))
+
+    return apply
+
+
+def test_full_disk_in_qgis_process_is_one_plain_message(qgis_process_env, tmp_path):
+    from clouds import plane_points, write_las
+
+    source = write_las(tmp_path / "plane.las", plane_points(30.0, 90.0, n=80_000, noise=0.01))
+    output = tmp_path / "out" / "morphometry.copc.laz"
+    output.parent.mkdir()
+    completed = subprocess.run(
+        ["qgis_process", "--json", "run", "slopechange:morphometry", "--"]
+        + [f"INPUT={source}", "CUBE_HALF_SIDE=1.0", f"OUTPUT={output}"],
+        env=qgis_process_env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        preexec_fn=_file_size_limit(1_000_000),
+    )
+    assert completed.returncode == 1, completed.stdout + completed.stderr
+    assert "Traceback" not in completed.stderr and "disk" in completed.stderr
+    assert "morphometry.copc.laz" in completed.stderr
+    assert os.listdir(output.parent) == []
