@@ -53,6 +53,8 @@ class Octree:
     ``counts[i]`` points and has key ``keys[i] = (depth, x, y, z)``.
     """
 
+    corner: np.ndarray  # (3,) file units, the stored coordinates' minimum
+    top: np.ndarray  # (3,) file units, their maximum
     center: np.ndarray  # (3,) file units
     halfsize: float  # file units; the cube's corner is the points' minimum
     spacing: float  # file units, distance between root node points
@@ -61,24 +63,37 @@ class Octree:
     counts: np.ndarray  # (nodes,) int64
 
 
-def build_octree(xyz: np.ndarray, progress: Progress | None = None) -> Octree:
+def stored_coordinates(xyz: np.ndarray, axis: int, scales=None, offsets=None) -> np.ndarray:
+    """The ``axis`` coordinates of ``xyz`` as a LAS reader computes them from the integers
+    stored with ``scales`` and ``offsets`` (unchanged without them)."""
+    if scales is None:
+        return xyz[:, axis]
+    return np.round((xyz[:, axis] - offsets[axis]) / scales[axis]) * scales[axis] + offsets[axis]
+
+
+def build_octree(
+    xyz: np.ndarray, progress: Progress | None = None, scales=None, offsets=None
+) -> Octree:
     """Sort the points ``xyz`` (n, 3, file units) into a COPC octree (see module doc).
 
-    ``xyz`` must be the coordinates as stored (on the LAS grid). The root cube starts at
-    their minimum, its side is their largest extent (COPC readers such as copclib take it
-    from the header bounds), and every point lies in the cubes of its nodes as readers
-    compute them in floating point (corner + index × side / 2^depth, edges included).
-    The points are sorted once along a Morton (Z-order) curve of the finest voxels, in
+    The octree holds the coordinates as stored with ``scales`` and ``offsets`` (on the LAS
+    grid). The root cube starts at their minimum, its side is their largest extent (COPC
+    readers such as copclib take it from the header bounds), and every point lies in the
+    cubes of its nodes as readers compute them (corner + index × side / 2^depth, edges
+    included). The points are sorted once along a Morton (Z-order) curve of the finest voxels, in
     which every node and every voxel of every depth is a run of consecutive points.
     """
-    lo, hi = xyz.min(axis=0), xyz.max(axis=0)
+    lo, hi = np.empty(3), np.empty(3)
+    for axis in range(3):  # one axis at a time in memory
+        values = stored_coordinates(xyz, axis, scales, offsets)
+        lo[axis], hi[axis] = values.min(), values.max()
     side = float((hi - lo).max())
     finest = (side or 1.0) / (1 << _FINEST_BITS)
     top = (1 << _FINEST_BITS) - 1
     morton = np.zeros(len(xyz), dtype=np.uint64)
     deepest = np.full(len(xyz), MAX_DEPTH, dtype=np.int8)  # deepest node that holds the point
     for axis in range(3):
-        values = xyz[:, axis]
+        values = stored_coordinates(xyz, axis, scales, offsets)
         cell = np.clip(np.floor((values - lo[axis]) / finest), 0, top)
         cell -= cell * finest + lo[axis] > values  # below the cell's lower edge
         cell += ((cell + 1) * finest + lo[axis] < values) & (cell < top)  # above its upper
@@ -119,6 +134,8 @@ def build_octree(xyz: np.ndarray, progress: Progress | None = None) -> Octree:
     counts = np.bincount(node_of, minlength=len(all_keys))
     used = counts > 0
     return Octree(
+        corner=lo,
+        top=hi,
         center=lo + side / 2.0,
         halfsize=side / 2.0,
         spacing=side / GRID,
@@ -190,11 +207,8 @@ def write_copc(
     if header.point_format.id not in (6, 7, 8) or str(header.version) != "1.4":
         raise ValueError("COPC needs LAS 1.4 with point format 6, 7 or 8")
     progress = progress or Progress()
-    scales, offsets = header.scales, header.offsets
-    stored = np.round((xyz - offsets) / scales) * scales + offsets  # as readers compute them
-    octree = build_octree(stored, progress.sub(0.0, 0.3))
-    header.mins, header.maxs = stored.min(axis=0), stored.max(axis=0)
-    del stored
+    octree = build_octree(xyz, progress.sub(0.0, 0.3), header.scales, header.offsets)
+    header.mins, header.maxs = octree.corner, octree.top
     laz_vlr = lazrs.LazVlr.new_for_compression(
         header.point_format.id, header.point_format.num_extra_bytes, True
     )
