@@ -4,7 +4,11 @@ The algorithms stay thin: they read parameters, call one engine function and wri
 outputs. Everything they have in common lives here, once.
 """
 
+import contextlib
+import errno
+import math
 import os
+import threading
 import traceback
 
 from qgis.core import (
@@ -12,8 +16,10 @@ from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsField,
     QgsProcessingAlgorithm,
+    QgsProcessingContext,
     QgsProcessingException,
     QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingOutputLayerDefinition,
     QgsProcessingOutputNumber,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
@@ -21,7 +27,9 @@ from qgis.core import (
     QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudDestination,
     QgsProcessingParameterPointCloudLayer,
+    QgsProcessingParameters,
     QgsProcessingUtils,
+    QgsProperty,
     QgsProviderRegistry,
 )
 from qgis.PyQt.QtCore import QCoreApplication, QMetaType, QVariant
@@ -29,10 +37,18 @@ from qgis.PyQt.QtGui import QIcon
 
 from ..slope_change_provider.dependencies import install_hint, missing_packages
 from ..slope_change_provider.provider import ICON_PATH, PLUGIN_DIR
-from .compat import DOUBLE, INTEGER, WKT_PREFERRED
+from .compat import DOUBLE, FAST_INSERT, INTEGER, WKT_PREFERRED
 
 HELP_DIR = os.path.join(PLUGIN_DIR, "resources", "help")
 STYLES_DIR = os.path.join(PLUGIN_DIR, "resources", "styles")
+
+#: the errors of a write that found no room: no space, file too large, quota
+FULL_DISK = (errno.ENOSPC, errno.EFBIG, getattr(errno, "EDQUOT", errno.ENOSPC))
+
+#: the largest length (m) and count a parameter takes: beyond them a slope survey's
+#: searches overflow, and no survey needs them
+LONGEST_LENGTH = 10000.0
+LARGEST_COUNT = 1000000
 
 #: file endings read as point clouds without any QGIS provider (see pointcloud_io)
 POINT_CLOUD_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts", ".json", ".vpc")
@@ -141,20 +157,31 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         return "https://github.com/slope-change/slope-change#algorithms"
 
     def processAlgorithm(self, parameters, context, feedback):
-        """Run :meth:`run_algorithm`; an unexpected error becomes a message (traceback: debug)."""
+        """Run :meth:`run_algorithm` in one output transaction: every output appears at the
+        end, together, or none does. An error becomes one plain message; a traceback goes
+        to the log (shown with ``--verbose``); in ``qgis_process`` SIGTERM cancels."""
+        from ..slope_change_provider.atomic import OutputTransaction
+
         self.require_dependencies()
-        try:
-            return self.run_algorithm(parameters, context, feedback)
-        except QgsProcessingException:
-            raise
-        except Exception as error:  # noqa: BLE001 (the user must never see a traceback)
-            feedback.pushDebugInfo(traceback.format_exc())
-            raise QgsProcessingException(
-                self.tr(
-                    "Unexpected error in {}: {}. This is a fault of Slope Change, not of your "
-                    "data: please report it with the log (run with --verbose or the debug log)."
-                ).format(self.displayName(), error)
-            ) from None
+        with _cancel_on_sigterm(feedback), OutputTransaction() as transaction:
+            try:
+                results = self.run_algorithm(parameters, context, feedback)
+                results = _final_outputs(results, context, transaction)
+                self.run_engine(transaction.commit)
+                return results
+            except QgsProcessingException as error:
+                raise QgsProcessingException(transaction.final_text(str(error))) from None
+            except Exception as error:  # noqa: BLE001 (the user must never see a traceback)
+                _log_traceback(context, feedback)
+                cause = (str(error).strip().splitlines() or [""])[0][:300]
+                cause = transaction.final_text(cause)
+                raise QgsProcessingException(
+                    self.tr(
+                        "Unexpected error in {} ({}: {}). Check the inputs and parameters; "
+                        "if they look right, please report it with the log of a run with "
+                        "--verbose (in QGIS: the Log Messages panel)."
+                    ).format(self.displayName(), type(error).__name__, cause)
+                ) from None
 
     def run_algorithm(self, parameters, context, feedback):
         """The algorithm itself; returns the outputs dict."""
@@ -183,7 +210,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         )
 
     def add_length(self, name, description, default, minimum=0.0, optional=False):
-        """A length in metres (a decimal number parameter)."""
+        """A length in metres (a decimal number parameter, at most :data:`LONGEST_LENGTH`)."""
         parameter = QgsProcessingParameterNumber(
             name,
             description,
@@ -191,12 +218,13 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             defaultValue=default,
             optional=optional,
             minValue=minimum,
+            maxValue=LONGEST_LENGTH,
         )
         parameter.setMetadata({"widget_wrapper": {"decimals": 3}})
         self.addParameter(parameter)
 
     def add_count(self, name, description, default, minimum):
-        """A whole number parameter (points, neighbours)."""
+        """A whole number parameter (points, neighbours; at most :data:`LARGEST_COUNT`)."""
         self.addParameter(
             QgsProcessingParameterNumber(
                 name,
@@ -204,6 +232,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
                 INTEGER,
                 defaultValue=default,
                 minValue=minimum,
+                maxValue=LARGEST_COUNT,
             )
         )
 
@@ -240,7 +269,12 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         )
 
     def checkParameterValues(self, parameters, context):
-        """Accept point cloud files that this QGIS cannot open as layers; check the rest."""
+        """Accept point cloud files that this QGIS cannot open as layers; refuse a number
+        that is not finite or out of its range and a CRS that does not parse; check the
+        rest as QGIS does."""
+        problem = numbers_problem(self, parameters)
+        if problem:
+            return False, problem
         for definition in self.parameterDefinitions():
             name = definition.name()
             value = parameters.get(name)
@@ -255,31 +289,15 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
                     return False, self.tr(
                         "The point cloud file {} does not exist. Check the path and the name."
                     ).format(value)
+            if isinstance(definition, QgsProcessingParameterCrs) and isinstance(value, str):
+                if value.strip() and not self.parameterAsCrs(parameters, name, context).isValid():
+                    return False, self.tr(
+                        "{}: '{}' is not a coordinate reference system QGIS knows. Give it as "
+                        "EPSG:code (e.g. EPSG:32633) or as WKT."
+                    ).format(definition.description(), value)
             if not definition.checkValueIsAcceptable(value, context):
-                return False, self._rejection(definition, value)
+                return False, rejection(definition, value)
         return True, ""
-
-    def _rejection(self, definition, value):
-        """Why ``value`` is not acceptable for ``definition``, in words."""
-        if value in (None, ""):
-            return self.tr("{} is required: give it a value.").format(definition.description())
-        if isinstance(definition, QgsProcessingParameterNumber):
-            try:
-                float(value)
-            except (TypeError, ValueError):
-                return self.tr("{}: '{}' is not a number.").format(definition.description(), value)
-            low, high = definition.minimum(), definition.maximum()
-            bounds = self.tr("at least {:g}").format(low) if low > -1e300 else ""
-            if high < 1e300:
-                bounds = self.tr("between {:g} and {:g}").format(low, high)
-            if low == 1e-6:
-                bounds = self.tr("greater than 0")
-            return self.tr("{}: {} is out of range; it must be {}.").format(
-                definition.description(), value, bounds
-            )
-        return self.tr("Incorrect parameter value for {}: {}").format(
-            definition.description(), value
-        )
 
     # --- reading and writing --------------------------------------------------------------
     def point_cloud_path(self, parameters, name, context):
@@ -409,56 +427,118 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
                 )
             ) from None
         except OSError as error:
-            raise QgsProcessingException(
-                self.tr(
-                    "{}: {}. Check that the file or folder exists and that you may write there."
-                ).format(error.strerror or error, error.filename or "")
-            ) from None
+            raise QgsProcessingException(self.file_error(error)) from None
+
+    def file_error(self, error, path=None):
+        """``error`` (an ``OSError``) on ``path`` in words: a full disk is said so."""
+        path = getattr(error, "filename", None) or path or ""
+        if getattr(error, "errno", None) in FULL_DISK:
+            return self.tr(
+                "Could not write {}: the disk is full or the file may not grow larger ({}). "
+                "Free some space or choose another folder; no output was written."
+            ).format(path, error.strerror or error)
+        return self.tr(
+            "{}: {}. Check that the file or folder exists and that you may write there."
+        ).format(error.strerror or error, path)
 
     def layer_path(self, parameters, name, context):
         """The file behind a vector layer input, '' when there is none."""
         layer = self.parameterAsVectorLayer(parameters, name, context)
         return layer.source().split("|")[0] if layer is not None else ""
 
+    def write_layer(self, parameters, name, context, fields, geometry_type, crs, features):
+        """Write ``features`` to the feature output ``name`` and close it; returns its
+        destination id. A file is written under a temporary name of the run's output
+        transaction (renamed with the run's other outputs at the end); a failed write (a
+        full disk) becomes one plain message naming the user's file."""
+        from ..slope_change_provider.atomic import current_transaction, output_extension
+
+        destination = self.parameterAsOutputLayer(parameters, name, context) or ""
+        transaction = current_transaction()
+        if transaction is not None and _is_file_destination(destination):
+            path, _, options = destination.partition("|")
+            definition = QgsProcessingOutputLayerDefinition(parameters[name])
+            definition.sink = QgsProperty.fromValue(transaction.temporary(path))
+            # the layer inside a GeoPackage is named after the user's file, not the temporary
+            layer = options.partition("layername=")[2].split("|")[0]
+            if layer or output_extension(path).lower() in (".gpkg", ".sqlite"):
+                stem = os.path.basename(path)[: -len(output_extension(path))]
+                definition.createOptions = {**definition.createOptions, "layerName": layer or stem}
+            parameters = {**parameters, name: definition}
+        failed = QgsProcessingException(
+            self.tr(
+                "Could not write {}: the disk may be full, or the file not allowed to grow. "
+                "Free some space or choose another folder; no output was written."
+            ).format(destination.split("|")[0])
+        )
+        try:
+            sink, sink_id = self.parameterAsSink(
+                parameters, name, context, fields, geometry_type, crs
+            )
+            if sink is None:
+                raise failed
+            written = all(sink.addFeature(feature, FAST_INSERT) for feature in features)
+            if not (written and sink.flushBuffer()):
+                raise failed
+        except QgsProcessingException:
+            raise failed from None
+        finally:
+            sink = None  # closes the file
+        return sink_id
+
     def check_outputs(self, parameters, context, inputs, outputs=()):
         """Refuse, before any work, an output that would write over an input, a report that
-        is not HTML, and an output folder that is missing or read-only. ``inputs`` are file
-        paths; ``outputs`` are parameter names of file outputs (REPORT is always checked)."""
-        written = {}
-        for name in (*outputs, "REPORT"):
-            if name not in parameters or not self.parameterDefinition(name):
-                continue
-            path = self.parameterAsOutputLayer(parameters, name, context) or ""
-            if name == "REPORT":
-                path = self.parameterAsFileOutput(parameters, name, context)
-                if path and not path.lower().endswith((".html", ".htm")):
-                    raise QgsProcessingException(
-                        self.tr("The report {} must be an .html file.").format(path)
-                    )
-            if path and not path.startswith(("memory:", "ogr:", "postgres:", "TEMPORARY")):
-                written[name] = os.path.realpath(path.split("|")[0])
-        sources = {os.path.realpath(path) for path in inputs if path}
-        for name, path in written.items():
-            if path in sources:
-                raise QgsProcessingException(
-                    self.tr(
-                        "The output {} would write over the input {}. Choose another file name "
-                        "for {}."
-                    ).format(name, path, self.parameterDefinition(name).description())
-                )
-            folder = os.path.dirname(path)
-            if not os.path.isdir(folder):
-                raise QgsProcessingException(
-                    self.tr("The output folder {} does not exist. Create it first.").format(folder)
-                )
-            if not os.access(folder, os.W_OK):
-                raise QgsProcessingException(
-                    self.tr("The output folder {} is read-only: choose another one.").format(folder)
-                )
-        if len(set(written.values())) < len(written):
-            raise QgsProcessingException(
-                self.tr("Two outputs have the same file name: give each output its own file.")
+        is not HTML, and an output that is a folder or whose folder is missing or read-only.
+        ``inputs`` are file paths; ``outputs`` are parameter names of file outputs (REPORT is
+        always checked)."""
+        names = [name for name in (*outputs, "REPORT") if name in parameters]
+        problem = destinations_problem(self, parameters, context, names, inputs)
+        if problem:
+            raise QgsProcessingException(problem)
+
+
+def destinations_problem(algorithm, parameters, context, names, inputs=()):
+    """Why the destinations ``names`` of ``algorithm`` cannot be written, in words ('' when
+    they can): a report that is not HTML, a folder, a missing or read-only folder, an input
+    written over, two outputs in one file. Shared by the algorithms and the workflow model."""
+    written = {}
+    for name in names:
+        definition = algorithm.parameterDefinition(name)
+        if definition is None:
+            continue
+        value = parameters.get(name)
+        if isinstance(definition, QgsProcessingParameterFileDestination):
+            path = QgsProcessingParameters.parameterAsFileOutput(definition, value, context)
+            if path and "html" in definition.fileFilter().lower():
+                if not path.lower().endswith((".html", ".htm")):
+                    return _tr("The report {} must be an .html file.").format(path)
+        else:
+            path = QgsProcessingParameters.parameterAsOutputLayer(definition, value, context)
+        if _is_file_destination(path or ""):
+            written[name] = os.path.realpath(path.split("|")[0])
+    sources = {os.path.realpath(path) for path in inputs if path}
+    for name, path in written.items():
+        description = algorithm.parameterDefinition(name).description()
+        if path in sources:
+            return _tr(
+                "The output {} would write over the input {}. Choose another file name for {}."
+            ).format(name, path, description)
+        if os.path.isdir(path):
+            return _tr("The output {} ({}) is a folder: give a file name in that folder.").format(
+                description, path
             )
+        folder = os.path.dirname(path)
+        if not os.path.isdir(folder):
+            return _tr("The output folder {} does not exist. Create it first.").format(folder)
+        if not os.access(folder, os.W_OK):
+            return _tr("The output folder {} is read-only: choose another one.").format(folder)
+    if len(set(written.values())) < len(written):
+        return _tr("Two outputs have the same file name: give each output its own file.")
+    return ""
+
+
+def _tr(text):
+    return QCoreApplication.translate("SlopeChangeAlgorithm", text)
 
 
 class LayerStyler(QgsProcessingLayerPostProcessorInterface):
@@ -485,6 +565,122 @@ def style_on_load(context, output, style_name):
         if style_name not in _STYLERS:
             _STYLERS[style_name] = LayerStyler(os.path.join(STYLES_DIR, style_name))
         context.layerToLoadOnCompletionDetails(output).setPostProcessor(_STYLERS[style_name])
+
+
+@contextlib.contextmanager
+def _cancel_on_sigterm(feedback):
+    """In ``qgis_process`` (on its main thread) SIGTERM cancels the run, so that it stops
+    cleanly; the desktop and scripts keep their own signal handling."""
+    import signal
+
+    from qgis.core import QgsApplication
+
+    if (
+        QgsApplication.platform() != "qgis_process"
+        or threading.current_thread() is not threading.main_thread()
+    ):
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, lambda *_: feedback.cancel())
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous if previous is not None else signal.SIG_DFL)
+
+
+def _final_outputs(results, context, transaction):
+    """``results`` and the layers QGIS loads on completion, under the final names of the
+    outputs; the run's own handles on the temporary files are closed before the rename."""
+    temporaries = transaction.temporaries()
+
+    def temporary(text):
+        return isinstance(text, str) and any(path in text for path in temporaries)
+
+    store = context.temporaryLayerStore()
+    for layer_id, layer in list(store.mapLayers().items()):
+        if temporary(layer.source()):
+            store.removeMapLayer(layer_id)
+    layers = context.layersToLoadOnCompletion()
+    if any(temporary(key) for key in layers):
+        context.setLayersToLoadOnCompletion(
+            {transaction.final_text(key): details for key, details in layers.items()}
+        )
+    return {
+        name: transaction.final_text(value) if temporary(value) else value
+        for name, value in results.items()
+    }
+
+
+def _log_traceback(context, feedback):
+    """The current exception's traceback in the QGIS log, and in the run's log only when
+    it is verbose (``qgis_process --verbose``): never on the user's screen otherwise."""
+    from qgis.core import QgsMessageLog
+
+    text = traceback.format_exc()
+    QgsMessageLog.logMessage(text, "Slope Change", Qgis.MessageLevel.Info)
+    if context.logLevel() == getattr(Qgis, "ProcessingLogLevel", QgsProcessingContext).Verbose:
+        feedback.pushDebugInfo(text)
+
+
+def numbers_problem(algorithm, parameters):
+    """Why a number parameter of ``algorithm`` in ``parameters`` is refused ('' when none
+    is): NaN, an infinity, a value out of range or a fraction for a whole number."""
+    for definition in algorithm.parameterDefinitions():
+        value = parameters.get(definition.name())
+        if isinstance(definition, QgsProcessingParameterNumber) and not _number_fits(
+            definition, value
+        ):
+            return rejection(definition, value)
+    return ""
+
+
+def rejection(definition, value):
+    """Why ``value`` is not acceptable for ``definition``, in words (with a number's bounds)."""
+    if value in (None, ""):
+        return _tr("{} is required: give it a value.").format(definition.description())
+    if isinstance(definition, QgsProcessingParameterNumber):
+        try:
+            number = float(value)
+        except (TypeError, ValueError):
+            return _tr("{}: '{}' is not a number.").format(definition.description(), value)
+        low, high = definition.minimum(), definition.maximum()
+        lower = _tr("at least {:g}").format(low) if low > -1e300 else ""
+        lower = _tr("greater than 0") if low == 1e-6 else lower
+        upper = _tr("at most {:g}").format(high) if high < 1e300 else ""
+        bounds = _tr(" and ").join(filter(None, [lower, upper]))
+        if definition.dataType() == INTEGER:
+            bounds = _tr("a whole number {}").format(bounds).strip()
+        bounds = bounds or _tr("a finite number")
+        problem = _tr("is out of range") if math.isfinite(number) else _tr("is not a finite number")
+        return _tr("{}: {} {}; it must be {}.").format(
+            definition.description(), value, problem, bounds
+        )
+    return _tr("Incorrect parameter value for {}: {}").format(definition.description(), value)
+
+
+def _number_fits(definition, value):
+    """False when ``value`` (a plain number or text) is NaN, infinite, out of the range of
+    the number parameter ``definition`` or, for a whole number, not whole; True for an
+    empty value or an expression (QGIS checks those)."""
+    if value is None or value == "" or isinstance(value, bool):
+        return True
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return True  # not a number at all: checkValueIsAcceptable says so
+    if not math.isfinite(number):
+        return False
+    if not definition.minimum() <= number <= definition.maximum():
+        return False
+    return definition.dataType() != INTEGER or number == int(number)
+
+
+def _is_file_destination(path):
+    """True when the output destination ``path`` is a plain file (not memory, a database or
+    a QGIS placeholder)."""
+    return bool(path) and not path.startswith(
+        ("memory:", "ogr:", "postgres:", "postgis:", "spatialite:", "TEMPORARY")
+    )
 
 
 def _looks_like_path(value):

@@ -23,13 +23,14 @@ from .cluster_zones import (
     zone_feature,
     zone_fields,
 )
-from .compat import DOUBLE, FAST_INSERT, FILES, NO_GEOMETRY, POLYGON_LAYER, POLYGON_Z, TABLE
+from .compat import DOUBLE, FILES, NO_GEOMETRY, POLYGON_LAYER, POLYGON_Z, TABLE
 from .level_of_detection import (
     LevelOfDetectionAlgorithm,
     add_lod_parameters,
     compute_lod,
     distance_field,
     read_lod_parameters,
+    stable_bias,
     stable_point_index,
 )
 from .normal_distance import add_distance_parameters, measure_change, read_distance_parameters
@@ -162,6 +163,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
+        from ..slope_change_provider.atomic import current_transaction
         from ..slope_change_provider.engine.series import (
             epoch_order,
             evolution_rows,
@@ -204,15 +206,12 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                 raise QgsProcessingException(
                     self.tr("The survey file {} does not exist. Check the path.").format(path)
                 )
-        if os.path.exists(folder) and not os.path.isdir(folder):
-            raise QgsProcessingException(
-                self.tr("The output folder {} is a file: choose a folder.").format(folder)
-            )
-        # the folder first, so that ZONES and EVOLUTION may lie in it; all below is undone
-        # if the run fails
+        self.check_folder(folder)
+        # the folder first, so that ZONES and EVOLUTION may lie in it; it is removed again
+        # if the run fails (the outputs are committed only at the end, see atomic.py)
         created_folder = not os.path.isdir(folder)
-        os.makedirs(folder, exist_ok=True)
-        period_files = []  # written by this run: removed again if it fails
+        self.run_engine(os.makedirs, folder, exist_ok=True)
+        period_files = []
         try:
             stable_path = self.layer_path(
                 parameters, LevelOfDetectionAlgorithm.STABLE_AREAS, context
@@ -349,8 +348,9 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                     feedback,
                 )
                 lods = [float(result["lod"])] * len(periods)
+                biases = [stable_bias(result, lod_settings)] * len(periods)
             else:
-                lods = []
+                lods, biases = [], []
                 for period, (values, polygon_index, names) in zip(periods, stable_values):
                     feedback.pushInfo(
                         self.tr("Level of detection of period {}").format(period.label)
@@ -359,6 +359,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                         self, values, polygon_index, names, lod_settings, feedback
                     )
                     lods.append(float(result["lod"]))
+                    biases.append(stable_bias(result, lod_settings))
             stable_values.clear()
 
             # pass 2: the zones of every period, followed across periods
@@ -367,9 +368,11 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                 step = progress.sub(
                     0.65 + 0.25 * number / len(periods), 0.65 + 0.25 * (number + 1) / len(periods)
                 )
-                cloud = self.run_engine(read_point_cloud, path, step.sub(0.0, 0.3))
+                cloud = self.run_engine(
+                    read_point_cloud, current_transaction().written_path(path), step.sub(0.0, 0.3)
+                )
                 units = self.cloud_units(cloud, parameters, context, feedback, self.tr("period"))
-                values = distance_field(self, cloud, field)
+                values = distance_field(self, cloud, field) - biases[number]
                 result = find_zones(
                     self, cloud, units, values, lods[number], cluster_settings, step.sub(0.3, 1.0)
                 )
@@ -420,9 +423,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                     },
                 )
         except BaseException:
-            for path in period_files:
-                if os.path.exists(path):
-                    os.remove(path)
+            current_transaction().rollback()
             if created_folder and not os.listdir(folder):
                 os.rmdir(folder)
             raise
@@ -435,6 +436,20 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             "PERIODS": len(periods),
             "TRACKS": max((max(ids) for ids in track_ids if ids), default=0),
         }
+
+    def check_folder(self, folder):
+        """Refuse, before any work, a folder for the period clouds that is a file or lies
+        below one."""
+        parent = os.path.abspath(folder)
+        while not os.path.exists(parent) and os.path.dirname(parent) != parent:
+            parent = os.path.dirname(parent)
+        if not os.path.isdir(parent):
+            raise QgsProcessingException(
+                self.tr(
+                    "The folder for the period clouds {} cannot be made: {} is a file. Choose "
+                    "a folder."
+                ).format(folder, parent)
+            )
 
     def stable_index(self, path, cloud, units, source, lod_settings, context, feedback, cache):
         """The stable polygon of each point of the reference ``cloud`` read from ``path``
@@ -497,26 +512,24 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
     ):
         """All periods' zones in one layer, with their period and track."""
         fields = zone_fields(PERIOD_FIELDS)
-        sink, zones_id = self.parameterAsSink(
-            parameters, self.ZONES, context, fields, POLYGON_Z, units[0].crs
+
+        def features():
+            for period, zones, ids, period_units, lod in zip(
+                periods, zones_per_period, track_ids, units, lods
+            ):
+                extra = {
+                    "period": period.label,
+                    "start_date": period.start.isoformat(),
+                    "end_date": period.end.isoformat(),
+                }
+                for zone, track in zip(zones, ids):
+                    yield zone_feature(
+                        fields, zone, period_units, lod, factor, {**extra, "track_id": track}
+                    )
+
+        zones_id = self.write_layer(
+            parameters, self.ZONES, context, fields, POLYGON_Z, units[0].crs, features()
         )
-        if sink is None:
-            raise QgsProcessingException(self.invalidSinkError(parameters, self.ZONES))
-        for period, zones, ids, period_units, lod in zip(
-            periods, zones_per_period, track_ids, units, lods
-        ):
-            extra = {
-                "period": period.label,
-                "start_date": period.start.isoformat(),
-                "end_date": period.end.isoformat(),
-            }
-            for zone, track in zip(zones, ids):
-                feature = zone_feature(
-                    fields, zone, period_units, lod, factor, {**extra, "track_id": track}
-                )
-                sink.addFeature(feature, FAST_INSERT)
-        sink.flushBuffer()
-        del sink
         style_zones(zones_id, context)
         return zones_id
 
@@ -527,21 +540,22 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         fields = QgsFields()
         for name, kind in EVOLUTION_FIELDS.items():
             fields.append(new_field(name, kind))
-        sink, table_id = self.parameterAsSink(
+
+        def features():
+            for row in rows:
+                feature = QgsFeature(fields)
+                feature.setAttributes([attribute_value(row[name]) for name in EVOLUTION_FIELDS])
+                yield feature
+
+        return self.write_layer(
             parameters,
             self.EVOLUTION,
             context,
             fields,
             NO_GEOMETRY,
             QgsCoordinateReferenceSystem(),
+            features(),
         )
-        if sink is None:
-            raise QgsProcessingException(self.invalidSinkError(parameters, self.EVOLUTION))
-        for row in rows:
-            feature = QgsFeature(fields)
-            feature.setAttributes([attribute_value(row[name]) for name in EVOLUTION_FIELDS])
-            sink.addFeature(feature, FAST_INSERT)
-        return table_id
 
     def series_report(self, path, paths, dates, periods, lods, rows, settings):
         """Periods, the evolution sheet and each zone's cumulative displacement over time."""

@@ -17,7 +17,7 @@ from qgis.core import (
 )
 
 from .base import STYLES_DIR, SlopeChangeAlgorithm, attribute_value, new_field, style_on_load
-from .compat import DOUBLE, FAST_INSERT, POLYGON_LAYER, POLYGON_Z
+from .compat import DOUBLE, POLYGON_LAYER, POLYGON_Z
 from .level_of_detection import distance_field
 
 METHODS = ["linkage", "dbscan"]
@@ -128,18 +128,15 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         self.log_result(result, settings, feedback)
 
         fields = zone_fields()
-        sink, zones_id = self.parameterAsSink(
-            parameters, self.ZONES, context, fields, POLYGON_Z, units.crs
+        zones_id = self.write_layer(
+            parameters,
+            self.ZONES,
+            context,
+            fields,
+            POLYGON_Z,
+            units.crs,
+            (zone_feature(fields, zone, units, lod, settings["factor"]) for zone in result.zones),
         )
-        if sink is None:
-            raise QgsProcessingException(self.invalidSinkError(parameters, self.ZONES))
-        for zone in result.zones:
-            sink.addFeature(
-                zone_feature(fields, zone, units, lod, settings["factor"]),
-                FAST_INSERT,
-            )
-        sink.flushBuffer()
-        del sink
         style_zones(zones_id, context)
         if output_path:
             self.run_engine(

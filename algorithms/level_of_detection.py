@@ -86,7 +86,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         )
         result, statistics = compute_lod(self, values, polygon_index, names, lod_settings, feedback)
         lod = float(result["lod"])
-        corrected = values - result["mean"] if lod_settings["correct_bias"] else values
+        corrected = values - stable_bias(result, lod_settings)
         if output_path:
             self.run_engine(
                 write_point_cloud,
@@ -292,7 +292,8 @@ def compute_lod(algorithm, values, polygon_index, names, lod_settings, feedback)
             method,
         )
     )
-    if abs(result["mean"]) > 0.5 * result["std"] and valid >= FEW_STABLE_POINTS:
+    offset = abs(result["mean"]) > 0.5 * result["std"] and valid >= FEW_STABLE_POINTS
+    if offset and not lod_settings["correct_bias"]:
         feedback.pushWarning(
             tr(
                 "The stable areas moved by {:.3f} m on average: a registration offset. "
@@ -300,6 +301,13 @@ def compute_lod(algorithm, values, polygon_index, names, lod_settings, feedback)
             ).format(result["mean"])
         )
     return result, statistics
+
+
+def stable_bias(result, lod_settings):
+    """The mean stable distance (m) that CORRECT_BIAS subtracts from every distance; 0 when
+    it is off or there is no stable distance."""
+    mean = float(result["mean"])
+    return mean if lod_settings["correct_bias"] and mean == mean else 0.0
 
 
 def stable_polygons(algorithm, source, units, context, feedback):
@@ -333,7 +341,7 @@ def stable_polygons(algorithm, source, units, context, feedback):
         geometry = QgsGeometry(geometry.constGet().segmentize())
         geometry.convertToMultiType()
         index = len(names)
-        names.append(str(feature.id()))
+        names.append(_polygon_name(feature))
         for part in geometry.asMultiPolygon():
             rings = [np.array([(p.x(), p.y()) for p in ring], dtype=float) for ring in part]
             polygons.append(rings)
@@ -368,8 +376,7 @@ def lod_report(algorithm, source, lod_settings, result, statistics, names, stabl
     )
     columns = ["points", "valid", "no_data", "mean", "std", "rmse", "p95_abs", "median"]
     rows = [
-        [algorithm.tr("polygon {}").format(name)] + [part[c] for c in columns]
-        for name, part in zip(names, statistics["polygons"])
+        [name] + [part[c] for c in columns] for name, part in zip(names, statistics["polygons"])
     ]
     rows.append([algorithm.tr("all stable areas")] + [statistics["overall"][c] for c in columns])
     report.add_table(
@@ -384,10 +391,11 @@ def lod_report(algorithm, source, lod_settings, result, statistics, names, stabl
 
 
 def _polygon_name(feature):
-    """The polygon's ``name`` attribute when the layer has one, else its feature id."""
+    """The polygon's ``name`` attribute and feature id when the layer has names, else
+    "polygon <feature id>"."""
     if feature.fields().indexOf("name") >= 0 and feature["name"] not in (None, ""):
         return f"{feature['name']} ({feature.id()})"
-    return str(feature.id())
+    return f"polygon {feature.id()}"
 
 
 def distance_field(algorithm, cloud, field):
@@ -409,5 +417,12 @@ def distance_field(algorithm, cloud, field):
             algorithm.tr("The attribute '{}' is not numeric; choose one of: {}.").format(
                 field, ", ".join(numeric)
             )
+        )
+    if cloud.attributes[field].ndim != 1:
+        raise QgsProcessingException(
+            algorithm.tr(
+                "The attribute '{}' holds {} numbers per point, not one distance: choose a "
+                "single-valued attribute such as avg_distance or distance."
+            ).format(field, cloud.attributes[field].shape[1])
         )
     return cloud.attributes[field].astype(np.float64)

@@ -1,5 +1,7 @@
 """Processing algorithm ``slopechange:morphometry`` (thesis 4.1.2.1, Routine 1 first half)."""
 
+import math
+
 from qgis.core import (
     QgsProcessingException,
     QgsProcessingParameterString,
@@ -187,11 +189,11 @@ def parse_sensor_position(algorithm, text):
         values = [float(part) for part in parts]
     except ValueError:
         values = []
-    if len(values) != 3:
+    if len(values) != 3 or not all(math.isfinite(value) for value in values):
         raise QgsProcessingException(
             algorithm.tr(
                 "Orienting the normals towards the sensor needs the sensor position as three "
-                "numbers 'x, y, z' in the cloud's CRS (got '{}')."
+                "finite numbers 'x, y, z' in the cloud's CRS (got '{}')."
             ).format(text or "")
         )
     return values

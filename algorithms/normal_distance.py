@@ -28,6 +28,9 @@ DISTANCE_UNITS = {
     "lod95_point": "m",
 }
 
+#: the most memory (bytes) the prism search's buffers of cell columns may take per thread
+PRISM_BUFFER_BYTES = 2**30
+
 #: the Morphometry settings that must match for its normals to be reused
 NORMAL_SETTINGS = ("cube_half_side", "min_points", "orientation", "sensor_position")
 
@@ -235,6 +238,7 @@ def measure_change(
         normals = np.column_stack(
             [attributes["normal_x"], attributes["normal_y"], attributes["normal_z"]]
         ).astype(float)
+    check_prism_shape(algorithm, settings)
     feedback.pushInfo(tr("Measuring along the normals in the prisms"))
     distances = algorithm.run_engine(
         normal_distance,
@@ -260,6 +264,23 @@ def measure_change(
         )
     attributes.update(distances)
     return attributes
+
+
+def check_prism_shape(algorithm, settings):
+    """Refuse a prism so long for its base that the search's buffers of cell columns
+    (:data:`PRISM_BUFFER_BYTES` per thread at most) would not fit in memory."""
+    from ..slope_change_provider.engine.grid import prism_scratch_rows
+
+    half_base, length = settings["base_half_side"], settings["max_length"]
+    needed = 32 * prism_scratch_rows(half_base, 0.5 * length, half_base)
+    if needed > PRISM_BUFFER_BYTES:
+        raise QgsProcessingException(
+            algorithm.tr(
+                "The prism is too long for its base: Za = {:g} m on r = {:g} m would need "
+                "{:.3g} GB of search buffers per thread. Shorten MAX_LENGTH (Za) or widen "
+                "BASE_HALF_SIDE (r); Za up to about 5000 × r works."
+            ).format(length, half_base, needed / 1e9)
+        )
 
 
 def reference_morphometry(algorithm, reference, settings, feedback):

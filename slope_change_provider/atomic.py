@@ -1,19 +1,192 @@
-"""Writing output files so that a failed or cancelled run leaves nothing half-written."""
+"""Writing outputs so that a failed, cancelled or killed run leaves nothing half-written.
+
+Every file is first written under a short hidden temporary name in its destination folder
+(``.sc<pid>-<n>`` and the output's extension: never longer than the user's name allows).
+Inside an :class:`OutputTransaction` (one per algorithm run) every output of the run is
+renamed to its final name at the end, together; on any failure (also a cancel) every
+temporary file is removed and files that existed before the run are left as they were.
+Temporary files of runs that were killed (their process is gone) are removed the next
+time a run writes into that folder.
+"""
 
 import contextlib
+import itertools
 import os
-import uuid
+import re
+import threading
+import time
+
+#: ``.sc<pid>-<n>`` followed by the output's extension(s)
+_TEMPORARY = re.compile(r"^\.sc(\d+)-\d+(\..*)?$")
+#: the longest extension a temporary name copies from its final name
+_LONGEST_EXTENSION = 16
+#: where the process of a temporary file cannot be asked (Windows): stale after a day
+_STALE_SECONDS = 86400.0
+
+_counter = itertools.count(1)
+_local = threading.local()
+
+
+def output_extension(path):
+    """The extension of ``path`` that a temporary copy keeps (``.copc.laz`` counts as one)."""
+    name = os.path.basename(path)
+    if name.lower().endswith(".copc.laz"):
+        return name[-len(".copc.laz") :]
+    extension = os.path.splitext(name)[1]
+    return extension if len(extension) <= _LONGEST_EXTENSION else ""
+
+
+def is_temporary(name):
+    """True when the file name ``name`` is a temporary name of this module."""
+    return _TEMPORARY.match(os.path.basename(name)) is not None
+
+
+def remove_stale_temporaries(folder):
+    """Remove the temporary files in ``folder`` whose run is over (killed, or power cut)."""
+    with contextlib.suppress(OSError):
+        for name in os.listdir(folder):
+            match = _TEMPORARY.match(name)
+            if match is None or int(match.group(1)) == os.getpid():
+                continue
+            path = os.path.join(folder, name)
+            if not _run_alive(int(match.group(1)), path):
+                with contextlib.suppress(OSError):
+                    os.remove(path)
+
+
+def _run_alive(pid, path):
+    """True while the process ``pid`` that wrote ``path`` may still be running."""
+    if os.name == "nt":  # os.kill would end the process there: go by the file's age
+        return time.time() - os.path.getmtime(path) < _STALE_SECONDS
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # e.g. another user's process
+        return True
+    return True
+
+
+def _new_temporary(path):
+    """A new temporary name for the output ``path``, in its folder (which must exist)."""
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise ValueError(f"The output folder '{folder}' does not exist. Create it first.")
+    remove_stale_temporaries(folder)
+    name = f".sc{os.getpid()}-{next(_counter)}{output_extension(path)}"
+    return os.path.join(folder, name)
+
+
+def _companions(temporary):
+    """The files of the output written as ``temporary``: the file itself and the files
+    a format writes beside it (a shapefile's .dbf, a GeoPackage's -wal...), as
+    (path, the part after the temporary name's stem)."""
+    folder, name = os.path.split(temporary)
+    stem = name[: len(name) - len(output_extension(name))]
+    found = []
+    with contextlib.suppress(OSError):
+        for other in os.listdir(folder):
+            if other == stem or other.startswith(stem + "."):
+                found.append((os.path.join(folder, other), other[len(stem) :]))
+    return found
+
+
+def _remove_output(temporary):
+    for path, _ in _companions(temporary):
+        with contextlib.suppress(OSError):
+            os.remove(path)
+
+
+class OutputTransaction:
+    """All outputs of one run, committed together or not at all.
+
+    ``with OutputTransaction() as transaction:`` makes it the current transaction of the
+    thread (see :func:`atomic_destination`); :meth:`commit` renames every output to its
+    final name; leaving the block without a commit removes every temporary file.
+    """
+
+    def __init__(self):
+        self._outputs = {}  # final path -> temporary path, in the order written
+        self._previous = None
+
+    def __enter__(self):
+        self._previous = getattr(_local, "transaction", None)
+        _local.transaction = self
+        return self
+
+    def __exit__(self, *exc_info):
+        _local.transaction = self._previous
+        self.rollback()
+        return False
+
+    def temporary(self, path):
+        """The temporary name under which the output ``path`` is written in this run."""
+        final = os.path.abspath(path)
+        if final in self._outputs:
+            _remove_output(self._outputs.pop(final))
+        self._outputs[final] = _new_temporary(final)
+        return self._outputs[final]
+
+    def discard(self, path):
+        """Forget the output ``path`` and remove what was written of it."""
+        temporary = self._outputs.pop(os.path.abspath(path), None)
+        if temporary:
+            _remove_output(temporary)
+
+    def written_path(self, path):
+        """Where the output ``path`` is until the commit (``path`` when not in this run)."""
+        return self._outputs.get(os.path.abspath(path), path)
+
+    def final_text(self, text):
+        """``text`` with every temporary path of this run replaced by its final path (for
+        the results a run returns and its messages)."""
+        for final, temporary in self._outputs.items():
+            text = text.replace(temporary, final)
+        return text
+
+    def temporaries(self):
+        """The temporary paths of this run's outputs."""
+        return list(self._outputs.values())
+
+    def commit(self):
+        """Give every output its final name (the report, written last, appears last)."""
+        for final in self._outputs:
+            if os.path.isdir(final):
+                raise IsADirectoryError(21, "A folder has the output's name", final)
+        while self._outputs:
+            final, temporary = next(iter(self._outputs.items()))
+            stem = final[: len(final) - len(output_extension(final))]
+            for path, rest in _companions(temporary):
+                os.replace(path, stem + rest)
+            del self._outputs[final]
+
+    def rollback(self):
+        """Remove every temporary file of this run; files that existed before are untouched."""
+        while self._outputs:
+            _remove_output(self._outputs.popitem()[1])
+
+
+def current_transaction():
+    """The thread's :class:`OutputTransaction`, None outside one."""
+    return getattr(_local, "transaction", None)
 
 
 @contextlib.contextmanager
 def atomic_destination(path):
-    """Yield a temporary path next to ``path``; it becomes ``path`` when the block succeeds
-    and is removed when it fails (also on cancel). The file gets the user's usual permissions.
-    """
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise ValueError(f"The output folder '{folder}' does not exist. Create it first.")
-    temporary = os.path.join(folder, f".{os.path.basename(path)}.partial-{uuid.uuid4().hex[:8]}")
+    """Yield a temporary path for the output ``path``. Inside an :class:`OutputTransaction`
+    it becomes ``path`` when the transaction commits; outside one, when the block succeeds.
+    When the block fails (also on cancel) it is removed. The file gets the user's usual
+    permissions."""
+    transaction = current_transaction()
+    if transaction is not None:
+        temporary = transaction.temporary(path)
+        try:
+            yield temporary
+        except BaseException:
+            transaction.discard(path)
+            raise
+        return
+    temporary = _new_temporary(path)
     try:
         yield temporary
         os.replace(temporary, path)

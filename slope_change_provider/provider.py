@@ -82,6 +82,20 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
     def name(self):
         return "workflow"
 
+    def checkParameterValues(self, parameters, context):
+        """Refuse, before step 1, a number out of range and any output that could not be
+        written (a report that is not HTML, a folder, a missing or read-only folder), so
+        that no step runs for nothing and no step's output is left by a later refusal."""
+        from ..algorithms.base import destinations_problem, numbers_problem
+
+        names = [definition.name() for definition in self.destinationParameterDefinitions()]
+        problem = numbers_problem(self, parameters) or destinations_problem(
+            self, parameters, context, names
+        )
+        if problem:
+            return False, problem
+        return super().checkParameterValues(parameters, context)
+
     def displayName(self):
         return QCoreApplication.translate("WorkflowModel", "Slope change workflow (model)")
 
