@@ -31,6 +31,7 @@ from qgis.core import (
     QgsProcessingUtils,
     QgsProperty,
     QgsProviderRegistry,
+    QgsVectorLayer,
 )
 from qgis.PyQt.QtCore import QCoreApplication, QMetaType, QVariant
 from qgis.PyQt.QtGui import QIcon
@@ -431,7 +432,12 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def file_error(self, error, path=None):
         """``error`` (an ``OSError``) on ``path`` in words: a full disk is said so."""
-        path = getattr(error, "filename", None) or path or ""
+        from ..slope_change_provider.atomic import current_transaction
+
+        transaction = current_transaction()
+        # a failed write without a file name is the one of the output that just failed
+        failed = transaction.failed if transaction is not None else None
+        path = getattr(error, "filename", None) or path or failed or ""
         if getattr(error, "errno", None) in FULL_DISK:
             return self.tr(
                 "Could not write {}: the disk is full or the file may not grow larger ({}). "
@@ -477,13 +483,22 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             )
             if sink is None:
                 raise failed
-            written = all(sink.addFeature(feature, FAST_INSERT) for feature in features)
-            if not (written and sink.flushBuffer()):
+            count = 0
+            for feature in features:
+                if not sink.addFeature(feature, FAST_INSERT):
+                    raise failed
+                count += 1
+            if not sink.flushBuffer():
                 raise failed
         except QgsProcessingException:
             raise failed from None
         finally:
             sink = None  # closes the file
+        if transaction is not None and _is_file_destination(destination):
+            # some drivers (CSV) drop a failed write silently: read the file back
+            written = QgsVectorLayer(sink_id, "written", "ogr")
+            if not written.isValid() or written.featureCount() != count:
+                raise failed
         return sink_id
 
     def check_outputs(self, parameters, context, inputs, outputs=()):
@@ -644,9 +659,9 @@ def rejection(definition, value):
         except (TypeError, ValueError):
             return _tr("{}: '{}' is not a number.").format(definition.description(), value)
         low, high = definition.minimum(), definition.maximum()
-        lower = _tr("at least {:g}").format(low) if low > -1e300 else ""
+        lower = _tr("at least {}").format(_number_text(low)) if low > -1e300 else ""
         lower = _tr("greater than 0") if low == 1e-6 else lower
-        upper = _tr("at most {:g}").format(high) if high < 1e300 else ""
+        upper = _tr("at most {}").format(_number_text(high)) if high < 1e300 else ""
         bounds = _tr(" and ").join(filter(None, [lower, upper]))
         if definition.dataType() == INTEGER:
             bounds = _tr("a whole number {}").format(bounds).strip()
@@ -656,6 +671,11 @@ def rejection(definition, value):
             definition.description(), value, problem, bounds
         )
     return _tr("Incorrect parameter value for {}: {}").format(definition.description(), value)
+
+
+def _number_text(number):
+    """``number`` as a user writes it: 1000000, 0.5."""
+    return str(int(number)) if number == int(number) else f"{number:g}"
 
 
 def _number_fits(definition, value):

@@ -107,7 +107,10 @@ class OutputTransaction:
 
     def __init__(self):
         self._outputs = {}  # final path -> temporary path, in the order written
+        self._finals = {}  # every temporary path of the run -> its final path
         self._previous = None
+        #: the output whose writing failed last (for messages), None before any failure
+        self.failed = None
 
     def __enter__(self):
         self._previous = getattr(_local, "transaction", None)
@@ -125,11 +128,13 @@ class OutputTransaction:
         if final in self._outputs:
             _remove_output(self._outputs.pop(final))
         self._outputs[final] = _new_temporary(final)
+        self._finals[self._outputs[final]] = final
         return self._outputs[final]
 
     def discard(self, path):
         """Forget the output ``path`` and remove what was written of it."""
-        temporary = self._outputs.pop(os.path.abspath(path), None)
+        self.failed = os.path.abspath(path)
+        temporary = self._outputs.pop(self.failed, None)
         if temporary:
             _remove_output(temporary)
 
@@ -140,7 +145,7 @@ class OutputTransaction:
     def final_text(self, text):
         """``text`` with every temporary path of this run replaced by its final path (for
         the results a run returns and its messages)."""
-        for final, temporary in self._outputs.items():
+        for temporary, final in self._finals.items():
             text = text.replace(temporary, final)
         return text
 
