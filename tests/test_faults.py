@@ -101,6 +101,12 @@ def _full_disk(folder):
 
 #: (algorithm, parameters, the output written to the full disk, other file outputs)
 FULL_DISK_CASES = {
+    "morphometry cloud (COPC)": (
+        "morphometry",
+        {"INPUT": EPOCH_2021, "CUBE_HALF_SIDE": 3},
+        ("OUTPUT", "old.copc.laz"),
+        {"REPORT": "m.html"},
+    ),
     "morphometry cloud (LAS)": (
         "morphometry",
         {"INPUT": EPOCH_2021, "CUBE_HALF_SIDE": 3},
@@ -158,22 +164,7 @@ FULL_DISK_CASES = {
 }
 
 
-#: the COPC writer's own message on a full disk comes with the pointcloud_io/copc work
-COPC_CASE = pytest.param(
-    "morphometry cloud (COPC)",
-    marks=pytest.mark.xfail(
-        strict=True, reason="lazrs reports a full disk as 'Failed to call write' (copc.py)"
-    ),
-)
-FULL_DISK_CASES["morphometry cloud (COPC)"] = (
-    "morphometry",
-    {"INPUT": EPOCH_2021, "CUBE_HALF_SIDE": 3},
-    ("OUTPUT", "old.copc.laz"),
-    {"REPORT": "m.html"},
-)
-
-
-@pytest.mark.parametrize("case", [*sorted(set(FULL_DISK_CASES) - {COPC_CASE.values[0]}), COPC_CASE])
+@pytest.mark.parametrize("case", sorted(FULL_DISK_CASES))
 def test_a_full_disk_at_each_write_leaves_nothing_and_loses_nothing(
     qgis_app, distances, tmp_path, case
 ):
