@@ -225,3 +225,154 @@ def test_stable_areas_that_miss_the_surveys_stop_the_series_at_once(qgis_process
     )
     assert code == 1 and "None of the 1 stable-area polygons" in stderr
     assert not folder.exists()
+
+
+@pytest.fixture(scope="module")
+def offset_surveys(qgis_app, tmp_path_factory):
+    """A flat slope surveyed twice: the second survey sits 0.08 m higher everywhere (a
+    registration offset) and 0.5 m lower on a 6 m × 6 m scar; two named stable areas."""
+    import numpy as np
+    from clouds import ORIGIN, write_las
+    from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsPointXY, QgsVectorLayer
+    from qgis.PyQt.QtCore import QVariant
+
+    folder = tmp_path_factory.mktemp("offset")
+    rng = np.random.default_rng(5)
+    paths = []
+    for number, offset in enumerate((0.0, 0.08)):
+        xy = rng.uniform(0, 30, (20000, 2))
+        z = offset + rng.normal(0, 0.01, len(xy))
+        if offset:
+            z -= 0.5 * ((xy[:, 0] > 18) & (xy[:, 0] < 24) & (xy[:, 1] > 18) & (xy[:, 1] < 24))
+        xyz = np.column_stack([xy, z]) + ORIGIN
+        paths.append(write_las(folder / f"survey{number}.las", xyz))
+    stable = QgsVectorLayer("Polygon?crs=EPSG:32633", "stable", "memory")
+    stable.dataProvider().addAttributes([QgsField("name", QVariant.String)])
+    stable.updateFields()
+    for name, (x0, y0) in (("west scree", (2, 2)), ("east bench", (2, 14))):
+        feature = QgsFeature(stable.fields())
+        ring = [(x0, y0), (x0 + 8, y0), (x0 + 8, y0 + 8), (x0, y0 + 8)]
+        points = [QgsPointXY(ORIGIN[0] + x, ORIGIN[1] + y) for x, y in ring]
+        feature.setGeometry(QgsGeometry.fromPolygonXY([points]))
+        feature.setAttributes([name])
+        stable.dataProvider().addFeature(feature)
+    return folder, paths, stable
+
+
+OFFSET_PARAMETERS = {
+    "CUBE_HALF_SIDE": 1,
+    "BASE_HALF_SIDE": 0.5,
+    "MAX_LENGTH": 2,
+    "AVERAGE_HALF_SIDE": 1,
+}
+#: with the 95th percentile of |d| as LoD, the noise beyond it (5 % of the points) forms
+#: only small clusters; the scar (every point significant) is one zone
+OFFSET_ZONES = {"FACTOR": 3, "MIN_ZONE_POINTS": 300}
+
+
+def _zones(path):
+    """(sign, n_points, min_dist) of every zone of a zones layer, sorted."""
+    from qgis.core import QgsVectorLayer
+
+    layer = QgsVectorLayer(path, "zones", "ogr")
+    assert layer.isValid(), path
+    return sorted((f["sign"], f["n_points"], f["min_dist"]) for f in layer.getFeatures())
+
+
+@pytest.mark.parametrize("correct_bias", [False, True])
+def test_change_series_applies_correct_bias_as_the_steps_by_hand(
+    offset_surveys, tmp_path, correct_bias
+):
+    import processing
+
+    folder, (first, second), stable = offset_surveys
+    series = processing.run(
+        "slopechange:changeseries",
+        {
+            **OFFSET_PARAMETERS,
+            **OFFSET_ZONES,
+            "REFERENCE": first,
+            "EPOCHS": [second],
+            "DATES": "2024-01-01,2024-02-01",
+            "STABLE_AREAS": stable,
+            "LOD_METHOD": 2,
+            "CORRECT_BIAS": correct_bias,
+            "OUTPUT_FOLDER": str(tmp_path / "series"),
+            "ZONES": str(tmp_path / "series_zones.gpkg"),
+            "EVOLUTION": str(tmp_path / "evolution.csv"),
+        },
+    )
+    nd = str(tmp_path / "nd.las")
+    processing.run(
+        "slopechange:normaldistance",
+        {**OFFSET_PARAMETERS, "REFERENCE": first, "COMPARED": second, "OUTPUT": nd},
+    )
+    lod = processing.run(
+        "slopechange:levelofdetection",
+        {
+            "INPUT": nd,
+            "STABLE_AREAS": stable,
+            "METHOD": 2,
+            "CORRECT_BIAS": correct_bias,
+            "OUTPUT": str(tmp_path / "lod.las"),
+        },
+    )
+    processing.run(
+        "slopechange:clusterzones",
+        {
+            **OFFSET_ZONES,
+            "INPUT": str(tmp_path / "lod.las"),
+            "LOD": lod["LOD"],
+            "ZONES": str(tmp_path / "zones.gpkg"),
+        },
+    )
+    with open(series["EVOLUTION"], encoding="utf-8") as table:
+        rows = list(csv.DictReader(table))
+    assert float(rows[0]["lod"]) == pytest.approx(lod["LOD"], rel=1e-6)
+    by_series, by_hand = _zones(series["ZONES"]), _zones(str(tmp_path / "zones.gpkg"))
+    assert len(by_series) == len(by_hand) == 1  # the scar, and only the scar
+    (sign, n_points, deepest), (_, n_hand, deepest_hand) = by_series[0], by_hand[0]
+    assert sign == -1 and 600 < n_points < 1700  # 36 m² at 22 points/m², and its rim
+    assert n_points == pytest.approx(n_hand, abs=2)
+    assert deepest == pytest.approx(deepest_hand, abs=1e-4)
+    # the scar dropped 0.5 m; without the correction, the 0.08 m offset hides 0.08 of it
+    assert deepest == pytest.approx(-0.5 if correct_bias else -0.42, abs=0.02)
+    assert lod["LOD"] < 0.01 if correct_bias else lod["LOD"] > 0.08
+
+
+def test_lod_names_the_stable_areas_and_warns_only_without_correct_bias(offset_surveys, tmp_path):
+    import processing
+    from qgis.core import QgsProcessingFeedback
+
+    class Recorder(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.warnings = []
+
+        def pushWarning(self, text):
+            self.warnings.append(text)
+
+    folder, (first, second), stable = offset_surveys
+    nd = str(tmp_path / "nd.las")
+    processing.run(
+        "slopechange:normaldistance",
+        {**OFFSET_PARAMETERS, "REFERENCE": first, "COMPARED": second, "OUTPUT": nd},
+    )
+    for correct_bias in (False, True):
+        recorder = Recorder()
+        report = tmp_path / f"lod_{correct_bias}.html"
+        processing.run(
+            "slopechange:levelofdetection",
+            {
+                "INPUT": nd,
+                "STABLE_AREAS": stable,
+                "CORRECT_BIAS": correct_bias,
+                "REPORT": str(report),
+            },
+            feedback=recorder,
+        )
+        warned = any("Consider CORRECT_BIAS" in warning for warning in recorder.warnings)
+        assert warned is not correct_bias
+        text = report.read_text(encoding="utf-8")
+        assert "west scree (1)" in text and "east bench (2)" in text
+        assert "polygon 1" not in text
