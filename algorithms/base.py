@@ -461,15 +461,21 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
         destination = self.parameterAsOutputLayer(parameters, name, context) or ""
         transaction = current_transaction()
+        added_name = ""
         if transaction is not None and _is_file_destination(destination):
             path, _, options = destination.partition("|")
             definition = QgsProcessingOutputLayerDefinition(parameters[name])
             definition.sink = QgsProperty.fromValue(transaction.temporary(path))
+            # QGIS loads the final file on completion (registered by parameterAsOutputLayer
+            # above), never the temporary one
+            definition.destinationProject = None
             # the layer inside a GeoPackage is named after the user's file, not the temporary
             layer = options.partition("layername=")[2].split("|")[0]
             if layer or output_extension(path).lower() in (".gpkg", ".sqlite"):
                 stem = os.path.basename(path)[: -len(output_extension(path))]
                 definition.createOptions = {**definition.createOptions, "layerName": layer or stem}
+                # the id names the layer only when the user did, as it does without this
+                added_name = "" if layer else f"|layername={stem}"
             parameters = {**parameters, name: definition}
         failed = QgsProcessingException(
             self.tr(
@@ -483,6 +489,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             )
             if sink is None:
                 raise failed
+            if added_name and sink_id.endswith(added_name):
+                sink_id = sink_id[: -len(added_name)]
             count = 0
             for feature in features:
                 if not sink.addFeature(feature, FAST_INSERT):
@@ -604,8 +612,8 @@ def _cancel_on_sigterm(feedback):
 
 
 def _final_outputs(results, context, transaction):
-    """``results`` and the layers QGIS loads on completion, under the final names of the
-    outputs; the run's own handles on the temporary files are closed before the rename."""
+    """``results`` under the final names of the outputs; the run's own handles on the
+    temporary files are closed before the rename."""
     temporaries = transaction.temporaries()
 
     def temporary(text):
@@ -615,11 +623,6 @@ def _final_outputs(results, context, transaction):
     for layer_id, layer in list(store.mapLayers().items()):
         if temporary(layer.source()):
             store.removeMapLayer(layer_id)
-    layers = context.layersToLoadOnCompletion()
-    if any(temporary(key) for key in layers):
-        context.setLayersToLoadOnCompletion(
-            {transaction.final_text(key): details for key, details in layers.items()}
-        )
     return {
         name: transaction.final_text(value) if temporary(value) else value
         for name, value in results.items()

@@ -16,6 +16,7 @@ from qgis.core import (
     QgsProcessingUtils,
 )
 
+from ..slope_change_provider.atomic import current_transaction
 from .base import STYLES_DIR, SlopeChangeAlgorithm, attribute_value, new_field, style_on_load
 from .compat import DOUBLE, POLYGON_LAYER, POLYGON_Z
 from .level_of_detection import distance_field
@@ -451,7 +452,9 @@ def style_zones(zones_id, context):
         elif layer.dataProvider().name() == "ogr":  # e.g. a shapefile: a .qml beside it
             path = layer.source().split("|")[0]
             shutil.copyfile(ZONES_STYLE, os.path.splitext(path)[0] + ".qml")
-    style_on_load(context, zones_id, "zones.qml")
+    transaction = current_transaction()  # QGIS loads the file under its final name
+    final_id = transaction.final_text(zones_id) if transaction is not None else zones_id
+    style_on_load(context, final_id, "zones.qml")
 
 
 def _optional(cloud, name):

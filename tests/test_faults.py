@@ -514,3 +514,76 @@ def test_a_transaction_commits_every_output_or_none(tmp_path):
         transaction.commit()
     assert sorted(os.listdir(tmp_path)) == ["a.html", "b.dbf", "b.shp"]
     assert old.read_text() == "new"
+
+
+def test_outputs_load_in_qgis_under_their_final_names(qgis_app, distances, tmp_path):
+    """As the toolbox runs it: the zones are loaded from the final file, styled."""
+    from qgis.core import (
+        QgsApplication,
+        QgsProcessingContext,
+        QgsProcessingFeedback,
+        QgsProcessingOutputLayerDefinition,
+        QgsProcessingUtils,
+        QgsProject,
+    )
+
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    zones = str(tmp_path / "zones.gpkg")
+    algorithm = QgsApplication.processingRegistry().createAlgorithmById("slopechange:clusterzones")
+    parameters = {
+        "INPUT": distances,
+        "LOD": 0.3,
+        "FACTOR": 2,
+        "MIN_ZONE_POINTS": 50,
+        "ZONES": QgsProcessingOutputLayerDefinition(zones, QgsProject.instance()),
+    }
+    results, ok = algorithm.run(parameters, context, QgsProcessingFeedback())
+    assert ok and results["ZONES"] == zones
+    assert list(context.layersToLoadOnCompletion()) == [zones]
+    layer = QgsProcessingUtils.mapLayerFromString(zones, context)
+    assert layer.isValid() and layer.featureCount() == results["ZONE_COUNT"] > 0
+    details = context.layerToLoadOnCompletionDetails(zones)
+    details.postProcessor().postProcessLayer(layer, context, QgsProcessingFeedback())
+    assert layer.renderer().type() == "RuleRenderer"  # resources/styles/zones.qml
+    assert os.listdir(tmp_path) == ["zones.gpkg"]
+
+
+def test_an_unexpected_error_is_one_message_and_its_traceback_goes_to_the_log(
+    qgis_app, tmp_path, monkeypatch
+):
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
+    from slope_change.slope_change_provider.engine import morphometry
+
+    class Recorder(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.debug = []
+
+        def pushDebugInfo(self, text):
+            self.debug.append(text)
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("a fault of the engine\nwith a second line")
+
+    import processing
+
+    monkeypatch.setattr(morphometry, "morphometry", broken)
+    recorder = Recorder()
+    source = write_las(tmp_path / "plane.las", plane_points(20, 120, n=500))
+    with pytest.raises(QgsProcessingException) as refused:
+        processing.run(
+            "slopechange:morphometry",
+            {
+                "INPUT": source,
+                "OUTPUT": str(tmp_path / "m.las"),
+                "REPORT": str(tmp_path / "r.html"),
+            },
+            feedback=recorder,
+        )
+    message = str(refused.value)
+    assert "Unexpected error in Morphometry (RuntimeError: a fault of the engine)" in message
+    assert "second line" not in message and "Traceback" not in message
+    assert "not of your data" not in message
+    assert recorder.debug == []  # not verbose: the traceback is in the QGIS log only
+    assert os.listdir(tmp_path) == ["plane.las"]
