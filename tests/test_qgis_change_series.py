@@ -233,8 +233,9 @@ def offset_surveys(qgis_app, tmp_path_factory):
     registration offset) and 0.5 m lower on a 6 m × 6 m scar; two named stable areas."""
     import numpy as np
     from clouds import ORIGIN, write_las
-    from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsPointXY, QgsVectorLayer
-    from qgis.PyQt.QtCore import QVariant
+    from qgis.core import QgsFeature, QgsGeometry, QgsPointXY, QgsVectorLayer
+
+    from slope_change.algorithms.base import new_field
 
     folder = tmp_path_factory.mktemp("offset")
     rng = np.random.default_rng(5)
@@ -247,7 +248,7 @@ def offset_surveys(qgis_app, tmp_path_factory):
         xyz = np.column_stack([xy, z]) + ORIGIN
         paths.append(write_las(folder / f"survey{number}.las", xyz))
     stable = QgsVectorLayer("Polygon?crs=EPSG:32633", "stable", "memory")
-    stable.dataProvider().addAttributes([QgsField("name", QVariant.String)])
+    stable.dataProvider().addAttributes([new_field("name", "string")])
     stable.updateFields()
     for name, (x0, y0) in (("west scree", (2, 2)), ("east bench", (2, 14))):
         feature = QgsFeature(stable.fields())
