@@ -234,7 +234,6 @@ def offset_surveys(qgis_app, tmp_path_factory):
     import numpy as np
     from clouds import ORIGIN, write_las
     from qgis.core import QgsFeature, QgsGeometry, QgsPointXY, QgsVectorLayer
-
     from slope_change.algorithms.base import new_field
 
     folder = tmp_path_factory.mktemp("offset")
