@@ -18,9 +18,13 @@ import time
 
 #: ``.sc<pid>-<n>`` followed by the output's extension(s)
 _TEMPORARY = re.compile(r"^\.sc(\d+)-\d+(\..*)?$")
+#: the temporary names of Slope Change 0.1 (``.<name>.partial-<8 hex>``), without a pid:
+#: removed once a day old
+_OLD_TEMPORARY = re.compile(r"^\..+\.partial-[0-9a-f]{8}$")
 #: the longest extension a temporary name copies from its final name
 _LONGEST_EXTENSION = 16
-#: where the process of a temporary file cannot be asked (Windows): stale after a day
+#: where the process of a temporary file cannot be asked (Windows, old names): stale after
+#: a day
 _STALE_SECONDS = 86400.0
 
 _counter = itertools.count(1)
@@ -45,19 +49,25 @@ def remove_stale_temporaries(folder):
     """Remove the temporary files in ``folder`` whose run is over (killed, or power cut)."""
     with contextlib.suppress(OSError):
         for name in os.listdir(folder):
-            match = _TEMPORARY.match(name)
-            if match is None or int(match.group(1)) == os.getpid():
-                continue
             path = os.path.join(folder, name)
-            if not _run_alive(int(match.group(1)), path):
+            match = _TEMPORARY.match(name)
+            if match is not None and int(match.group(1)) != os.getpid():
+                stale = not _run_alive(int(match.group(1)), path)
+            else:
+                stale = _OLD_TEMPORARY.match(name) is not None and _older_than_a_day(path)
+            if stale:
                 with contextlib.suppress(OSError):
                     os.remove(path)
+
+
+def _older_than_a_day(path):
+    return time.time() - os.path.getmtime(path) > _STALE_SECONDS
 
 
 def _run_alive(pid, path):
     """True while the process ``pid`` that wrote ``path`` may still be running."""
     if os.name == "nt":  # os.kill would end the process there: go by the file's age
-        return time.time() - os.path.getmtime(path) < _STALE_SECONDS
+        return not _older_than_a_day(path)
     try:
         os.kill(pid, 0)
     except ProcessLookupError:

@@ -479,13 +479,18 @@ def test_stale_temporaries_of_dead_runs_are_removed_and_live_ones_kept(tmp_path)
     stale = tmp_path / f".sc{dead.pid}-1.copc.laz"
     live = tmp_path / f".sc{os.getppid()}-1.las"
     user = tmp_path / ".scenery.txt"  # not a temporary name: a user's file
-    for path in (stale, live, user):
+    old_style = tmp_path / ".out.las.partial-0123abcd"  # of version 0.1, two days old
+    recent_old_style = tmp_path / ".out.las.partial-4567cdef"  # perhaps still running
+    for path in (stale, live, user, old_style, recent_old_style):
         path.write_text("x")
+    two_days_ago = time.time() - 2 * 86400
+    os.utime(old_style, (two_days_ago, two_days_ago))
     with atomic.atomic_destination(str(tmp_path / "out.txt")) as temporary:
         assert len(os.path.basename(temporary)) < 30
         with open(temporary, "w", encoding="utf-8") as handle:
             handle.write("new")
-    assert sorted(os.listdir(tmp_path)) == sorted([live.name, user.name, "out.txt"])
+    kept = [live.name, user.name, recent_old_style.name, "out.txt"]
+    assert sorted(os.listdir(tmp_path)) == sorted(kept)
 
 
 def test_a_transaction_commits_every_output_or_none(tmp_path):
