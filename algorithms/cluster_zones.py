@@ -16,8 +16,9 @@ from qgis.core import (
     QgsProcessingUtils,
 )
 
+from ..slope_change_provider.atomic import current_transaction
 from .base import STYLES_DIR, SlopeChangeAlgorithm, attribute_value, new_field, style_on_load
-from .compat import DOUBLE, FAST_INSERT, POLYGON_LAYER, POLYGON_Z
+from .compat import DOUBLE, POLYGON_LAYER, POLYGON_Z
 from .level_of_detection import distance_field
 
 METHODS = ["linkage", "dbscan"]
@@ -128,18 +129,15 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         self.log_result(result, settings, feedback)
 
         fields = zone_fields()
-        sink, zones_id = self.parameterAsSink(
-            parameters, self.ZONES, context, fields, POLYGON_Z, units.crs
+        zones_id = self.write_layer(
+            parameters,
+            self.ZONES,
+            context,
+            fields,
+            POLYGON_Z,
+            units.crs,
+            (zone_feature(fields, zone, units, lod, settings["factor"]) for zone in result.zones),
         )
-        if sink is None:
-            raise QgsProcessingException(self.invalidSinkError(parameters, self.ZONES))
-        for zone in result.zones:
-            sink.addFeature(
-                zone_feature(fields, zone, units, lod, settings["factor"]),
-                FAST_INSERT,
-            )
-        sink.flushBuffer()
-        del sink
         style_zones(zones_id, context)
         if output_path:
             self.run_engine(
@@ -464,7 +462,9 @@ def style_zones(zones_id, context):
         elif layer.dataProvider().name() == "ogr":  # e.g. a shapefile: a .qml beside it
             path = layer.source().split("|")[0]
             shutil.copyfile(ZONES_STYLE, os.path.splitext(path)[0] + ".qml")
-    style_on_load(context, zones_id, "zones.qml")
+    transaction = current_transaction()  # QGIS loads the file under its final name
+    final_id = transaction.final_text(zones_id) if transaction is not None else zones_id
+    style_on_load(context, final_id, "zones.qml")
 
 
 def _optional(cloud, name):
