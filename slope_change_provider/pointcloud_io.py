@@ -494,7 +494,7 @@ def write_point_cloud(
     except (OSError, RuntimeError, laspy.LaspyException) as error:  # LazrsError: RuntimeError
         reason = error.strerror if isinstance(error, OSError) and error.strerror else error
         raise PointCloudError(
-            f"'{path}' could not be written ({reason}): the disk is probably full, or the "
+            f"Could not write {path} ({reason}): the disk is probably full, or the "
             "file is larger than this folder allows. Free some space or choose another folder."
         ) from error
 
