@@ -1,0 +1,408 @@
+"""Co-registration of a survey onto the reference by ICP on stable areas (thesis 2, 5.1.2).
+
+Iterative Closest Point: each driving point of the compared survey (inside the stable areas,
+or the whole overlap with the largest residuals trimmed) is paired with its nearest reference
+point within the largest correspondence distance; the motion that best fits the pairs is
+applied and the pairing repeated until the last increment moves no driving point by more
+than the convergence distance.
+
+* Point-to-plane (Chen & Medioni, 1992), the default: minimises Σ ((R p + t − q) · n)², n the
+  reference normal at q, linearised for small angles (R ≈ I + [ω]×) and solved by least
+  squares about the centroid of the pairs; the rotation is rebuilt exactly from ω (Rodrigues),
+  so it stays orthonormal.
+* Point-to-point (Besl & McKay, 1992): minimises Σ |R p + t − q|², solved in closed form by
+  the SVD of the cross-covariance of the centred pairs (Kabsch).
+
+Both fit a rigid motion (6 degrees of freedom) or a translation only. On noisy surveys the
+pairs can flip back and forth between two sets, each step undoing the last (a weakly
+constrained rotation, e.g. about the normal of a gentle slope); from the first step that
+turns back, every later step is shortened to half of the one before, so the fit settles in
+the middle of the swing instead of cycling.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .grid import build_grid
+from .neighbours import nearest_neighbours, neighbour_grid
+from .progress import Progress
+
+MOTIONS = ("rigid", "translation")
+METHODS = ("point_to_plane", "point_to_point")
+
+#: Driving points needed per unknown of the motion (6 for a rigid motion, 3 for a
+#: translation): fewer pairs fit the noise, not the motion.
+POINTS_PER_UNKNOWN = 10
+
+
+class RegistrationError(ValueError):
+    """A registration that cannot be done; the message is written for a geologist."""
+
+
+class NotConvergedError(RegistrationError):
+    """The fit still moved the points by more than the convergence distance at the last
+    iteration; ``last_rms`` (m) is the RMS of the residuals at that iteration."""
+
+    def __init__(self, message: str, last_rms: float, iterations: int):
+        super().__init__(message)
+        self.last_rms = last_rms
+        self.iterations = iterations
+
+
+class TooFewPointsError(RegistrationError):
+    """Fewer driving points (``found``) than the fit needs (``needed``)."""
+
+    def __init__(self, message: str, found: int, needed: int):
+        super().__init__(message)
+        self.found = found
+        self.needed = needed
+
+
+@dataclass
+class RegistrationSettings:
+    """How to register. Distances in metres."""
+
+    motion: str = "rigid"  # "rigid" (rotation and translation, 6 DOF) or "translation"
+    method: str = "point_to_plane"  # or "point_to_point"
+    max_correspondence_distance: float = 1.0  # farthest reference point paired (m)
+    max_iterations: int = 50
+    convergence: float = 1e-4  # stop when no driving point moved more by the last step (m)
+    trim_fraction: float = 0.1  # largest residuals left out at each step, without stable mask
+    initial_transform: np.ndarray | None = None  # 4×4, e.g. from a coarse alignment
+
+
+@dataclass
+class RegistrationResult:
+    """The fitted motion and how well it fits. Distances in metres, angles in degrees."""
+
+    matrix: np.ndarray  # (4, 4): moved point = matrix @ (x, y, z, 1)
+    rotation_deg: np.ndarray  # (3,) angles about x, y, z: R = Rz · Ry · Rx
+    translation: np.ndarray  # (3,) last column of the matrix (motion of the origin)
+    centroid_shift: np.ndarray  # (3,) displacement of the centroid of the driving points
+    iterations: int  # increments applied
+    rms_curve: np.ndarray  # RMS of the fitted residuals before each increment, and after
+    rms_before: float  # on the driving points as surveyed (no motion)
+    rms_after: float  # on the driving points moved by ``matrix``
+    registration_error: float  # see :func:`register`
+    driving_points: int  # pairs used in the last fit (after trimming)
+    residuals_before: np.ndarray = field(repr=False)  # per driving point, NaN when unpaired
+    residuals_after: np.ndarray = field(repr=False)
+    driving_index: np.ndarray = field(repr=False)  # rows of the compared points driving
+
+
+def apply_transform(matrix: np.ndarray, xyz: np.ndarray) -> np.ndarray:
+    """The points ``xyz`` (n, 3) moved by the 4×4 ``matrix`` (new = R · p + t)."""
+    matrix = np.asarray(matrix, dtype=np.float64)
+    return xyz @ matrix[:3, :3].T + matrix[:3, 3]
+
+
+def rotation_angles(rotation: np.ndarray) -> np.ndarray:
+    """Angles (degrees) about x, y and z of a rotation matrix R = Rz(γ) · Ry(β) · Rx(α)."""
+    beta = np.arcsin(np.clip(-rotation[2, 0], -1.0, 1.0))
+    alpha = np.arctan2(rotation[2, 1], rotation[2, 2])
+    gamma = np.arctan2(rotation[1, 0], rotation[0, 0])
+    return np.degrees([alpha, beta, gamma])
+
+
+def _rodrigues(omega: np.ndarray) -> np.ndarray:
+    """Rotation matrix of the rotation vector ``omega`` (axis × angle in radians)."""
+    angle = float(np.linalg.norm(omega))
+    if angle == 0.0:
+        return np.eye(3)
+    k = omega / angle
+    cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * cross + (1.0 - np.cos(angle)) * cross @ cross
+
+
+def _rotation_vector(rotation: np.ndarray) -> np.ndarray:
+    """Rotation vector (axis × angle in radians) of a rotation matrix."""
+    skew = 0.5 * np.array(
+        [
+            rotation[2, 1] - rotation[1, 2],
+            rotation[0, 2] - rotation[2, 0],
+            rotation[1, 0] - rotation[0, 1],
+        ]
+    )
+    sine = float(np.linalg.norm(skew))
+    angle = float(np.arctan2(sine, 0.5 * (np.trace(rotation) - 1.0)))
+    return skew * (angle / sine) if sine > 0 else skew
+
+
+@dataclass
+class _Step:
+    """An increment of the motion: x ↦ R(fraction · ω)(x − centre) + centre + fraction · shift."""
+
+    omega: np.ndarray  # rotation vector (radians)
+    centre: np.ndarray
+    shift: np.ndarray
+
+    def matrix(self, fraction: float = 1.0) -> np.ndarray:
+        """4×4 of this increment, or of the given fraction of it."""
+        rotation = _rodrigues(fraction * self.omega)
+        step = np.eye(4)
+        step[:3, :3] = rotation
+        step[:3, 3] = self.centre + fraction * self.shift - rotation @ self.centre
+        return step
+
+
+def _point_to_plane_step(p, n, residual, rigid: bool) -> _Step:
+    """Linearised least-squares increment minimising Σ (residual + (ω × (p − c) + t) · n)²,
+    i.e. the distances of R p + t to the planes of normals ``n`` (c: centroid of ``p``)."""
+    centre = p.mean(axis=0)
+    jacobian = np.hstack([np.cross(p - centre, n), n]) if rigid else n
+    solution = np.linalg.lstsq(jacobian.T @ jacobian, -(jacobian.T @ residual), rcond=None)[0]
+    return _Step(solution[:3] if rigid else np.zeros(3), centre, solution[-3:])
+
+
+def _point_to_point_step(p, q, rigid: bool) -> _Step:
+    """Closed-form increment minimising Σ |R p + t − q|² (Kabsch: SVD of the centred pairs)."""
+    p_mean = p.mean(axis=0)
+    q_mean = q.mean(axis=0)
+    if not rigid:
+        return _Step(np.zeros(3), p_mean, q_mean - p_mean)
+    u, _, vt = np.linalg.svd((p - p_mean).T @ (q - q_mean))
+    sign = np.sign(np.linalg.det(vt.T @ u.T)) or 1.0
+    rotation = vt.T @ np.diag([1.0, 1.0, sign]) @ u.T
+    return _Step(_rotation_vector(rotation), p_mean, q_mean - p_mean)
+
+
+#: Reference points (the point and its nearest neighbours) whose centroid places the local
+#: plane of a reference point: the plane then carries 1/9 of a point's noise, not all of it.
+PLANE_POINTS = 9
+
+
+class _Pairs:
+    """Nearest reference point of moved driving points, and their residuals."""
+
+    def __init__(self, reference_xyz, reference_normals, settings, progress):
+        progress = progress or Progress()
+        self.grid = neighbour_grid(reference_xyz, 1, progress=progress.sub(0.0, 0.3))
+        self.max_distance = float(settings.max_correspondence_distance)
+        self.plane = settings.method == "point_to_plane"
+        if self.plane:
+            self.normals = reference_normals[self.grid.order]
+            self.offsets = self._plane_offsets(progress.sub(0.3, 1.0))
+
+    def _plane_offsets(self, progress):
+        """n · centroid of each reference point's local plane (the point and its nearest
+        neighbours within the largest correspondence distance)."""
+        _, index = nearest_neighbours(
+            self.grid, None, PLANE_POINTS - 1, self.max_distance, progress
+        )
+        found = index >= 0
+        total = self.grid.xyz.copy()
+        for column in range(index.shape[1]):
+            total[found[:, column]] += self.grid.xyz[index[found[:, column], column]]
+        centroid = total / (1 + found.sum(axis=1))[:, None]
+        return np.einsum("ij,ij->i", centroid, self.normals)
+
+    def match(self, points, progress=None):
+        """Paired reference points and normals, residual vectors (to the local plane along
+        n, or p − q) and scalar residuals (signed distance to the local plane of the paired
+        reference point, or |p − q| point to point):
+        NaN where no reference point lies within the largest correspondence distance."""
+        distance, index = nearest_neighbours(self.grid, points, 1, self.max_distance, progress)
+        paired = index[:, 0] >= 0
+        j = np.where(paired, index[:, 0], 0)
+        q = self.grid.xyz[j]
+        gap = points - q
+        if self.plane:
+            n = self.normals[j]
+            residual = np.einsum("ij,ij->i", points, n) - self.offsets[j]
+            vectors = residual[:, None] * n
+        else:
+            n = None
+            residual = distance[:, 0].copy()
+            vectors = gap
+        residual[~paired] = np.nan
+        return q, n, vectors, residual
+
+
+def _check(settings: RegistrationSettings, reference_normals, compared_count, mask):
+    if settings.motion not in MOTIONS:
+        raise RegistrationError(f"Unknown motion {settings.motion!r}; use one of {MOTIONS}.")
+    if settings.method not in METHODS:
+        raise RegistrationError(f"Unknown method {settings.method!r}; use one of {METHODS}.")
+    if not (np.isfinite(settings.max_correspondence_distance)):
+        raise RegistrationError("The largest correspondence distance must be a number.")
+    if settings.max_correspondence_distance <= 0:
+        raise RegistrationError("The largest correspondence distance must be positive (m).")
+    if int(settings.max_iterations) < 1:
+        raise RegistrationError("At least one iteration is needed.")
+    if not settings.convergence > 0:
+        raise RegistrationError("The convergence distance must be positive (m).")
+    if not 0.0 <= settings.trim_fraction < 0.5:
+        raise RegistrationError("The trimmed fraction must be between 0 and 0.5.")
+    if settings.method == "point_to_plane" and reference_normals is None:
+        raise RegistrationError("Point-to-plane ICP needs the normals of the reference.")
+    if mask is not None and np.shape(mask) != (compared_count,):
+        raise RegistrationError("The stable mask must hold one value per compared point.")
+    initial = settings.initial_transform
+    if initial is not None:
+        initial = np.asarray(initial, dtype=np.float64)
+        if initial.shape != (4, 4) or not np.all(np.isfinite(initial)):
+            raise RegistrationError("The initial transformation must be a 4×4 matrix of numbers.")
+        if not np.allclose(initial[3], (0.0, 0.0, 0.0, 1.0)):
+            raise RegistrationError("The last row of the initial transformation must be 0 0 0 1.")
+    return np.eye(4) if initial is None else initial
+
+
+def _rms(values: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(values * values))) if values.size else float("nan")
+
+
+def _independent_cells(xyz: np.ndarray, side: float) -> int:
+    """Number of cubes of ``side`` (m) holding points of ``xyz``."""
+    cells = np.floor((xyz - xyz.min(axis=0)) / side).astype(np.int64)
+    dims = cells.max(axis=0) + 1
+    return int(np.unique((cells[:, 0] * dims[1] + cells[:, 1]) * dims[2] + cells[:, 2]).size)
+
+
+def register(
+    reference_xyz: np.ndarray,
+    reference_normals: np.ndarray | None,
+    compared_xyz: np.ndarray,
+    settings: RegistrationSettings | None = None,
+    stable_mask: np.ndarray | None = None,
+    progress: Progress | None = None,
+) -> RegistrationResult:
+    """Motion bringing ``compared_xyz`` (n, 3, m) onto ``reference_xyz`` (m, 3) by ICP.
+
+    ``reference_normals`` (m, 3) unit normals (Morphometry's), needed by point-to-plane;
+    NaN normals are never paired. ``stable_mask`` (n,) bool: the compared points that drive
+    the fit (inside the stable areas); without it every compared point drives it and, at
+    each step, the ``trim_fraction`` with the largest |residual| is left out (robust to real
+    change in the overlap).
+
+    Residuals are signed distances along the reference normal (point-to-plane) or distances
+    to the nearest reference point (point-to-point); RMS values are over the fitted (paired,
+    trimmed) driving points.
+
+    ``registration_error`` (m), the uncertainty the alignment leaves in a distance measured
+    along a normal, for Normal Distance's REGISTRATION_ERROR: sqrt(b² + s²/n_eff), with b the
+    length of the mean residual vector after the fit (a systematic offset the motion could
+    not remove), s = RMS_after, and n_eff the number of cubes of side the largest
+    correspondence distance holding fitted points: residuals closer together than that are
+    counted as one independent measure (they share reference points and local surface
+    error), so s/sqrt(n_eff) is the standard error of the mean misfit.
+
+    Raises :class:`TooFewPointsError` when fewer than 10 paired driving points per unknown
+    are found, :class:`NotConvergedError` when ``max_iterations`` steps do not converge.
+    """
+    settings = settings or RegistrationSettings()
+    progress = progress or Progress()
+    reference_xyz = np.ascontiguousarray(reference_xyz, dtype=np.float64)
+    compared_xyz = np.ascontiguousarray(compared_xyz, dtype=np.float64)
+    if reference_normals is not None:
+        reference_normals = np.asarray(reference_normals, dtype=np.float64)
+        if reference_normals.shape != reference_xyz.shape:
+            raise RegistrationError("There must be one normal (x, y, z) per reference point.")
+    matrix = _check(settings, reference_normals, compared_xyz.shape[0], stable_mask)
+    rigid = settings.motion == "rigid"
+    needed = POINTS_PER_UNKNOWN * (6 if rigid else 3)
+    where = "inside the stable areas" if stable_mask is not None else "in the compared survey"
+    driving = (
+        np.arange(compared_xyz.shape[0])
+        if stable_mask is None
+        else np.flatnonzero(np.asarray(stable_mask, dtype=bool))
+    )
+    if driving.size < needed:
+        raise TooFewPointsError(
+            f"Only {driving.size} compared points lie {where}; the registration needs at least "
+            f"{needed}. Draw larger or more stable areas.",
+            int(driving.size),
+            needed,
+        )
+    # Nearby driving points next to each other in memory: faster searches.
+    spatial = build_grid(compared_xyz[driving], 16.0 * settings.max_correspondence_distance)
+    driving = driving[spatial.order]
+    points = spatial.xyz
+    del spatial
+    pairs = _Pairs(reference_xyz, reference_normals, settings, progress.sub(0.0, 0.1))
+    trim = stable_mask is None and settings.trim_fraction > 0
+
+    def fitted(residual, strict=True):
+        """Paired driving points kept for the fit (largest |residual| trimmed); too few
+        are refused when ``strict``, else none is kept."""
+        keep = np.isfinite(residual)
+        found = int(np.count_nonzero(keep))
+        if found < needed and not strict:
+            return np.zeros_like(keep)
+        if found < needed:
+            raise TooFewPointsError(
+                f"Only {found} compared points {where} have a reference point within "
+                f"{settings.max_correspondence_distance:g} m; the registration needs at least "
+                f"{needed}. Check that the surveys overlap, give a coarse initial "
+                "transformation or a larger correspondence distance.",
+                found,
+                needed,
+            )
+        if trim:
+            limit = np.quantile(np.abs(residual[keep]), 1.0 - settings.trim_fraction)
+            keep &= np.abs(residual) <= limit
+        return keep
+
+    steps = int(settings.max_iterations)
+    residuals_before = pairs.match(points)[3]
+    rms_before = _rms(residuals_before[fitted(residuals_before, strict=False)])
+    curve = []
+    converged = False
+    previous = None
+    fraction = 1.0
+    for iteration in range(steps):
+        step_progress = progress.sub(
+            0.1 + 0.85 * iteration / steps, 0.1 + 0.85 * (iteration + 1) / steps
+        )
+        moved = apply_transform(matrix, points)
+        q, n, _, residual = pairs.match(moved, step_progress)
+        keep = fitted(residual)
+        curve.append(_rms(residual[keep]))
+        if settings.method == "point_to_plane":
+            step = _point_to_plane_step(moved[keep], n[keep], residual[keep], rigid)
+        else:
+            step = _point_to_point_step(moved[keep], q[keep], rigid)
+        displacement = apply_transform(step.matrix(), moved) - moved
+        if previous is not None and np.einsum("ij,ij->", displacement, previous) < 0:
+            fraction *= 0.5  # the step undoes the last one: pairs flip back and forth
+            displacement = apply_transform(step.matrix(fraction), moved) - moved
+        matrix = step.matrix(fraction) @ matrix
+        previous = displacement
+        largest = float(np.max(np.linalg.norm(displacement, axis=1)))
+        if largest < settings.convergence:
+            converged = True
+            break
+    if not converged:
+        raise NotConvergedError(
+            f"The registration did not converge in {steps} iterations: the last step still "
+            f"moved points by {largest:.2g} m (convergence {settings.convergence:g} m), with an "
+            f"RMS of {curve[-1]:.4g} m. Allow more iterations, a larger convergence distance, "
+            "or give a coarse initial transformation.",
+            float(curve[-1]),
+            steps,
+        )
+    moved = apply_transform(matrix, points)
+    _, _, vectors, residuals_after = pairs.match(moved)
+    keep = fitted(residuals_after)
+    rms_after = _rms(residuals_after[keep])
+    curve.append(rms_after)
+    n_eff = _independent_cells(moved[keep], settings.max_correspondence_distance)
+    bias = float(np.linalg.norm(vectors[keep].mean(axis=0)))
+    progress.step(1.0)
+    return RegistrationResult(
+        matrix=matrix,
+        rotation_deg=rotation_angles(matrix[:3, :3]),
+        translation=matrix[:3, 3].copy(),
+        centroid_shift=apply_transform(matrix, points.mean(axis=0)[None])[0] - points.mean(axis=0),
+        iterations=iteration + 1,
+        rms_curve=np.asarray(curve),
+        rms_before=rms_before,
+        rms_after=rms_after,
+        registration_error=float(np.sqrt(bias * bias + rms_after * rms_after / n_eff)),
+        driving_points=int(np.count_nonzero(keep)),
+        residuals_before=residuals_before,
+        residuals_after=residuals_after,
+        driving_index=driving,
+    )
