@@ -68,22 +68,18 @@ def _check(settings: CleaningSettings, count: int, classification, returns, excl
         raise ValueError("Keeping chosen classes needs the classification of the points.")
     if settings.returns != "all" and returns is None:
         raise ValueError("Keeping chosen returns needs the return numbers of the points.")
-    k = settings.outlier_neighbours
-    if k is not None:
-        if int(k) != k or k <= 0:
+    for value, what in (
+        (settings.outlier_neighbours, "k of outlier removal"),
+        (settings.isolated_neighbours, "N of isolated points"),
+    ):
+        if value is not None and (int(value) != value or value <= 0):
             raise ValueError(
-                f"The number of neighbours k of outlier removal must be a positive whole "
-                f"number (got {k})."
+                f"The number of neighbours {what} must be a positive whole number (got {value})."
             )
+    if settings.outlier_neighbours is not None:
         if not (np.isfinite(settings.outlier_std_ratio) and settings.outlier_std_ratio >= 0):
             raise ValueError("The standard deviation multiplier n must be a number ≥ 0.")
-    n = settings.isolated_neighbours
-    if n is not None:
-        if int(n) != n or n <= 0:
-            raise ValueError(
-                f"The number of neighbours N of isolated points must be a positive whole "
-                f"number (got {n})."
-            )
+    if settings.isolated_neighbours is not None:
         if not (np.isfinite(settings.isolated_radius) and settings.isolated_radius > 0):
             raise ValueError("The radius of isolated points must be a positive number of metres.")
     arrays = [classification, exclude_mask, *(returns or ())]
