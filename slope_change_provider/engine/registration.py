@@ -90,7 +90,7 @@ class RegistrationResult:
     driving_points: int  # pairs used in the last fit (after trimming)
     residuals_before: np.ndarray = field(repr=False)  # per driving point, NaN when unpaired
     residuals_after: np.ndarray = field(repr=False)
-    driving_index: np.ndarray = field(repr=False)  # rows of the compared points driving
+    driving_index: np.ndarray = field(repr=False)  # compared row of each residual
 
 
 def apply_transform(matrix: np.ndarray, xyz: np.ndarray) -> np.ndarray:
@@ -272,14 +272,15 @@ def register(
     """Motion bringing ``compared_xyz`` (n, 3, m) onto ``reference_xyz`` (m, 3) by ICP.
 
     ``reference_normals`` (m, 3) unit normals (Morphometry's), needed by point-to-plane;
-    NaN normals are never paired. ``stable_mask`` (n,) bool: the compared points that drive
+    a compared point paired with a NaN normal is left out. ``stable_mask`` (n,) bool: the compared points that drive
     the fit (inside the stable areas); without it every compared point drives it and, at
     each step, the ``trim_fraction`` with the largest |residual| is left out (robust to real
     change in the overlap).
 
-    Residuals are signed distances along the reference normal (point-to-plane) or distances
-    to the nearest reference point (point-to-point); RMS values are over the fitted (paired,
-    trimmed) driving points.
+    Residuals are signed distances to the local plane of the paired (nearest) reference
+    point: its normal, through the centroid of it and its 8 nearest neighbours
+    (point-to-plane), or distances to the nearest reference point (point-to-point); RMS
+    values are over the fitted (paired, trimmed) driving points.
 
     ``registration_error`` (m), the uncertainty the alignment leaves in a distance measured
     along a normal, for Normal Distance's REGISTRATION_ERROR: sqrt(b² + s²/n_eff), with b the
@@ -346,7 +347,8 @@ def register(
         return keep
 
     steps = int(settings.max_iterations)
-    residuals_before = pairs.match(points)[3]
+    surveyed = pairs.match(points)
+    residuals_before = surveyed[3]
     rms_before = _rms(residuals_before[fitted(residuals_before, strict=False)])
     curve = []
     converged = False
@@ -357,7 +359,8 @@ def register(
             0.1 + 0.85 * iteration / steps, 0.1 + 0.85 * (iteration + 1) / steps
         )
         moved = apply_transform(matrix, points)
-        q, n, _, residual = pairs.match(moved, step_progress)
+        unmoved = iteration == 0 and np.array_equal(matrix, np.eye(4))
+        q, n, _, residual = surveyed if unmoved else pairs.match(moved, step_progress)
         keep = fitted(residual)
         curve.append(_rms(residual[keep]))
         if settings.method == "point_to_plane":
