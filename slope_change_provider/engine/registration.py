@@ -272,10 +272,10 @@ def register(
     """Motion bringing ``compared_xyz`` (n, 3, m) onto ``reference_xyz`` (m, 3) by ICP.
 
     ``reference_normals`` (m, 3) unit normals (Morphometry's), needed by point-to-plane;
-    a compared point paired with a NaN normal is left out. ``stable_mask`` (n,) bool: the compared points that drive
-    the fit (inside the stable areas); without it every compared point drives it and, at
-    each step, the ``trim_fraction`` with the largest |residual| is left out (robust to real
-    change in the overlap).
+    a compared point paired with a NaN normal is left out. ``stable_mask`` (n,) bool: the
+    compared points that drive the fit (inside the stable areas); without it every compared
+    point drives it and, at each step, the ``trim_fraction`` with the largest |residual| is
+    left out (robust to real change in the overlap).
 
     Residuals are signed distances to the local plane of the paired (nearest) reference
     point: its normal, through the centroid of it and its 8 nearest neighbours
