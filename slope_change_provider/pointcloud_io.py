@@ -23,6 +23,7 @@ import numpy as np
 
 from .atomic import atomic_destination
 from .engine.progress import Progress
+from .errors import InputError
 
 CHUNK_POINTS = 1_000_000
 METADATA_USER_ID = "SlopeChange"
@@ -41,7 +42,7 @@ _WKT1_KEYWORDS = ("PROJCS[", "GEOGCS[", "GEOCCS[", "COMPD_CS[", "VERT_CS[", "LOC
 _EXACT_UNITS = {"us survey foot": 1200.0 / 3937.0, "foot": 0.3048, "metre": 1.0, "meter": 1.0}
 
 
-class PointCloudError(Exception):
+class PointCloudError(InputError):
     """A point cloud cannot be read or written; the message says why and what to do."""
 
 

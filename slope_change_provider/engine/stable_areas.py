@@ -223,3 +223,7 @@ def level_of_detection(
         "stable_points": stats["valid"],
         "bias_corrected": bool(correct_bias),
     }
+
+
+#: temporary alias until the engine rename (issue 9, R3) lands
+lod_from_stable_values = level_of_detection

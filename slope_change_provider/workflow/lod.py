@@ -1,0 +1,202 @@
+"""The level of detection (thesis 4.2, 5.1.4.3): the threshold between change and noise,
+from the distances on areas known to be stable."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..engine.progress import Progress
+from ..engine.stable_areas import lod_from_stable_values, points_in_polygons, stable_statistics
+from ..errors import InputError, ParameterError
+from .guard import engine_refusals
+from .log import Log
+from .settings import DISTANCE_FIELDS, LodSettings
+from .survey import Survey
+
+#: fewer stable points than this give a warning: the statistics are unreliable
+FEW_STABLE_POINTS = 30
+
+
+@dataclass
+class StableAreas:
+    """Stable-area polygons in the cloud's CRS: ``parts`` (each a list of rings, (k, 2)
+    arrays, the first the outline), the polygon each part belongs to, the polygons' names."""
+
+    parts: list[list[np.ndarray]]
+    part_owner: list[int]
+    names: list[str]
+
+
+@dataclass
+class StablePoints:
+    """For each point, the index of the stable polygon it lies in (-1: none), and the
+    polygons' names (empty without stable areas)."""
+
+    polygon_index: np.ndarray
+    names: list[str] = field(default_factory=list)
+
+    @property
+    def inside(self) -> np.ndarray:
+        return self.polygon_index >= 0
+
+
+@dataclass
+class LodResult:
+    """A level of detection ``lod`` (m) and the stable distances' ``mean``, ``std``,
+    ``rmse`` (m) and count; ``bias`` (m) is what CORRECT_BIAS subtracts (0 when off);
+    ``statistics`` per polygon and overall (engine.stable_areas.stable_statistics)."""
+
+    lod: float
+    mean: float
+    std: float
+    rmse: float
+    stable_points: int
+    bias: float
+    statistics: dict
+    names: list[str]
+
+    def corrected(self, values: np.ndarray) -> np.ndarray:
+        """``values`` (m) with the bias removed."""
+        return values - self.bias
+
+
+def distance_values(survey: Survey, name: str) -> np.ndarray:
+    """The numeric single-valued attribute ``name`` of the survey's cloud as float64."""
+    attributes = survey.cloud.attributes
+    numeric = sorted(n for n, v in attributes.items() if np.issubdtype(v.dtype, np.number))
+    if name not in attributes:
+        raise InputError(
+            f"The cloud has no attribute '{name}'. Run Normal Distance first, or choose one "
+            f"of its numeric attributes: {', '.join(numeric) or 'none'}."
+        )
+    if name not in numeric:
+        raise InputError(
+            f"The attribute '{name}' is not numeric; choose one of: {', '.join(numeric)}."
+        )
+    if attributes[name].ndim != 1:
+        raise InputError(
+            f"The attribute '{name}' holds {attributes[name].shape[1]} numbers per point, not "
+            "one distance: choose a single-valued attribute such as avg_distance or distance."
+        )
+    return attributes[name].astype(np.float64)
+
+
+def stable_points(
+    survey: Survey, areas: StableAreas | None, settings: LodSettings, progress: Progress | None
+) -> StablePoints:
+    """The stable polygon of every point of ``survey`` (a point counts once where polygons
+    overlap); without areas only the method 'user' is possible."""
+    n = survey.cloud.n
+    if areas is None:
+        if settings.method != "user":
+            raise ParameterError(
+                "Draw the stable areas as polygons (areas known not to have moved) and give "
+                "them as STABLE_AREAS, or choose the method 'User value'."
+            )
+        return StablePoints(np.full(n, -1, dtype=np.int32))
+    xyz = survey.cloud.xyz
+    part_index = points_in_polygons(xyz[:, :2], areas.parts, progress)
+    polygon_index = np.full(n, -1, dtype=np.int32)
+    inside = part_index >= 0
+    polygon_index[inside] = np.asarray(areas.part_owner, dtype=np.int32)[part_index[inside]]
+    if not inside.any():
+        crs = survey.crs.name if survey.crs is not None else "unknown"
+        raise InputError(
+            f"None of the {len(areas.names)} stable-area polygons contains a point of the "
+            f"cloud {survey.cloud.source}. The cloud's extent is x {xyz[:, 0].min():.1f}–"
+            f"{xyz[:, 0].max():.1f}, y {xyz[:, 1].min():.1f}–{xyz[:, 1].max():.1f} (in its CRS "
+            f"{crs}): draw the polygons over that area, or check the layers' CRSs."
+        )
+    return StablePoints(polygon_index, list(areas.names))
+
+
+def compute_lod(
+    values: np.ndarray, stable: StablePoints, settings: LodSettings, log: Log
+) -> LodResult:
+    """The level of detection from the ``values`` (m) inside the stable polygons (or the
+    user's value), with the statistics per polygon; logs what it found."""
+    names = stable.names
+    statistics = stable_statistics(values, stable.polygon_index, len(names))
+    inside = stable.inside
+    valid = int(np.isfinite(values[inside]).sum())
+    if names and valid == 0:
+        raise InputError(
+            f"The {int(inside.sum()):,} points inside the stable areas all have no-data in "
+            f"'{settings.field}' (no compared point in their prism). Draw the stable areas "
+            "where both surveys have points."
+        )
+    if names and valid < FEW_STABLE_POINTS:
+        log.warning(
+            f"Only {valid} stable points have a distance: the level of detection is "
+            f"unreliable with fewer than {FEW_STABLE_POINTS}. Draw larger stable areas if you can."
+        )
+    with engine_refusals():
+        found = lod_from_stable_values(
+            values[inside],
+            settings.method,
+            user_value=settings.user_value,
+            correct_bias=settings.correct_bias,
+        )
+    mean = float(found["mean"])
+    result = LodResult(
+        lod=float(found["lod"]),
+        mean=mean,
+        std=float(found["std"]),
+        rmse=float(found["rmse"]),
+        stable_points=int(found["stable_points"]),
+        bias=mean if settings.correct_bias and mean == mean else 0.0,
+        statistics=statistics,
+        names=list(names),
+    )
+    _log_lod(result, settings, valid, log)
+    return result
+
+
+def _log_lod(result: LodResult, settings: LodSettings, valid: int, log: Log) -> None:
+    """What the level of detection came from, and a warning of a registration offset."""
+    if not result.names:
+        log.info(f"Level of detection {result.lod:.4f} m (user value; no stable areas)")
+        return
+    log.info(
+        f"Stable points: {result.stable_points:,}; mean {result.mean:.4f} m, σ {result.std:.4f} "
+        f"m, RMSE {result.rmse:.4f} m → level of detection {result.lod:.4f} m ({settings.method})"
+    )
+    offset = abs(result.mean) > 0.5 * result.std and valid >= FEW_STABLE_POINTS
+    if offset and not settings.correct_bias:
+        log.warning(
+            f"The stable areas moved by {result.mean:.3f} m on average: a registration offset. "
+            "Consider CORRECT_BIAS, or registering the clouds better."
+        )
+
+
+def pooled_lod(
+    values: list[np.ndarray], stable: list[StablePoints], settings: LodSettings, log: Log
+) -> LodResult:
+    """One level of detection from the stable distances of several periods pooled."""
+    pooled = StablePoints(
+        np.concatenate([np.where(points.inside, 0, -1) for points in stable]),
+        ["all periods"] if any(points.names for points in stable) else [],
+    )
+    return compute_lod(np.concatenate(values), pooled, settings, log)
+
+
+def level_of_detection(
+    survey: Survey,
+    areas: StableAreas | None,
+    settings: LodSettings,
+    log: Log,
+    progress: Progress,
+) -> tuple[np.ndarray, StablePoints, LodResult]:
+    """Level of Detection of a Normal Distance output: its distances (``settings.field``),
+    the stable points and the level of detection."""
+    values = distance_values(survey, settings.field)
+    if settings.field not in DISTANCE_FIELDS:
+        log.warning(
+            f"'{settings.field}' is not one of Normal Distance's distances "
+            f"({', '.join(DISTANCE_FIELDS)}): the level of detection is in the units of "
+            f"'{settings.field}'."
+        )
+    stable = stable_points(survey, areas, settings, progress)
+    return values, stable, compute_lod(values, stable, settings, log)

@@ -1,0 +1,279 @@
+"""Change Series: a reference and later surveys, period by period, with THE SAME steps as
+the single algorithms (Normal Distance, Level of Detection, Cluster Zones), zones followed
+across periods, rates and alert levels.
+
+The clouds come through callbacks, so that the loop runs without QGIS (a script, a Dask
+worker): ``load(path, label, progress) -> Survey`` reads a survey; ``write_period(period,
+survey, attributes, metadata, progress) -> handle`` writes a period's distances and
+``read_period(handle, progress) -> Survey`` reads them back for the zones (the zones are
+found on the cloud as written, as Cluster Zones finds them on a Normal Distance output);
+``stable_areas(survey) -> StableAreas | None`` gives the stable polygons in its CRS.
+"""
+
+from __future__ import annotations
+
+import datetime
+from dataclasses import dataclass, field
+from typing import Callable
+
+from ..engine.progress import Progress
+from ..engine.series import Period, epoch_order, evolution_rows, make_periods, track_zones
+from ..engine.zones import Zone
+from ..errors import InputError, ParameterError
+from ..io import file_survey_date
+from .change import measure_change
+from .guard import engine_refusals
+from .lod import (
+    LodResult,
+    StableAreas,
+    StablePoints,
+    compute_lod,
+    distance_values,
+    pooled_lod,
+    stable_points,
+)
+from .log import Log
+from .settings import SeriesSettings
+from .survey import Survey
+from .zones import find_zones
+
+#: the evolution table's fields and kinds, in order (engine.series.evolution_rows)
+EVOLUTION_FIELDS = {
+    "track_id": "int",
+    "period": "string",
+    "start_date": "string",
+    "end_date": "string",
+    "days": "int",
+    "zone_id": "int",
+    "sign": "int",
+    "n_points": "int",
+    "area_m2": "double",
+    "mean_dist": "double",
+    "volume_m3": "double",
+    "rate_m_per_day": "double",
+    "rate_mm_per_h": "double",
+    "cumulative_dist": "double",
+    "interval_days": "int",
+    "interval_change": "double",
+    "interval_rate_mm_per_h": "double",
+    "alert": "string",
+    "lod": "double",
+}
+
+#: fields the zones layer of a series has before the usual zone fields
+PERIOD_FIELDS = {
+    "period": "string",
+    "track_id": "int",
+    "start_date": "string",
+    "end_date": "string",
+}
+
+
+@dataclass
+class SeriesIO:
+    """The callbacks of :func:`run_series` (see the module's docstring)."""
+
+    load: Callable[[str, str, Progress], Survey]
+    write_period: Callable
+    read_period: Callable[[object, Progress], Survey]
+    stable_areas: Callable[[Survey], StableAreas | None]
+
+
+@dataclass
+class SeriesResult:
+    """The surveys in date order, the periods, each period's LoD (m), zones and the survey
+    they lie on, each zone's track, and the evolution table's rows."""
+
+    paths: list[str]
+    dates: list[datetime.date]
+    periods: list[Period]
+    lods: list[float] = field(default_factory=list)
+    zones: list[list[Zone]] = field(default_factory=list)
+    surveys: list[Survey] = field(default_factory=list)
+    track_ids: list[list[int]] = field(default_factory=list)
+    rows: list[dict] = field(default_factory=list)
+
+    @property
+    def tracks(self) -> int:
+        """How many zones were followed."""
+        return max((max(ids) for ids in self.track_ids if ids), default=0)
+
+
+def survey_dates(text: str, paths: list[str]) -> list[datetime.date]:
+    """The survey date of each file: from ``text`` (YYYY-MM-DD, the reference first),
+    else from the file's header."""
+    text = (text or "").strip()
+    if text:
+        parts = [part for part in text.replace(";", ",").replace(" ", ",").split(",") if part]
+        if len(parts) != len(paths):
+            raise ParameterError(
+                f"DATES has {len(parts)} dates but there are {len(paths)} surveys (the "
+                f"reference and {len(paths) - 1} later ones): give one date YYYY-MM-DD per "
+                "survey, the reference first."
+            )
+        try:
+            return [datetime.date.fromisoformat(part) for part in parts]
+        except ValueError:
+            raise ParameterError(f"The dates must be written YYYY-MM-DD (got '{text}').") from None
+    dates = []
+    for path in paths:
+        date = file_survey_date(path)
+        if date is None:
+            raise InputError(
+                f"The survey {path} has no date in its header: give every survey's date in "
+                "DATES (YYYY-MM-DD, the reference first)."
+            )
+        dates.append(date)
+    return dates
+
+
+def series_periods(paths, dates, mode, log: Log) -> SeriesResult:
+    """The surveys in date order (the reference must be the oldest) and their periods."""
+    with engine_refusals():
+        order = epoch_order(dates)
+    if order[0] != 0:
+        raise InputError(
+            f"The survey {paths[order[0]]} ({dates[order[0]]}) is older than the reference "
+            f"{paths[0]} ({dates[0]}): the reference must be the first survey. Give the oldest "
+            "survey as REFERENCE, or correct DATES."
+        )
+    if order != sorted(order):
+        log.info("The later surveys were not in date order; they are taken in date order.")
+    paths = [paths[index] for index in order]
+    dates = [dates[index] for index in order]
+    periods = make_periods(dates, mode)
+    log.info(
+        f"{len(periods)} periods: "
+        + "; ".join(f"{p.label} {p.start} → {p.end} ({p.days} days)" for p in periods)
+    )
+    return SeriesResult(paths, dates, periods)
+
+
+def period_attributes(period: Period, track: int) -> dict:
+    """The period fields of a zone of ``period`` followed as ``track``."""
+    return {
+        "period": period.label,
+        "track_id": track,
+        "start_date": period.start.isoformat(),
+        "end_date": period.end.isoformat(),
+    }
+
+
+def run_series(
+    paths: list[str],
+    dates: list[datetime.date],
+    settings: SeriesSettings,
+    io: SeriesIO,
+    log: Log,
+    progress: Progress,
+) -> SeriesResult:
+    """The whole series: distances of every period (pass 1), the levels of detection,
+    then the zones of every period followed across periods (pass 2)."""
+    series = series_periods(paths, dates, settings.mode, log)
+    stable_of = _StableIndex(io.stable_areas, settings)
+    first = io.load(series.paths[0], "reference", progress.sub(0.0, 0.05))
+    stable_of(series.paths[0], first)  # stable areas that miss the surveys stop at once
+    handles, stable_values = _measure_periods(series, first, settings, io, stable_of, log, progress)
+    lod_results = _period_lods(series, stable_values, settings, log)
+    series.lods = [result.lod for result in lod_results]
+    _zones_of_periods(series, handles, lod_results, settings, io, log, progress)
+    return series
+
+
+class _StableIndex:
+    """The stable points of each reference survey, computed once per reference."""
+
+    def __init__(self, areas_of, settings: SeriesSettings):
+        self.areas_of, self.settings, self.cache = areas_of, settings, {}
+
+    def __call__(self, path: str, survey: Survey) -> StablePoints:
+        if path not in self.cache:
+            areas = self.areas_of(survey)
+            self.cache[path] = stable_points(survey, areas, self.settings.lod, None)
+        return self.cache[path]
+
+
+def _measure_periods(series, first, settings, io, stable_of, log, progress):
+    """Pass 1: the normal distances of every period, written, and their stable distances."""
+    paths, periods, field_name = series.paths, series.periods, settings.lod.field
+    clouds = {paths[0]: first}
+    handles, stable_values = [], []
+    for number, period in enumerate(periods):
+        step = progress.sub(
+            0.05 + 0.6 * number / len(periods), 0.05 + 0.6 * (number + 1) / len(periods)
+        )
+        log.info(f"Period {period.label}: {paths[period.reference]} → {paths[period.compared]}")
+        reference = _cached(clouds, paths[period.reference], "reference", io, step.sub(0.0, 0.1))
+        compared = _cached(clouds, paths[period.compared], "compared", io, step.sub(0.1, 0.2))
+        attributes = measure_change(
+            reference, compared, settings.distance, log, step.sub(0.2, 0.85)
+        )
+        metadata = {
+            "algorithm": "normaldistance",
+            "compared": paths[period.compared],
+            "period": period.label,
+            **settings.distance.metadata(),
+        }
+        handles.append(io.write_period(period, reference, attributes, metadata, step.sub(0.85, 1)))
+        stable = stable_of(paths[period.reference], reference)
+        if field_name not in attributes:
+            raise ParameterError(
+                f"Normal Distance writes no attribute '{field_name}': choose avg_distance or "
+                "distance."
+            )
+        stable_values.append((attributes[field_name].astype(float), stable))
+        # keep in memory only the cloud the next period reads again
+        kept = period.reference if settings.mode == "previous" else period.compared
+        clouds.pop(paths[kept], None)
+    return handles, stable_values
+
+
+def _cached(clouds, path, label, io, progress) -> Survey:
+    """The survey at ``path``, read once and kept in ``clouds``."""
+    if path not in clouds:
+        clouds[path] = io.load(path, label, progress)
+    return clouds[path]
+
+
+def _period_lods(series, stable_values, settings, log) -> list[LodResult]:
+    """One level of detection per period, or one of all periods' stable distances pooled
+    (the same :func:`~.lod.compute_lod` as Level of Detection, so every option acts alike)."""
+    if settings.shared_lod:
+        values = [values for values, _ in stable_values]
+        result = pooled_lod(values, [stable for _, stable in stable_values], settings.lod, log)
+        return [result] * len(series.periods)
+    results = []
+    for period, (values, stable) in zip(series.periods, stable_values):
+        log.info(f"Level of detection of period {period.label}")
+        results.append(compute_lod(values, stable, settings.lod, log))
+    return results
+
+
+def _zones_of_periods(series, handles, lod_results, settings, io, log, progress):
+    """Pass 2: the zones of every period (bias-corrected as Level of Detection's output),
+    followed across periods, and the evolution table."""
+    periods, points = series.periods, []
+    for number, (period, handle, lod) in enumerate(zip(periods, handles, lod_results)):
+        step = progress.sub(
+            0.65 + 0.25 * number / len(periods), 0.65 + 0.25 * (number + 1) / len(periods)
+        )
+        survey = io.read_period(handle, step.sub(0.0, 0.3))
+        values = lod.corrected(distance_values(survey, settings.lod.field))
+        result = find_zones(
+            survey, values, lod.lod, settings.lod.field, settings.zones, log, step.sub(0.3, 1.0)
+        )
+        log.info(f"Period {period.label}: LoD {lod.lod:.3f} m, {len(result.zones)} zones")
+        series.zones.append(result.zones)
+        series.surveys.append(survey)
+        points.append([(zone.sign, survey.xyz_metres[zone.member_index]) for zone in result.zones])
+    tolerance = 2.0 * settings.distance.base_half_side
+    series.track_ids = track_zones(points, tolerance)
+    series.rows = evolution_rows(
+        periods,
+        series.zones,
+        series.track_ids,
+        series.lods,
+        settings.mode,
+        settings.pre_alarm,
+        settings.alarm,
+    )
