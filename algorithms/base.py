@@ -1,7 +1,8 @@
-"""What every Slope Change algorithm shares: point cloud parameters, units, errors, progress.
+"""What every Slope Change algorithm shares: identity, help, parameter helpers, checks of
+the inputs and outputs, the output transaction and the mapping of errors to messages.
 
-The algorithms stay thin: they read parameters, call one engine function and write the
-outputs. Everything they have in common lives here, once.
+The algorithms stay thin: they read parameters (parameters.py), call one workflow function
+and write the outputs. Everything they have in common lives here, once.
 """
 
 import contextlib
@@ -37,11 +38,18 @@ from qgis.PyQt.QtCore import QCoreApplication, QMetaType, QVariant
 from qgis.PyQt.QtGui import QIcon
 
 from ..slope_change_provider.dependencies import install_hint, missing_packages
-from ..slope_change_provider.provider import ICON_PATH, PLUGIN_DIR
+from ..slope_change_provider.engine.progress import Canceled, Progress
+from ..slope_change_provider.errors import SlopeChangeError
+from ..slope_change_provider.io import (
+    INPUT_FILE_ENDINGS,
+    OutputTransaction,
+    current_transaction,
+    output_extension,
+    output_format,
+)
+from ..slope_change_provider.resources import HELP_DIR, ICON_PATH, STYLES_DIR
+from ..slope_change_provider.workflow import Crs, open_survey
 from .compat import DOUBLE, FAST_INSERT, INTEGER, WKT_PREFERRED
-
-HELP_DIR = os.path.join(PLUGIN_DIR, "resources", "help")
-STYLES_DIR = os.path.join(PLUGIN_DIR, "resources", "styles")
 
 #: the errors of a write that found no room: no space, file too large, quota
 FULL_DISK = (errno.ENOSPC, errno.EFBIG, getattr(errno, "EDQUOT", errno.ENOSPC))
@@ -50,9 +58,6 @@ FULL_DISK = (errno.ENOSPC, errno.EFBIG, getattr(errno, "EDQUOT", errno.ENOSPC))
 #: searches overflow, and no survey needs them
 LONGEST_LENGTH = 10000.0
 LARGEST_COUNT = 1000000
-
-#: file endings read as point clouds without any QGIS provider (see pointcloud_io)
-POINT_CLOUD_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts", ".json", ".vpc")
 
 
 def new_field(name, kind):
@@ -66,47 +71,6 @@ def new_field(name, kind):
     else:
         types = {"int": QVariant.Int, "double": QVariant.Double, "string": QVariant.String}
     return QgsField(name, types[kind])
-
-
-def attribute_value(value):
-    """``value`` for a QGIS attribute: numpy numbers as Python numbers, NaN as NULL."""
-    value = value.item() if hasattr(value, "item") else value
-    return None if isinstance(value, float) and value != value else value
-
-
-class CloudUnits:
-    """How to turn a cloud's coordinates into metres, from its CRS.
-
-    ``factors`` multiplies (x, y, z) in file units into metres; a compound CRS whose heights
-    are in feet while x and y are in metres (the Autzen sample) is converted, never mixed.
-    """
-
-    def __init__(self, crs, horizontal, vertical):
-        self.crs = crs
-        self.factors = (horizontal, horizontal, vertical)
-
-    @property
-    def wkt(self):
-        """The CRS as WKT for the output file, None when unknown."""
-        if not self.crs.isValid():
-            return None
-        return self.crs.toWkt(WKT_PREFERRED)
-
-    @property
-    def is_metric(self):
-        return self.factors == (1.0, 1.0, 1.0)
-
-    def to_metres(self, xyz):
-        """``xyz`` (n, 3) in file units as metres (the same array when already metric)."""
-        if self.is_metric:
-            return xyz
-        return xyz * self.factors
-
-    def to_file_units(self, xyz_metres):
-        """The inverse of :meth:`to_metres`."""
-        if self.is_metric:
-            return xyz_metres
-        return xyz_metres / self.factors
 
 
 class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
@@ -161,28 +125,46 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         """Run :meth:`run_algorithm` in one output transaction: every output appears at the
         end, together, or none does. An error becomes one plain message; a traceback goes
         to the log (shown with ``--verbose``); in ``qgis_process`` SIGTERM cancels."""
-        from ..slope_change_provider.atomic import OutputTransaction
-
         self.require_dependencies()
         with _cancel_on_sigterm(feedback), OutputTransaction() as transaction:
             try:
                 results = self.run_algorithm(parameters, context, feedback)
                 results = _final_outputs(results, context, transaction)
-                self.run_engine(transaction.commit)
+                transaction.commit()
                 return results
             except QgsProcessingException as error:
                 raise QgsProcessingException(transaction.final_text(str(error))) from None
             except Exception as error:  # noqa: BLE001 (the user must never see a traceback)
-                _log_traceback(context, feedback)
-                cause = (str(error).strip().splitlines() or [""])[0][:300]
-                cause = transaction.final_text(cause)
-                raise QgsProcessingException(
-                    self.tr(
-                        "Unexpected error in {} ({}: {}). Check the inputs and parameters; "
-                        "if they look right, please report it with the log of a run with "
-                        "--verbose (in QGIS: the Log Messages panel)."
-                    ).format(self.displayName(), type(error).__name__, cause)
-                ) from None
+                message = self.user_message(error)
+                if message is None:
+                    _log_traceback(context, feedback)
+                    message = self.fault_message(error)
+                raise QgsProcessingException(transaction.final_text(message)) from None
+
+    def user_message(self, error):
+        """The one-sentence message of an error the user can fix (a Slope Change error, a
+        cancel, no memory, a file that cannot be written); None for a fault of the plugin."""
+        if isinstance(error, SlopeChangeError):
+            return str(error)
+        if isinstance(error, Canceled):
+            return self.tr("Cancelled: no output was written.")
+        if isinstance(error, MemoryError):
+            return self.tr(
+                "Not enough memory for this cloud. Close other programs, or split the cloud "
+                "into tiles and run the tiles one by one."
+            )
+        if isinstance(error, OSError):
+            return self.file_error(error)
+        return None
+
+    def fault_message(self, error):
+        """An unexpected error as a fault of Slope Change, with its first line only."""
+        cause = (str(error).strip().splitlines() or [""])[0][:300]
+        return self.tr(
+            "Unexpected error in {} ({}: {}). Check the inputs and parameters; if they look "
+            "right, please report it with the log of a run with --verbose (in QGIS: the Log "
+            "Messages panel)."
+        ).format(self.displayName(), type(error).__name__, cause)
 
     def run_algorithm(self, parameters, context, feedback):
         """The algorithm itself; returns the outputs dict."""
@@ -317,13 +299,11 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         required output was left empty (as a model does with outputs nobody asked for).
         A path with an unknown extension is refused before any work (see also
         :meth:`check_outputs`)."""
-        from ..slope_change_provider.pointcloud_io import output_format
-
         path = self.parameterAsOutputLayer(parameters, name, context)
         if not path and required:
             path = QgsProcessingUtils.generateTempFilename(f"{name}.copc.laz", context)
         if path:
-            self.run_engine(output_format, path)  # an unknown extension stops before the work
+            output_format(path)  # an unknown extension stops before the work
         return path
 
     def require_dependencies(self):
@@ -332,108 +312,40 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         if missing:
             raise QgsProcessingException(install_hint(missing))
 
-    def cloud_units(self, cloud, parameters, context, feedback, label):
-        """The CRS of ``cloud`` (or the CRS parameter) and its conversion to metres.
+    def crs_resolver(self, parameters, context):
+        """A function giving a cloud's :class:`Crs`: the CRS parameter's when set, else the
+        file's; None when neither is known."""
+        override = self.parameterAsCrs(parameters, "CRS", context)
 
-        A geographic CRS (degrees) is refused: the method measures in metres.
-        """
-        from ..slope_change_provider.pointcloud_io import vertical_unit_factor
+        def crs_of(cloud):
+            crs, wkt = override, None
+            if crs.isValid():
+                wkt = crs.toWkt(WKT_PREFERRED)
+            elif cloud.crs_wkt:
+                wkt = cloud.crs_wkt
+                crs = QgsCoordinateReferenceSystem.fromWkt(wkt)
+            if not crs.isValid():
+                return None
+            return Crs(
+                wkt=crs.toWkt(WKT_PREFERRED),
+                name=crs.authid() or crs.description(),
+                geographic=crs.isGeographic(),
+                source_wkt=wkt,
+            )
 
-        crs = self.parameterAsCrs(parameters, "CRS", context)
-        if crs.isValid():
-            wkt = crs.toWkt(WKT_PREFERRED)
-        else:
-            wkt = cloud.crs_wkt
-            crs = QgsCoordinateReferenceSystem.fromWkt(wkt) if wkt else crs
-        if not crs.isValid():
-            feedback.pushWarning(
-                self.tr(
-                    "The {} cloud has no coordinate reference system; its coordinates are "
-                    "taken as metres. Set the CRS parameter to give it one."
-                ).format(label)
-            )
-            return CloudUnits(QgsCoordinateReferenceSystem(), 1.0, 1.0)
-        if crs.isGeographic():
-            raise QgsProcessingException(
-                self.tr(
-                    "The {} cloud is in a geographic CRS ({}), with coordinates in degrees. "
-                    "The method measures distances in metres: reproject the cloud to a "
-                    "projected CRS (e.g. UTM) first, or set the CRS parameter if the file's "
-                    "CRS is wrong."
-                ).format(label, crs.authid() or crs.description())
-            )
-        horizontal, vertical = vertical_unit_factor(wkt)
-        units = CloudUnits(crs, horizontal, vertical)
-        if not units.is_metric:
-            feedback.pushInfo(
-                self.tr(
-                    "The {} cloud's CRS ({}) has x/y in units of {:g} m and heights in units of "
-                    "{:g} m: coordinates are converted to metres for the computation; all "
-                    "lengths, distances and areas in the results are in metres."
-                ).format(label, crs.description(), horizontal, vertical)
-            )
-        return units
+        return crs_of
 
-    def write_report(
-        self, path, title, source, settings, attributes, units, histograms, diverging=()
-    ):
-        """An HTML report: parameters, statistics of ``attributes`` and their histograms."""
-        from ..slope_change_provider.report import Report
-
-        report = Report(title, subtitle=source)
-        report.add_parameters(settings)
-        report.add_summary_table({name: attributes[name] for name in units}, units)
-        for name in histograms:
-            report.add_histogram(
-                name, attributes[name], units.get(name, ""), diverging=name in diverging
-            )
-        self.run_engine(report.write, path)
-
-    def check_same_crs(self, units, compared_units):
-        """Refuse two clouds in different CRSs: distances across them would be meaningless."""
-        first, second = units.crs, compared_units.crs
-        if first.isValid() and second.isValid() and first != second:
-            raise QgsProcessingException(
-                self.tr(
-                    "The reference cloud is in {} but the compared cloud is in {}. Reproject one "
-                    "of them so that both use the same CRS (e.g. with PDAL or CloudCompare), or "
-                    "set the CRS parameter if a file's CRS is wrong."
-                ).format(
-                    first.authid() or first.description(), second.authid() or second.description()
-                )
-            )
+    def survey(self, path, label, parameters, context, feedback, progress):
+        """The survey in the point cloud file ``path`` (see workflow.open_survey)."""
+        crs_of = self.crs_resolver(parameters, context)
+        return open_survey(path, crs_of, label, FeedbackLog(feedback), progress)
 
     def progress(self, feedback):
         """An engine :class:`Progress` that drives ``feedback``."""
-        from ..slope_change_provider.engine.progress import Progress
-
         return Progress(feedback.setProgress, feedback.isCanceled)
-
-    def run_engine(self, function, *args, **kwargs):
-        """Call the engine; its errors become messages, a cancel leaves nothing behind."""
-        from ..slope_change_provider.engine.progress import Canceled
-        from ..slope_change_provider.pointcloud_io import PointCloudError
-
-        try:
-            return function(*args, **kwargs)
-        except Canceled:
-            raise QgsProcessingException(self.tr("Cancelled: no output was written.")) from None
-        except (PointCloudError, ValueError) as error:
-            raise QgsProcessingException(str(error)) from None
-        except MemoryError:
-            raise QgsProcessingException(
-                self.tr(
-                    "Not enough memory for this cloud. Close other programs, or split the cloud "
-                    "into tiles and run the tiles one by one."
-                )
-            ) from None
-        except OSError as error:
-            raise QgsProcessingException(self.file_error(error)) from None
 
     def file_error(self, error, path=None):
         """``error`` (an ``OSError``) on ``path`` in words: a full disk is said so."""
-        from ..slope_change_provider.atomic import current_transaction
-
         transaction = current_transaction()
         # a failed write without a file name is the one of the output that just failed
         failed = transaction.failed if transaction is not None else None
@@ -457,8 +369,6 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         destination id. A file is written under a temporary name of the run's output
         transaction (renamed with the run's other outputs at the end); a failed write (a
         full disk) becomes one plain message naming the user's file."""
-        from ..slope_change_provider.atomic import current_transaction, output_extension
-
         destination = self.parameterAsOutputLayer(parameters, name, context) or ""
         transaction = current_transaction()
         added_name = ""
@@ -518,6 +428,26 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         problem = destinations_problem(self, parameters, context, names, inputs)
         if problem:
             raise QgsProcessingException(problem)
+
+
+def qgis_crs(survey):
+    """The QGIS CRS of ``survey`` (invalid when it has none)."""
+    if survey.crs_wkt is None:
+        return QgsCoordinateReferenceSystem()
+    return QgsCoordinateReferenceSystem.fromWkt(survey.crs_wkt)
+
+
+class FeedbackLog:
+    """The workflow's :class:`~slope_change_provider.workflow.Log` on a Processing feedback."""
+
+    def __init__(self, feedback):
+        self.feedback = feedback
+
+    def info(self, text):
+        self.feedback.pushInfo(text)
+
+    def warning(self, text):
+        self.feedback.pushWarning(text)
 
 
 def destinations_problem(algorithm, parameters, context, names, inputs=()):
@@ -708,7 +638,7 @@ def _is_file_destination(path):
 
 def _looks_like_path(value):
     """True when ``value`` reads as a file path rather than a layer name or id."""
-    return value.lower().endswith(POINT_CLOUD_FILE_ENDINGS) or "/" in value or os.sep in value
+    return value.lower().endswith(INPUT_FILE_ENDINGS) or "/" in value or os.sep in value
 
 
 def _is_layer(value, context):

@@ -7,9 +7,7 @@ from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingProvider
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
-PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-ICON_PATH = os.path.join(PLUGIN_DIR, "resources", "icon.svg")
-WORKFLOW_MODEL = os.path.join(PLUGIN_DIR, "resources", "models", "slope_change_workflow.model3")
+from .resources import ICON_PATH, PLUGIN_DIR, WORKFLOW_MODEL
 
 
 def plugin_version():

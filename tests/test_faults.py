@@ -558,7 +558,7 @@ def test_an_unexpected_error_is_one_message_and_its_traceback_goes_to_the_log(
     qgis_app, tmp_path, monkeypatch
 ):
     from qgis.core import QgsProcessingException, QgsProcessingFeedback
-    from slope_change.slope_change_provider.engine import morphometry
+    from slope_change.slope_change_provider.workflow import change as morphometry
 
     class Recorder(QgsProcessingFeedback):
         def __init__(self):
