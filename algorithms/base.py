@@ -40,15 +40,7 @@ from qgis.PyQt.QtGui import QIcon
 from ..slope_change_provider.dependencies import install_hint, missing_packages
 from ..slope_change_provider.engine.progress import Canceled, Progress
 from ..slope_change_provider.errors import SlopeChangeError
-from ..slope_change_provider.io import (
-    INPUT_FILE_ENDINGS,
-    OutputTransaction,
-    current_transaction,
-    output_extension,
-    output_format,
-)
 from ..slope_change_provider.resources import HELP_DIR, ICON_PATH, STYLES_DIR
-from ..slope_change_provider.workflow import Crs, open_survey
 from .compat import DOUBLE, FAST_INSERT, INTEGER, WKT_PREFERRED
 
 #: the errors of a write that found no room: no space, file too large, quota
@@ -126,6 +118,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         end, together, or none does. An error becomes one plain message; a traceback goes
         to the log (shown with ``--verbose``); in ``qgis_process`` SIGTERM cancels."""
         self.require_dependencies()
+        from ..slope_change_provider.io import OutputTransaction
+
         with _cancel_on_sigterm(feedback), OutputTransaction() as transaction:
             try:
                 results = self.run_algorithm(parameters, context, feedback)
@@ -299,6 +293,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         required output was left empty (as a model does with outputs nobody asked for).
         A path with an unknown extension is refused before any work (see also
         :meth:`check_outputs`)."""
+        from ..slope_change_provider.io import output_format
+
         path = self.parameterAsOutputLayer(parameters, name, context)
         if not path and required:
             path = QgsProcessingUtils.generateTempFilename(f"{name}.copc.laz", context)
@@ -315,6 +311,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
     def crs_resolver(self, parameters, context):
         """A function giving a cloud's :class:`Crs`: the CRS parameter's when set, else the
         file's; None when neither is known."""
+        from ..slope_change_provider.workflow import Crs
+
         override = self.parameterAsCrs(parameters, "CRS", context)
 
         def crs_of(cloud):
@@ -337,6 +335,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def survey(self, path, label, parameters, context, feedback, progress):
         """The survey in the point cloud file ``path`` (see workflow.open_survey)."""
+        from ..slope_change_provider.workflow import open_survey
+
         crs_of = self.crs_resolver(parameters, context)
         return open_survey(path, crs_of, label, FeedbackLog(feedback), progress)
 
@@ -346,6 +346,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def file_error(self, error, path=None):
         """``error`` (an ``OSError``) on ``path`` in words: a full disk is said so."""
+        from ..slope_change_provider.io import current_transaction
+
         transaction = current_transaction()
         # a failed write without a file name is the one of the output that just failed
         failed = transaction.failed if transaction is not None else None
@@ -369,6 +371,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         destination id. A file is written under a temporary name of the run's output
         transaction (renamed with the run's other outputs at the end); a failed write (a
         full disk) becomes one plain message naming the user's file."""
+        from ..slope_change_provider.io import current_transaction, output_extension
+
         destination = self.parameterAsOutputLayer(parameters, name, context) or ""
         transaction = current_transaction()
         added_name = ""
@@ -638,6 +642,8 @@ def _is_file_destination(path):
 
 def _looks_like_path(value):
     """True when ``value`` reads as a file path rather than a layer name or id."""
+    from ..slope_change_provider.io import INPUT_FILE_ENDINGS
+
     return value.lower().endswith(INPUT_FILE_ENDINGS) or "/" in value or os.sep in value
 
 

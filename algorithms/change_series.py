@@ -11,18 +11,6 @@ from qgis.core import (
     QgsProcessingParameterString,
 )
 
-from ..slope_change_provider.io import current_transaction, write_point_cloud
-from ..slope_change_provider.workflow import (
-    EVOLUTION_FIELDS,
-    PERIOD_FIELDS,
-    ZONE_FIELDS,
-    SeriesIO,
-    open_survey,
-    period_attributes,
-    run_series,
-    series_report,
-    survey_dates,
-)
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm, qgis_crs
 from .compat import FILES, NO_GEOMETRY, POLYGON_LAYER, POLYGON_Z, TABLE
@@ -74,6 +62,14 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
+        from ..slope_change_provider.io import current_transaction
+        from ..slope_change_provider.workflow import (
+            EVOLUTION_FIELDS,
+            run_series,
+            series_report,
+            survey_dates,
+        )
+
         settings = p.read_series_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, p.OUTPUT_FOLDER, context)
         report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
@@ -155,6 +151,9 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         """The series' callbacks: surveys read with the CRS parameter, period clouds written
         into ``folder`` (in the run's output transaction) and read back, the stable areas
         in the surveys' CRS."""
+        from ..slope_change_provider.io import current_transaction, write_point_cloud
+        from ..slope_change_provider.workflow import SeriesIO, open_survey
+
         crs_of = self.crs_resolver(parameters, context)
         log = FeedbackLog(feedback)
         source = self.parameterAsSource(parameters, p.STABLE_AREAS, context)
@@ -187,6 +186,8 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
 
     def write_zones(self, parameters, context, series, factor):
         """All periods' zones in one layer, with their period and track."""
+        from ..slope_change_provider.workflow import PERIOD_FIELDS, ZONE_FIELDS, period_attributes
+
         fields = fields_of({**PERIOD_FIELDS, **ZONE_FIELDS})
 
         def features():

@@ -1,13 +1,5 @@
 """Processing algorithm ``slopechange:clusterzones`` (thesis 4.3, Routine 2)."""
 
-from ..slope_change_provider.io import write_point_cloud
-from ..slope_change_provider.workflow import (
-    ZONE_FIELDS,
-    distance_values,
-    find_zones,
-    zone_totals,
-    zones_report,
-)
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm, qgis_crs
 from .compat import POLYGON_LAYER, POLYGON_Z
@@ -48,6 +40,15 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
 
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
+
+        from ..slope_change_provider.io import write_point_cloud
+        from ..slope_change_provider.workflow import (
+            ZONE_FIELDS,
+            distance_values,
+            find_zones,
+            zone_totals,
+            zones_report,
+        )
 
         field = p.read_field(self, parameters, context)
         lod = self.parameterAsDouble(parameters, p.LOD, context)

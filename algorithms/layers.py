@@ -16,10 +16,7 @@ from qgis.core import (
 )
 
 from ..slope_change_provider.errors import InputError
-from ..slope_change_provider.io import current_transaction
 from ..slope_change_provider.resources import STYLES_DIR
-from ..slope_change_provider.workflow import StableAreas, zone_attributes, zone_outline
-from ..slope_change_provider.workflow.zones import attribute_value
 from .base import new_field, qgis_crs, style_on_load
 from .compat import POLYGON_GEOMETRY
 
@@ -40,6 +37,8 @@ def read_stable_areas(source, survey, context, feedback):
             "stable areas as polygons."
         )
     import numpy as np
+
+    from ..slope_change_provider.workflow import StableAreas
 
     request = QgsFeatureRequest()
     crs = qgis_crs(survey)
@@ -84,6 +83,8 @@ def fields_of(kinds):
 
 def zone_feature(fields, zone, survey, lod, factor, extra=None):
     """One zone as a PolygonZ feature of ``fields`` (in the cloud's file units)."""
+    from ..slope_change_provider.workflow import zone_attributes, zone_outline
+
     feature = QgsFeature(fields)
     ring = zone_outline(zone, survey)
     feature.setGeometry(QgsGeometry(QgsPolygon(QgsLineString(ring[:, 0], ring[:, 1], ring[:, 2]))))
@@ -94,6 +95,8 @@ def zone_feature(fields, zone, survey, lod, factor, extra=None):
 
 def row_feature(fields, row):
     """A table row (a dict by field name) as a feature without geometry."""
+    from ..slope_change_provider.workflow.zones import attribute_value
+
     feature = QgsFeature(fields)
     feature.setAttributes([attribute_value(row[name]) for name in fields.names()])
     return feature
@@ -110,6 +113,8 @@ def style_zones(zones_id, context):
         elif layer.dataProvider().name() == "ogr":  # e.g. a shapefile: a .qml beside it
             path = layer.source().split("|")[0]
             shutil.copyfile(ZONES_STYLE, os.path.splitext(path)[0] + ".qml")
+    from ..slope_change_provider.io import current_transaction
+
     transaction = current_transaction()  # QGIS loads the file under its final name
     final_id = transaction.final_text(zones_id) if transaction is not None else zones_id
     style_on_load(context, final_id, "zones.qml")

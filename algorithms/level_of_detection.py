@@ -1,7 +1,5 @@
 """Processing algorithm ``slopechange:levelofdetection`` (thesis 4.2 and 5.1.4.3)."""
 
-from ..slope_change_provider.io import write_point_cloud
-from ..slope_change_provider.workflow import level_of_detection, lod_report
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
 from .layers import read_stable_areas
@@ -33,6 +31,8 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
+        from ..slope_change_provider.workflow import level_of_detection, lod_report
+
         settings = p.read_lod_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context, required=False)
         report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
@@ -68,6 +68,8 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
     def write_flags(self, path, survey, settings, values, stable, result, progress):
         """The cloud with the (bias-corrected) distances and its stable and significant flags."""
         import numpy as np
+
+        from ..slope_change_provider.io import write_point_cloud
 
         corrected = result.corrected(values)
         write_point_cloud(

@@ -1,7 +1,5 @@
 """Processing algorithm ``slopechange:morphometry`` (thesis 4.1.2.1, Routine 1 first half)."""
 
-from ..slope_change_provider.io import write_point_cloud
-from ..slope_change_provider.workflow import compute_morphometry, morphometry_report
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
 
@@ -28,6 +26,9 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
 
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
+
+        from ..slope_change_provider.io import write_point_cloud
+        from ..slope_change_provider.workflow import compute_morphometry, morphometry_report
 
         settings = p.read_normal_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)

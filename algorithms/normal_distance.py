@@ -1,7 +1,5 @@
 """Processing algorithm ``slopechange:normaldistance`` (thesis 4.1.2.2, Routine 1 second half)."""
 
-from ..slope_change_provider.io import write_point_cloud
-from ..slope_change_provider.workflow import change_summary, distance_report, measure_change
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
 
@@ -31,6 +29,13 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
+        from ..slope_change_provider.io import write_point_cloud
+        from ..slope_change_provider.workflow import (
+            change_summary,
+            distance_report,
+            measure_change,
+        )
+
         settings = p.read_distance_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
         report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)

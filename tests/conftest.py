@@ -12,18 +12,15 @@ import sys
 import sysconfig
 
 import pytest
-
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BUILD = os.path.join(REPO, "build")
-PLUGIN_NAME = "slope_change"
-SHARED_DATA = os.path.join(os.path.dirname(REPO), "shared", "data")
-SAMPLE = os.path.join(REPO, "resources", "sample")
+from paths import BUILD, PLUGIN_NAME, REPO, SAMPLE, SHARED_DATA  # noqa: F401 (re-exported)
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
-#: for tests on the real clouds of ../shared/data (beside the repository in CI)
+#: for tests on the real clouds of ../shared/data (beside the repository in CI): skipped on a
+#: machine without it, but never in CI (``CI=true``), where a missing folder fails the test
 needs_shared_data = pytest.mark.skipif(
-    not os.path.isdir(SHARED_DATA), reason="the shared data folder is not beside the repository"
+    not os.path.isdir(SHARED_DATA) and os.environ.get("CI", "").lower() != "true",
+    reason="the shared data folder is not beside the repository",
 )
 
 

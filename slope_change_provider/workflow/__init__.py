@@ -3,99 +3,70 @@ Detection → Cluster Zones, and the Change Series loop, with typed settings and
 
 The QGIS algorithms (``algorithms/``) read their parameters into these settings, call one
 of these functions and write what it returns; a script or a Dask worker calls them the same.
+
+The names are imported on first use, so that the plugin loads (and says what to install)
+even where numba or laspy is missing.
 """
 
-from .change import (
-    DISTANCE_UNITS,
-    MORPHOMETRY_UNITS,
-    change_summary,
-    compute_morphometry,
-    measure_change,
-)
-from .lod import (
-    LodResult,
-    StableAreas,
-    StablePoints,
-    compute_lod,
-    distance_values,
-    level_of_detection,
-    stable_points,
-)
-from .log import Log, SilentLog
-from .reports import distance_report, lod_report, morphometry_report, series_report, zones_report
-from .series import (
-    EVOLUTION_FIELDS,
-    PERIOD_FIELDS,
-    SeriesIO,
-    SeriesResult,
-    period_attributes,
-    run_series,
-    survey_dates,
-)
-from .settings import (
-    CLUSTER_METHODS,
-    HULLS,
-    LOD_METHODS,
-    NORMAL_MODES,
-    ORIENTATIONS,
-    SERIES_MODES,
-    DistanceSettings,
-    LodSettings,
-    NormalSettings,
-    SeriesSettings,
-    ZoneSettings,
-    parse_sensor_position,
-)
-from .survey import Crs, Survey, make_survey, open_survey
-from .zones import KIND, ZONE_FIELDS, find_zones, zone_attributes, zone_outline, zone_totals
+import importlib
 
-__all__ = [
-    "CLUSTER_METHODS",
-    "DISTANCE_UNITS",
-    "EVOLUTION_FIELDS",
-    "HULLS",
-    "KIND",
-    "LOD_METHODS",
-    "MORPHOMETRY_UNITS",
-    "NORMAL_MODES",
-    "ORIENTATIONS",
-    "PERIOD_FIELDS",
-    "SERIES_MODES",
-    "ZONE_FIELDS",
-    "Crs",
-    "DistanceSettings",
-    "LodResult",
-    "LodSettings",
-    "Log",
-    "NormalSettings",
-    "SeriesIO",
-    "SeriesResult",
-    "SeriesSettings",
-    "SilentLog",
-    "StableAreas",
-    "StablePoints",
-    "Survey",
-    "ZoneSettings",
-    "change_summary",
-    "compute_lod",
-    "compute_morphometry",
-    "distance_report",
-    "distance_values",
-    "find_zones",
-    "level_of_detection",
-    "lod_report",
-    "make_survey",
-    "measure_change",
-    "morphometry_report",
-    "open_survey",
-    "parse_sensor_position",
-    "period_attributes",
-    "run_series",
-    "series_report",
-    "stable_points",
-    "survey_dates",
-    "zone_attributes",
-    "zone_outline",
-    "zone_totals",
-    "zones_report",
-]
+#: each public name and the module that defines it
+_MODULES = {
+    "DISTANCE_UNITS": "change",
+    "MORPHOMETRY_UNITS": "change",
+    "change_summary": "change",
+    "compute_morphometry": "change",
+    "measure_change": "change",
+    "LodResult": "lod",
+    "StableAreas": "lod",
+    "StablePoints": "lod",
+    "compute_lod": "lod",
+    "distance_values": "lod",
+    "level_of_detection": "lod",
+    "stable_points": "lod",
+    "Log": "log",
+    "SilentLog": "log",
+    "distance_report": "reports",
+    "lod_report": "reports",
+    "morphometry_report": "reports",
+    "series_report": "reports",
+    "zones_report": "reports",
+    "EVOLUTION_FIELDS": "series",
+    "PERIOD_FIELDS": "series",
+    "SeriesIO": "series",
+    "SeriesResult": "series",
+    "period_attributes": "series",
+    "run_series": "series",
+    "survey_dates": "series",
+    "CLUSTER_METHODS": "settings",
+    "DistanceSettings": "settings",
+    "HULLS": "settings",
+    "LOD_METHODS": "settings",
+    "LodSettings": "settings",
+    "NORMAL_MODES": "settings",
+    "NormalSettings": "settings",
+    "ORIENTATIONS": "settings",
+    "SERIES_MODES": "settings",
+    "SeriesSettings": "settings",
+    "ZoneSettings": "settings",
+    "parse_sensor_position": "settings",
+    "Crs": "survey",
+    "Survey": "survey",
+    "make_survey": "survey",
+    "open_survey": "survey",
+    "KIND": "zones",
+    "ZONE_FIELDS": "zones",
+    "find_zones": "zones",
+    "zone_attributes": "zones",
+    "zone_outline": "zones",
+    "zone_totals": "zones",
+}
+
+__all__ = sorted(_MODULES)
+
+
+def __getattr__(name):
+    """The public name ``name``, imported from its module on first use."""
+    if name not in _MODULES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f".{_MODULES[name]}", __name__), name)

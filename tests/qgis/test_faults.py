@@ -14,7 +14,7 @@ import time
 import numpy as np
 import pytest
 from clouds import ORIGIN, plane_points, write_las
-from conftest import SAMPLE
+from paths import SAMPLE
 
 EPOCH_2021 = os.path.join(SAMPLE, "mountain_2021.laz")
 EPOCH_2022 = os.path.join(SAMPLE, "mountain_2022.laz")

@@ -9,8 +9,8 @@ import sysconfig
 import zipfile
 
 import pytest
+from paths import REPO
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SAMPLE = os.path.join(REPO, "resources", "sample", "mountain_2021.laz")
 REQUIRED = [
     "metadata.txt",

@@ -7,8 +7,8 @@ import subprocess
 
 import numpy as np
 import pytest
+from paths import REPO
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCRIPT = os.path.join(REPO, "scripts", "desktop_screenshots.sh")
 ALGORITHMS = ("morphometry", "normaldistance", "levelofdetection", "clusterzones")
 

@@ -1,0 +1,88 @@
+"""The layers import one way: the core (everything under slope_change_provider/ but the
+plugin and the provider) never imports QGIS, Qt or the adapter; no algorithm module imports
+another algorithm module."""
+
+import ast
+import os
+
+import pytest
+from paths import REPO
+
+CORE = os.path.join(REPO, "slope_change_provider")
+ALGORITHMS = os.path.join(REPO, "algorithms")
+#: the QGIS side inside slope_change_provider/
+ADAPTER_IN_CORE = {"plugin.py", "provider.py"}
+#: the modules of algorithms/ that hold one Processing algorithm each
+ALGORITHM_MODULES = {
+    "morphometry",
+    "normal_distance",
+    "level_of_detection",
+    "cluster_zones",
+    "change_series",
+}
+
+
+def _python_files(folder):
+    for path, _, names in os.walk(folder):
+        for name in sorted(names):
+            if name.endswith(".py"):
+                yield os.path.join(path, name)
+
+
+def _imports(path):
+    """Every module ``path`` imports, as (dotted name, level of a relative import)."""
+    with open(path, encoding="utf-8") as source:
+        tree = ast.parse(source.read(), path)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield alias.name, 0
+        elif isinstance(node, ast.ImportFrom):
+            module = node.module or ""
+            yield module, node.level
+            for alias in node.names:  # "from . import parameters"
+                yield f"{module}.{alias.name}".strip("."), node.level
+
+
+def _absolute(path, module, level):
+    """The import as a path of names from the repository root ("algorithms.base")."""
+    if level == 0:
+        return module
+    package = os.path.relpath(os.path.dirname(path), REPO).split(os.sep)
+    package = package[: len(package) - (level - 1)]
+    return ".".join([*package, module]).strip(".")
+
+
+CORE_FILES = [
+    path for path in _python_files(CORE) if os.path.relpath(path, CORE) not in ADAPTER_IN_CORE
+]
+
+
+@pytest.mark.parametrize("path", CORE_FILES, ids=lambda path: os.path.relpath(path, REPO))
+def test_the_core_imports_no_qgis_no_qt_and_nothing_of_the_adapter(path):
+    for module, level in _imports(path):
+        name = _absolute(path, module, level)
+        first = name.split(".")[0]
+        assert first not in ("qgis", "PyQt5", "PyQt6", "processing"), (path, name)
+        assert first != "algorithms", (path, name)
+        assert name not in ("slope_change_provider.plugin", "slope_change_provider.provider")
+
+
+@pytest.mark.parametrize("name", sorted(ALGORITHM_MODULES))
+def test_no_algorithm_module_imports_another(name):
+    path = os.path.join(ALGORITHMS, f"{name}.py")
+    for module, level in _imports(path):
+        imported = _absolute(path, module, level).split(".")
+        if imported[0] == "algorithms" and len(imported) > 1:
+            assert imported[1] not in ALGORITHM_MODULES - {name}, (name, ".".join(imported))
+
+
+def test_the_checks_see_the_imports():
+    """The checks above find what they look for (a check that cannot fail is no check)."""
+    change_series = os.path.join(ALGORITHMS, "change_series.py")
+    names = {_absolute(change_series, *found) for found in _imports(change_series)}
+    assert "algorithms.parameters" in names and "algorithms.layers" in names
+    assert "slope_change_provider.workflow" in names
+    provider = os.path.join(CORE, "provider.py")
+    assert any(name.startswith("qgis") for name, _ in _imports(provider))
+    assert len(CORE_FILES) > 20
