@@ -281,11 +281,12 @@ def _zones(path):
 
 @pytest.mark.parametrize("correct_bias", [False, True])
 def test_change_series_applies_correct_bias_as_the_steps_by_hand(
-    offset_surveys, tmp_path, correct_bias
+    offset_surveys, tmp_path, correct_bias, feedback_recorder
 ):
     import processing
 
     folder, (first, second), stable = offset_surveys
+    feedback = feedback_recorder()
     series = processing.run(
         "slopechange:changeseries",
         {
@@ -301,7 +302,10 @@ def test_change_series_applies_correct_bias_as_the_steps_by_hand(
             "ZONES": str(tmp_path / "series_zones.gpkg"),
             "EVOLUTION": str(tmp_path / "evolution.csv"),
         },
+        feedback=feedback,
     )
+    # the zones step is Cluster Zones' own: its warning of a small F comes with it
+    assert any("F = 3 is below" in warning for warning in feedback.warnings)
     nd = str(tmp_path / "nd.las")
     processing.run(
         "slopechange:normaldistance",
@@ -340,17 +344,10 @@ def test_change_series_applies_correct_bias_as_the_steps_by_hand(
     assert lod["LOD"] < 0.01 if correct_bias else lod["LOD"] > 0.08
 
 
-def test_lod_names_the_stable_areas_and_warns_only_without_correct_bias(offset_surveys, tmp_path):
+def test_lod_names_the_stable_areas_and_warns_only_without_correct_bias(
+    offset_surveys, tmp_path, feedback_recorder
+):
     import processing
-    from qgis.core import QgsProcessingFeedback
-
-    class Recorder(QgsProcessingFeedback):
-        def __init__(self):
-            super().__init__()
-            self.warnings = []
-
-        def pushWarning(self, text):
-            self.warnings.append(text)
 
     folder, (first, second), stable = offset_surveys
     nd = str(tmp_path / "nd.las")
@@ -359,7 +356,7 @@ def test_lod_names_the_stable_areas_and_warns_only_without_correct_bias(offset_s
         {**OFFSET_PARAMETERS, "REFERENCE": first, "COMPARED": second, "OUTPUT": nd},
     )
     for correct_bias in (False, True):
-        recorder = Recorder()
+        recorder = feedback_recorder()
         report = tmp_path / f"lod_{correct_bias}.html"
         processing.run(
             "slopechange:levelofdetection",

@@ -555,18 +555,10 @@ def test_outputs_load_in_qgis_under_their_final_names(qgis_app, distances, tmp_p
 
 
 def test_an_unexpected_error_is_one_message_and_its_traceback_goes_to_the_log(
-    qgis_app, tmp_path, monkeypatch
+    qgis_app, tmp_path, monkeypatch, feedback_recorder
 ):
-    from qgis.core import QgsProcessingException, QgsProcessingFeedback
+    from qgis.core import QgsProcessingException
     from slope_change.slope_change_provider.workflow import change as morphometry
-
-    class Recorder(QgsProcessingFeedback):
-        def __init__(self):
-            super().__init__()
-            self.debug = []
-
-        def pushDebugInfo(self, text):
-            self.debug.append(text)
 
     def broken(*args, **kwargs):
         raise RuntimeError("a fault of the engine\nwith a second line")
@@ -574,7 +566,7 @@ def test_an_unexpected_error_is_one_message_and_its_traceback_goes_to_the_log(
     import processing
 
     monkeypatch.setattr(morphometry, "morphometry", broken)
-    recorder = Recorder()
+    recorder = feedback_recorder()
     source = write_las(tmp_path / "plane.las", plane_points(20, 120, n=500))
     with pytest.raises(QgsProcessingException) as refused:
         processing.run(

@@ -139,18 +139,8 @@ def test_selected_features_only(qgis_app, noisy_distances):
     assert everything["LOD"] > 0.2
 
 
-def test_few_stable_points_give_a_warning(qgis_app, noisy_distances):
-    from qgis.core import QgsProcessingFeedback
-
-    class Recorder(QgsProcessingFeedback):
-        def __init__(self):
-            super().__init__()
-            self.warnings = []
-
-        def pushWarning(self, text):
-            self.warnings.append(text)
-
-    recorder = Recorder()
+def test_few_stable_points_give_a_warning(qgis_app, noisy_distances, feedback_recorder):
+    recorder = feedback_recorder()
     tiny = _stable_layer([_square(-10, 0, 1.2)])
     result = _run("levelofdetection", {"INPUT": noisy_distances, "STABLE_AREAS": tiny}, recorder)
     assert 0 < result["STABLE_POINTS"] < 30

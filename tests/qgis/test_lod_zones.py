@@ -324,21 +324,11 @@ def test_zones_through_qgis_process_json(qgis_process, changed_cloud, tmp_path):
     assert os.path.exists(path)
 
 
-def test_a_factor_below_the_whole_zone_threshold_is_warned(qgis_app, tmp_path):
+def test_a_factor_below_the_whole_zone_threshold_is_warned(qgis_app, tmp_path, feedback_recorder):
     """A scar of radius 10 m (314 m²) on randomly sampled ground (2 points/m²): F = 2 breaks
     it into fragments that lose area, and the log says why; F = 5 finds it whole."""
-    from qgis.core import QgsProcessingFeedback, QgsVectorLayer
-
-    class Warnings(QgsProcessingFeedback):
-        def __init__(self):
-            super().__init__()
-            self.warnings = []
-
-        def pushWarning(self, text):
-            self.warnings.append(text)
-            super().pushWarning(text)
-
     import processing
+    from qgis.core import QgsVectorLayer
 
     rng = np.random.default_rng(17)
     xy = rng.uniform(-30, 30, (7200, 2))
@@ -347,7 +337,7 @@ def test_a_factor_below_the_whole_zone_threshold_is_warned(qgis_app, tmp_path):
     cloud = write_las(tmp_path / "random.las", xyz, epsg=32633, extra={"avg_distance": values})
     areas = {}
     for factor in (2.0, 5.0):
-        feedback = Warnings()
+        feedback = feedback_recorder()
         zones_path = str(tmp_path / f"zones_{factor:g}.gpkg")
         processing.run(
             "slopechange:clusterzones",
