@@ -1,0 +1,644 @@
+"""Reading a point cloud region by region in bounded memory, free of QGIS.
+
+:func:`cloud_extent` tells a cloud's point count, bounds and CRS from its headers;
+:func:`open_region_reader` reads the points whose XY lie in a box (or in a tile's halo box,
+see :mod:`..engine.tiles`) with every dimension, so a region can be written back with
+``write_point_cloud`` like a whole cloud:
+
+- COPC: only the octree nodes overlapping the box are decompressed;
+- EPT: only the data files whose key cube overlaps the box are read;
+- VPC: only the assets whose ``proj:bbox`` (native CRS; without one, the asset's LAS
+  header bounds) overlaps the box; a COPC asset is read through its octree;
+- LAS/LAZ/text have no index: given the tiles, one streaming pass copies every point into
+  the temporary file of each tile whose halo box holds it (a :class:`TileStore`), and a
+  tile is then read from its file; any other box is read by a streaming pass.
+
+Points come in the order of the whole-cloud read (``read_point_cloud``), and
+``read_with_index`` also gives each point's position in that order. Coordinates are in
+file units.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import os
+import re
+import shutil
+import socket
+import sys
+import tempfile
+import uuid
+import weakref
+from dataclasses import dataclass
+from typing import Iterator
+
+import laspy
+import numpy as np
+
+from ..engine.progress import Progress
+from ..engine.tiles import Box, Extent, Tile
+from ..pointcloud_io import (
+    CHUNK_POINTS,
+    PointCloud,
+    PointCloudError,
+    _collection_files,
+    _crs_wkt,
+    _is_number,
+    _metadata,
+    _parse_rows,
+    _read_las,
+    output_format,
+)
+
+#: the store flushes its tile buffers to disk once they hold this many bytes together
+BUFFER_BYTES = 32 * 2**20
+STORE_PREFIX = ".sc-tiles-"
+_STORE_NAME = re.compile(r"^\.sc-tiles-([0-9a-f]{6})-(\d+)-[0-9a-f]+$")
+_EVERYWHERE = (-np.inf, np.inf)
+
+
+def _kind(path: str) -> str:
+    """ "copc", "las", "ept", "vpc" or "text" (a .las/.laz holding a COPC octree is "copc")."""
+    if not os.path.isfile(path):
+        raise PointCloudError(f"The point cloud file '{path}' does not exist. Check the path.")
+    name = os.path.basename(path).lower()
+    if name.endswith(".json"):
+        return "ept"
+    if name.endswith(".vpc"):
+        return "vpc"
+    if output_format(path) == "text":
+        return "text"
+    return "copc" if _is_copc(_las_header(path)) else "las"
+
+
+def _las_header(path: str) -> laspy.LasHeader:
+    try:
+        with laspy.open(path) as reader:
+            return reader.header
+    except (laspy.LaspyException, OSError, ValueError) as error:
+        raise PointCloudError(f"'{path}' is not a readable LAS/LAZ file ({error}).") from error
+
+
+def _is_copc(header: laspy.LasHeader) -> bool:
+    return bool(header.vlrs) and isinstance(header.vlrs[0], laspy.copc.CopcInfoVlr)
+
+
+def _header_box(header: laspy.LasHeader) -> Box:
+    return Box(header.mins[0], header.mins[1], header.maxs[0], header.maxs[1])
+
+
+# ----------------------------------------------------------------------------- extents
+
+
+def cloud_extent(path: str) -> Extent:
+    """Point count, XYZ bounds (file units) and CRS WKT of the cloud ``path``, from its
+    headers (LAS/LAZ/COPC header, ``ept.json``, the VPC items); a text file is read once
+    in chunks, without keeping its points."""
+    kind = _kind(path)
+    if kind in ("copc", "las"):
+        header = _las_header(path)
+        return Extent(header.point_count, tuple(header.mins), tuple(header.maxs), _crs_wkt(header))
+    if kind == "text":
+        source = _TextSource(path)
+        count, lo, hi = 0, np.full(3, np.inf), np.full(3, -np.inf)
+        for table in source.chunks():
+            xyz = table[:, source.xyz_columns]
+            count += len(xyz)
+            lo, hi = np.minimum(lo, xyz.min(axis=0)), np.maximum(hi, xyz.max(axis=0))
+        return Extent(count, tuple(lo), tuple(hi), None)
+    description = _description(path)
+    counts_and_bounds = _ept_summary(description) if kind == "ept" else _vpc_summary(description)
+    files, wkt = _collection_files(path)
+    if counts_and_bounds is None:  # not declared: from the data files' headers
+        headers = [_las_header(name) for name in files]
+        lo = np.min([h.mins for h in headers], axis=0)
+        hi = np.max([h.maxs for h in headers], axis=0)
+        counts_and_bounds = sum(h.point_count for h in headers), lo, hi
+        wkt = wkt or (_crs_wkt(headers[0]) if headers else None)
+    count, lo, hi = counts_and_bounds
+    return Extent(int(count), tuple(map(float, lo)), tuple(map(float, hi)), wkt)
+
+
+def _description(path: str) -> dict:
+    try:
+        with open(path, encoding="utf-8") as stream:
+            return json.load(stream)
+    except (OSError, ValueError) as error:
+        raise PointCloudError(
+            f"'{path}' is not a readable EPT or VPC description ({error})."
+        ) from error
+
+
+def _ept_summary(description: dict):
+    bounds = description.get("boundsConforming") or description.get("bounds")
+    if "points" not in description or not bounds or len(bounds) != 6:
+        return None
+    return description["points"], bounds[:3], bounds[3:]
+
+
+def _vpc_summary(description: dict):
+    properties = [f.get("properties", {}) for f in description.get("features", [])]
+    if not properties or any(
+        "pc:count" not in p or len(p.get("proj:bbox", ())) != 6 for p in properties
+    ):
+        return None
+    boxes = np.array([p["proj:bbox"] for p in properties], dtype=float)
+    return sum(p["pc:count"] for p in properties), boxes[:, :3].min(0), boxes[:, 3:].max(0)
+
+
+# ----------------------------------------------------------------------------- readers
+
+
+def open_region_reader(
+    path: str,
+    tiles: list[Tile] | None = None,
+    keep_index: bool = False,
+    temp_folder: str | None = None,
+    progress: Progress | None = None,
+) -> RegionReader:
+    """A reader of the regions of the cloud ``path``; use it in a ``with`` block.
+
+    For LAS/LAZ/text, ``tiles`` (a plan) are copied in one streaming pass into a
+    :class:`TileStore` inside ``temp_folder`` (default: the system's temporary folder;
+    give the output's folder to keep the data on its disk), which ``progress`` follows
+    and may cancel; ``keep_index`` also stores each point's position for
+    ``read_with_index`` of a tile. Indexed formats ignore these arguments.
+    """
+    kind = _kind(path)
+    if kind == "copc":
+        return _CopcRegions(path)
+    if kind in ("ept", "vpc"):
+        return _CollectionRegions(path, kind)
+    source = _TextSource(path) if kind == "text" else _LasSource(path)
+    return _StreamRegions(source, tiles, keep_index, temp_folder, progress)
+
+
+class RegionReader:
+    """Reads the points whose XY lie in a box; a context manager."""
+
+    def read(self, region: Box | Tile) -> PointCloud:
+        """Every dimension of the points in ``region`` (a box, or a tile: its halo box)."""
+        return self.read_with_index(region)[0]
+
+    def read_with_index(self, region: Box | Tile) -> tuple[PointCloud, np.ndarray]:
+        """The points of ``region`` and their positions (int64) in the whole cloud."""
+        raise NotImplementedError
+
+    def close(self) -> None:
+        """Release the files (and remove temporary tiles)."""
+
+    def __enter__(self) -> RegionReader:
+        return self
+
+    def __exit__(self, *exc_info) -> None:
+        self.close()
+
+
+def _box(region: Box | Tile) -> Box:
+    return region.halo if isinstance(region, Tile) else region
+
+
+def _subset(cloud: PointCloud, keep: np.ndarray) -> PointCloud:
+    """The points ``keep`` (mask or indices) of ``cloud``, same CRS, metadata and header."""
+    return PointCloud(
+        np.ascontiguousarray(cloud.xyz[keep]),
+        {name: values[keep] for name, values in cloud.attributes.items()},
+        cloud.crs_wkt,
+        cloud.metadata,
+        cloud.source,
+        cloud._header,
+    )
+
+
+def _las_cloud(points: laspy.ScaleAwarePointRecord, header: laspy.LasHeader, path: str):
+    """Points of a LAS file as ``read_point_cloud`` gives them (same fields and types)."""
+    xyz = np.empty((len(points), 3), dtype=np.float64)
+    for axis, name in enumerate("xyz"):
+        xyz[:, axis] = points[name]
+    attributes = {}
+    for name in points.point_format.dimension_names:
+        if name not in ("X", "Y", "Z"):
+            values = points[name]
+            attributes[name] = np.empty((len(points), *values.shape[1:]), values.dtype)
+            attributes[name][:] = values
+    return PointCloud(xyz, attributes, _crs_wkt(header), _metadata(header), path, header)
+
+
+class _CopcRegions(RegionReader):
+    """COPC through its octree: only the nodes overlapping the box are decompressed."""
+
+    def __init__(self, path: str):
+        self.path, self.header = path, _las_header(path)
+        try:
+            self.reader = laspy.CopcReader.open(path)
+        except (laspy.LaspyException, OSError, ValueError) as error:
+            raise PointCloudError(f"'{path}' is not a readable COPC file ({error}).") from error
+        nodes = self._nodes(None)
+        counts = np.array([node.point_count for node in nodes], dtype=np.int64)
+        self.first_point = dict(zip((node.offset for node in nodes), np.cumsum(counts) - counts))
+
+    def _nodes(self, box: Box | None) -> list:
+        """The octree nodes (overlapping ``box``) in file order."""
+        bounds = None
+        if box is not None:
+            bounds = laspy.copc.Bounds(
+                np.array([box.xmin, box.ymin, _EVERYWHERE[0]]),
+                np.array([box.xmax, box.ymax, _EVERYWHERE[1]]),
+            )
+        reader = self.reader
+        nodes = laspy.copc.load_octree_for_query(
+            reader.source, reader.copc_info, reader.root_page, query_bounds=bounds
+        )
+        return sorted(nodes, key=lambda node: node.offset)
+
+    def read_with_index(self, region):
+        box = _box(region)
+        nodes = [node for node in self._nodes(box) if node.point_count > 0]
+        # the public query() decompresses the same nodes but hides which point is whose
+        points = self.reader._fetch_and_decompress_points_of_nodes(nodes)
+        index = np.concatenate(
+            [np.arange(node.point_count) + self.first_point[node.offset] for node in nodes]
+            or [np.empty(0, np.int64)]
+        )
+        cloud = _las_cloud(points, self.header, self.path)
+        keep = box.contains(cloud.xyz)
+        return _subset(cloud, keep), index[keep]
+
+    def close(self):
+        self.reader.__exit__(None, None, None)
+
+
+@dataclass
+class _Asset:
+    """One data file of an EPT or a VPC."""
+
+    path: str
+    box: Box
+    header: laspy.LasHeader
+    first_point: int  # position of its first point in the whole collection
+
+
+class _CollectionRegions(RegionReader):
+    """EPT or VPC: only the files overlapping the box are read."""
+
+    def __init__(self, path: str, kind: str):
+        self.path = path
+        files, wkt = _collection_files(path)
+        if not files:
+            raise PointCloudError(f"'{path}' lists no point data file.")
+        description = _description(path)
+        boxes = _ept_boxes(description, files) if kind == "ept" else _vpc_boxes(description)
+        self.assets, first = [], 0
+        for name, box in zip(files, boxes):
+            header = _las_header(name)
+            self.assets.append(_Asset(name, box or _header_box(header), header, first))
+            first += header.point_count
+        header = self.assets[0].header
+        empty = _las_cloud(laspy.ScaleAwarePointRecord.zeros(0, header=header), header, path)
+        self.empty = {  # the dimensions common to all files, as read_point_cloud keeps them
+            name: values
+            for name, values in empty.attributes.items()
+            if all(name in a.header.point_format.dimension_names for a in self.assets)
+        }
+        self.crs_wkt = wkt or _crs_wkt(self.assets[0].header)
+        self.metadata = _metadata(self.assets[0].header)
+
+    def read_with_index(self, region):
+        box = _box(region)
+        parts, indices = [], []
+        for asset in self.assets:
+            if not asset.box.overlaps(box):
+                continue
+            if _is_copc(asset.header):
+                with _CopcRegions(asset.path) as copc:
+                    part, index = copc.read_with_index(box)
+            else:
+                whole = _read_las(asset.path, None)
+                index = np.flatnonzero(box.contains(whole.xyz))
+                part = _subset(whole, index)
+            parts.append(part)
+            indices.append(index + asset.first_point)
+        xyz = np.concatenate([p.xyz for p in parts] or [np.empty((0, 3))])
+        attributes = {
+            name: np.concatenate([p.attributes[name] for p in parts] or [empty])
+            for name, empty in self.empty.items()
+        }
+        cloud = PointCloud(xyz, attributes, self.crs_wkt, self.metadata, self.path)
+        return cloud, np.concatenate(indices or [np.empty(0, np.int64)])
+
+
+def _ept_boxes(description: dict, files: list[str]) -> list[Box | None]:
+    """Each EPT data file's key cube ``D-X-Y-Z`` in the root ``bounds`` (None if unknown)."""
+    bounds = description.get("bounds")
+    boxes = []
+    for name in files:
+        key = re.fullmatch(r"(\d+)-(\d+)-(\d+)-(\d+)\.laz", os.path.basename(name))
+        if not key or not bounds or len(bounds) != 6:
+            boxes.append(None)
+            continue
+        depth, x, y, _ = map(int, key.groups())
+        side = (bounds[3] - bounds[0]) / 2**depth, (bounds[4] - bounds[1]) / 2**depth
+        x0, y0 = bounds[0] + x * side[0], bounds[1] + y * side[1]
+        boxes.append(Box(x0, y0, x0 + side[0], y0 + side[1]))
+    return boxes
+
+
+def _vpc_boxes(description: dict) -> list[Box | None]:
+    """Each VPC asset's ``proj:bbox`` (native CRS), in the order of ``_collection_files``;
+    the STAC ``bbox`` is in WGS 84 degrees, so it is not used."""
+    boxes = []
+    for feature in description["features"]:
+        values = feature.get("properties", {}).get("proj:bbox")
+        box = None
+        if values and len(values) in (4, 6):
+            half = len(values) // 2
+            box = Box(values[0], values[1], values[half], values[half + 1])
+        boxes.extend([box] * len(feature.get("assets", {})))
+    return boxes
+
+
+# ----------------------------------------------------------------------------- streaming
+
+
+class _LasSource:
+    """A LAS/LAZ file read in chunks of raw point records."""
+
+    def __init__(self, path: str):
+        self.path, self.header = path, _las_header(path)
+        self.dtype = self.header.point_format.dtype()
+        self.size = self.header.point_count
+
+    def chunks(self, progress: Progress | None = None) -> Iterator[np.ndarray]:
+        """The point records (structured array) in chunks, in file order."""
+        done = 0
+        with laspy.open(self.path) as reader:
+            for chunk in reader.chunk_iterator(CHUNK_POINTS):
+                done += len(chunk)
+                yield chunk.array
+                if progress is not None:
+                    progress.step(done / max(self.size, 1))
+
+    def xy(self, records: np.ndarray) -> np.ndarray:
+        """X and Y of ``records`` in file units."""
+        scales, offsets = self.header.scales, self.header.offsets
+        return np.column_stack([records[n] * scales[i] + offsets[i] for i, n in enumerate("XY")])
+
+    def cloud(self, records: np.ndarray) -> PointCloud:
+        """The records as a cloud like ``read_point_cloud`` gives."""
+        header = self.header
+        points = laspy.ScaleAwarePointRecord(
+            records, header.point_format, header.scales, header.offsets
+        )
+        return _las_cloud(points, header, self.path)
+
+
+class _TextSource:
+    """An ASCII text cloud read in chunks of lines (rows of float64 columns), with the
+    layout rules of ``read_point_cloud``: an optional header line names the columns."""
+
+    def __init__(self, path: str):
+        self.path = path
+        with open(path, encoding="utf-8", errors="replace") as lines:
+            lines = [*itertools.islice((line for line in lines if line.strip()), 2), "", ""]
+        first, second = lines[:2]
+        self.separator = next((s for s in (",", ";", "\t") if s in first), None)
+        tokens = [t.strip().strip("\"'") for t in first.lstrip("/# ").split(self.separator)]
+        self.has_header = not all(_is_number(t) for t in tokens)
+        data = second if self.has_header else first
+        columns = _parse_rows([data], self.separator, path).shape[1] if data else len(tokens)
+        if columns < 3:
+            raise PointCloudError(
+                f"'{path}' does not hold at least three numeric columns x y z on every line. "
+                "Save the points as text with one point per line: x y z [more columns]."
+            )
+        names = tokens if self.has_header and len(tokens) == columns else []
+        self.names = names or ["x", "y", "z"] + [f"column_{i + 1}" for i in range(3, columns)]
+        lower = [name.lower() for name in self.names]
+        self.xyz_columns = [lower.index(a) if a in lower else i for i, a in enumerate("xyz")]
+        self.dtype = np.dtype((np.float64, (columns,)))
+        self.size = max(os.path.getsize(path), 1)
+
+    def chunks(self, progress: Progress | None = None) -> Iterator[np.ndarray]:
+        """Rows (n, columns) float64 in chunks of lines, in file order."""
+        consumed, row = 0, 1 if self.has_header else 0
+        with open(self.path, encoding="utf-8", errors="replace") as lines:
+            rows = (line for line in lines if line.strip())
+            if self.has_header:
+                consumed = len(next(rows))
+            while block := list(itertools.islice(rows, CHUNK_POINTS)):
+                table = _parse_rows(block, self.separator, self.path)
+                if table.shape[1] != self.dtype.shape[0]:
+                    raise PointCloudError(
+                        f"'{self.path}' does not hold the same number of columns on every "
+                        "line. Save the points as text with one point per line."
+                    )
+                self._check_numbers(table, row)
+                row += len(block)
+                consumed += sum(map(len, block))
+                yield table
+                if progress is not None:
+                    progress.step(consumed / self.size)
+
+    def _check_numbers(self, table: np.ndarray, row: int) -> None:
+        broken = ~np.isfinite(table[:, self.xyz_columns]).all(axis=1)
+        if broken.any():
+            raise PointCloudError(
+                f"'{self.path}' has points whose x, y or z is not a number (nan, inf or "
+                f"empty), the first on line {row + int(np.argmax(broken)) + 1}. Remove those "
+                "lines and run again."
+            )
+
+    def xy(self, table: np.ndarray) -> np.ndarray:
+        """X and Y of the rows."""
+        return table[:, self.xyz_columns[:2]]
+
+    def cloud(self, table: np.ndarray) -> PointCloud:
+        """The rows as a cloud like ``read_point_cloud`` gives."""
+        xyz = np.ascontiguousarray(table[:, self.xyz_columns])
+        attributes = {
+            name: np.ascontiguousarray(table[:, i])
+            for i, name in enumerate(self.names)
+            if i not in self.xyz_columns
+        }
+        return PointCloud(xyz, attributes, None, {}, self.path)
+
+
+class _StreamRegions(RegionReader):
+    """LAS/LAZ/text: tiles from a :class:`TileStore`, other boxes by a streaming pass."""
+
+    def __init__(self, source, tiles, keep_index, temp_folder, progress):
+        self.source = source
+        self.store = None
+        if tiles:
+            self.store = TileStore(source, tiles, temp_folder, keep_index, progress)
+
+    def read_with_index(self, region):
+        if self.store is not None and isinstance(region, Tile) and region in self.store:
+            records, index = self.store.read(region)
+            return self.source.cloud(records), index
+        box, parts, indices, first = _box(region), [], [], 0
+        for records in self.source.chunks():
+            keep = np.flatnonzero(box.contains(self.source.xy(records)))
+            parts.append(records[keep])
+            indices.append(keep + first)
+            first += len(records)
+        records = np.concatenate(parts or [np.empty(0, self.source.dtype)])
+        return self.source.cloud(records), np.concatenate(indices or [np.empty(0, np.int64)])
+
+    def close(self):
+        if self.store is not None:
+            self.store.remove()
+
+
+class TileStore:
+    """The points of a cloud without spatial index copied, in one streaming pass, into one
+    temporary file per tile holding every point of its halo box (so halo points are in
+    several files), as raw records in file order. Memory: one chunk plus
+    :data:`BUFFER_BYTES` of buffers.
+
+    The files live in a new folder ``.sc-tiles-<host>-<pid>-<random>`` of ``parent``
+    (default: the system's temporary folder), removed by :meth:`remove`, on any error or
+    cancel while filling, and at the latest when the store is garbage collected or Python
+    exits; folders left by dead processes of this host are removed on creation.
+    """
+
+    def __init__(self, source, tiles, parent=None, keep_index=False, progress=None):
+        self.source, self.keep_index = source, keep_index
+        self.number = {tile: i for i, tile in enumerate(tiles)}
+        self.folder = _new_store_folder(parent or tempfile.gettempdir())
+        self._remover = weakref.finalize(self, shutil.rmtree, self.folder, True)
+        try:
+            self._fill(_HaloGrid(tiles), progress)
+        except BaseException:
+            self.remove()
+            raise
+
+    def __contains__(self, tile: Tile) -> bool:
+        return tile in self.number
+
+    def _file(self, number: int, suffix: str) -> str:
+        return os.path.join(self.folder, f"{number}.{suffix}")
+
+    def _fill(self, grid: _HaloGrid, progress: Progress | None) -> None:
+        buffers: dict[str, list[bytes]] = {}  # file name -> bytes to append
+        buffered, first = 0, 0
+        for records in self.source.chunks(progress):
+            tile_of, point_of = grid.members(self.source.xy(records), self.source.path)
+            starts = np.flatnonzero(np.diff(tile_of, prepend=-1))
+            for start, stop in zip(starts, [*starts[1:], len(tile_of)]):
+                points, number = point_of[start:stop], int(tile_of[start])
+                parts = [(self._file(number, "bin"), records[points].tobytes())]
+                if self.keep_index:
+                    parts.append((self._file(number, "idx"), (points + first).tobytes()))
+                for name, data in parts:
+                    buffers.setdefault(name, []).append(data)
+                    buffered += len(data)
+            first += len(records)
+            if buffered > BUFFER_BYTES:
+                _append(buffers)
+                buffered = 0
+        _append(buffers)
+
+    def read(self, tile: Tile) -> tuple[np.ndarray, np.ndarray]:
+        """The records of ``tile``'s halo box in file order, and their positions in the
+        file (empty unless the store keeps them)."""
+        data, index = (self._file(self.number[tile], suffix) for suffix in ("bin", "idx"))
+        records = np.fromfile(data, self.source.dtype) if os.path.exists(data) else None
+        positions = np.fromfile(index, np.int64) if os.path.exists(index) else None
+        return (
+            np.empty(0, self.source.dtype) if records is None else records,
+            np.empty(0, np.int64) if positions is None else positions,
+        )
+
+    def remove(self) -> None:
+        """Remove the folder and its tiles."""
+        self._remover()
+
+
+def _append(buffers: dict[str, list[bytes]]) -> None:
+    """Append the buffered bytes to their files and empty the buffers."""
+    for name, parts in buffers.items():
+        with open(name, "ab") as out:
+            out.write(b"".join(parts))
+    buffers.clear()
+
+
+class _HaloGrid:
+    """Which halo boxes of a grid plan hold each point (tiles overlap by their halos)."""
+
+    def __init__(self, tiles: list[Tile]):
+        columns = {t.column: (t.halo.xmin, t.halo.xmax) for t in tiles}
+        rows = {t.row: (t.halo.ymin, t.halo.ymax) for t in tiles}
+        self.x_lo, self.x_hi = (np.array([columns[c][i] for c in sorted(columns)]) for i in (0, 1))
+        self.y_lo, self.y_hi = (np.array([rows[r][i] for r in sorted(rows)]) for i in (0, 1))
+        self.number = np.full((len(rows), len(columns)), -1, dtype=np.int64)
+        for i, tile in enumerate(tiles):
+            self.number[tile.row, tile.column] = i
+
+    def members(self, xy: np.ndarray, path: str) -> tuple[np.ndarray, np.ndarray]:
+        """Pairs (tile number, point position) of every point in every halo box holding it,
+        sorted by tile and then by point."""
+        spans = []
+        for values, lo, hi in ((xy[:, 0], self.x_lo, self.x_hi), (xy[:, 1], self.y_lo, self.y_hi)):
+            first = np.searchsorted(hi, values, side="left")  # first halo with max >= value
+            last = np.searchsorted(lo, values, side="right") - 1  # last halo with min <= value
+            spans.append((first, last))
+        (c0, c1), (r0, r1) = spans
+        if ((c0 > c1) | (r0 > r1)).any():
+            raise PointCloudError(
+                f"'{path}' holds points outside the bounds its header declares. The header "
+                "is wrong; export the file again (e.g. with CloudCompare or PDAL)."
+            )
+        widest = max(int((c1 - c0).max(initial=0)), int((r1 - r0).max(initial=0))) + 1
+        tiles, points = [], []
+        for dc, dr in itertools.product(range(widest), repeat=2):
+            column, row = c0 + dc, r0 + dr
+            inside = np.flatnonzero((column <= c1) & (row <= r1))
+            number = self.number[row[inside], column[inside]]
+            tiles.append(number[number >= 0])
+            points.append(inside[number >= 0])
+        tile_of, point_of = np.concatenate(tiles), np.concatenate(points)
+        order = np.argsort(tile_of * len(xy) + point_of)
+        return tile_of[order], point_of[order]
+
+
+def _host() -> str:
+    return hashlib.sha1(socket.gethostname().encode()).hexdigest()[:6]
+
+
+def _new_store_folder(parent: str) -> str:
+    """A new store folder in ``parent``, after removing those of dead local processes."""
+    if not os.path.isdir(parent):
+        raise PointCloudError(f"The folder '{parent}' for temporary tiles does not exist.")
+    host = _host()
+    for name in os.listdir(parent):
+        match = _STORE_NAME.match(name)
+        if match and match.group(1) == host and not _process_alive(int(match.group(2))):
+            shutil.rmtree(os.path.join(parent, name), ignore_errors=True)
+    folder = os.path.join(parent, f"{STORE_PREFIX}{host}-{os.getpid()}-{uuid.uuid4().hex[:6]}")
+    os.mkdir(folder)
+    return folder
+
+
+def _process_alive(pid: int) -> bool:
+    """True when a process ``pid`` runs on this machine."""
+    if sys.platform == "win32":  # os.kill would stop it there
+        import ctypes
+
+        kernel = ctypes.windll.kernel32
+        handle = kernel.OpenProcess(0x1000, False, pid)  # PROCESS_QUERY_LIMITED_INFORMATION
+        if not handle:
+            return False
+        code = ctypes.c_ulong()
+        kernel.GetExitCodeProcess(handle, ctypes.byref(code))
+        kernel.CloseHandle(handle)
+        return code.value == 259  # STILL_ACTIVE
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
