@@ -334,3 +334,15 @@ def test_points_exactly_on_core_and_halo_edges(tmp_path):
             assert np.array_equal(index, np.flatnonzero(tile.in_halo(whole.xyz)))
             np.add.at(owned, index[tile.in_core(cloud.xyz)], 1)
     assert (owned == 1).all() and len(on_edges) > 100
+
+
+@pytest.mark.parametrize("kind", ["copc", "vpc", "laz"])
+def test_threads_share_a_reader(clouds, kind, tmp_path):
+    from concurrent.futures import ThreadPoolExecutor
+
+    tiles = many_tiles(clouds[kind])
+    with open_region_reader(clouds[kind], tiles, True, str(tmp_path)) as reader:
+        alone = [reader.read_with_index(tile)[1] for tile in tiles]
+        with ThreadPoolExecutor(4) as pool:
+            together = list(pool.map(lambda tile: reader.read_with_index(tile)[1], tiles * 3))
+    assert all(np.array_equal(a, b) for a, b in zip(alone * 3, together))

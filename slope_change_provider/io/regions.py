@@ -29,6 +29,7 @@ import shutil
 import socket
 import sys
 import tempfile
+import threading
 import uuid
 import weakref
 from dataclasses import dataclass
@@ -160,10 +161,10 @@ def open_region_reader(
 ) -> RegionReader:
     """A reader of the regions of the cloud ``path``; use it in a ``with`` block.
 
-    For LAS/LAZ/text, ``tiles`` (a plan) are copied in one streaming pass into a
-    :class:`TileStore` inside ``temp_folder`` (default: the system's temporary folder;
-    give the output's folder to keep the data on its disk), which ``progress`` follows
-    and may cancel; ``keep_index`` also stores each point's position for
+    For LAS/LAZ/text, the ``tiles`` of a plan of several tiles are copied in one streaming
+    pass into a :class:`TileStore` inside ``temp_folder`` (default: the system's temporary
+    folder; give the output's folder to keep the data on its disk), which ``progress``
+    follows and may cancel; ``keep_index`` also stores each point's position for
     ``read_with_index`` of a tile. Indexed formats ignore these arguments.
     """
     kind = _kind(path)
@@ -227,10 +228,11 @@ def _las_cloud(points: laspy.ScaleAwarePointRecord, header: laspy.LasHeader, pat
 
 
 class _CopcRegions(RegionReader):
-    """COPC through its octree: only the nodes overlapping the box are decompressed."""
+    """COPC through its octree: only the nodes overlapping the box are decompressed.
+    Threads may share it; their reads take turns (one reader per thread reads in parallel)."""
 
     def __init__(self, path: str):
-        self.path, self.header = path, _las_header(path)
+        self.path, self.header, self.lock = path, _las_header(path), threading.Lock()
         try:
             self.reader = laspy.CopcReader.open(path)
         except (laspy.LaspyException, OSError, ValueError) as error:
@@ -255,9 +257,10 @@ class _CopcRegions(RegionReader):
 
     def read_with_index(self, region):
         box = _box(region)
-        nodes = [node for node in self._nodes(box) if node.point_count > 0]
-        # the public query() decompresses the same nodes but hides which point is whose
-        points = self.reader._fetch_and_decompress_points_of_nodes(nodes)
+        with self.lock:  # one file position
+            nodes = [node for node in self._nodes(box) if node.point_count > 0]
+            # the public query() decompresses the same nodes but hides which point is whose
+            points = self.reader._fetch_and_decompress_points_of_nodes(nodes)
         index = np.concatenate(
             [np.arange(node.point_count) + self.first_point[node.offset] for node in nodes]
             or [np.empty(0, np.int64)]
@@ -471,7 +474,7 @@ class _StreamRegions(RegionReader):
     def __init__(self, source, tiles, keep_index, temp_folder, progress):
         self.source = source
         self.store = None
-        if tiles:
+        if tiles and len(tiles) > 1:  # one tile is read by one streaming pass, like any box
             self.store = TileStore(source, tiles, temp_folder, keep_index, progress)
 
     def read_with_index(self, region):
