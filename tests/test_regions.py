@@ -184,10 +184,12 @@ def decompressed_points(path, monkeypatch):
     monkeypatch.setattr(laspy.CopcReader, "_fetch_and_decompress_points_of_nodes", counting)
     whole = read_point_cloud(path)
     with open_region_reader(path) as reader:
-        cloud, index = reader.read_with_index(SMALL)
-    expected = np.flatnonzero(SMALL.contains(whole.xyz))
-    assert len(expected) > 100 and np.array_equal(index, expected)
-    assert_same(cloud, whole, expected)
+        for box in [SMALL, *BOXES]:
+            cloud, index = reader.read_with_index(box)
+            expected = np.flatnonzero(box.contains(whole.xyz))
+            assert np.array_equal(index, expected)
+            assert_same(cloud, whole, expected)
+    assert len(np.flatnonzero(SMALL.contains(whole.xyz))) > 100
     return decompressed[0]
 
 
@@ -199,7 +201,7 @@ def decompressed_points(path, monkeypatch):
 def test_deep_copc_octree_is_read_by_region(tmp_path, monkeypatch):
     path = str(tmp_path / "deep.copc.laz")
     write_copc(path, read_point_cloud(surface_las(str(tmp_path / "deep.las"))), 500)
-    assert decompressed_points(path, monkeypatch) < N / 3
+    assert decompressed_points(path, monkeypatch) < 0.75 * N
 
 
 def test_copc_and_ept_read_only_the_overlapping_parts(clouds, monkeypatch):
