@@ -20,6 +20,7 @@ file units.
 
 from __future__ import annotations
 
+import collections
 import hashlib
 import itertools
 import json
@@ -55,6 +56,8 @@ from ..pointcloud_io import (
 
 #: the store flushes its tile buffers to disk once they hold this many bytes together
 BUFFER_BYTES = 32 * 2**20
+#: a COPC reader keeps at most this many bytes of decompressed octree nodes
+NODE_CACHE_BYTES = 64 * 2**20
 STORE_PREFIX = ".sc-tiles-"
 _STORE_NAME = re.compile(r"^\.sc-tiles-([0-9a-f]{6})-(\d+)-[0-9a-f]+$")
 _EVERYWHERE = (-np.inf, np.inf)
@@ -233,6 +236,7 @@ class _CopcRegions(RegionReader):
 
     def __init__(self, path: str):
         self.path, self.header, self.lock = path, _las_header(path), threading.Lock()
+        self.cache: collections.OrderedDict[int, np.ndarray] = collections.OrderedDict()
         try:
             self.reader = laspy.CopcReader.open(path)
         except (laspy.LaspyException, OSError, ValueError) as error:
@@ -257,17 +261,43 @@ class _CopcRegions(RegionReader):
 
     def read_with_index(self, region):
         box = _box(region)
-        with self.lock:  # one file position
+        with self.lock:  # one file position, one cache
             nodes = [node for node in self._nodes(box) if node.point_count > 0]
-            # the public query() decompresses the same nodes but hides which point is whose
-            points = self.reader._fetch_and_decompress_points_of_nodes(nodes)
+            records = np.concatenate(
+                [self._records(nodes)[node.offset] for node in nodes]
+                or [np.empty(0, self.header.point_format.dtype())]
+            )
         index = np.concatenate(
             [np.arange(node.point_count) + self.first_point[node.offset] for node in nodes]
             or [np.empty(0, np.int64)]
         )
-        cloud = _las_cloud(points, self.header, self.path)
-        keep = box.contains(cloud.xyz)
-        return _subset(cloud, keep), index[keep]
+        scales, offsets = self.header.scales, self.header.offsets
+        xy = np.column_stack([records[n] * scales[i] + offsets[i] for i, n in enumerate("XY")])
+        keep = np.flatnonzero(box.contains(xy))
+        points = laspy.ScaleAwarePointRecord(
+            records[keep], self.header.point_format, scales, offsets
+        )
+        return _las_cloud(points, self.header, self.path), index[keep]
+
+    def _records(self, nodes: list) -> dict[int, np.ndarray]:
+        """The point records of ``nodes`` (in file order) by node offset; decompressed
+        nodes are kept up to :data:`NODE_CACHE_BYTES`, as the coarse nodes of the octree
+        overlap many tiles."""
+        found = {
+            node.offset: self.cache[node.offset] for node in nodes if node.offset in self.cache
+        }
+        missing = [node for node in nodes if node.offset not in found]
+        if missing:
+            # the public query() decompresses the same nodes but hides which point is whose
+            array = self.reader._fetch_and_decompress_points_of_nodes(missing).array
+            starts = np.cumsum([0] + [node.point_count for node in missing])
+            for node, start, stop in zip(missing, starts[:-1], starts[1:]):
+                found[node.offset] = self.cache[node.offset] = array[start:stop].copy()
+        for offset in found:
+            self.cache.move_to_end(offset)
+        while self.cache and sum(v.nbytes for v in self.cache.values()) > NODE_CACHE_BYTES:
+            self.cache.popitem(last=False)
+        return found
 
     def close(self):
         self.reader.__exit__(None, None, None)
