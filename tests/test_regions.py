@@ -264,6 +264,8 @@ def test_store_holds_halo_points_in_several_tiles_without_index(clouds, tmp_path
         assert len(os.listdir(tmp_path / folder)) == len(tiles)  # .bin only
         stored = sum(reader.read(tile).n for tile in tiles)
         assert_same(reader.read(tiles[5]), whole, np.flatnonzero(tiles[5].in_halo(whole.xyz)))
+        with pytest.raises(ValueError, match="keep_index"):
+            reader.read_with_index(tiles[5])
     assert stored > whole.n * 1.2  # halo points are duplicated into neighbouring tiles
     assert not stores(tmp_path)
 

@@ -64,7 +64,7 @@ _EVERYWHERE = (-np.inf, np.inf)
 
 
 def _kind(path: str) -> str:
-    """ "copc", "las", "ept", "vpc" or "text" (a .las/.laz holding a COPC octree is "copc")."""
+    """The kind of cloud: copc, las, ept, vpc or text (a .las/.laz with an octree is copc)."""
     if not os.path.isfile(path):
         raise PointCloudError(f"The point cloud file '{path}' does not exist. Check the path.")
     name = os.path.basename(path).lower()
@@ -115,12 +115,14 @@ def cloud_extent(path: str) -> Extent:
     description = _description(path)
     counts_and_bounds = _ept_summary(description) if kind == "ept" else _vpc_summary(description)
     files, wkt = _collection_files(path)
+    if not files:
+        raise PointCloudError(f"'{path}' lists no point data file.")
     if counts_and_bounds is None:  # not declared: from the data files' headers
         headers = [_las_header(name) for name in files]
         lo = np.min([h.mins for h in headers], axis=0)
         hi = np.max([h.maxs for h in headers], axis=0)
         counts_and_bounds = sum(h.point_count for h in headers), lo, hi
-        wkt = wkt or (_crs_wkt(headers[0]) if headers else None)
+    wkt = wkt or _crs_wkt(_las_header(files[0]))  # as read_point_cloud does
     count, lo, hi = counts_and_bounds
     return Extent(int(count), tuple(map(float, lo)), tuple(map(float, hi)), wkt)
 
@@ -507,9 +509,19 @@ class _StreamRegions(RegionReader):
         if tiles and len(tiles) > 1:  # one tile is read by one streaming pass, like any box
             self.store = TileStore(source, tiles, temp_folder, keep_index, progress)
 
+    def _stored(self, region) -> bool:
+        return self.store is not None and isinstance(region, Tile) and region in self.store
+
+    def read(self, region):
+        if self._stored(region):
+            return self.source.cloud(self.store.read(region)[0])
+        return super().read(region)
+
     def read_with_index(self, region):
-        if self.store is not None and isinstance(region, Tile) and region in self.store:
+        if self._stored(region):
             records, index = self.store.read(region)
+            if index is None:
+                raise ValueError("The tile store keeps the positions only with keep_index.")
             return self.source.cloud(records), index
         box, parts, indices, first = _box(region), [], [], 0
         for records in self.source.chunks():
@@ -574,16 +586,15 @@ class TileStore:
                 buffered = 0
         _append(buffers)
 
-    def read(self, tile: Tile) -> tuple[np.ndarray, np.ndarray]:
+    def read(self, tile: Tile) -> tuple[np.ndarray, np.ndarray | None]:
         """The records of ``tile``'s halo box in file order, and their positions in the
-        file (empty unless the store keeps them)."""
+        file (None unless the store keeps them)."""
         data, index = (self._file(self.number[tile], suffix) for suffix in ("bin", "idx"))
         records = np.fromfile(data, self.source.dtype) if os.path.exists(data) else None
         positions = np.fromfile(index, np.int64) if os.path.exists(index) else None
-        return (
-            np.empty(0, self.source.dtype) if records is None else records,
-            np.empty(0, np.int64) if positions is None else positions,
-        )
+        if records is None:  # no point in this halo box
+            records, positions = np.empty(0, self.source.dtype), np.empty(0, np.int64)
+        return records, positions if self.keep_index else None
 
     def remove(self) -> None:
         """Remove the folder and its tiles."""
