@@ -265,10 +265,11 @@ class _CopcRegions(RegionReader):
         box = _box(region)
         with self.lock:  # one file position, one cache
             nodes = [node for node in self._nodes(box) if node.point_count > 0]
-            records = np.concatenate(
-                [self._records(nodes)[node.offset] for node in nodes]
-                or [np.empty(0, self.header.point_format.dtype())]
-            )
+            by_node = self._records(nodes)
+        records = np.concatenate(
+            [by_node[node.offset] for node in nodes]
+            or [np.empty(0, self.header.point_format.dtype())]
+        )
         index = np.concatenate(
             [np.arange(node.point_count) + self.first_point[node.offset] for node in nodes]
             or [np.empty(0, np.int64)]
