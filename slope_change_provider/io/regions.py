@@ -278,7 +278,7 @@ class _CopcRegions(RegionReader):
         xy = np.column_stack([records[n] * scales[i] + offsets[i] for i, n in enumerate("XY")])
         keep = np.flatnonzero(box.contains(xy))
         points = laspy.ScaleAwarePointRecord(
-            records[keep], self.header.point_format, scales, offsets
+            _take(records, keep), self.header.point_format, scales, offsets
         )
         return _las_cloud(points, self.header, self.path), index[keep]
 
@@ -527,7 +527,7 @@ class _StreamRegions(RegionReader):
         box, parts, indices, first = _box(region), [], [], 0
         for records in self.source.chunks():
             keep = np.flatnonzero(box.contains(self.source.xy(records)))
-            parts.append(records[keep])
+            parts.append(_take(records, keep))
             indices.append(keep + first)
             first += len(records)
         records = np.concatenate(parts or [np.empty(0, self.source.dtype)])
@@ -572,10 +572,11 @@ class TileStore:
         buffered, first = 0, 0
         for records in self.source.chunks(progress):
             tile_of, point_of = grid.members(self.source.xy(records), self.source.path)
+            copies = _take(records, point_of)  # every tile's records, tile after tile
             starts = np.flatnonzero(np.diff(tile_of, prepend=-1))
             for start, stop in zip(starts, [*starts[1:], len(tile_of)]):
                 points, number = point_of[start:stop], int(tile_of[start])
-                parts = [(self._file(number, "bin"), records[points].tobytes())]
+                parts = [(self._file(number, "bin"), copies[start:stop].tobytes())]
                 if self.keep_index:
                     parts.append((self._file(number, "idx"), (points + first).tobytes()))
                 for name, data in parts:
@@ -600,6 +601,19 @@ class TileStore:
     def remove(self) -> None:
         """Remove the folder and its tiles."""
         self._remover()
+
+
+def _opaque(records: np.ndarray) -> np.ndarray:
+    """``records`` as one opaque item per point (numpy copies those much faster)."""
+    size = records.dtype.itemsize * (records.shape[1] if records.ndim > 1 else 1)
+    raw = np.ascontiguousarray(records).view(np.uint8).reshape(len(records), size)
+    return raw.view(np.dtype((np.void, size)))[:, 0]
+
+
+def _take(records: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """``records[points]``, taken as opaque items (ten times faster for LAS records)."""
+    taken = _opaque(records)[points]
+    return taken.view(records.dtype).reshape(len(taken), *records.shape[1:])
 
 
 def _append(buffers: dict[str, list[bytes]]) -> None:
@@ -637,15 +651,16 @@ class _HaloGrid:
                 "is wrong; export the file again (e.g. with CloudCompare or PDAL)."
             )
         widest = max(int((c1 - c0).max(initial=0)), int((r1 - r0).max(initial=0))) + 1
-        tiles, points = [], []
-        for dc, dr in itertools.product(range(widest), repeat=2):
+        candidates = np.full((len(xy), widest * widest), -1, dtype=np.int64)
+        for k, (dc, dr) in enumerate(itertools.product(range(widest), repeat=2)):
             column, row = c0 + dc, r0 + dr
-            inside = np.flatnonzero((column <= c1) & (row <= r1))
-            number = self.number[row[inside], column[inside]]
-            tiles.append(number[number >= 0])
-            points.append(inside[number >= 0])
-        tile_of, point_of = np.concatenate(tiles), np.concatenate(points)
-        order = np.argsort(tile_of * len(xy) + point_of)
+            inside = (column <= c1) & (row <= r1)
+            candidates[inside, k] = self.number[row[inside], column[inside]]
+        candidates = candidates.ravel()  # point after point
+        pairs = np.flatnonzero(candidates >= 0)
+        tile_of, point_of = candidates[pairs], pairs // (widest * widest)
+        small = tile_of.astype(np.uint16) if self.number.size <= 1 << 16 else tile_of
+        order = np.argsort(small, kind="stable")  # a radix sort for 16-bit numbers
         return tile_of[order], point_of[order]
 
 
