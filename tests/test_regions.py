@@ -193,11 +193,6 @@ def decompressed_points(path, monkeypatch):
     return decompressed[0]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="copc.build_octree numbers the nodes of depth >= 2 wrongly (node_of = len(keys) + "
-    "...): its points land in other nodes' cubes. Remove this mark with the octree fix.",
-)
 def test_deep_copc_octree_is_read_by_region(tmp_path, monkeypatch):
     path = str(tmp_path / "deep.copc.laz")
     write_copc(path, read_point_cloud(surface_las(str(tmp_path / "deep.las"))), 500)

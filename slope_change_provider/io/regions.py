@@ -229,7 +229,7 @@ def _las_cloud(points: laspy.ScaleAwarePointRecord, header: laspy.LasHeader, pat
             values = points[name]
             attributes[name] = np.empty((len(points), *values.shape[1:]), values.dtype)
             attributes[name][:] = values
-    return PointCloud(xyz, attributes, _crs_wkt(header), _metadata(header), path, header)
+    return PointCloud(xyz, attributes, _crs_wkt(header), _metadata(header, path), path, header)
 
 
 class _CopcRegions(RegionReader):
@@ -339,7 +339,7 @@ class _CollectionRegions(RegionReader):
             if all(name in a.header.point_format.dimension_names for a in self.assets)
         }
         self.crs_wkt = wkt or _crs_wkt(self.assets[0].header)
-        self.metadata = _metadata(self.assets[0].header)
+        self.metadata = _metadata(self.assets[0].header, self.assets[0].path)
 
     def read_with_index(self, region):
         box = _box(region)
