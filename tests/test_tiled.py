@@ -1,0 +1,122 @@
+"""Tiles with halos give every point exactly its in-memory result (issue 10): Morphometry
+and Normal Distance forced into many small tiles, from LAS and from COPC inputs, compared
+point by point with the engine run on the whole clouds. No QGIS needed."""
+
+from __future__ import annotations
+
+import glob
+import os
+
+import numpy as np
+import pytest
+from clouds import read_las, write_las
+
+from slope_change_provider.engine.morphometry import morphometry
+from slope_change_provider.engine.normal_distance import normal_distance
+from slope_change_provider.execution import ExecutionSettings
+from slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+from slope_change_provider.workflow.tiled import (
+    MorphometryStep,
+    NormalDistanceStep,
+    TiledSettings,
+    TileInput,
+    plan_run,
+    run_tiled,
+)
+
+DENSITY = 62.5  # points per m²: a cube of half-side 1 m holds about 250 points
+
+
+def _slope(count, seed, changed=False):
+    rng = np.random.default_rng(seed)
+    side = np.sqrt(count / DENSITY)
+    x, y = rng.uniform(0, side, (2, count))
+    z = 0.45 * x + 1.5 * np.sin(x / 9.0) * np.cos(y / 7.0) + rng.normal(0, 0.01, count)
+    if changed:
+        z -= 0.5 * np.exp(-(((x - 0.3 * side) ** 2 + (y - 0.5 * side) ** 2) / (0.1 * side) ** 2))
+    return np.column_stack([x + 500_000.0, y + 4_600_000.0, z + 300.0])
+
+
+def _stored(path):
+    """The coordinates as the file stores them (the LAS grid), for the in-memory run."""
+    return read_point_cloud(path).xyz
+
+
+def _tiles_by_point(folder, names):
+    """Every written tile's points as {stored (x, y, z): attribute values}."""
+    rows = {}
+    for path in sorted(glob.glob(os.path.join(folder, "tile_*.copc.laz"))):
+        data = read_las(path)
+        xyz = np.column_stack([data.x, data.y, data.z])
+        values = np.column_stack([np.asarray(data[name], dtype=float) for name in names])
+        for point, row in zip(map(tuple, xyz), values):
+            assert point not in rows, "a point was written by two tiles"
+            rows[point] = row
+    return rows
+
+
+def _assert_same(rows, xyz, expected, names):
+    assert len(rows) == len(xyz), "every point is written exactly once"
+    got = np.array([rows[tuple(point)] for point in xyz])
+    for column, name in enumerate(names):
+        want = np.asarray(expected[name], dtype=float)
+        np.testing.assert_allclose(got[:, column], want, rtol=0, atol=0, err_msg=name)
+
+
+SMALL = TiledSettings(memory_limit_gb=0.02, execution=ExecutionSettings(threads=2))
+
+
+@pytest.mark.parametrize("extension", [".las", ".copc.laz"])
+def test_morphometry_in_many_tiles_equals_the_whole_cloud(tmp_path, extension):
+    source = write_las(tmp_path / "slope.las", _slope(60_000, 1))
+    if extension != ".las":
+        path = str(tmp_path / f"slope{extension}")
+        write_point_cloud(path, read_point_cloud(source), {})
+        source = path
+    step = MorphometryStep(cube_half_side=1.0, min_points=10)
+    inputs = [TileInput(source, (1.0, 1.0, 1.0), step.halo_m)]
+    _, tiles = plan_run(inputs, SMALL, bytes_per_point=300)
+    assert len(tiles) >= 9
+    folder = tmp_path / "tiles"
+    folder.mkdir()
+    results = run_tiled(step, inputs, tiles, str(folder), {"metadata": {}}, SMALL)
+    assert sum(result.points for result in results) == 60_000
+    xyz = _stored(source)
+    expected = morphometry(xyz, 1.0, 10)
+    names = ["normal_x", "normal_y", "normal_z", "azimuth", "slope", "roughness", "neighbours"]
+    _assert_same(_tiles_by_point(str(folder), names), xyz, expected, names)
+    assert not [name for name in os.listdir(folder) if not name.startswith("tile_")]
+
+
+def test_normal_distance_with_averaging_in_many_tiles_equals_the_whole_clouds(tmp_path):
+    reference = write_las(tmp_path / "a.las", _slope(40_000, 2))
+    compared = write_las(tmp_path / "b.las", _slope(40_000, 3, changed=True))
+    step = NormalDistanceStep(
+        MorphometryStep(1.0, 10), base_half_side=0.5, full_length=4.0, average_half_side=1.5
+    )
+    reference_halo, compared_halo = step.halos_m()
+    inputs = [
+        TileInput(reference, (1.0, 1.0, 1.0), reference_halo),
+        TileInput(compared, (1.0, 1.0, 1.0), compared_halo),
+    ]
+    _, tiles = plan_run(inputs, SMALL, bytes_per_point=300)
+    assert len(tiles) >= 4
+    folder = tmp_path / "tiles"
+    folder.mkdir()
+    run_tiled(step, inputs, tiles, str(folder), {"metadata": {}}, SMALL)
+    xyz, other = _stored(reference), _stored(compared)
+    planes = morphometry(xyz, 1.0, 10)
+    normals = np.column_stack([planes[f"normal_{axis}"] for axis in "xyz"]).astype(float)
+    expected = normal_distance(xyz, other, normals, 0.5, 4.0, 1.5)
+    names = [
+        "distance",
+        "distance_x",
+        "avg_distance",
+        "compared_points",
+        "reference_points",
+        "spread_compared",
+        "lod95",
+        "significant",
+    ]
+    _assert_same(_tiles_by_point(str(folder), names), xyz, expected, names)
+    assert np.nanmin(expected["avg_distance"]) < -0.3  # the scar is there, and averaged
