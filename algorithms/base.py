@@ -5,6 +5,7 @@ outputs. Everything they have in common lives here, once.
 """
 
 import os
+import threading
 import traceback
 
 from qgis.core import (
@@ -24,6 +25,7 @@ from qgis.core import (
     QgsProcessingUtils,
     QgsProviderRegistry,
 )
+from qgis.PyQt import sip
 from qgis.PyQt.QtCore import QCoreApplication, QMetaType, QVariant
 from qgis.PyQt.QtGui import QIcon
 
@@ -462,7 +464,10 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
 
 class LayerStyler(QgsProcessingLayerPostProcessorInterface):
-    """Applies a QML style of resources/styles to an output when QGIS loads it."""
+    """Applies a QML style of resources/styles to an output when QGIS loads it.
+
+    QGIS owns a post-processor and deletes it with the run's context: each output of each
+    run gets a new one (see :func:`style_on_load`)."""
 
     def __init__(self, style_path):
         super().__init__()
@@ -474,17 +479,22 @@ class LayerStyler(QgsProcessingLayerPostProcessorInterface):
             layer.triggerRepaint()
 
 
-#: one styler per style, alive as long as the plugin (QGIS keeps only a pointer to it)
-_STYLERS = {}
+#: the stylers whose run's context QGIS has not deleted yet. QGIS deletes the C++ side with
+#: the context but does not keep the Python side alive: without this reference the styler
+#: would lose its ``postProcessLayer`` before the layer is loaded. Stylers QGIS has deleted
+#: are dropped whenever a new one is added.
+_STYLERS = []
+_STYLERS_LOCK = threading.Lock()  # algorithms run in background threads
 
 
 def style_on_load(context, output, style_name):
     """Style ``output`` with resources/styles/``style_name`` when QGIS loads it on completion
     (the toolbox does; ``qgis_process`` does not load outputs)."""
     if output and context.willLoadLayerOnCompletion(output):
-        if style_name not in _STYLERS:
-            _STYLERS[style_name] = LayerStyler(os.path.join(STYLES_DIR, style_name))
-        context.layerToLoadOnCompletionDetails(output).setPostProcessor(_STYLERS[style_name])
+        styler = LayerStyler(os.path.join(STYLES_DIR, style_name))
+        with _STYLERS_LOCK:
+            _STYLERS[:] = [kept for kept in _STYLERS if not sip.isdeleted(kept)] + [styler]
+        context.layerToLoadOnCompletionDetails(output).setPostProcessor(styler)
 
 
 def _looks_like_path(value):

@@ -2,9 +2,12 @@
 
 Runs inside QGIS (``qgis --code``): the sample job (Morphometry → Normal Distance → Cluster
 Zones on the mountain epochs, skipped when its outputs exist), then the Processing toolbox,
-each algorithm's dialog and the styled result on the map, saved as PNG files, and exits.
+each algorithm's dialog and the styled result on the map, saved as PNG files. Then, as a
+user tuning a parameter would, it runs every algorithm twice from its dialog with the outputs
+loaded on completion, records each run (success, report, the style of each loaded layer) in
+``second_runs/runs.json`` and saves the map of each second run; and exits.
 Folders come from the environment: SLOPE_CHANGE_REPO, SLOPE_CHANGE_SCREENSHOTS and
-SLOPE_CHANGE_OUTPUT (sample job outputs and ``desktop_screenshots.log``).
+SLOPE_CHANGE_OUTPUT (sample job outputs, ``second_runs`` and ``desktop_screenshots.log``).
 """
 
 import json
@@ -12,7 +15,13 @@ import os
 import time
 import traceback
 
-from qgis.core import QgsApplication, QgsPointCloudLayer, QgsProject, QgsVectorLayer
+from qgis.core import (
+    QgsApplication,
+    QgsPointCloudLayer,
+    QgsProject,
+    QgsVectorLayer,
+)
+from qgis.gui import QgsProcessingAlgorithmDialogBase
 from qgis.PyQt.QtCore import QEventLoop, QSize, Qt, QTimer
 from qgis.utils import iface, plugins
 
@@ -66,6 +75,63 @@ DIALOG_PARAMETERS = {
     "slopechange:clusterzones": JOB[2][1],
     "slopechange:changeseries": {"REFERENCE": REFERENCE, **LENGTHS, **CLUSTERING},
     "slopechange:workflow": WORKFLOW,
+}
+
+
+#: the two runs of each algorithm: what changes from run 1 to run 2, as a user tuning it
+SECOND_RUNS = os.path.join(OUTPUT, "second_runs")
+#: COPC copies of the later surveys: the dialog's list of files takes only files that open as
+#: layers, and without PDAL QGIS does not open a plain LAZ
+LATER_SURVEYS_COPC = {
+    os.path.join(SAMPLE, f"mountain_{year}.laz"): os.path.join(
+        SECOND_RUNS, f"mountain_{year}.copc.laz"
+    )
+    for year in (2022, 2023)
+}
+TWICE = {
+    "slopechange:morphometry": (
+        {"INPUT": REFERENCE},
+        [{"CUBE_HALF_SIDE": 3.0}, {"CUBE_HALF_SIDE": 4.0}],
+    ),
+    "slopechange:normaldistance": (
+        {**JOB[1][1], "OUTPUT": None},
+        [{"AVERAGE_HALF_SIDE": 3.0}, {"AVERAGE_HALF_SIDE": 2.0}],
+    ),
+    "slopechange:levelofdetection": (
+        {"INPUT": DISTANCES, "STABLE_AREAS": WORKFLOW["stable_areas"]},
+        [{"CORRECT_BIAS": False}, {"CORRECT_BIAS": True}],
+    ),
+    "slopechange:clusterzones": (
+        {**JOB[2][1], "ZONES": None},
+        [{"LOD": 0.3}, {"LOD": 0.5}],
+    ),
+    "slopechange:changeseries": (
+        {
+            "REFERENCE": REFERENCE,
+            "EPOCHS": list(LATER_SURVEYS_COPC.values()),
+            "STABLE_AREAS": WORKFLOW["stable_areas"],
+            **LENGTHS,
+            **CLUSTERING,
+        },
+        [{"MODE": 0}, {"MODE": 1}],
+    ),
+    "slopechange:workflow": (WORKFLOW, [{"cube_half_side": 3.0}, {"cube_half_side": 4.0}]),
+}
+WORKFLOW_STEPS = ("morphometry", "normal_distance", "level_of_detection", "cluster_zones")
+#: the file outputs of each algorithm that a run writes into SECOND_RUNS (name: extension);
+#: every algorithm but the workflow has one REPORT
+TWICE_OUTPUTS = {
+    "slopechange:morphometry": {"OUTPUT": ".copc.laz"},
+    "slopechange:normaldistance": {"OUTPUT": ".copc.laz"},
+    "slopechange:levelofdetection": {"OUTPUT": ".copc.laz"},
+    "slopechange:clusterzones": {"ZONES": ".gpkg"},
+    "slopechange:changeseries": {"OUTPUT_FOLDER": "", "ZONES": ".gpkg", "EVOLUTION": ".csv"},
+    "slopechange:workflow": {
+        "morphometry_cloud": ".copc.laz",
+        "normal_distances_cloud": ".copc.laz",
+        "zones": ".gpkg",
+        **{f"{step}_report": ".html" for step in WORKFLOW_STEPS},
+    },
 }
 
 
@@ -213,6 +279,127 @@ def save_window(name):
     return save(iface.mainWindow(), name)
 
 
+def run_from_dialog(algorithm, parameters, log_path, timeout=120.0):
+    """Run ``algorithm`` from its dialog as the Run button does (in a background task, the
+    outputs loaded and post-processed on completion); returns (success, results).
+    A list of files is taken by the dialog only as files it can open as layers (COPC)."""
+    import processing
+
+    dialog = processing.createAlgorithmDialog(algorithm, parameters)
+    finished = []
+    dialog.algorithmFinished.connect(lambda ok, results: finished.append((ok, dict(results))))
+    dialog.show()
+    settle(0.5)
+    dialog.runAlgorithm()
+    tasks = QgsApplication.taskManager()
+    end = time.monotonic() + timeout
+    idle_since = None  # a failed run ends without algorithmFinished: its task is gone
+    while not finished and time.monotonic() < end:
+        refused = [item.text() for item in dialog.messageBar().items()]
+        if refused:  # a parameter the dialog does not accept: the run never started
+            finished.append((False, {"refused": refused}))
+        if tasks.countActiveTasks() == 0:
+            idle_since = idle_since or time.monotonic()
+            if time.monotonic() - idle_since > 2.0:
+                finished.append((False, {}))
+        QgsApplication.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 100)
+        time.sleep(0.05)
+    dialog.saveLogToFile(log_path, QgsProcessingAlgorithmDialogBase.LogFormat.FormatPlainText)
+    dialog.close()
+    dialog.deleteLater()
+    settle(0.2)
+    if not finished:
+        raise RuntimeError(f"{algorithm} did not finish within {timeout:.0f} s")
+    return finished[0]
+
+
+def layer_style(layer):
+    """What a loaded layer is drawn with: renderer type (None for a table), and the
+    attribute of a ramp."""
+    renderer = layer.renderer() if layer.isSpatial() else None
+    style = {"name": layer.name(), "source": layer.source()}
+    style["renderer"] = renderer.type() if renderer else None
+    if hasattr(renderer, "attribute"):
+        style["attribute"] = renderer.attribute()
+    return style
+
+
+def run_every_algorithm_twice():
+    """Each algorithm twice, from its dialog, in this one session; the runs and the style of
+    each layer loaded are written to second_runs/runs.json, the map of each second run to
+    second_runs/<algorithm>.png."""
+    from processing.core.ProcessingConfig import ProcessingConfig
+
+    # no "Unmatching CRS" question: it would wait for a click
+    ProcessingConfig.setSettingValue(ProcessingConfig.WARN_UNMATCHING_CRS, False)
+    from slope_change.slope_change_provider.pointcloud_io import (
+        read_point_cloud,
+        write_point_cloud,
+    )
+
+    os.makedirs(SECOND_RUNS, exist_ok=True)
+    for survey, copy in LATER_SURVEYS_COPC.items():
+        write_point_cloud(copy, read_point_cloud(survey), {})
+    project = QgsProject.instance()
+    runs = []
+    for algorithm, (common, changes) in TWICE.items():
+        project.removeAllMapLayers()
+        name = algorithm.split(":")[1]
+        for number, change in enumerate(changes, start=1):
+            stem = os.path.join(SECOND_RUNS, f"{name}_{number}")
+            outputs = {
+                output: stem + (f"_{output.lower()}" if output != "OUTPUT" else "") + ending
+                for output, ending in TWICE_OUTPUTS[algorithm].items()
+            }
+            if algorithm != "slopechange:workflow":
+                outputs["REPORT"] = stem + ".html"
+            parameters = {**common, **change, **outputs}
+            parameters = {key: value for key, value in parameters.items() if value is not None}
+            before = set(project.mapLayers())
+            start = time.monotonic()
+            ok, results = run_from_dialog(algorithm, parameters, stem + ".log")
+            loaded = [project.mapLayer(key) for key in project.mapLayers() if key not in before]
+            runs.append(
+                {
+                    "algorithm": algorithm,
+                    "run": number,
+                    "ok": ok,
+                    "refused": results.get("refused", []),
+                    "seconds": round(time.monotonic() - start, 1),
+                    "reports": [
+                        path for key, path in outputs.items() if key.endswith(("REPORT", "report"))
+                    ],
+                    "log": stem + ".log",
+                    "layers": [layer_style(layer) for layer in loaded],
+                }
+            )
+            log(f"{algorithm} run {number}: {'ok' if ok else 'FAILED'}, {len(loaded)} layer(s)")
+            if number == len(changes) and loaded:
+                show_second_run(loaded, name)
+    with open(os.path.join(SECOND_RUNS, "runs.json"), "w", encoding="utf-8") as stream:
+        json.dump(runs, stream, indent=1)
+
+
+def show_second_run(loaded, name):
+    """The second run's layers alone on the map, saved as second_runs/``name``.png; of the
+    workflow's two clouds only the distances (the slope cloud would hide them)."""
+    project = QgsProject.instance()
+    clouds = [layer for layer in loaded if isinstance(layer, QgsPointCloudLayer)]
+    slope = [layer for layer in clouds if layer_style(layer).get("attribute") == "slope"]
+    shown = [layer for layer in loaded if layer not in slope or len(clouds) == 1]
+    keep = {layer.id() for layer in shown}
+    project.removeMapLayers([key for key in project.mapLayers() if key not in keep])
+    main = next((layer for layer in shown if layer in clouds), None) or shown[0]
+    project.setCrs(main.crs())
+    extent = main.extent()
+    extent.scale(1.05)
+    iface.mapCanvas().setExtent(extent)
+    wait_for_canvas()
+    image = iface.mapCanvas().viewport().grab().toImage()
+    image = image.scaledToWidth(CANVAS_WIDTH // 2, Qt.TransformationMode.SmoothTransformation)
+    image.save(os.path.join(SECOND_RUNS, f"{name}.png"), "PNG")
+
+
 def take_screenshots():
     """Every step; an error is logged and QGIS exits in any case."""
     try:
@@ -227,6 +414,7 @@ def take_screenshots():
         load_results()
         save_window("map_window")
         save_canvas()
+        run_every_algorithm_twice()
         log("done")
     except Exception:  # noqa: BLE001 (any failure must reach the log, then QGIS must exit)
         log("ERROR " + traceback.format_exc())

@@ -1,6 +1,9 @@
 """The QGIS desktop under Xvfb: scripts/desktop_screenshots.sh runs the sample job and takes
-screenshots of the toolbox, every algorithm dialog and the styled result on the map."""
+screenshots of the toolbox, every algorithm dialog and the styled result on the map; then it
+runs every algorithm twice from its dialog in the same session, outputs loaded on completion
+(the second run of a session once failed: QGIS had deleted the styler the first run used)."""
 
+import json
 import os
 import shutil
 import subprocess
@@ -11,6 +14,16 @@ import pytest
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCRIPT = os.path.join(REPO, "scripts", "desktop_screenshots.sh")
 ALGORITHMS = ("morphometry", "normaldistance", "levelofdetection", "clusterzones")
+#: the styles (renderer type, ramp attribute) of resources/styles that each algorithm's
+#: loaded outputs must carry; a table has no renderer
+STYLES = {
+    "slopechange:morphometry": [("ramp", "slope")],
+    "slopechange:normaldistance": [("ramp", "avg_distance")],
+    "slopechange:levelofdetection": [("ramp", "avg_distance")],
+    "slopechange:clusterzones": [("RuleRenderer", None)],
+    "slopechange:changeseries": [("RuleRenderer", None), (None, None)],
+    "slopechange:workflow": [("RuleRenderer", None), ("ramp", "avg_distance"), ("ramp", "slope")],
+}
 
 pytestmark = pytest.mark.skipif(
     not (shutil.which("xvfb-run") and shutil.which("qgis")),
@@ -88,3 +101,64 @@ def test_the_map_shows_the_scar_in_blue_and_the_bulge_in_red(screenshots, qgis_a
     assert bulge.sum() > 1000
     assert stable.sum() > 10 * scar.sum()
     assert (shots / "map.png").stat().st_size < 400_000
+
+
+@pytest.fixture(scope="module")
+def second_runs(screenshots):
+    """The runs of every algorithm, twice each in one session (second_runs/runs.json)."""
+    _, output = screenshots
+    return output / "second_runs", json.loads((output / "second_runs" / "runs.json").read_text())
+
+
+def test_every_algorithm_runs_twice_from_its_dialog_in_one_session(second_runs):
+    folder, runs = second_runs
+    assert [(run["algorithm"], run["run"]) for run in runs] == [
+        (algorithm, number) for algorithm in STYLES for number in (1, 2)
+    ]
+    for run in runs:
+        name = f"{run['algorithm']} run {run['run']}"
+        log = open(run["log"], encoding="utf-8").read()
+        assert run["ok"], f"{name} failed: {run['refused']}\n{log}"
+        assert "Execution completed" in log and "Unexpected error" not in log, log
+        assert len(run["reports"]) == (4 if run["algorithm"] == "slopechange:workflow" else 1)
+        for path in run["reports"]:
+            with open(path, encoding="utf-8") as report:
+                assert "</html>" in report.read().lower(), f"{name}: no report {path}"
+
+
+def test_every_loaded_output_carries_its_style_in_both_runs(second_runs):
+    _, runs = second_runs
+    for run in runs:
+        styles = [(layer["renderer"], layer.get("attribute")) for layer in run["layers"]]
+        expected = STYLES[run["algorithm"]]
+        assert sorted(styles, key=str) == expected, f"{run['algorithm']} run {run['run']}"
+        # each run loads its own files, not the first run's again
+        for layer in run["layers"]:
+            assert f"_{run['run']}" in os.path.basename(layer["source"].split("|")[0]), layer
+
+
+#: what the map of each second run must show, in pixels of each hue (at least): the scar
+#: (blue) and the bulge (red) in the change styles on unchanged ground (green); steep
+#: slopes in red and gentle ones in green for Morphometry
+SECOND_RUN_MAPS = {
+    "morphometry": {"red": 5000, "green": 2000},
+    "normaldistance": {"blue": 1000, "red": 500, "green": 50_000},
+    "levelofdetection": {"blue": 1000, "red": 500, "green": 50_000},
+    "clusterzones": {"blue": 3000, "red": 2000},
+    "changeseries": {"blue": 3000, "red": 3000},
+    "workflow": {"blue": 1000, "red": 500, "green": 50_000},
+}
+
+
+def test_the_map_of_each_second_run_shows_the_styled_result(second_runs, qgis_app):
+    folder, _ = second_runs
+    for name, least in SECOND_RUN_MAPS.items():
+        pixels = _check(folder / f"{name}.png").astype(int)
+        red, green, blue = (pixels >> 16) & 0xFF, (pixels >> 8) & 0xFF, pixels & 0xFF
+        hues = {
+            "blue": (blue > red + 40) & (blue > green),
+            "red": (red > blue + 40) & (red > green + 40),
+            "green": (green > red + 40) & (green > blue + 40),
+        }
+        counts = {hue: int(hues[hue].sum()) for hue in least}
+        assert all(counts[hue] >= least[hue] for hue in least), (name, counts)
