@@ -243,6 +243,9 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def checkParameterValues(self, parameters, context):
         """Accept point cloud files that this QGIS cannot open as layers; check the rest."""
+        missing = missing_packages()  # refused here, the install command is printed once
+        if missing:
+            return False, install_hint(missing)
         for definition in self.parameterDefinitions():
             name = definition.name()
             value = parameters.get(name)

@@ -1,7 +1,20 @@
-"""Which of the plugin's PyPI dependencies are missing, and how to install them."""
+"""Which of the plugin's PyPI dependencies are missing, and how to install them.
 
+The packages go into a folder of the QGIS profile (``python/slope_change_packages``), which
+the plugin adds to the end of ``sys.path``: pip's ``--target`` installs there for QGIS's own
+Python on every OS, needs no administrator rights, is allowed on Debian and Ubuntu where the
+system Python is externally managed (PEP 668), and changes nothing for other programs. The
+numpy QGIS already has is pinned, so pip never replaces it.
+"""
+
+import importlib
+import importlib.metadata
 import importlib.util
+import os
 import platform
+import shlex
+import subprocess
+import sys
 
 #: import name -> the pip requirement the plugin is tested with (requirements.txt)
 REQUIRED = {
@@ -12,22 +25,114 @@ REQUIRED = {
     "numba": "numba==0.61.2",
 }
 
+#: the numpy versions numba 0.61.2 works with: at least the first, below the second
+NUMBA_NUMPY_RANGE = ((1, 24), (2, 3))
+
+#: the profile's folder for the packages, below the QGIS profile folder
+PACKAGES_FOLDER_NAME = os.path.join("python", "slope_change_packages")
+
+
+def packages_folder():
+    """The folder of the current QGIS profile that holds the packages installed for the
+    plugin (created by pip on first install)."""
+    from qgis.core import QgsApplication
+
+    return os.path.join(QgsApplication.qgisSettingsDirPath(), PACKAGES_FOLDER_NAME)
+
+
+def add_packages_folder():
+    """Make the packages of :func:`packages_folder` importable (after QGIS's own)."""
+    folder = os.path.normpath(packages_folder())
+    if folder not in sys.path:
+        sys.path.append(folder)
+        importlib.invalidate_caches()
+
 
 def missing_packages():
     """The pip requirements of the packages that cannot be imported, in a stable order."""
     return [req for name, req in REQUIRED.items() if importlib.util.find_spec(name) is None]
 
 
-def install_hint(requirements):
-    """A sentence telling the user how to install ``requirements`` into QGIS's Python."""
-    packages = " ".join(requirements)
+def numpy_version():
+    """The version of the numpy this QGIS imports, None when it has none."""
+    try:
+        return importlib.metadata.version("numpy")
+    except importlib.metadata.PackageNotFoundError:
+        return None
+
+
+def _version_tuple(version):
+    """(major, minor) of a version string such as '1.24.2'."""
+    parts = [int("".join(c for c in part if c.isdigit()) or 0) for part in version.split(".")]
+    return tuple((parts + [0, 0])[:2])
+
+
+def install_requirements(requirements, installed_numpy):
+    """The pip requirements to install: the missing ones, with numpy pinned to the version
+    QGIS has. numba then comes in the version tested when that numpy suits it, otherwise in
+    the version pip finds for that numpy."""
+    low, high = NUMBA_NUMPY_RANGE
+    wanted = [req for req in requirements if req != "numpy"]
+    if installed_numpy is None:
+        return [f"numpy>={low[0]}.{low[1]},<{high[0]}.{high[1]}", *wanted]
+    if not low <= _version_tuple(installed_numpy) < high:
+        wanted = ["numba" if req.startswith("numba==") else req for req in wanted]
+    return [f"numpy=={installed_numpy}", *wanted]
+
+
+def qgis_python():
+    """The command that starts QGIS's own Python in a terminal of this OS (inside QGIS,
+    ``sys.executable`` may be the QGIS program itself)."""
+    system = platform.system()
+    if system == "Windows":
+        return "python"  # in the OSGeo4W Shell, QGIS's Python
+    if system == "Darwin":
+        app = "/Applications/QGIS.app"
+        if ".app/Contents/" in sys.executable:
+            app = sys.executable.split("/Contents/")[0]
+        return f"{app}/Contents/MacOS/bin/python3"
+    version = f"python{sys.version_info.major}.{sys.version_info.minor}"
+    interpreter = os.path.join(sys.base_prefix, "bin", version)
+    return interpreter if os.path.isfile(interpreter) else version
+
+
+def _is_debian_like():
+    """True on Debian, Ubuntu and their derivatives (pip comes as python3-pip there)."""
+    try:
+        release = platform.freedesktop_os_release()
+    except (OSError, AttributeError):
+        return False
+    return "debian" in f"{release.get('ID', '')} {release.get('ID_LIKE', '')}".split()
+
+
+def install_command(requirements, folder=None):
+    """The one command that installs ``requirements`` for QGIS's Python on this OS."""
+    words = [
+        qgis_python(),
+        "-m",
+        "pip",
+        "install",
+        "--target",
+        folder or packages_folder(),
+        *install_requirements(requirements, numpy_version()),
+    ]
     if platform.system() == "Windows":
-        where = "from the OSGeo4W Shell"
-        command = f"python -m pip install {packages}"
+        return subprocess.list2cmdline(words)
+    return shlex.join(words)
+
+
+def install_hint(requirements):
+    """What to tell the user when ``requirements`` are missing: the command for this OS."""
+    system = platform.system()
+    if system == "Windows":
+        where = "in the OSGeo4W Shell (Start menu, QGIS folder)"
     else:
         where = "in a terminal"
-        command = f"python3 -m pip install --user {packages}"
+    note = ""
+    if system == "Linux" and _is_debian_like():
+        note = " (if pip is missing: sudo apt install python3-pip)"
     return (
         f"Slope Change needs the Python package(s) {', '.join(requirements)}, which this QGIS "
-        f"cannot import. Install them {where} with: {command} — then restart QGIS."
+        f"cannot import. Install them for QGIS's own Python {where}{note} with:\n"
+        f"{install_command(requirements)}\nthen restart QGIS."
     )

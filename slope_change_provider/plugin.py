@@ -2,6 +2,7 @@
 
 from qgis.core import QgsApplication
 
+from .dependencies import add_packages_folder
 from .provider import SlopeChangeProvider
 
 #: the registered providers, kept alive here: QGIS holds only the C++ side, so a script that
@@ -15,6 +16,7 @@ class SlopeChangePlugin:
     def __init__(self, iface):
         self.iface = iface
         self.provider = None
+        add_packages_folder()  # where the install command puts laspy, lazrs and numba
 
     def initProcessing(self):
         """Register the provider once; ``qgis_process`` calls only this."""

@@ -3,6 +3,8 @@
 import configparser
 import json
 import os
+import platform
+import shlex
 import subprocess
 import sys
 import sysconfig
@@ -72,10 +74,8 @@ def test_zip_metadata_declares_a_processing_provider(plugin_zip):
     assert general["supportsQt6"] == "True"
 
 
-@pytest.fixture(scope="module")
-def installed_env(plugin_zip, tmp_path_factory):
-    """Environment of a fresh QGIS profile with the zip unpacked into its plugin folder."""
-    config = tmp_path_factory.mktemp("fresh_profile")
+def _fresh_profile(plugin_zip, config):
+    """Environment of a QGIS profile in ``config`` with the zip unpacked into its plugins."""
     plugins = config / "profiles" / "default" / "python" / "plugins"
     plugins.mkdir(parents=True)
     with zipfile.ZipFile(plugin_zip) as archive:
@@ -83,6 +83,13 @@ def installed_env(plugin_zip, tmp_path_factory):
     env = {key: value for key, value in os.environ.items() if key != "QGIS_PLUGINPATH"}
     env["QT_QPA_PLATFORM"] = "offscreen"
     env["QGIS_CUSTOM_CONFIG_PATH"] = str(config)
+    return env
+
+
+@pytest.fixture(scope="module")
+def installed_env(plugin_zip, tmp_path_factory):
+    """Environment of a fresh QGIS profile with the zip unpacked into its plugin folder."""
+    env = _fresh_profile(plugin_zip, tmp_path_factory.mktemp("fresh_profile"))
     # qgis_process embeds the system Python: only this venv's packages (laspy, numba...)
     # are added, never the repository, so the unpacked copy is the one that runs.
     env["PYTHONPATH"] = sysconfig.get_paths()["purelib"]
@@ -130,3 +137,107 @@ def test_installed_zip_is_enabled_listed_and_runs(installed_env, tmp_path):
     assert result["results"]["POINTS"] == 35318
     assert result["results"]["NO_DATA_POINTS"] < 100
     assert output.stat().st_size > 100_000
+
+
+def _debian_with_pip():
+    """True on Debian/Ubuntu whose system Python (QGIS's) has pip."""
+    from slope_change_provider.dependencies import _is_debian_like
+
+    if platform.system() != "Linux" or not _is_debian_like():
+        return False
+    python = f"/usr/bin/python{sys.version_info.major}.{sys.version_info.minor}"
+    pip = subprocess.run([python, "-m", "pip", "--version"], capture_output=True)
+    return pip.returncode == 0
+
+
+@pytest.mark.skipif(not _debian_with_pip(), reason="needs Debian/Ubuntu and python3-pip")
+def test_the_printed_install_command_works_for_qgis_python_on_debian(
+    plugin_zip, tmp_path_factory, tmp_path
+):
+    """QGIS's own Python without laspy, lazrs and numba (the system Python, externally managed
+    under PEP 668): the error gives one command; run as printed, it installs them from the
+    package index into the profile, and the algorithm then runs. Takes about 10 s when the
+    index is near (the download is cached for the session)."""
+    config = tmp_path_factory.mktemp("profile_without_packages")
+    env = _fresh_profile(plugin_zip, config)
+    env.pop("PYTHONPATH", None)  # QGIS's Python alone
+    assert _qgis_process(env, tmp_path, "plugins", "enable", "slope_change").returncode == 0
+    arguments = ("run", "slopechange:morphometry", "--", f"INPUT={SAMPLE}", "CUBE_HALF_SIDE=3")
+    output = tmp_path / "m.copc.laz"
+    refused = _qgis_process(env, tmp_path, *arguments, f"OUTPUT={output}")
+    assert refused.returncode == 1
+    assert refused.stderr.count("Slope Change needs") == 1, refused.stderr  # printed once
+    assert "Traceback" not in refused.stderr and not output.exists()
+    python = f"/usr/bin/python{sys.version_info.major}.{sys.version_info.minor}"
+    commands = [line for line in refused.stderr.splitlines() if line.startswith(python)]
+    assert len(commands) == 1, refused.stderr
+    words = shlex.split(commands[0])
+    folder = config / "profiles" / "default" / "python" / "slope_change_packages"
+    assert words[:6] == [python, "-m", "pip", "install", "--target", str(folder)]
+    numpy = subprocess.run(
+        [python, "-c", "import numpy; print(numpy.__version__)"], capture_output=True, text=True
+    ).stdout.strip()
+    assert f"numpy=={numpy}" in words and "numba==0.61.2" in words
+
+    pip_env = {**env, "PIP_CACHE_DIR": str(tmp_path_factory.mktemp("pip_cache"))}
+    installed = subprocess.run(words, env=pip_env, capture_output=True, text=True, timeout=600)
+    assert installed.returncode == 0, installed.stdout + installed.stderr
+    assert (folder / "numba").is_dir() and (folder / "laspy").is_dir()
+
+    run = _qgis_process(env, tmp_path, "--json", *arguments, f"OUTPUT={output}")
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout)["results"]["POINTS"] == 35318
+    assert output.stat().st_size > 100_000
+    # pip kept QGIS's numpy: the one QGIS imports is still the system's
+    check = subprocess.run(
+        [python, "-c", "import numpy; print(numpy.__version__, numpy.__file__)"],
+        capture_output=True,
+        text=True,
+    )
+    assert check.stdout.split()[0] == numpy and str(folder) not in check.stdout
+
+
+@pytest.fixture
+def dependencies(monkeypatch):
+    """The dependencies module with numpy 1.26.4 installed and the profile folder given."""
+    from slope_change_provider import dependencies
+
+    monkeypatch.setattr(dependencies, "numpy_version", lambda: "1.26.4")
+    monkeypatch.setattr(dependencies, "packages_folder", lambda: "/profile/python/packages")
+    return dependencies
+
+
+def test_windows_command_is_for_the_osgeo4w_shell(dependencies, monkeypatch):
+    monkeypatch.setattr(platform, "system", lambda: "Windows")
+    monkeypatch.setattr(dependencies, "packages_folder", lambda: r"C:\Users\A B\QGIS\packages")
+    hint = dependencies.install_hint(["laspy==2.6.1", "numba==0.61.2"])
+    assert "OSGeo4W Shell" in hint
+    assert (
+        'python -m pip install --target "C:\\Users\\A B\\QGIS\\packages" numpy==1.26.4 '
+        "laspy==2.6.1 numba==0.61.2"
+    ) in hint
+
+
+def test_macos_command_runs_the_python_inside_the_qgis_app(dependencies, monkeypatch):
+    monkeypatch.setattr(platform, "system", lambda: "Darwin")
+    monkeypatch.setattr(sys, "executable", "/Applications/QGIS-LTR.app/Contents/MacOS/QGIS")
+    command = dependencies.install_command(["lazrs==0.7.0"])
+    assert command.startswith("/Applications/QGIS-LTR.app/Contents/MacOS/bin/python3 -m pip ")
+    assert command.endswith("--target /profile/python/packages numpy==1.26.4 lazrs==0.7.0")
+
+
+def test_linux_command_runs_the_python_of_qgis_version(dependencies, monkeypatch):
+    monkeypatch.setattr(platform, "system", lambda: "Linux")
+    command = shlex.split(dependencies.install_command(["numba==0.61.2"]))
+    assert os.path.basename(command[0]) == f"python{sys.version_info[0]}.{sys.version_info[1]}"
+    assert "--user" not in command and "--break-system-packages" not in command
+
+
+def test_numpy_is_pinned_and_numba_follows_it(dependencies):
+    requirements = dependencies.install_requirements
+    assert requirements(["numba==0.61.2"], "1.24.2") == ["numpy==1.24.2", "numba==0.61.2"]
+    assert requirements(["numba==0.61.2"], "2.2.6") == ["numpy==2.2.6", "numba==0.61.2"]
+    # a numpy outside numba 0.61.2's range: pip finds the numba that suits it, numpy stays
+    assert requirements(["numba==0.61.2"], "1.21.5") == ["numpy==1.21.5", "numba"]
+    assert requirements(["numba==0.61.2"], "2.3.0") == ["numpy==2.3.0", "numba"]
+    assert requirements(["numpy", "laspy==2.6.1"], None) == ["numpy>=1.24,<2.3", "laspy==2.6.1"]
