@@ -22,7 +22,7 @@ from qgis.core import (
     QgsVectorLayer,
 )
 from qgis.gui import QgsProcessingAlgorithmDialogBase
-from qgis.PyQt.QtCore import QEventLoop, QSize, Qt, QTimer
+from qgis.PyQt.QtCore import QEventLoop, QSize, Qt, QThreadPool, QTimer
 from qgis.utils import iface, plugins
 
 REPO = os.environ["SLOPE_CHANGE_REPO"]
@@ -389,7 +389,8 @@ def show_second_run(loaded, name):
     shown = [layer for layer in loaded if layer not in slope or len(clouds) == 1]
     keep = {layer.id() for layer in shown}
     project.removeMapLayers([key for key in project.mapLayers() if key not in keep])
-    main = next((layer for layer in shown if layer in clouds), None) or shown[0]
+    spatial = [layer for layer in shown if layer.isSpatial()]  # not the evolution table
+    main = next((layer for layer in spatial if layer in clouds), spatial[0])
     project.setCrs(main.crs())
     extent = main.extent()
     extent.scale(1.05)
@@ -425,6 +426,9 @@ def take_screenshots():
 def quit_qgis():
     """Close the project unsaved and exit; force the event loop to end if that hangs."""
     QTimer.singleShot(30000, force_quit)
+    # end the worker threads the runs used while QGIS is whole: a pooled thread ending
+    # during QGIS's own shutdown crashed it at times (SIGSEGV in QThread::finished)
+    QThreadPool.globalInstance().waitForDone(10000)
     iface.newProject(False)
     QgsProject.instance().setDirty(False)
     iface.actionExit().trigger()

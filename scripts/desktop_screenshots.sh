@@ -4,6 +4,7 @@
 # its outputs are missing. Usage:
 #   scripts/desktop_screenshots.sh [SCREENSHOT_FOLDER [OUTPUT_FOLDER]]
 # defaults docs/screenshots and output/desktop; the log is OUTPUT_FOLDER/desktop_screenshots.log.
+# Exit status: 0 all done, 1 a step failed, 3 all steps done but QGIS crashed while exiting.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 screenshots="$(mkdir -p "${1:-$here/docs/screenshots}" && cd "${1:-$here/docs/screenshots}" && pwd)"
@@ -41,7 +42,12 @@ timeout 300 xvfb-run -a -s "-screen 0 1600x1000x24 -dpi 96" \
   --code "$here/scripts/desktop_screenshots.py" >"$output/qgis.out" 2>&1 || status=$?
 log="$output/desktop_screenshots.log"
 [ -f "$log" ] && cat "$log"
-if [ "$status" -ne 0 ] || ! grep -qx done "$log" 2>/dev/null; then
+if ! grep -qx done "$log" 2>/dev/null; then
   echo "Desktop screenshots failed (QGIS exit status $status): see $log and $output/qgis.out" >&2
   exit 1
+fi
+if [ "$status" -ne 0 ]; then
+  # every step passed, then QGIS itself died while exiting: said apart from a failed step
+  echo "QGIS exited with status $status after every step had passed: see $output/qgis.out" >&2
+  exit 3
 fi
