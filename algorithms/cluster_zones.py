@@ -13,7 +13,7 @@ from qgis.core import (
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterNumber,
     QgsProcessingParameterString,
-    QgsProcessingUtils,
+    QgsVectorLayer,
 )
 
 from ..slope_change_provider.atomic import current_transaction
@@ -453,8 +453,9 @@ def zone_totals(zones):
 
 def style_zones(zones_id, context):
     """Style the zones: stored as the default style of a file output (in a GeoPackage, or as
-    a .qml beside another file), and applied when QGIS loads them."""
-    layer = QgsProcessingUtils.mapLayerFromString(zones_id, context)
+    a .qml beside another file), and applied when QGIS loads them. The layer used to store
+    the style is this thread's own (never the context's, which lives in the main thread)."""
+    layer = QgsVectorLayer(zones_id, "zones", "ogr") if not zones_id.startswith("memory:") else None
     if layer is not None and layer.isValid():
         layer.loadNamedStyle(ZONES_STYLE)
         if layer.dataProvider().storageType() == "GPKG":
