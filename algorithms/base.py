@@ -34,6 +34,7 @@ from qgis.core import (
     QgsProviderRegistry,
     QgsVectorLayer,
 )
+from qgis.PyQt import sip
 from qgis.PyQt.QtCore import QCoreApplication, QMetaType, QVariant
 from qgis.PyQt.QtGui import QIcon
 
@@ -246,9 +247,12 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         )
 
     def checkParameterValues(self, parameters, context):
-        """Accept point cloud files that this QGIS cannot open as layers; refuse a number
-        that is not finite or out of its range and a CRS that does not parse; check the
-        rest as QGIS does."""
+        """Accept point cloud files that this QGIS cannot open as layers; refuse missing
+        packages (the install command is printed once here), a number that is not finite or
+        out of its range and a CRS that does not parse; check the rest as QGIS does."""
+        missing = missing_packages()
+        if missing:
+            return False, install_hint(missing)
         problem = numbers_problem(self, parameters)
         if problem:
             return False, problem
@@ -499,7 +503,10 @@ def _tr(text):
 
 
 class LayerStyler(QgsProcessingLayerPostProcessorInterface):
-    """Applies a QML style of resources/styles to an output when QGIS loads it."""
+    """Applies a QML style of resources/styles to an output when QGIS loads it.
+
+    QGIS owns a post-processor and deletes it with the run's context: each output of each
+    run gets a new one (see :func:`style_on_load`)."""
 
     def __init__(self, style_path):
         super().__init__()
@@ -511,17 +518,22 @@ class LayerStyler(QgsProcessingLayerPostProcessorInterface):
             layer.triggerRepaint()
 
 
-#: one styler per style, alive as long as the plugin (QGIS keeps only a pointer to it)
-_STYLERS = {}
+#: the stylers whose run's context QGIS has not deleted yet. QGIS deletes the C++ side with
+#: the context but does not keep the Python side alive: without this reference the styler
+#: would lose its ``postProcessLayer`` before the layer is loaded. Stylers QGIS has deleted
+#: are dropped whenever a new one is added.
+_STYLERS = []
+_STYLERS_LOCK = threading.Lock()  # algorithms run in background threads
 
 
 def style_on_load(context, output, style_name):
     """Style ``output`` with resources/styles/``style_name`` when QGIS loads it on completion
     (the toolbox does; ``qgis_process`` does not load outputs)."""
     if output and context.willLoadLayerOnCompletion(output):
-        if style_name not in _STYLERS:
-            _STYLERS[style_name] = LayerStyler(os.path.join(STYLES_DIR, style_name))
-        context.layerToLoadOnCompletionDetails(output).setPostProcessor(_STYLERS[style_name])
+        styler = LayerStyler(os.path.join(STYLES_DIR, style_name))
+        with _STYLERS_LOCK:
+            _STYLERS[:] = [kept for kept in _STYLERS if not sip.isdeleted(kept)] + [styler]
+        context.layerToLoadOnCompletionDetails(output).setPostProcessor(styler)
 
 
 @contextlib.contextmanager
