@@ -1,5 +1,5 @@
 """The layers import one way: the core (everything under slope_change_provider/ but the
-plugin and the provider) never imports QGIS, Qt or the adapter; no algorithm module imports
+plugin, the provider and the dependency check) never imports QGIS, Qt or the adapter; no algorithm module imports
 another algorithm module."""
 
 import ast
@@ -10,8 +10,9 @@ from paths import REPO
 
 CORE = os.path.join(REPO, "slope_change_provider")
 ALGORITHMS = os.path.join(REPO, "algorithms")
-#: the QGIS side inside slope_change_provider/
-ADAPTER_IN_CORE = {"plugin.py", "provider.py"}
+#: the QGIS side inside slope_change_provider/ (dependencies.py finds the QGIS profile's
+#: packages folder, where the install command puts laspy, lazrs and numba)
+ADAPTER_IN_CORE = {"plugin.py", "provider.py", "dependencies.py"}
 #: the modules of algorithms/ that hold one Processing algorithm each
 ALGORITHM_MODULES = {
     "morphometry",
