@@ -1,6 +1,6 @@
 """The layers import one way: the core (everything under slope_change_provider/ but the
-plugin, the provider and the dependency check) never imports QGIS, Qt or the adapter; no algorithm module imports
-another algorithm module."""
+plugin, the provider and the dependency check) never imports QGIS, Qt or the adapter; no
+algorithm module imports another algorithm module."""
 
 import ast
 import os
