@@ -104,9 +104,10 @@ def open_survey(path, crs_of, label: str, log: Log, progress=None) -> Survey:
 def check_same_crs(reference: Survey, compared: Survey) -> None:
     """Refuse two surveys in different CRSs: distances across them would be meaningless."""
     first, second = reference.crs, compared.crs
-    if first is not None and second is not None and first.wkt != second.wkt:
-        raise InputError(
-            f"The reference cloud is in {first.name} but the compared cloud is in "
-            f"{second.name}. Reproject one of them so that both use the same CRS (e.g. with "
-            "PDAL or CloudCompare), or set the CRS parameter if a file's CRS is wrong."
-        )
+    if first is None or second is None or first.wkt == second.wkt or first.name == second.name:
+        return  # one CRS unknown, or one CRS (the same authority code written twice)
+    raise InputError(
+        f"The reference cloud is in {first.name} but the compared cloud is in {second.name}. "
+        "Reproject one of them so that both use the same CRS (e.g. with PDAL or CloudCompare), "
+        "or set the CRS parameter if a file's CRS is wrong."
+    )

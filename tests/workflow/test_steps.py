@@ -191,3 +191,14 @@ def test_settings_refuse_what_the_method_cannot_use():
     with pytest.raises(ParameterError, match="pre-alarm"):
         SeriesSettings(pre_alarm=1.0, alarm=0.5)
     assert DISTANCE.metadata()["max_length"] == 4.0  # the name stored in outputs
+
+
+def test_two_surveys_in_different_crss_are_refused(scar_surveys):
+    reference, later, _ = scar_surveys
+    log = SilentLog()
+    first = make_survey(reference, _crs("EPSG:32633"), "reference", log)
+    same = make_survey(later, _crs("EPSG:32633"), "compared", log)
+    other = make_survey(later, _crs("EPSG:32634"), "compared", log)
+    assert measure_change(first, same, DISTANCE, log, Progress())["distance"].size
+    with pytest.raises(InputError, match="EPSG:32633 but the compared cloud is in EPSG:32634"):
+        measure_change(first, other, DISTANCE, log, Progress())
