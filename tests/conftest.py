@@ -97,3 +97,57 @@ def qgis_process(qgis_process_env):
         return completed.returncode, result, completed.stderr
 
     return run
+
+
+@pytest.fixture
+def feedback_recorder(qgis_app):
+    """A factory of Processing feedbacks that keep the run's warnings and debug messages."""
+    from qgis.core import QgsProcessingFeedback
+
+    class Recorder(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.warnings = []
+            self.debug = []
+
+        def pushWarning(self, text):
+            self.warnings.append(text)
+            super().pushWarning(text)
+
+        def pushDebugInfo(self, text):
+            self.debug.append(text)
+
+    return Recorder
+
+
+@pytest.fixture(scope="session")
+def scar_surveys():
+    """Two clouds in metres without CRS (no QGIS): a tilted plane (z rising 0.1 m per m
+    eastwards, 1 cm noise) and a later survey 0.08 m higher everywhere (a registration
+    offset) and 0.5 m lower on a 6 m × 6 m scar centred 10 m from the corner on each axis;
+    and two 5 m stable squares away from the scar, named "east" and "west"."""
+    import numpy as np
+
+    from slope_change_provider.io import PointCloud
+    from slope_change_provider.workflow import StableAreas
+
+    corner = np.array([500000.0, 4600000.0, 300.0])
+
+    def ground(seed, n=5000, size=24.0):
+        rng = np.random.default_rng(seed)
+        x, y = rng.uniform(0.0, size, (2, n))
+        return np.column_stack([x, y, 0.1 * x + rng.normal(0.0, 0.01, n)])
+
+    def square(x0, y0, side=5.0):
+        ring = np.array([(x0, y0), (x0 + side, y0), (x0 + side, y0 + side), (x0, y0 + side)])
+        return [ring + corner[:2]]
+
+    reference, later = ground(1), ground(2)
+    later[np.all(np.abs(later[:, :2] - 10.0) < 3.0, axis=1), 2] -= 0.5
+    later[:, 2] += 0.08
+    areas = StableAreas([square(17.0, 1.0), square(1.0, 17.0)], [0, 1], ["east", "west"])
+    return (
+        PointCloud(reference + corner, {}, None, {}, "reference"),
+        PointCloud(later + corner, {}, None, {}, "later"),
+        areas,
+    )
