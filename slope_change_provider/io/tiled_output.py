@@ -1,0 +1,536 @@
+"""Output point clouds written tile by tile, so that no output cloud is ever whole in memory.
+
+:func:`open_tiled_writer` gives a writer whose :meth:`~TiledWriter.add_tile` takes the points of
+one tile (a :class:`PointCloud` subset and its new attributes) and writes them at once:
+
+* ``.vpc``: a virtual point cloud, the STAC ItemCollection that QGIS (3.32 and later) opens as
+  one layer and that pdal_wrench writes: one COPC file per tile in the folder named as the
+  output without ``.vpc`` (pdal_wrench's convention: ``survey.vpc`` -> ``survey/``), one STAC
+  item per tile with its bounding box, point count, CRS and dimensions.
+* ``.copc.laz``: one COPC file assembled from the tiles. Its octree's root cube is known in
+  advance from the total bounds, and the tiles are whole columns of the octree's nodes at depth
+  ``tile_depth`` (see :meth:`TiledWriter.tile_index`): the nodes from that depth down are
+  compressed and appended to the file as each tile arrives; the few points of the coarser
+  nodes (the level-of-detail sample QGIS draws first) wait in a temporary file and are written,
+  with the hierarchy, when the writer closes.
+
+Each node keeps one point per voxel of a ``copc.GRID``³ grid over its cube and passes the rest to
+its children (a node from ``tile_depth`` down with at most ``copc.LEAF_POINTS`` points keeps
+them all), and every point lies in the cubes of its nodes as readers compute them.
+
+Every output of a run is committed together through the run's output transaction (see
+``atomic``); a failed or cancelled write leaves nothing.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import shutil
+
+import laspy
+import lazrs
+import numpy as np
+
+from .. import copc
+from ..atomic import atomic_destination, current_transaction, output_extension
+from ..pointcloud_io import (
+    PointCloud,
+    PointCloudError,
+    _ExtraBytesRanges,
+    _las_layout,
+    _output_wkt,
+    _point_records,
+    output_format,
+)
+
+#: depth of the octree nodes whose columns are the tiles of a ``.copc.laz`` (4^2 = 16 tiles)
+TILE_DEPTH = 2
+_ALL = slice(None)  # every point of a tile
+_STAC_EXTENSIONS = [
+    "https://stac-extensions.github.io/pointcloud/v1.0.0/schema.json",
+    "https://stac-extensions.github.io/projection/v1.1.0/schema.json",
+]
+#: PDAL's names of the LAS dimensions whose name is not laspy's in CamelCase
+_PDAL_NAMES = {"scan_angle": "ScanAngleRank", "scanner_channel": "ScanChannel", "nir": "Infrared"}
+_PDAL_TYPES = {"f": "floating", "i": "signed", "u": "unsigned", "b": "unsigned"}
+
+
+@contextlib.contextmanager
+def open_tiled_writer(
+    path: str,
+    template: PointCloud,
+    attribute_dtypes: dict[str, np.dtype],
+    total_bounds: tuple[np.ndarray, np.ndarray],
+    crs_wkt: str | None = None,
+    metadata: dict | None = None,
+    tile_depth: int = TILE_DEPTH,
+):
+    """Yield a :class:`TiledWriter` for the output ``path`` (``.vpc`` or ``.copc.laz``).
+
+    ``template`` gives the input's dimensions and LAS header (its points are not used);
+    ``attribute_dtypes`` the new attributes each tile brings; ``total_bounds`` the (min, max)
+    corners (file units) of all the points to be written (from the input's header: when they
+    are the points' own bounds, the output header's bounds equal the data). ``crs_wkt`` and
+    ``metadata`` default to the template's, as in ``write_point_cloud``. The output appears
+    when the block ends (with the run's other outputs inside an output transaction); an error
+    or cancel in the block leaves nothing.
+    """
+    kind = "vpc" if path.lower().endswith(".vpc") else output_format(path)
+    if kind not in ("vpc", "copc"):
+        raise PointCloudError(
+            f"'{os.path.basename(path)}' cannot be written tile by tile: use a .copc.laz or a "
+            ".vpc (virtual point cloud) output."
+        )
+    if os.path.abspath(path) == os.path.abspath(template.source):
+        raise PointCloudError(
+            f"The output '{path}' is the input point cloud. Choose another output file; "
+            "the input is never overwritten."
+        )
+    with _plain_write_errors(path):
+        layout = _Layout(template, attribute_dtypes, total_bounds, crs_wkt, metadata)
+    with atomic_destination(path) as temporary:
+        if kind == "vpc":
+            with _vpc_writer(path, temporary, layout) as writer:
+                yield writer
+        else:
+            with _plain_write_errors(path):
+                writer = _CopcStreamWriter(path, temporary, layout, tile_depth)
+            with contextlib.closing(writer):
+                yield writer
+                writer.finish()
+
+
+@contextlib.contextmanager
+def _plain_write_errors(path: str):
+    """Turn a failure to write ``path`` into a :class:`PointCloudError` a user understands."""
+    try:
+        yield
+    except (OSError, RuntimeError, laspy.LaspyException) as error:  # LazrsError: RuntimeError
+        reason = error.strerror if isinstance(error, OSError) and error.strerror else error
+        raise PointCloudError(
+            f"Could not write {path} ({reason}): the disk is probably full, or the "
+            "file is larger than this folder allows. Free some space or choose another folder."
+        ) from error
+
+
+class _Layout:
+    """The output's LAS header and the point records of each tile in that layout."""
+
+    def __init__(self, template, attribute_dtypes, total_bounds, crs_wkt, metadata):
+        lo, hi = (np.asarray(corner, dtype=np.float64) for corner in total_bounds)
+        # two points at the corners: text inputs get their scales and offsets from them
+        corners = np.vstack([lo, hi])
+        self._template = PointCloud(
+            corners,
+            {name: np.zeros(2, values.dtype) for name, values in template.attributes.items()},
+            template.crs_wkt,
+            template.metadata,
+            template.source,
+            template._header,
+        )
+        self._new = {name: np.zeros(2, dtype) for name, dtype in attribute_dtypes.items()}
+        self.metadata = template.metadata if metadata is None else metadata
+        self.crs_wkt = _output_wkt(crs_wkt, template.crs_wkt)
+        header = self.header()
+        self.scales, self.offsets = header.scales, header.offsets
+        self.lo = self.stored(lo)
+        self.hi = self.stored(hi)
+
+    def header(self) -> laspy.LasHeader:
+        """A new COPC header of the output (scales, offsets, VLRs, extra bytes)."""
+        return _las_layout(self._template, self._new, "copc", self.metadata, self.crs_wkt)[0]
+
+    def stored(self, xyz: np.ndarray) -> np.ndarray:
+        """``xyz`` as a LAS reader gives them back from the stored integers."""
+        return np.round((xyz - self.offsets) / self.scales) * self.scales + self.offsets
+
+    def columns(self, tile: PointCloud, new_attributes: dict[str, np.ndarray]) -> dict:
+        """The values of every output dimension but X, Y, Z for the points of ``tile``."""
+        if set(new_attributes) != set(self._new):
+            raise ValueError(f"a tile brings {sorted(new_attributes)}, not {sorted(self._new)}")
+        for name, values in new_attributes.items():
+            if values.shape != (tile.n,):
+                raise ValueError(f"attribute '{name}' has {values.shape} values for {tile.n}")
+        new = {
+            name: values.astype(self._new[name].dtype) for name, values in new_attributes.items()
+        }
+        return _las_layout(tile, new, "copc", {}, None)[1]
+
+    def records(self, header, tile, columns, index=_ALL) -> laspy.ScaleAwarePointRecord:
+        """The point records of the points ``index`` of ``tile`` in the layout of ``header``."""
+        record = _point_records(header, columns, tile.xyz, index)
+        xyz = np.column_stack([record.x, record.y, record.z]) if len(record) else np.zeros((0, 3))
+        if ((xyz < self.lo - 0.5 * self.scales) | (xyz > self.hi + 0.5 * self.scales)).any():
+            raise ValueError("a tile holds points outside the total bounds given to the writer")
+        return record
+
+
+class TiledWriter:
+    """Writes an output cloud one tile at a time (see :func:`open_tiled_writer`)."""
+
+    def __init__(self, path: str, layout: _Layout):
+        self.path, self.layout = path, layout
+
+    def add_tile(self, tile: PointCloud, new_attributes: dict[str, np.ndarray]) -> None:
+        """Write the points of ``tile`` with their ``new_attributes`` (one array per name
+        given to :func:`open_tiled_writer`, one value per point)."""
+        if tile.n == 0:
+            return
+        columns = self.layout.columns(tile, new_attributes)
+        with _plain_write_errors(self.path):
+            self._write_tile(tile, columns)
+
+    def _write_tile(self, tile: PointCloud, columns: dict[str, np.ndarray]) -> None:
+        raise NotImplementedError
+
+
+# ----------------------------------------------------------------------------- VPC
+
+
+def vpc_tile_folder(path: str) -> str:
+    """The folder of the tiles of the virtual point cloud ``path``: its name without ``.vpc``."""
+    return path[: len(path) - len(output_extension(path))]
+
+
+@contextlib.contextmanager
+def _vpc_writer(path: str, temporary: str, layout: _Layout):
+    """The VPC writer into ``temporary``; its tiles go to the folder of ``temporary`` (a
+    companion that the transaction renames with it) and their links to the final folder."""
+    folder = vpc_tile_folder(temporary)
+    with _plain_write_errors(path):
+        os.mkdir(folder)
+    try:
+        writer = _VpcWriter(path, layout, folder)
+        yield writer
+        with _plain_write_errors(path):
+            writer.write_collection(temporary)
+            if current_transaction() is None:  # alone, the folder goes in place before the file
+                replace_folder(folder, vpc_tile_folder(path))
+    except BaseException:
+        shutil.rmtree(folder, ignore_errors=True)
+        raise
+
+
+class _VpcWriter(TiledWriter):
+    def __init__(self, path: str, layout: _Layout, folder: str):
+        super().__init__(path, layout)
+        self.folder, self.link_folder = folder, os.path.basename(vpc_tile_folder(path))
+        self.items: list[dict] = []
+
+    def _write_tile(self, tile, columns):
+        header = self.layout.header()
+        ranges = _ExtraBytesRanges(header)
+
+        def records(index):
+            record = self.layout.records(header, tile, columns, index)
+            ranges.grow(record)
+            return record
+
+        name = f"tile-{len(self.items) + 1:04d}.copc.laz"
+        copc.write_copc(os.path.join(self.folder, name), header, tile.xyz, records)
+        self.items.append(self._item(name, header))
+
+    def _item(self, name: str, header: laspy.LasHeader) -> dict:
+        """The STAC item of the tile file ``name`` (as pdal_wrench's build_vpc writes it)."""
+        box = [*map(float, header.mins), *map(float, header.maxs)]
+        geometry, bbox = _wgs84_footprint(box, self.layout.crs_wkt)
+        properties = {
+            "datetime": f"{header.creation_date or '1970-01-01'}T00:00:00Z",
+            "pc:count": int(header.point_count),
+            "pc:type": "lidar",
+            "pc:encoding": "?",
+            "pc:schemas": _pdal_schema(header.point_format),
+            "proj:bbox": box,
+            "proj:geometry": _polygon(box),
+        }
+        if self.layout.crs_wkt:
+            properties["proj:wkt2"] = self.layout.crs_wkt
+        return {
+            "type": "Feature",
+            "stac_version": "1.0.0",
+            "stac_extensions": _STAC_EXTENSIONS,
+            "id": name[: -len(".copc.laz")],
+            "geometry": geometry,
+            "bbox": bbox,
+            "properties": properties,
+            "links": [],
+            "assets": {"data": {"href": f"./{self.link_folder}/{name}", "roles": ["data"]}},
+        }
+
+    def write_collection(self, path: str) -> None:
+        """Write the FeatureCollection of the tiles written to ``path``."""
+        if not self.items:
+            raise PointCloudError("No tile holds any point: there is nothing to write.")
+        with open(path, "w", encoding="utf-8") as stream:
+            json.dump({"type": "FeatureCollection", "features": self.items}, stream)
+
+
+def _polygon(box: list[float]) -> dict:
+    """The GeoJSON polygon of the horizontal rectangle of ``box`` (x0, y0, z0, x1, y1, z1)."""
+    x0, y0, _, x1, y1, _ = box
+    return {"type": "Polygon", "coordinates": [[[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]]]}
+
+
+def _wgs84_footprint(box: list[float], crs_wkt: str | None) -> tuple[dict, list[float]]:
+    """GeoJSON geometry and bbox of ``box`` in WGS 84 longitude/latitude, as STAC asks; in the
+    cloud's own CRS when it is unknown or GDAL's osr cannot transform it (as pdal_wrench)."""
+    try:
+        from osgeo import osr
+    except ImportError:
+        return _polygon(box), box
+    source, wgs84 = osr.SpatialReference(), osr.SpatialReference()
+    wgs84.ImportFromEPSG(4326)
+    for srs in (source, wgs84):
+        srs.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
+    try:
+        if not crs_wkt or source.ImportFromWkt(crs_wkt) != 0:
+            return _polygon(box), box
+        transform = osr.CoordinateTransformation(source, wgs84)
+        x0, y0, z0, x1, y1, z1 = box
+        corners = transform.TransformPoints([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
+    except (RuntimeError, TypeError, AttributeError):  # no transformation to WGS 84
+        return _polygon(box), box
+    lon, lat = [c[0] for c in corners], [c[1] for c in corners]
+    ring = [[x, y] for x, y in zip(lon, lat)]
+    geometry = {"type": "Polygon", "coordinates": [ring + ring[:1]]}
+    return geometry, [min(lon), min(lat), z0, max(lon), max(lat), z1]
+
+
+def _pdal_schema(point_format) -> list[dict]:
+    """The dimensions of ``point_format`` as PDAL names and types them (``pc:schemas``)."""
+    schema = []
+    extra = set(point_format.extra_dimension_names)
+    for dimension in point_format.dimensions:
+        name = dimension.name
+        if name in ("X", "Y", "Z"):  # PDAL gives the coordinates as doubles
+            schema.append({"name": name, "type": "floating", "size": 8})
+            continue
+        if name not in extra:
+            name = _PDAL_NAMES.get(name, "".join(p.title() for p in name.split("_")))
+        size = max(dimension.num_bits // 8, 1)
+        kind = "b" if dimension.num_bits < 8 else dimension.dtype.base.kind
+        schema.append({"name": name, "type": _PDAL_TYPES[kind], "size": size})
+    return schema
+
+
+def replace_folder(temporary: str, final: str) -> None:
+    """Give the folder ``temporary`` the name ``final``, replacing a folder of that name (moved
+    aside first, removed once the new one is in place)."""
+    old = None
+    if os.path.isdir(final):
+        old = f"{temporary}.old"
+        os.replace(final, old)
+    os.replace(temporary, final)
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+# ----------------------------------------------------------------------------- COPC
+
+
+class _CopcStreamWriter(TiledWriter):
+    """One COPC file from tiles that are whole columns of depth-``depth`` octree nodes."""
+
+    def __init__(self, path: str, temporary: str, layout: _Layout, depth: int):
+        super().__init__(path, layout)
+        self.depth = depth
+        self.header = header = layout.header()
+        self.corner = layout.lo
+        self.side = float((layout.hi - layout.lo).max()) or 1.0
+        header.mins, header.maxs = layout.lo, layout.hi
+        self.laz_vlr = laz_vlr = _prepare_copc_header(header)
+        self.ranges = _ExtraBytesRanges(header)
+        self.by_return = np.zeros(16, dtype=np.int64)
+        self.gps_range = [np.inf, -np.inf]
+        self.keys: list[np.ndarray] = []  # of the nodes written, in file order
+        self.counts: list[int] = []
+        self.columns_done: set[int] = set()
+        self.dest = open(temporary, "w+b")  # closed by close()
+        self.lod_path = f"{temporary}.lod"  # the coarse nodes' points until finish()
+        self.lod = open(self.lod_path, "w+b")
+        self.lod_keys: list[np.ndarray] = []
+        header.write_to(self.dest)
+        self.compressor = lazrs.LasZipCompressor(self.dest, laz_vlr)
+
+    @property
+    def tile_count(self) -> int:
+        """Number of tiles (columns of depth-``depth`` nodes)."""
+        return 4**self.depth
+
+    def tile_index(self, xyz: np.ndarray) -> np.ndarray:
+        """The tile (0 .. tile_count - 1) of each point ``xyz`` (n, 3, file units): a tile given
+        to :meth:`add_tile` holds every point of the tiles it covers and only those."""
+        stored = self.layout.stored(xyz)
+        keys = [
+            _node_index(stored[:, axis], self.corner[axis], self.side, self.depth)
+            for axis in (0, 1)
+        ]
+        return keys[0] * (1 << self.depth) + keys[1]
+
+    def _write_tile(self, tile, columns):
+        record = self.layout.records(self.header, tile, columns)
+        self._count(record)
+        xyz = np.column_stack([record.x, record.y, record.z])
+        depth, keys = assign_nodes(xyz, self.corner, self.side, self.depth)
+        fine = depth >= self.depth
+        shift = (depth[fine] - self.depth).astype(np.int64)
+        column = (keys[fine, 0] >> shift) * (1 << self.depth) + (keys[fine, 1] >> shift)
+        columns_here = set(np.unique(column).tolist())
+        if columns_here & self.columns_done:
+            raise ValueError("a tile holds points of an earlier tile's column (see tile_index)")
+        self.columns_done |= columns_here
+        self._write_nodes(record[np.flatnonzero(fine)], depth[fine], keys[fine])
+        coarse = np.flatnonzero(~fine)
+        self.lod.write(record.array[coarse].tobytes())
+        self.lod_keys.append(np.column_stack([depth[coarse], keys[coarse]]).astype(np.int32))
+
+    def _count(self, record) -> None:
+        self.ranges.grow(record)
+        self.by_return += np.bincount(record.return_number, minlength=16)[:16]
+        times = np.asarray(record.gps_time)
+        self.gps_range = [
+            min(self.gps_range[0], float(times.min())),
+            max(self.gps_range[1], float(times.max())),
+        ]
+
+    def _write_nodes(self, record, depth: np.ndarray, keys: np.ndarray) -> None:
+        """Compress the points of ``record`` node by node, one LAZ chunk per node."""
+        node_keys = np.column_stack([depth, keys]).astype(np.int32)
+        order = np.lexsort(node_keys.T[::-1])
+        node_keys = node_keys[order]
+        starts = np.flatnonzero(np.r_[True, (node_keys[1:] != node_keys[:-1]).any(axis=1)])
+        stops = np.r_[starts[1:], len(order)]
+        for start, stop in zip(starts, stops):
+            if self.counts:
+                self.compressor.finish_current_chunk()
+            points = record.array[order[start:stop]]
+            self.compressor.compress_many(np.frombuffer(points.tobytes(), np.uint8))
+            self.keys.append(node_keys[start])
+            self.counts.append(int(stop - start))
+
+    def finish(self) -> None:
+        """Write the coarse nodes, the chunk table and the hierarchy; complete the header."""
+        with _plain_write_errors(self.path):
+            self._finish()
+
+    def _finish(self) -> None:
+        if self.lod_keys:
+            self.lod.seek(0)
+            data = np.frombuffer(self.lod.read(), dtype=self.header.point_format.dtype())
+            keys = np.vstack(self.lod_keys)
+            record = laspy.ScaleAwarePointRecord(
+                data.copy(), self.header.point_format, self.header.scales, self.header.offsets
+            )
+            self._write_nodes(record, keys[:, 0], keys[:, 1:])
+        if not self.counts:
+            raise PointCloudError("No tile holds any point: there is nothing to write.")
+        self.compressor.done()
+        _write_hierarchy(
+            self.dest, self.header, self.laz_vlr, np.array(self.keys), np.array(self.counts)
+        )
+        info = self.header.vlrs[0]
+        info.record_data = copc._COPC_INFO.pack(
+            *(self.corner + self.side / 2.0),
+            self.side / 2.0,
+            self.side / copc.GRID,
+            self.header.start_of_first_evlr + copc._EVLR_HEADER.size,
+            len(self.counts) * copc._ENTRY.itemsize,
+            *self.gps_range,
+        )
+        self.header.point_count = int(sum(self.counts))
+        self.header.number_of_points_by_return = self.by_return[1:16]
+        self.dest.seek(0)
+        self.header.write_to(self.dest, ensure_same_size=True)
+
+    def close(self) -> None:
+        """Close the file and remove the temporary store of the coarse nodes."""
+        self.dest.close()
+        self.lod.close()
+        with contextlib.suppress(OSError):
+            os.remove(self.lod_path)
+
+
+def _prepare_copc_header(header: laspy.LasHeader):
+    """Add the COPC info VLR (first) and the LAZ VLR to ``header``; returns the LAZ VLR."""
+    laz_vlr = lazrs.LazVlr.new_for_compression(
+        header.point_format.id, header.point_format.num_extra_bytes, True
+    )
+    header.vlrs.insert(0, laspy.VLR("copc", 1, "COPC info", bytes(copc._COPC_INFO.size)))
+    header.vlrs.append(laspy.vlrs.known.LasZipVlr(laz_vlr.record_data()))
+    header.are_points_compressed = True
+    return laz_vlr
+
+
+def _write_hierarchy(dest, header, laz_vlr, keys: np.ndarray, counts: np.ndarray) -> None:
+    """Append the COPC hierarchy EVLR of the nodes ``keys`` (depth, x, y, z), whose chunks lie
+    in this order in ``dest``; sets the header's EVLR fields."""
+    dest.seek(header.offset_to_point_data)
+    sizes = np.array([size for _, size in lazrs.read_chunk_table(dest, laz_vlr)], np.int64)
+    if len(sizes) != len(counts):
+        raise RuntimeError("LAZ chunk table does not match the octree nodes")
+    entries = np.zeros(len(sizes), dtype=copc._ENTRY)
+    for j, name in enumerate(("level", "x", "y", "z")):
+        entries[name] = keys[:, j]
+    entries["offset"] = header.offset_to_point_data + 8 + np.r_[0, sizes[:-1]].cumsum()
+    entries["byte_size"] = sizes
+    entries["point_count"] = counts
+    dest.seek(0, 2)
+    header.start_of_first_evlr = dest.tell()
+    header.number_of_evlrs = 1
+    dest.write(copc._EVLR_HEADER.pack(0, b"copc", 1000, entries.nbytes, b"COPC hierarchy"))
+    dest.write(entries.tobytes())
+
+
+def _node_index(values: np.ndarray, corner: float, side: float, depth: int) -> np.ndarray:
+    """Index along one axis of the depth-``depth`` node holding each of ``values``, with the
+    node bounds as readers compute them (lower = corner + index × side / 2^depth, upper =
+    lower + side / 2^depth, edges included)."""
+    step = side / (1 << depth)
+    top = (1 << depth) - 1
+    index = np.clip(np.floor((values - corner) / step), 0, top)
+    index -= (index * step + corner > values) & (index > 0)
+    index += ((index * step + corner) + step < values) & (index < top)
+    return index.astype(np.int64)
+
+
+def assign_nodes(
+    xyz: np.ndarray, corner: np.ndarray, side: float, full_depth: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Depth (n,) and key (n, 3) of the octree node of each point ``xyz`` (stored coordinates)
+    in the cube at ``corner`` with ``side``: each node keeps the first point of each voxel of
+    its ``copc.GRID``³ grid, the rest go down; from ``full_depth`` on, a node of at most
+    ``copc.LEAF_POINTS`` points keeps them all. A point outside a child's bounds as readers
+    compute them stays in the parent."""
+    n = len(xyz)
+    depth = np.full(n, -1, dtype=np.int8)
+    keys = np.zeros((n, 3), dtype=np.int64)
+    left = np.arange(n)
+    for level in range(copc.MAX_DEPTH + 1):
+        points = xyz[left]
+        index = np.column_stack(
+            [_node_index(points[:, a], corner[a], side, level) for a in range(3)]
+        )
+        step = side / (1 << level)
+        lower = index * step + corner
+        inside = ((lower <= points) & (points <= lower + step)).all(axis=1) | (level == 0)
+        outside = left[~inside]  # stays in its parent node
+        depth[outside] = level - 1
+        left, index, points, lower = left[inside], index[inside], points[inside], lower[inside]
+        keys[left] = index
+        node = (index[:, 0] << 42) | (index[:, 1] << 21) | index[:, 2]
+        voxel = np.clip(np.floor((points - lower) / (step / copc.GRID)), 0, copc.GRID - 1)
+        voxel = voxel.astype(np.int64) @ np.array([copc.GRID**2, copc.GRID, 1])
+        order = np.lexsort((voxel, node))
+        first = np.r_[True, (node[order][1:] != node[order][:-1])]
+        stays = np.zeros(len(left), dtype=bool)
+        stays[order] = first | np.r_[True, voxel[order][1:] != voxel[order][:-1]]
+        if level >= full_depth or level == copc.MAX_DEPTH:
+            _, inverse, counts = np.unique(node, return_inverse=True, return_counts=True)
+            stays |= (counts[inverse] <= copc.LEAF_POINTS) | (level == copc.MAX_DEPTH)
+        depth[left[stays]] = level
+        left = left[~stays]
+        if not len(left):
+            break
+    return depth, keys
