@@ -350,7 +350,7 @@ class _CopcStreamWriter(TiledWriter):
         self.dest = open(temporary, "w+b")  # closed by close()
         self.lod_path = f"{temporary}.lod"  # the coarse nodes' points until finish()
         self.lod = open(self.lod_path, "w+b")
-        self.lod_keys: list[np.ndarray] = []
+        self.lod_nodes: list[np.ndarray] = []
         header.write_to(self.dest)
         self.compressor = lazrs.LasZipCompressor(self.dest, laz_vlr)
 
@@ -373,7 +373,8 @@ class _CopcStreamWriter(TiledWriter):
         record = self.layout.records(self.header, tile, columns)
         self._count(record)
         xyz = np.column_stack([record.x, record.y, record.z])
-        depth, keys = assign_nodes(xyz, self.corner, self.side, self.depth)
+        depth, keys, voxel = assign_nodes(xyz, self.corner, self.side, self.depth)
+        nodes = np.column_stack([depth, keys, voxel.astype(np.int64)])
         fine = depth >= self.depth
         shift = (depth[fine] - self.depth).astype(np.int64)
         column = (keys[fine, 0] >> shift) * (1 << self.depth) + (keys[fine, 1] >> shift)
@@ -381,10 +382,10 @@ class _CopcStreamWriter(TiledWriter):
         if columns_here & self.columns_done:
             raise ValueError("a tile holds points of an earlier tile's column (see tile_index)")
         self.columns_done |= columns_here
-        self._write_nodes(record[np.flatnonzero(fine)], depth[fine], keys[fine])
+        self._write_nodes(record[np.flatnonzero(fine)], nodes[fine])
         coarse = np.flatnonzero(~fine)
         self.lod.write(record.array[coarse].tobytes())
-        self.lod_keys.append(np.column_stack([depth[coarse], keys[coarse]]).astype(np.int32))
+        self.lod_nodes.append(nodes[coarse])
 
     def _count(self, record) -> None:
         self.ranges.grow(record)
@@ -395,19 +396,20 @@ class _CopcStreamWriter(TiledWriter):
             max(self.gps_range[1], float(times.max())),
         ]
 
-    def _write_nodes(self, record, depth: np.ndarray, keys: np.ndarray) -> None:
-        """Compress the points of ``record`` node by node, one LAZ chunk per node."""
-        node_keys = np.column_stack([depth, keys]).astype(np.int32)
-        order = np.lexsort(node_keys.T[::-1])
-        node_keys = node_keys[order]
-        starts = np.flatnonzero(np.r_[True, (node_keys[1:] != node_keys[:-1]).any(axis=1)])
+    def _write_nodes(self, record, nodes: np.ndarray) -> None:
+        """Compress the points of ``record`` node by node, one LAZ chunk per node; ``nodes``
+        holds the depth, x, y, z and voxel of each point (see :func:`assign_nodes`)."""
+        code = _node_code(nodes[:, 0], nodes[:, 1:4])
+        order = np.lexsort((nodes[:, 4].astype(np.uint64), code))
+        code = code[order]
+        starts = np.flatnonzero(np.r_[True, code[1:] != code[:-1]])
         stops = np.r_[starts[1:], len(order)]
+        data = record.array[order].view(np.uint8).reshape(len(order), -1)
         for start, stop in zip(starts, stops):
             if self.counts:
                 self.compressor.finish_current_chunk()
-            points = record.array[order[start:stop]]
-            self.compressor.compress_many(np.frombuffer(points.tobytes(), np.uint8))
-            self.keys.append(node_keys[start])
+            self.compressor.compress_many(data[start:stop].reshape(-1))
+            self.keys.append(nodes[order[start], :4])
             self.counts.append(int(stop - start))
 
     def finish(self) -> None:
@@ -416,14 +418,14 @@ class _CopcStreamWriter(TiledWriter):
             self._finish()
 
     def _finish(self) -> None:
-        if self.lod_keys:
+        if self.lod_nodes:
             self.lod.seek(0)
             data = np.frombuffer(self.lod.read(), dtype=self.header.point_format.dtype())
-            keys = np.vstack(self.lod_keys)
+            nodes = np.vstack(self.lod_nodes)
             record = laspy.ScaleAwarePointRecord(
                 data.copy(), self.header.point_format, self.header.scales, self.header.offsets
             )
-            self._write_nodes(record, keys[:, 0], keys[:, 1:])
+            self._write_nodes(record, nodes)
         if not self.counts:
             raise PointCloudError("No tile holds any point: there is nothing to write.")
         self.compressor.done()
@@ -495,17 +497,27 @@ def _node_index(values: np.ndarray, corner: float, side: float, depth: int) -> n
     return index.astype(np.int64)
 
 
+def _node_code(depth: np.ndarray, keys: np.ndarray) -> np.ndarray:
+    """One integer per node (depth, x, y, z), unique over all depths (uint64)."""
+    depth = depth.astype(np.uint64)
+    keys = keys.astype(np.uint64)
+    packed = (keys[:, 0] << (2 * depth)) | (keys[:, 1] << depth) | keys[:, 2]
+    return (depth << np.uint64(58)) | packed
+
+
 def assign_nodes(
     xyz: np.ndarray, corner: np.ndarray, side: float, full_depth: int
-) -> tuple[np.ndarray, np.ndarray]:
-    """Depth (n,) and key (n, 3) of the octree node of each point ``xyz`` (stored coordinates)
-    in the cube at ``corner`` with ``side``: each node keeps the first point of each voxel of
-    its ``copc.GRID``³ grid, the rest go down; from ``full_depth`` on, a node of at most
-    ``copc.LEAF_POINTS`` points keeps them all. A point outside a child's bounds as readers
-    compute them stays in the parent."""
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Depth (n,), key (n, 3) and voxel (n,) of the octree node of each point ``xyz`` (stored
+    coordinates) in the cube at ``corner`` with ``side``: each node keeps the first point of
+    each voxel of its ``copc.GRID``³ grid, the rest go down; from ``full_depth`` on, a node of
+    at most ``copc.LEAF_POINTS`` points keeps them all. A point outside a child's bounds as
+    readers compute them stays in the parent. ``voxel`` is the Morton code of the point's voxel
+    in its node: the order of the points in the node's chunk (neighbours close, as LAZ likes)."""
     n = len(xyz)
     depth = np.full(n, -1, dtype=np.int8)
     keys = np.zeros((n, 3), dtype=np.int64)
+    voxel = np.zeros(n, dtype=np.uint64)
     left = np.arange(n)
     for level in range(copc.MAX_DEPTH + 1):
         points = xyz[left]
@@ -515,22 +527,28 @@ def assign_nodes(
         step = side / (1 << level)
         lower = index * step + corner
         inside = ((lower <= points) & (points <= lower + step)).all(axis=1) | (level == 0)
-        outside = left[~inside]  # stays in its parent node
-        depth[outside] = level - 1
+        depth[left[~inside]] = level - 1  # stays in its parent node
         left, index, points, lower = left[inside], index[inside], points[inside], lower[inside]
         keys[left] = index
-        node = (index[:, 0] << 42) | (index[:, 1] << 21) | index[:, 2]
-        voxel = np.clip(np.floor((points - lower) / (step / copc.GRID)), 0, copc.GRID - 1)
-        voxel = voxel.astype(np.int64) @ np.array([copc.GRID**2, copc.GRID, 1])
-        order = np.lexsort((voxel, node))
-        first = np.r_[True, (node[order][1:] != node[order][:-1])]
-        stays = np.zeros(len(left), dtype=bool)
-        stays[order] = first | np.r_[True, voxel[order][1:] != voxel[order][:-1]]
+        cells = np.clip(np.floor((points - lower) / (step / copc.GRID)), 0, copc.GRID - 1)
+        cells = cells.astype(np.uint64)
+        morton = sum(copc._spread_bits(cells[:, a]) << np.uint64(2 - a) for a in range(3))
+        code = (
+            _node_code(np.full(len(left), level), index) << np.uint64(3 * copc._GRID_BITS)
+        ) | morton
+        order = np.argsort(code)
+        code = code[order]
+        stays = np.empty(len(left), dtype=bool)
+        stays[order] = np.r_[True, code[1:] != code[:-1]]  # the first point of each voxel
         if level >= full_depth or level == copc.MAX_DEPTH:
-            _, inverse, counts = np.unique(node, return_inverse=True, return_counts=True)
-            stays |= (counts[inverse] <= copc.LEAF_POINTS) | (level == copc.MAX_DEPTH)
+            node = code >> np.uint64(3 * copc._GRID_BITS)
+            starts = np.flatnonzero(np.r_[True, node[1:] != node[:-1]])
+            counts = np.diff(np.r_[starts, len(node)])
+            small = np.repeat((counts <= copc.LEAF_POINTS) | (level == copc.MAX_DEPTH), counts)
+            stays[order] |= small
         depth[left[stays]] = level
+        voxel[left[stays]] = morton[stays]
         left = left[~stays]
         if not len(left):
             break
-    return depth, keys
+    return depth, keys, voxel
