@@ -73,7 +73,8 @@ def open_tiled_writer(
     ``attribute_dtypes`` the new attributes each tile brings; ``total_bounds`` the (min, max)
     corners (file units) of all the points to be written (from the input's header: when they
     are the points' own bounds, the output header's bounds equal the data). ``crs_wkt`` and
-    ``metadata`` default to the template's, as in ``write_point_cloud``. The output appears
+    ``metadata`` default to the template's, as in ``write_point_cloud``; ``tile_depth`` sets
+    the tile grid (4^tile_depth tiles, see :meth:`TiledWriter.tile_index`). The output appears
     when the block ends (with the run's other outputs inside an output transaction); an error
     or cancel in the block leaves nothing.
     """
@@ -92,7 +93,7 @@ def open_tiled_writer(
         layout = _Layout(template, attribute_dtypes, total_bounds, crs_wkt, metadata)
     with atomic_destination(path) as temporary:
         if kind == "vpc":
-            with _vpc_writer(path, temporary, layout) as writer:
+            with _vpc_writer(path, temporary, layout, tile_depth) as writer:
                 yield writer
         else:
             with _plain_write_errors(path):
@@ -170,8 +171,26 @@ class _Layout:
 class TiledWriter:
     """Writes an output cloud one tile at a time (see :func:`open_tiled_writer`)."""
 
-    def __init__(self, path: str, layout: _Layout):
-        self.path, self.layout = path, layout
+    def __init__(self, path: str, layout: _Layout, depth: int):
+        self.path, self.layout, self.depth = path, layout, depth
+        self.corner = layout.lo  # the octree's root cube (file units)
+        self.side = float((layout.hi - layout.lo).max()) or 1.0
+
+    @property
+    def tile_count(self) -> int:
+        """Number of tiles: the columns of the octree's depth-``tile_depth`` nodes."""
+        return 4**self.depth
+
+    def tile_index(self, xyz: np.ndarray) -> np.ndarray:
+        """The tile (0 .. tile_count - 1) of each point ``xyz`` (n, 3, file units). A tile given
+        to :meth:`add_tile` of a ``.copc.laz`` must hold every point of the tiles it covers and
+        only those; a ``.vpc`` takes any tiles."""
+        stored = self.layout.stored(xyz)
+        keys = [
+            _node_index(stored[:, axis], self.corner[axis], self.side, self.depth)
+            for axis in (0, 1)
+        ]
+        return keys[0] * (1 << self.depth) + keys[1]
 
     def add_tile(self, tile: PointCloud, new_attributes: dict[str, np.ndarray]) -> None:
         """Write the points of ``tile`` with their ``new_attributes`` (one array per name
@@ -195,14 +214,14 @@ def vpc_tile_folder(path: str) -> str:
 
 
 @contextlib.contextmanager
-def _vpc_writer(path: str, temporary: str, layout: _Layout):
+def _vpc_writer(path: str, temporary: str, layout: _Layout, depth: int):
     """The VPC writer into ``temporary``; its tiles go to the folder of ``temporary`` (a
     companion that the transaction renames with it) and their links to the final folder."""
     folder = vpc_tile_folder(temporary)
     with _plain_write_errors(path):
         os.mkdir(folder)
     try:
-        writer = _VpcWriter(path, layout, folder)
+        writer = _VpcWriter(path, layout, depth, folder)
         yield writer
         with _plain_write_errors(path):
             writer.write_collection(temporary)
@@ -214,8 +233,8 @@ def _vpc_writer(path: str, temporary: str, layout: _Layout):
 
 
 class _VpcWriter(TiledWriter):
-    def __init__(self, path: str, layout: _Layout, folder: str):
-        super().__init__(path, layout)
+    def __init__(self, path: str, layout: _Layout, depth: int, folder: str):
+        super().__init__(path, layout, depth)
         self.folder, self.link_folder = folder, os.path.basename(vpc_tile_folder(path))
         self.items: list[dict] = []
 
@@ -334,11 +353,8 @@ class _CopcStreamWriter(TiledWriter):
     """One COPC file from tiles that are whole columns of depth-``depth`` octree nodes."""
 
     def __init__(self, path: str, temporary: str, layout: _Layout, depth: int):
-        super().__init__(path, layout)
-        self.depth = depth
+        super().__init__(path, layout, depth)
         self.header = header = layout.header()
-        self.corner = layout.lo
-        self.side = float((layout.hi - layout.lo).max()) or 1.0
         header.mins, header.maxs = layout.lo, layout.hi
         self.laz_vlr = laz_vlr = _prepare_copc_header(header)
         self.ranges = _ExtraBytesRanges(header)
@@ -347,27 +363,18 @@ class _CopcStreamWriter(TiledWriter):
         self.keys: list[np.ndarray] = []  # of the nodes written, in file order
         self.counts: list[int] = []
         self.columns_done: set[int] = set()
-        self.dest = open(temporary, "w+b")  # closed by close()
-        self.lod_path = f"{temporary}.lod"  # the coarse nodes' points until finish()
-        self.lod = open(self.lod_path, "w+b")
         self.lod_nodes: list[np.ndarray] = []
-        header.write_to(self.dest)
-        self.compressor = lazrs.LasZipCompressor(self.dest, laz_vlr)
-
-    @property
-    def tile_count(self) -> int:
-        """Number of tiles (columns of depth-``depth`` nodes)."""
-        return 4**self.depth
-
-    def tile_index(self, xyz: np.ndarray) -> np.ndarray:
-        """The tile (0 .. tile_count - 1) of each point ``xyz`` (n, 3, file units): a tile given
-        to :meth:`add_tile` holds every point of the tiles it covers and only those."""
-        stored = self.layout.stored(xyz)
-        keys = [
-            _node_index(stored[:, axis], self.corner[axis], self.side, self.depth)
-            for axis in (0, 1)
-        ]
-        return keys[0] * (1 << self.depth) + keys[1]
+        self.lod_path = f"{temporary}.lod"  # the coarse nodes' points until finish()
+        self.dest = open(temporary, "w+b")  # closed by close()
+        try:
+            self.lod = open(self.lod_path, "w+b")
+            header.write_to(self.dest)
+            self.compressor = lazrs.LasZipCompressor(self.dest, laz_vlr)
+        except BaseException:
+            self.dest.close()
+            with contextlib.suppress(OSError):
+                os.remove(self.lod_path)
+            raise
 
     def _write_tile(self, tile, columns):
         record = self.layout.records(self.header, tile, columns)
