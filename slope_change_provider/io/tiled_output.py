@@ -425,14 +425,20 @@ class _CopcStreamWriter(TiledWriter):
             self._finish()
 
     def _finish(self) -> None:
-        if self.lod_nodes:
-            self.lod.seek(0)
-            data = np.frombuffer(self.lod.read(), dtype=self.header.point_format.dtype())
-            nodes = np.vstack(self.lod_nodes)
-            record = laspy.ScaleAwarePointRecord(
-                data.copy(), self.header.point_format, self.header.scales, self.header.offsets
-            )
-            self._write_nodes(record, nodes)
+        self.lod.flush()
+        nodes = np.vstack(self.lod_nodes) if self.lod_nodes else np.zeros((0, 5), np.int64)
+        if len(nodes):  # in memory one depth at a time
+            stored = np.memmap(self.lod_path, dtype=self.header.point_format.dtype(), mode="r")
+            for depth in np.unique(nodes[:, 0]):
+                index = np.flatnonzero(nodes[:, 0] == depth)
+                record = laspy.ScaleAwarePointRecord(
+                    np.array(stored[index]),
+                    self.header.point_format,
+                    self.header.scales,
+                    self.header.offsets,
+                )
+                self._write_nodes(record, nodes[index])
+            del stored
         if not self.counts:
             raise PointCloudError("No tile holds any point: there is nothing to write.")
         self.compressor.done()
