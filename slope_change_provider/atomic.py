@@ -13,6 +13,7 @@ import contextlib
 import itertools
 import os
 import re
+import shutil
 import threading
 import time
 
@@ -56,8 +57,7 @@ def remove_stale_temporaries(folder):
             else:
                 stale = _OLD_TEMPORARY.match(name) is not None and _older_than_a_day(path)
             if stale:
-                with contextlib.suppress(OSError):
-                    os.remove(path)
+                _remove_path(path)
 
 
 def _older_than_a_day(path):
@@ -101,10 +101,30 @@ def _companions(temporary):
     return found
 
 
+def _remove_path(path):
+    """Remove the file or folder (a virtual point cloud's tiles) ``path``, if it is there."""
+    if os.path.isdir(path) and not os.path.islink(path):
+        shutil.rmtree(path, ignore_errors=True)
+        return
+    with contextlib.suppress(OSError):
+        os.remove(path)
+
+
+def replace_path(temporary, final):
+    """Give the file or folder ``temporary`` the name ``final``, replacing what has that
+    name (a folder is moved aside first and removed once the new one is in place)."""
+    if not (os.path.isdir(temporary) and os.path.isdir(final)):
+        os.replace(temporary, final)
+        return
+    old = f"{temporary}.old"
+    os.replace(final, old)
+    os.replace(temporary, final)
+    _remove_path(old)
+
+
 def _remove_output(temporary):
     for path, _ in _companions(temporary):
-        with contextlib.suppress(OSError):
-            os.remove(path)
+        _remove_path(path)
 
 
 class OutputTransaction:
@@ -172,7 +192,7 @@ class OutputTransaction:
             final, temporary = next(iter(self._outputs.items()))
             stem = final[: len(final) - len(output_extension(final))]
             for path, rest in _companions(temporary):
-                os.replace(path, stem + rest)
+                replace_path(path, stem + rest)
             del self._outputs[final]
 
     def rollback(self):

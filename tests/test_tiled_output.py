@@ -233,11 +233,6 @@ def test_a_second_vpc_replaces_the_first_and_its_tiles(tmp_path):
     assert read_point_cloud(path).n == second.n
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="atomic.OutputTransaction renames and removes files only: a VPC's tile folder "
-    "cannot replace an earlier one at commit, nor be removed at rollback (see the report)",
-)
 def test_a_vpc_inside_a_transaction_replaces_the_first_and_rollback_leaves_nothing(tmp_path):
     cloud = textured_slope(5_000, seed=11)
     write_tiled(str(tmp_path / "out.vpc"), cloud, {}, grid_tiles(cloud.xyz, 2))

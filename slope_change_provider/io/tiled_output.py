@@ -34,7 +34,7 @@ import lazrs
 import numpy as np
 
 from .. import copc
-from ..atomic import atomic_destination, current_transaction, output_extension
+from ..atomic import atomic_destination, current_transaction, output_extension, replace_path
 from ..pointcloud_io import (
     PointCloud,
     PointCloudError,
@@ -226,7 +226,7 @@ def _vpc_writer(path: str, temporary: str, layout: _Layout, depth: int):
         with _plain_write_errors(path):
             writer.write_collection(temporary)
             if current_transaction() is None:  # alone, the folder goes in place before the file
-                replace_folder(folder, vpc_tile_folder(path))
+                replace_path(folder, vpc_tile_folder(path))
     except BaseException:
         shutil.rmtree(folder, ignore_errors=True)
         raise
@@ -332,18 +332,6 @@ def _pdal_schema(point_format) -> list[dict]:
         kind = "b" if dimension.num_bits < 8 else dimension.dtype.base.kind
         schema.append({"name": name, "type": _PDAL_TYPES[kind], "size": size})
     return schema
-
-
-def replace_folder(temporary: str, final: str) -> None:
-    """Give the folder ``temporary`` the name ``final``, replacing a folder of that name (moved
-    aside first, removed once the new one is in place)."""
-    old = None
-    if os.path.isdir(final):
-        old = f"{temporary}.old"
-        os.replace(final, old)
-    os.replace(temporary, final)
-    if old is not None:
-        shutil.rmtree(old, ignore_errors=True)
 
 
 # ----------------------------------------------------------------------------- COPC
