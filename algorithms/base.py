@@ -51,7 +51,7 @@ FULL_DISK = (errno.ENOSPC, errno.EFBIG, getattr(errno, "EDQUOT", errno.ENOSPC))
 LONGEST_LENGTH = 10000.0
 LARGEST_COUNT = 1000000
 
-#: file endings read as point clouds without any QGIS provider (see pointcloud_io)
+#: file endings read as point clouds without any QGIS provider (see io.formats)
 POINT_CLOUD_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts", ".json", ".vpc")
 
 
@@ -161,7 +161,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         """Run :meth:`run_algorithm` in one output transaction: every output appears at the
         end, together, or none does. An error becomes one plain message; a traceback goes
         to the log (shown with ``--verbose``); in ``qgis_process`` SIGTERM cancels."""
-        from ..slope_change_provider.atomic import OutputTransaction
+        from ..slope_change_provider.io import OutputTransaction
 
         self.require_dependencies()
         with _cancel_on_sigterm(feedback), OutputTransaction() as transaction:
@@ -317,7 +317,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         required output was left empty (as a model does with outputs nobody asked for).
         A path with an unknown extension is refused before any work (see also
         :meth:`check_outputs`)."""
-        from ..slope_change_provider.pointcloud_io import output_format
+        from ..slope_change_provider.io import output_format
 
         path = self.parameterAsOutputLayer(parameters, name, context)
         if not path and required:
@@ -337,7 +337,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
         A geographic CRS (degrees) is refused: the method measures in metres.
         """
-        from ..slope_change_provider.pointcloud_io import vertical_unit_factor
+        from ..slope_change_provider.io import vertical_unit_factor
 
         crs = self.parameterAsCrs(parameters, "CRS", context)
         if crs.isValid():
@@ -412,7 +412,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
     def run_engine(self, function, *args, **kwargs):
         """Call the engine; its errors become messages, a cancel leaves nothing behind."""
         from ..slope_change_provider.engine.progress import Canceled
-        from ..slope_change_provider.pointcloud_io import PointCloudError
+        from ..slope_change_provider.io import PointCloudError
 
         try:
             return function(*args, **kwargs)
@@ -432,7 +432,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def file_error(self, error, path=None):
         """``error`` (an ``OSError``) on ``path`` in words: a full disk is said so."""
-        from ..slope_change_provider.atomic import current_transaction
+        from ..slope_change_provider.io import current_transaction
 
         transaction = current_transaction()
         # a failed write without a file name is the one of the output that just failed
@@ -457,7 +457,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         destination id. A file is written under a temporary name of the run's output
         transaction (renamed with the run's other outputs at the end); a failed write (a
         full disk) becomes one plain message naming the user's file."""
-        from ..slope_change_provider.atomic import current_transaction, output_extension
+        from ..slope_change_provider.io import current_transaction, output_extension
 
         destination = self.parameterAsOutputLayer(parameters, name, context) or ""
         transaction = current_transaction()

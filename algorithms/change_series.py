@@ -163,14 +163,17 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
-        from ..slope_change_provider.atomic import current_transaction
         from ..slope_change_provider.engine.series import (
             epoch_order,
             evolution_rows,
             make_periods,
             track_zones,
         )
-        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+        from ..slope_change_provider.io import (
+            current_transaction,
+            read_point_cloud,
+            write_point_cloud,
+        )
 
         distance_settings = read_distance_parameters(self, parameters, context)
         lod_settings = read_lod_parameters(self, parameters, context, self.LOD_METHOD)
@@ -468,7 +471,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
 
     def cloud(self, path, clouds, progress):
         """The cloud at ``path``, read once and kept in ``clouds``."""
-        from ..slope_change_provider.pointcloud_io import read_point_cloud
+        from ..slope_change_provider.io import read_point_cloud
 
         if path not in clouds:
             clouds[path] = self.run_engine(read_point_cloud, path, progress)
@@ -476,7 +479,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
 
     def survey_dates(self, parameters, context, paths):
         """The survey date of each file: from DATES, else from the file's header."""
-        from ..slope_change_provider.pointcloud_io import file_survey_date
+        from ..slope_change_provider.io import file_survey_date
 
         text = self.parameterAsString(parameters, self.DATES, context).strip()
         if text:

@@ -16,7 +16,7 @@ from qgis.core import (
     QgsProcessingUtils,
 )
 
-from ..slope_change_provider.atomic import current_transaction
+from ..slope_change_provider.io import current_transaction
 from .base import STYLES_DIR, SlopeChangeAlgorithm, attribute_value, new_field, style_on_load
 from .compat import DOUBLE, POLYGON_LAYER, POLYGON_Z
 from .level_of_detection import distance_field
@@ -110,7 +110,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
-        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+        from ..slope_change_provider.io import read_point_cloud, write_point_cloud
 
         field = self.parameterAsString(parameters, self.FIELD, context).strip()
         lod = self.parameterAsDouble(parameters, self.LOD, context)

@@ -59,7 +59,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
-        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+        from ..slope_change_provider.io import read_point_cloud, write_point_cloud
 
         lod_settings = read_lod_parameters(self, parameters, context)
         field = lod_settings["field"]

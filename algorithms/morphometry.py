@@ -51,7 +51,7 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
         import numpy as np
 
         from ..slope_change_provider.engine.morphometry import morphometry
-        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+        from ..slope_change_provider.io import read_point_cloud, write_point_cloud
 
         settings = read_normal_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, self.OUTPUT, context)

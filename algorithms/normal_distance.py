@@ -71,7 +71,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
-        from ..slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+        from ..slope_change_provider.io import read_point_cloud, write_point_cloud
 
         settings = read_distance_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, self.OUTPUT, context)

@@ -21,7 +21,7 @@ def synthetic_cloud(n: int):
     import laspy
     import numpy as np
 
-    from slope_change_provider.pointcloud_io import PointCloud
+    from slope_change_provider.io import PointCloud
 
     rng = np.random.default_rng(1)
     xy = rng.uniform(0.0, 500.0, size=(n, 2))
@@ -42,7 +42,7 @@ def run_one(task: str, n: int, folder: str) -> None:
     """Run one measurement in this process and print its line."""
     import numpy as np
 
-    from slope_change_provider import pointcloud_io
+    from slope_change_provider.io import read_point_cloud, write_point_cloud
 
     extension = "copc.laz" if task.endswith("copc") else "laz"
     path = os.path.join(folder, f"bench_{n}.{extension}")
@@ -50,10 +50,10 @@ def run_one(task: str, n: int, folder: str) -> None:
         cloud = synthetic_cloud(n)
         distance = np.random.default_rng(2).normal(0.0, 0.02, n).astype(np.float32)
         start = time.perf_counter()
-        pointcloud_io.write_point_cloud(path, cloud, {"distance": distance})
+        write_point_cloud(path, cloud, {"distance": distance})
     else:
         start = time.perf_counter()
-        pointcloud_io.read_point_cloud(path)
+        read_point_cloud(path)
     seconds = time.perf_counter() - start
     peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
     size_mb = os.path.getsize(path) / 1024**2

@@ -14,7 +14,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from .atomic import atomic_destination
+from .io.atomic import atomic_destination
 
 _BLUE = (33, 102, 172)
 _GREEN = (26, 152, 80)

@@ -12,19 +12,9 @@ import sys
 import sysconfig
 
 import pytest
-
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BUILD = os.path.join(REPO, "build")
-PLUGIN_NAME = "slope_change"
-SHARED_DATA = os.path.join(os.path.dirname(REPO), "shared", "data")
-SAMPLE = os.path.join(REPO, "resources", "sample")
+from locations import BUILD, PLUGIN_NAME, REPO
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-
-#: for tests on the real clouds of ../shared/data (beside the repository in CI)
-needs_shared_data = pytest.mark.skipif(
-    not os.path.isdir(SHARED_DATA), reason="the shared data folder is not beside the repository"
-)
 
 
 def _link_plugin():

@@ -16,12 +16,12 @@ import os
 
 import numpy as np
 import pytest
-from conftest import SHARED_DATA
+from locations import SHARED_DATA
 from scipy.spatial import cKDTree
 
 from slope_change_provider.engine.morphometry import morphometry
 from slope_change_provider.engine.normal_distance import normal_distance
-from slope_change_provider.pointcloud_io import read_point_cloud
+from slope_change_provider.io import read_point_cloud
 
 AUTZEN = os.path.join(SHARED_DATA, "pdal_autzen_bmx_2010_2023")
 NORMAL_RADIUS, CYLINDER_RADIUS, HALF_LENGTH = 1.390432, 2.890432, 5.5

@@ -10,10 +10,10 @@ import os
 
 import numpy as np
 import pytest
-from conftest import SHARED_DATA, needs_shared_data
+from locations import SHARED_DATA, needs_shared_data
 
 from slope_change_provider.engine.morphometry import morphometry
-from slope_change_provider.pointcloud_io import read_point_cloud
+from slope_change_provider.io import read_point_cloud
 
 CASES = {
     # README figures: median slope, 90th percentile, share steeper than 30°, median roughness (m)

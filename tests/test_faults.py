@@ -3,7 +3,6 @@ a report path that is a folder, a rerun that fails, a killed or terminated run, 
 that used to be accepted silently. Each time: one plain message, nothing left, nothing lost."""
 
 import contextlib
-import errno
 import hashlib
 import os
 import resource
@@ -14,7 +13,7 @@ import time
 import numpy as np
 import pytest
 from clouds import ORIGIN, plane_points, write_las
-from conftest import SAMPLE
+from locations import SAMPLE
 
 EPOCH_2021 = os.path.join(SAMPLE, "mountain_2021.laz")
 EPOCH_2022 = os.path.join(SAMPLE, "mountain_2022.laz")
@@ -469,56 +468,6 @@ def _las_with_triple(path, xyz, triple):
     data.triple = triple
     data.write(str(path))
     return str(path)
-
-
-def test_stale_temporaries_of_dead_runs_are_removed_and_live_ones_kept(tmp_path):
-    from slope_change_provider import atomic
-
-    dead = subprocess.Popen(["true"])
-    dead.wait()
-    stale = tmp_path / f".sc{dead.pid}-1.copc.laz"
-    live = tmp_path / f".sc{os.getppid()}-1.las"
-    user = tmp_path / ".scenery.txt"  # not a temporary name: a user's file
-    old_style = tmp_path / ".out.las.partial-0123abcd"  # of version 0.1, two days old
-    recent_old_style = tmp_path / ".out.las.partial-4567cdef"  # perhaps still running
-    for path in (stale, live, user, old_style, recent_old_style):
-        path.write_text("x")
-    two_days_ago = time.time() - 2 * 86400
-    os.utime(old_style, (two_days_ago, two_days_ago))
-    with atomic.atomic_destination(str(tmp_path / "out.txt")) as temporary:
-        assert len(os.path.basename(temporary)) < 30
-        with open(temporary, "w", encoding="utf-8") as handle:
-            handle.write("new")
-    kept = [live.name, user.name, recent_old_style.name, "out.txt"]
-    assert sorted(os.listdir(tmp_path)) == sorted(kept)
-
-
-def test_a_transaction_commits_every_output_or_none(tmp_path):
-    from slope_change_provider import atomic
-
-    old = tmp_path / "a.html"
-    old.write_text("old")
-    with pytest.raises(OSError), atomic.OutputTransaction() as transaction:
-        for name in ("a.html", "b.shp"):
-            with atomic.atomic_destination(str(tmp_path / name)) as temporary:
-                with open(temporary, "w", encoding="utf-8") as handle:
-                    handle.write("new")
-        with open(transaction.written_path(str(tmp_path / "b.shp"))[:-4] + ".dbf", "w") as f:
-            f.write("sidecar")
-        raise OSError(errno.ENOSPC, "No space left on device")
-    assert os.listdir(tmp_path) == ["a.html"] and old.read_text() == "old"
-    with atomic.OutputTransaction() as transaction:
-        for name in ("a.html", "b.shp"):
-            with atomic.atomic_destination(str(tmp_path / name)) as temporary:
-                with open(temporary, "w", encoding="utf-8") as handle:
-                    handle.write("new")
-        with open(transaction.written_path(str(tmp_path / "b.shp"))[:-4] + ".dbf", "w") as f:
-            f.write("sidecar")
-        visible = [name for name in os.listdir(tmp_path) if not name.startswith(".")]
-        assert visible == ["a.html"]  # nothing final before the commit
-        transaction.commit()
-    assert sorted(os.listdir(tmp_path)) == ["a.html", "b.dbf", "b.shp"]
-    assert old.read_text() == "new"
 
 
 def test_outputs_load_in_qgis_under_their_final_names(qgis_app, distances, tmp_path):

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import laspy
 import pytest
-from conftest import SAMPLE
+from locations import SAMPLE
 
 EPOCH_2021 = os.path.join(SAMPLE, "mountain_2021.laz")
 EPOCH_2022 = os.path.join(SAMPLE, "mountain_2022.laz")

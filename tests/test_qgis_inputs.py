@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 from clouds import ORIGIN, plane_points, read_las, write_las
-from conftest import SAMPLE
+from locations import SAMPLE
 
 AUTZEN_2010 = os.path.join(SAMPLE, "autzen-bmx-2010.las")
 AUTZEN_2023 = os.path.join(SAMPLE, "autzen-bmx-2023.las")
@@ -265,7 +265,7 @@ def test_a_script_may_drop_the_plugin_object(tmp_path):
     """``classFactory(None).initProcessing()`` without keeping the plugin, as scripts do."""
     import sys
 
-    from conftest import BUILD
+    from locations import BUILD
 
     script = tmp_path / "script.py"
     script.write_text(

@@ -11,7 +11,8 @@ from html.parser import HTMLParser
 import numpy as np
 import pytest
 
-from slope_change_provider import atomic, report
+from slope_change_provider import report
+from slope_change_provider.io import atomic
 from slope_change_provider.report import Report
 
 _VOID = {"meta", "br", "hr", "img", "input", "link"}

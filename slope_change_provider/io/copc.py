@@ -22,7 +22,7 @@ import laspy
 import lazrs
 import numpy as np
 
-from .engine.progress import Progress
+from ..engine.progress import Progress
 
 GRID = 128  # voxels per node side; a power of two
 LEAF_POINTS = 100_000  # a node with at most this many points is not split
@@ -238,20 +238,7 @@ def write_copc(
             writing.step((i + 1) / len(octree.counts))
         compressor.done()
 
-        dest.seek(header.offset_to_point_data)
-        chunk_table = lazrs.read_chunk_table(dest, laz_vlr)
-        sizes = np.array([size for _, size in chunk_table], dtype=np.int64)
-        if len(sizes) != len(octree.counts):
-            raise RuntimeError("LAZ chunk table does not match the octree nodes")
-        entries = np.zeros(len(sizes), dtype=_ENTRY)
-        for j, name in enumerate(("level", "x", "y", "z")):
-            entries[name] = octree.keys[:, j]
-        entries["offset"] = (
-            header.offset_to_point_data + 8 + np.concatenate([[0], sizes[:-1]]).cumsum()
-        )
-        entries["byte_size"] = sizes
-        entries["point_count"] = octree.counts
-
+        entries = _hierarchy_entries(dest, header, laz_vlr, octree)
         dest.seek(0, 2)
         evlr_start = dest.tell()
         dest.write(_EVLR_HEADER.pack(0, b"copc", 1000, entries.nbytes, b"COPC hierarchy"))
@@ -270,3 +257,20 @@ def write_copc(
         header.number_of_points_by_return = by_return[1:16]
         dest.seek(0)
         header.write_to(dest, ensure_same_size=True)
+
+
+def _hierarchy_entries(dest, header: laspy.LasHeader, laz_vlr, octree: Octree) -> np.ndarray:
+    """The COPC hierarchy entries of the nodes written to ``dest``: key, byte offset and
+    size (from the LAZ chunk table, one chunk per node) and point count."""
+    dest.seek(header.offset_to_point_data)
+    chunk_table = lazrs.read_chunk_table(dest, laz_vlr)
+    sizes = np.array([size for _, size in chunk_table], dtype=np.int64)
+    if len(sizes) != len(octree.counts):
+        raise RuntimeError("LAZ chunk table does not match the octree nodes")
+    entries = np.zeros(len(sizes), dtype=_ENTRY)
+    for j, name in enumerate(("level", "x", "y", "z")):
+        entries[name] = octree.keys[:, j]
+    entries["offset"] = header.offset_to_point_data + 8 + np.concatenate([[0], sizes[:-1]]).cumsum()
+    entries["byte_size"] = sizes
+    entries["point_count"] = octree.counts
+    return entries

@@ -6,9 +6,9 @@ import os
 
 import numpy as np
 import pytest
-from conftest import SHARED_DATA, needs_shared_data
+from locations import SHARED_DATA, needs_shared_data
 
-from slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+from slope_change_provider.io import read_point_cloud, write_point_cloud
 
 DATA = SHARED_DATA
 HEXBIN = os.path.join(DATA, "pdal_hexbin_crop_mountain_als", "hexbin-crop.las")
@@ -59,10 +59,8 @@ def test_copc_loads_in_qgis(qgis, tmp_path, source):
 
 
 @pytest.fixture(scope="module")
-def slope_copc(tmp_path_factory):
+def slope_copc(tmp_path_factory, textured_slope, computed_results):
     """A 1.2 M-point COPC with a three-level octree (see test_copc_independent)."""
-    from test_copc_independent import computed_results, textured_slope
-
     cloud = textured_slope(1_200_000)
     path = str(tmp_path_factory.mktemp("qgis_copc") / "slope.copc.laz")
     write_point_cloud(path, cloud, computed_results(cloud.n))

@@ -15,48 +15,9 @@ import textwrap
 import laspy
 import numpy as np
 import pytest
+from locations import REPO
 
-from slope_change_provider import pointcloud_io
-from slope_change_provider.pointcloud_io import PointCloud, write_point_cloud
-
-UTM42 = 'PROJCS["WGS 84 / UTM zone 42N",GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID["WGS 84",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433]],PROJECTION["Transverse_Mercator"],PARAMETER["central_meridian",69],PARAMETER["scale_factor",0.9996],PARAMETER["false_easting",500000],UNIT["metre",1],AUTHORITY["EPSG","32642"]]'  # noqa: E501
-ORIGIN = np.array([431000.0, 5210000.0, 1200.0])
-
-
-def textured_slope(n, seed=0, las_header=True):
-    """``n`` points on a 300 m × 300 m slope with ridges, on a 1 mm grid; with a LAS 1.4
-    header (WKT1 CRS, returns 1-3) or as a text input would give (no header, no CRS)."""
-    rng = np.random.default_rng(seed)
-    x, y = rng.uniform(0.0, 300.0, (2, n))
-    z = 0.5 * x + 3.0 * np.sin(y / 7.0) + 2.0 * np.cos(x / 11.0) + rng.normal(0, 0.05, n)
-    xyz = np.round(np.column_stack([x, y, z]) + ORIGIN, 3)
-    if not las_header:
-        return PointCloud(xyz, {"reflectance": rng.normal(size=n)}, None, {}, "slope.txt")
-    header = laspy.LasHeader(version="1.4", point_format=6)
-    header.scales, header.offsets = np.full(3, 0.001), np.floor(ORIGIN)
-    attributes = {
-        "intensity": rng.integers(0, 65535, n).astype(np.uint16),
-        "return_number": rng.integers(1, 4, n).astype(np.uint8),
-        "number_of_returns": np.full(n, 3, np.uint8),
-        "classification": rng.integers(1, 7, n).astype(np.uint8),
-        "gps_time": rng.uniform(100.0, 3700.0, n),
-    }
-    return PointCloud(xyz, attributes, UTM42, {}, "slope.las", header)
-
-
-def computed_results(n, seed=1):
-    """Results of several types; the floats hold NaN (no data) on some points."""
-    rng = np.random.default_rng(seed)
-    distance = rng.normal(0.0, 0.1, n).astype(np.float32)
-    distance[::7] = np.nan
-    lod95 = rng.uniform(0.01, 0.5, n)
-    lod95[3::11] = np.nan
-    return {
-        "distance": distance,
-        "lod95": lod95,
-        "neighbours": rng.integers(2, 48, n).astype(np.int32),
-        "significant": (rng.uniform(size=n) > 0.5).astype(np.uint8),
-    }
+from slope_change_provider.io import PointCloud, copc, write_point_cloud
 
 
 def wkt2(wkt):
@@ -69,12 +30,12 @@ def wkt2(wkt):
 
 
 @pytest.fixture(scope="module")
-def big_copc(tmp_path_factory):
+def big_copc(tmp_path_factory, textured_slope, computed_results, utm42):
     """A 1.2 M-point COPC output whose octree is at least three levels deep."""
     cloud = textured_slope(1_200_000)
     new = computed_results(cloud.n)
     path = str(tmp_path_factory.mktemp("copc") / "slope.copc.laz")
-    write_point_cloud(path, cloud, new, crs_wkt=wkt2(UTM42))
+    write_point_cloud(path, cloud, new, crs_wkt=wkt2(utm42))
     return path, cloud, new
 
 
@@ -179,8 +140,10 @@ def test_copc_header_and_extra_bytes_ranges_equal_the_data(big_copc):
 
 
 @pytest.mark.parametrize("extension", ["las", "laz", "copc.laz"])
-def test_las_and_laz_header_and_extra_bytes_ranges_equal_the_data(tmp_path, monkeypatch, extension):
-    monkeypatch.setattr(pointcloud_io, "CHUNK_POINTS", 7_000)  # several chunks
+def test_las_and_laz_header_and_extra_bytes_ranges_equal_the_data(
+    tmp_path, chunk_points, textured_slope, computed_results, extension
+):
+    chunk_points(7_000)  # several chunks
     cloud = textured_slope(30_000, seed=4)
     new = computed_results(cloud.n, seed=5)
     path = str(tmp_path / f"out.{extension}")
@@ -189,7 +152,7 @@ def test_las_and_laz_header_and_extra_bytes_ranges_equal_the_data(tmp_path, monk
 
 
 @pytest.mark.parametrize("extension", ["las", "laz", "copc.laz"])
-def test_all_nan_result_declares_no_range(tmp_path, extension):
+def test_all_nan_result_declares_no_range(tmp_path, textured_slope, extension):
     cloud = textured_slope(2000, seed=6)
     path = str(tmp_path / f"out.{extension}")
     write_point_cloud(path, cloud, {"distance": np.full(cloud.n, np.nan, np.float32)})
@@ -198,18 +161,18 @@ def test_all_nan_result_declares_no_range(tmp_path, extension):
 
 
 @pytest.mark.parametrize("extension", ["las", "laz", "copc.laz"])
-def test_wkt1_input_keeps_its_wkt_byte_for_byte(tmp_path, extension):
+def test_wkt1_input_keeps_its_wkt_byte_for_byte(tmp_path, textured_slope, utm42, extension):
     cloud = textured_slope(1000, seed=2)
     path = str(tmp_path / f"out.{extension}")
-    write_point_cloud(path, cloud, {}, crs_wkt=wkt2(UTM42))  # as the algorithms pass it
+    write_point_cloud(path, cloud, {}, crs_wkt=wkt2(utm42))  # as the algorithms pass it
     (vlr,) = laspy.open(path).header.vlrs.get("WktCoordinateSystemVlr")
-    assert vlr.string.rstrip("\0") == UTM42
+    assert vlr.string.rstrip("\0") == utm42
     write_point_cloud(path, cloud, {})
-    assert laspy.open(path).header.vlrs.get("WktCoordinateSystemVlr")[0].string == UTM42
+    assert laspy.open(path).header.vlrs.get("WktCoordinateSystemVlr")[0].string == utm42
 
 
 @pytest.mark.parametrize("extension", ["las", "copc.laz"])
-def test_crs_given_by_code_is_written_as_wkt1(tmp_path, extension):
+def test_crs_given_by_code_is_written_as_wkt1(tmp_path, textured_slope, extension):
     from osgeo import osr
 
     cloud = textured_slope(1000, seed=3, las_header=False)
@@ -225,7 +188,7 @@ def test_crs_given_by_code_is_written_as_wkt1(tmp_path, extension):
 
 
 @pytest.mark.parametrize("extension", ["las", "laz", "copc.laz"])
-def test_text_input_gets_first_of_one_return(tmp_path, extension):
+def test_text_input_gets_first_of_one_return(tmp_path, textured_slope, extension):
     cloud = textured_slope(5000, seed=7, las_header=False)
     path = str(tmp_path / f"out.{extension}")
     write_point_cloud(path, cloud, {"distance": np.zeros(cloud.n, np.float32)})
@@ -235,20 +198,20 @@ def test_text_input_gets_first_of_one_return(tmp_path, extension):
     assert data.header.number_of_points_by_return[1:].sum() == 0
 
 
-def test_text_input_copc_points_lie_in_their_nodes_after_rounding(tmp_path, monkeypatch):
+def test_text_input_copc_points_lie_in_their_nodes_after_rounding(
+    tmp_path, monkeypatch, slope_origin
+):
     """Text coordinates finer than the 0.1 mm LAS grid: the octree must use the stored values.
 
     The cloud spans 10.0003 m in x, so the depth-2 cubes meet at x = 2.500075 m; points at
     2.50006 m lie below that edge but are stored at 2.5001 m, above it.
     """
-    from slope_change_provider import copc
-
     monkeypatch.setattr(copc, "LEAF_POINTS", 2_000)
     rng = np.random.default_rng(8)
     x, y = rng.uniform(0.0, 10.0003, (2, 60_000))
     x[:2], x[2:5000] = (0.0, 10.0003), 2.50006
     z = 0.3 * x + rng.normal(0.0, 0.01, x.size)
-    cloud = PointCloud(np.column_stack([x, y, z]) + ORIGIN, {}, None, {}, "points.txt")
+    cloud = PointCloud(np.column_stack([x, y, z]) + slope_origin, {}, None, {}, "points.txt")
     path = str(tmp_path / "out.copc.laz")
     write_point_cloud(path, cloud, {})
     copclib = pytest.importorskip("copclib")
@@ -261,14 +224,14 @@ FULL_DISK = textwrap.dedent(
     """
     import resource, signal, sys
     import numpy as np
-    from slope_change_provider.pointcloud_io import PointCloud, write_point_cloud
+    from slope_change_provider.io import PointCloud, write_point_cloud
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
     resource.setrlimit(resource.RLIMIT_FSIZE, (200_000, 200_000))
     rng = np.random.default_rng(0)
     cloud = PointCloud(rng.uniform(0, 100, (300_000, 3)), {}, None, {}, "in.txt")
     try:
         write_point_cloud(sys.argv[1], cloud, {"distance": rng.normal(size=cloud.n)})
-    except OSError as error:  # PointCloudError included when it derives from OSError
+    except OSError as error:  # a PointCloudError that derived from OSError would land here
         print(type(error).__name__, "|", error)
     except Exception as error:
         print(type(error).__name__, "|", error)
@@ -278,13 +241,12 @@ FULL_DISK = textwrap.dedent(
 
 @pytest.mark.parametrize("extension", ["las", "laz", "copc.laz", "txt"])
 def test_full_disk_while_writing_gives_a_plain_message_and_leaves_nothing(tmp_path, extension):
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     path = tmp_path / f"result.{extension}"
     completed = subprocess.run(
         [sys.executable, "-c", FULL_DISK, str(path)],
         capture_output=True,
         text=True,
-        env={**os.environ, "PYTHONPATH": root},
+        env={**os.environ, "PYTHONPATH": REPO},
         timeout=300,
     )
     assert "Traceback" not in completed.stderr, completed.stderr

@@ -10,13 +10,13 @@ import struct
 import laspy
 import numpy as np
 import pytest
-from conftest import SHARED_DATA, needs_shared_data
+from locations import SHARED_DATA, needs_shared_data
 
-from slope_change_provider import copc
 from slope_change_provider.engine.progress import Canceled, Progress
-from slope_change_provider.pointcloud_io import (
+from slope_change_provider.io import (
     PointCloud,
     PointCloudError,
+    copc,
     file_survey_date,
     is_geographic,
     output_format,
@@ -363,10 +363,8 @@ def test_write_errors(tmp_path):
 
 
 @pytest.mark.parametrize("extension", ["las", "laz", "copc.laz", "txt"])
-def test_cancel_mid_write_leaves_no_file(tmp_path, monkeypatch, extension):
-    import slope_change_provider.pointcloud_io as pointcloud_io
-
-    monkeypatch.setattr(pointcloud_io, "CHUNK_POINTS", 1000)
+def test_cancel_mid_write_leaves_no_file(tmp_path, monkeypatch, chunk_points, extension):
+    chunk_points(1000)
     monkeypatch.setattr(copc, "LEAF_POINTS", 1000)
     cloud = read_point_cloud(synthetic_las(str(tmp_path / "in.las"), 20_000))
     steps = []
@@ -384,10 +382,8 @@ def test_cancel_mid_write_leaves_no_file(tmp_path, monkeypatch, extension):
     ]
 
 
-def test_read_reports_progress_and_cancels(tmp_path, monkeypatch):
-    import slope_change_provider.pointcloud_io as pointcloud_io
-
-    monkeypatch.setattr(pointcloud_io, "CHUNK_POINTS", 1000)
+def test_read_reports_progress_and_cancels(tmp_path, chunk_points):
+    chunk_points(1000)
     path = synthetic_las(str(tmp_path / "in.laz"), 5000)
     steps = []
     read_point_cloud(path, Progress(report=steps.append))

@@ -1,0 +1,43 @@
+"""The point cloud of one survey as the I/O package reads and writes it, and its error."""
+
+from __future__ import annotations
+
+import datetime
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..errors import InputError
+
+if TYPE_CHECKING:  # laspy is only needed once a file is read: the plugin loads without it
+    import laspy
+
+#: points read or written per step (the progress and cancel granularity)
+CHUNK_POINTS = 1_000_000
+
+
+class PointCloudError(InputError):
+    """A point cloud cannot be read or written; the message says why and what to do."""
+
+
+@dataclass
+class PointCloud:
+    """Points of one survey: coordinates, other dimensions, CRS and Slope Change metadata."""
+
+    xyz: np.ndarray  # (n, 3) float64, C-contiguous, file units
+    attributes: dict[str, np.ndarray]  # every other input dimension, by name
+    crs_wkt: str | None  # from the LAS WKT VLR or GeoTIFF keys, None if absent
+    metadata: dict  # JSON stored by an earlier Slope Change run, {} if none
+    source: str  # path it was read from
+    _header: laspy.LasHeader | None = field(default=None, repr=False)  # LAS input only
+
+    @property
+    def n(self) -> int:
+        """Number of points."""
+        return len(self.xyz)
+
+
+def survey_date(cloud: PointCloud) -> datetime.date | None:
+    """The creation date in the LAS header (the survey date), None if not set or text."""
+    return cloud._header.creation_date if cloud._header is not None else None
