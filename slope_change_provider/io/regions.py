@@ -41,18 +41,11 @@ import numpy as np
 
 from ..engine.progress import Progress
 from ..engine.tiles import Box, Extent, Tile
-from ..pointcloud_io import (
-    CHUNK_POINTS,
-    PointCloud,
-    PointCloudError,
-    _collection_files,
-    _crs_wkt,
-    _is_number,
-    _metadata,
-    _parse_rows,
-    _read_las,
-    output_format,
-)
+from .cloud import CHUNK_POINTS, PointCloud, PointCloudError
+from .collections import collection_files
+from .formats import output_format
+from .las import header_crs_wkt, header_metadata, read_las
+from .text import is_number, parse_rows
 
 #: the store flushes its tile buffers to disk once they hold this many bytes together
 BUFFER_BYTES = 32 * 2**20
@@ -103,7 +96,9 @@ def cloud_extent(path: str) -> Extent:
     kind = _kind(path)
     if kind in ("copc", "las"):
         header = _las_header(path)
-        return Extent(header.point_count, tuple(header.mins), tuple(header.maxs), _crs_wkt(header))
+        return Extent(
+            header.point_count, tuple(header.mins), tuple(header.maxs), header_crs_wkt(header)
+        )
     if kind == "text":
         source = _TextSource(path)
         count, lo, hi = 0, np.full(3, np.inf), np.full(3, -np.inf)
@@ -114,7 +109,7 @@ def cloud_extent(path: str) -> Extent:
         return Extent(count, tuple(lo), tuple(hi), None)
     description = _description(path)
     counts_and_bounds = _ept_summary(description) if kind == "ept" else _vpc_summary(description)
-    files, wkt = _collection_files(path)
+    files, wkt = collection_files(path)
     if not files:
         raise PointCloudError(f"'{path}' lists no point data file.")
     if counts_and_bounds is None:  # not declared: from the data files' headers
@@ -122,7 +117,7 @@ def cloud_extent(path: str) -> Extent:
         lo = np.min([h.mins for h in headers], axis=0)
         hi = np.max([h.maxs for h in headers], axis=0)
         counts_and_bounds = sum(h.point_count for h in headers), lo, hi
-    wkt = wkt or _crs_wkt(_las_header(files[0]))  # as read_point_cloud does
+    wkt = wkt or header_crs_wkt(_las_header(files[0]))  # as read_point_cloud does
     count, lo, hi = counts_and_bounds
     return Extent(int(count), tuple(map(float, lo)), tuple(map(float, hi)), wkt)
 
@@ -229,7 +224,9 @@ def _las_cloud(points: laspy.ScaleAwarePointRecord, header: laspy.LasHeader, pat
             values = points[name]
             attributes[name] = np.empty((len(points), *values.shape[1:]), values.dtype)
             attributes[name][:] = values
-    return PointCloud(xyz, attributes, _crs_wkt(header), _metadata(header, path), path, header)
+    return PointCloud(
+        xyz, attributes, header_crs_wkt(header), header_metadata(header, path), path, header
+    )
 
 
 class _CopcRegions(RegionReader):
@@ -321,7 +318,7 @@ class _CollectionRegions(RegionReader):
 
     def __init__(self, path: str, kind: str):
         self.path = path
-        files, wkt = _collection_files(path)
+        files, wkt = collection_files(path)
         if not files:
             raise PointCloudError(f"'{path}' lists no point data file.")
         description = _description(path)
@@ -338,8 +335,8 @@ class _CollectionRegions(RegionReader):
             for name, values in empty.attributes.items()
             if all(name in a.header.point_format.dimension_names for a in self.assets)
         }
-        self.crs_wkt = wkt or _crs_wkt(self.assets[0].header)
-        self.metadata = _metadata(self.assets[0].header, self.assets[0].path)
+        self.crs_wkt = wkt or header_crs_wkt(self.assets[0].header)
+        self.metadata = header_metadata(self.assets[0].header, self.assets[0].path)
 
     def read_with_index(self, region):
         box = _box(region)
@@ -351,7 +348,7 @@ class _CollectionRegions(RegionReader):
                 with _CopcRegions(asset.path) as copc:
                     part, index = copc.read_with_index(box)
             else:
-                whole = _read_las(asset.path, None)
+                whole = read_las(asset.path, None)
                 index = np.flatnonzero(box.contains(whole.xyz))
                 part = _subset(whole, index)
             parts.append(part)
@@ -382,7 +379,7 @@ def _ept_boxes(description: dict, files: list[str]) -> list[Box | None]:
 
 
 def _vpc_boxes(description: dict) -> list[Box | None]:
-    """Each VPC asset's ``proj:bbox`` (native CRS), in the order of ``_collection_files``;
+    """Each VPC asset's ``proj:bbox`` (native CRS), in the order of ``collection_files``;
     the STAC ``bbox`` is in WGS 84 degrees, so it is not used."""
     boxes = []
     for feature in description["features"]:
@@ -441,9 +438,9 @@ class _TextSource:
         first, second = lines[:2]
         self.separator = next((s for s in (",", ";", "\t") if s in first), None)
         tokens = [t.strip().strip("\"'") for t in first.lstrip("/# ").split(self.separator)]
-        self.has_header = not all(_is_number(t) for t in tokens)
+        self.has_header = not all(is_number(t) for t in tokens)
         data = second if self.has_header else first
-        columns = _parse_rows([data], self.separator, path).shape[1] if data else len(tokens)
+        columns = parse_rows([data], self.separator, path).shape[1] if data else len(tokens)
         if columns < 3:
             raise PointCloudError(
                 f"'{path}' does not hold at least three numeric columns x y z on every line. "
@@ -464,7 +461,7 @@ class _TextSource:
             if self.has_header:
                 consumed = len(next(rows))
             while block := list(itertools.islice(rows, CHUNK_POINTS)):
-                table = _parse_rows(block, self.separator, self.path)
+                table = parse_rows(block, self.separator, self.path)
                 if table.shape[1] != self.dtype.shape[0]:
                     raise PointCloudError(
                         f"'{self.path}' does not hold the same number of columns on every "

@@ -11,17 +11,17 @@ import laspy
 import numpy as np
 import pytest
 
-from slope_change_provider import copc
 from slope_change_provider.engine.progress import Canceled, Progress
 from slope_change_provider.engine.tiles import Box, plan_tiles
-from slope_change_provider.io import regions
-from slope_change_provider.io.regions import STORE_PREFIX, cloud_extent, open_region_reader
-from slope_change_provider.pointcloud_io import (
+from slope_change_provider.io import (
     PointCloud,
     PointCloudError,
+    copc,
     read_point_cloud,
+    regions,
     write_point_cloud,
 )
+from slope_change_provider.io.regions import STORE_PREFIX, cloud_extent, open_region_reader
 
 WKT = 'PROJCS["WGS 84 / UTM zone 33N",GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID["WGS 84",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433]],PROJECTION["Transverse_Mercator"],UNIT["metre",1]]'  # noqa: E501
 N = 20_000
@@ -203,9 +203,9 @@ def test_copc_and_ept_read_only_the_overlapping_parts(clouds, monkeypatch):
     assert decompressed_points(clouds["copc"], monkeypatch) < 0.75 * N
     small = SMALL
     read = []
-    whole_file = regions._read_las
+    whole_file = regions.read_las
     monkeypatch.setattr(
-        regions, "_read_las", lambda path, p: read.append(path) or whole_file(path, p)
+        regions, "read_las", lambda path, p: read.append(path) or whole_file(path, p)
     )
     with open_region_reader(clouds["ept"]) as reader:
         reader.read(small)
