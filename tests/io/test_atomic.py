@@ -31,25 +31,26 @@ def test_stale_temporaries_of_dead_runs_are_removed_and_live_ones_kept(tmp_path)
     assert sorted(os.listdir(tmp_path)) == sorted(kept)
 
 
+def _write_a_report_and_a_shapefile(folder, transaction):
+    """``a.html`` and ``b.shp`` (with the ``b.dbf`` a shapefile writes beside it) in the
+    transaction."""
+    for name in ("a.html", "b.shp"):
+        with atomic.atomic_destination(str(folder / name)) as temporary:
+            with open(temporary, "w", encoding="utf-8") as handle:
+                handle.write("new")
+    with open(transaction.written_path(str(folder / "b.shp"))[:-4] + ".dbf", "w") as f:
+        f.write("sidecar")
+
+
 def test_a_transaction_commits_every_output_or_none(tmp_path):
     old = tmp_path / "a.html"
     old.write_text("old")
     with pytest.raises(OSError), atomic.OutputTransaction() as transaction:
-        for name in ("a.html", "b.shp"):
-            with atomic.atomic_destination(str(tmp_path / name)) as temporary:
-                with open(temporary, "w", encoding="utf-8") as handle:
-                    handle.write("new")
-        with open(transaction.written_path(str(tmp_path / "b.shp"))[:-4] + ".dbf", "w") as f:
-            f.write("sidecar")
+        _write_a_report_and_a_shapefile(tmp_path, transaction)
         raise OSError(errno.ENOSPC, "No space left on device")
     assert os.listdir(tmp_path) == ["a.html"] and old.read_text() == "old"
     with atomic.OutputTransaction() as transaction:
-        for name in ("a.html", "b.shp"):
-            with atomic.atomic_destination(str(tmp_path / name)) as temporary:
-                with open(temporary, "w", encoding="utf-8") as handle:
-                    handle.write("new")
-        with open(transaction.written_path(str(tmp_path / "b.shp"))[:-4] + ".dbf", "w") as f:
-            f.write("sidecar")
+        _write_a_report_and_a_shapefile(tmp_path, transaction)
         visible = [name for name in os.listdir(tmp_path) if not name.startswith(".")]
         assert visible == ["a.html"]  # nothing final before the commit
         transaction.commit()

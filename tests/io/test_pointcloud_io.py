@@ -56,21 +56,6 @@ def synthetic_las(path, n, point_format=1, version="1.2", seed=0):
     return path
 
 
-def results(n, seed=1):
-    """New attributes of several types, with NaN no-data in the floats."""
-    rng = np.random.default_rng(seed)
-    distance = rng.normal(0, 0.1, n).astype(np.float32)
-    distance[::5] = np.nan
-    lod = rng.uniform(0, 1, n)
-    lod[1::7] = np.nan
-    return {
-        "distance": distance,
-        "lod95": lod,
-        "neighbours": rng.integers(0, 500, n).astype(np.int32),
-        "significant": (rng.uniform(size=n) > 0.5).astype(np.uint8),
-    }
-
-
 def extra_bytes_no_data(path):
     """No-data values by extra-bytes name, from the raw VLR (laspy does not read them)."""
     with open(path, "rb") as f:
@@ -112,10 +97,10 @@ def assert_same_points(written, original, tolerance=0.0):
 @pytest.mark.parametrize("extension", ["las", "laz", "copc.laz"])
 @pytest.mark.parametrize("point_format,version", [(1, "1.2"), (3, "1.2"), (6, "1.4"), (7, "1.4")])
 def test_las_round_trip_keeps_points_dims_and_adds_results(
-    tmp_path, extension, point_format, version
+    tmp_path, computed_results, extension, point_format, version
 ):
     source = read_point_cloud(synthetic_las(str(tmp_path / "in.las"), 3000, point_format, version))
-    new = results(source.n)
+    new = computed_results(source.n)
     path = str(tmp_path / f"out.{extension}")
     write_point_cloud(path, source, new, metadata={"run": "test", "cube": 1.5}, crs_wkt=UTM42)
     written = read_point_cloud(path)
@@ -291,7 +276,7 @@ def test_text_columns_in_any_order(tmp_path):
     assert list(cloud.attributes) == ["id"]
 
 
-def test_text_to_las_and_back_to_text(tmp_path):
+def test_text_to_las_and_back_to_text(tmp_path, computed_results):
     rng = np.random.default_rng(5)
     xyz = np.round(rng.uniform(0, 1000, (500, 3)) + [431000, 5210000, 1200], 4)
     table = np.column_stack([xyz, rng.normal(size=500)])
@@ -299,7 +284,7 @@ def test_text_to_las_and_back_to_text(tmp_path):
     np.savetxt(source_path, table, fmt="%.4f %.4f %.4f %.6f", header="X Y Z Rf", comments="")
     source = read_point_cloud(str(source_path))
     las = str(tmp_path / "scan.copc.laz")
-    write_point_cloud(las, source, results(500))
+    write_point_cloud(las, source, computed_results(500))
     header = laspy.open(las).header
     from_las = read_point_cloud(las)
     assert header.point_format.id == 6 and header.point_count == 500
@@ -363,7 +348,9 @@ def test_write_errors(tmp_path):
 
 
 @pytest.mark.parametrize("extension", ["las", "laz", "copc.laz", "txt"])
-def test_cancel_mid_write_leaves_no_file(tmp_path, monkeypatch, chunk_points, extension):
+def test_cancel_mid_write_leaves_no_file(
+    tmp_path, monkeypatch, chunk_points, computed_results, extension
+):
     chunk_points(1000)
     monkeypatch.setattr(copc, "LEAF_POINTS", 1000)
     cloud = read_point_cloud(synthetic_las(str(tmp_path / "in.las"), 20_000))
@@ -371,7 +358,7 @@ def test_cancel_mid_write_leaves_no_file(tmp_path, monkeypatch, chunk_points, ex
     progress = Progress(report=steps.append, is_canceled=lambda: len(steps) >= 3)
     out = tmp_path / f"out.{extension}"
     with pytest.raises(Canceled):
-        write_point_cloud(str(out), cloud, results(cloud.n), progress=progress)
+        write_point_cloud(str(out), cloud, computed_results(cloud.n), progress=progress)
     assert os.listdir(tmp_path) == ["in.las"]
     out.write_text("old result")
     with pytest.raises(Canceled):
