@@ -7,6 +7,7 @@ importing it needs no laspy (the plugin loads without it and says what to instal
 * ``cloud``: :class:`PointCloud` and :class:`PointCloudError` (an ``errors.InputError``).
 * ``las``, ``copc``, ``collections`` (EPT/VPC), ``text``: one module per kind of file.
 * ``crs``: WKT units and kinds; ``atomic``: temporary names and the run's output transaction.
+* ``regions``: reading a cloud box by box (import ``io.regions`` itself: it needs laspy).
 """
 
 from .atomic import (
