@@ -14,7 +14,7 @@ from clouds import read_las, write_las
 from slope_change_provider.engine.morphometry import morphometry
 from slope_change_provider.engine.normal_distance import normal_distance
 from slope_change_provider.execution import ExecutionSettings
-from slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
+from slope_change_provider.io import read_point_cloud, write_point_cloud
 from slope_change_provider.workflow.tiled import (
     MorphometryStep,
     NormalDistanceStep,

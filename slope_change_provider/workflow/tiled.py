@@ -24,8 +24,8 @@ from ..engine.normal_distance import normal_distance
 from ..engine.progress import Progress
 from ..engine.tiles import Tile, plan_tiles
 from ..execution import ExecutionSettings, run_tasks
+from ..io import PointCloud, write_point_cloud
 from ..io.regions import cloud_extent, open_region_reader
-from ..pointcloud_io import PointCloud, write_point_cloud
 
 #: ``step(clouds, xyz_in_metres, progress) -> attributes`` of every point of ``clouds[0]``
 Step = Callable[[list, list, Progress], dict]
