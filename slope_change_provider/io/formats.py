@@ -88,19 +88,24 @@ def file_format(path: str) -> Format | None:
 
 def output_format(path: str) -> str:
     """The format written for ``path`` by its extension: "copc", "las", "laz" or "text"."""
+    return _output(path).name
+
+
+def _output(path: str) -> Format:
+    """The format written for ``path``; a :class:`PointCloudError` when none is."""
     kind = file_format(path)
     if kind is None or kind.writer is None:
-        writable = [kind.describe() for kind in FORMATS if kind.writer is not None]
-        raise PointCloudError(
-            f"'{os.path.basename(path)}' has an unknown point cloud extension. "
-            f"Use {', '.join(writable[:-1])} or {writable[-1]}."
-        )
-    return kind.name
+        raise _unknown_extension(path)
+    return kind
 
 
-def _format_named(name: str) -> Format:
-    """The format called ``name`` in :data:`FORMATS`."""
-    return next(kind for kind in FORMATS if kind.name == name)
+def _unknown_extension(path: str) -> PointCloudError:
+    """The error for a path whose ending no written format has: it names those endings."""
+    writable = [kind.describe() for kind in FORMATS if kind.writer is not None]
+    return PointCloudError(
+        f"'{os.path.basename(path)}' has an unknown point cloud extension. "
+        f"Use {', '.join(writable[:-1])} or {writable[-1]}."
+    )
 
 
 def read_point_cloud(path: str, progress: Progress | None = None) -> PointCloud:
@@ -111,7 +116,7 @@ def read_point_cloud(path: str, progress: Progress | None = None) -> PointCloud:
         raise PointCloudError(f"The point cloud file '{path}' does not exist. Check the path.")
     kind = file_format(path)
     if kind is None:
-        output_format(path)  # raises the message naming the known extensions
+        raise _unknown_extension(path)
     cloud = kind.read()(path, progress)
     if cloud.n == 0:
         raise PointCloudError(f"The point cloud '{path}' contains no points.")
@@ -143,7 +148,7 @@ def write_point_cloud(
     """
     import laspy  # only here: the plugin loads without laspy (see the module's docstring)
 
-    kind = _format_named(output_format(path))
+    kind = _output(path)
     _check_output(path, kind, cloud, new_attributes)
     metadata = cloud.metadata if metadata is None else metadata
     crs_wkt = stored_wkt(crs_wkt, cloud.crs_wkt)
