@@ -54,7 +54,7 @@ def tile_points(n: int, tile: int):
 def cloud_of(xyz, attributes):
     import laspy
 
-    from slope_change_provider.pointcloud_io import PointCloud
+    from slope_change_provider.io import PointCloud
 
     header = laspy.LasHeader(version="1.4", point_format=6)
     header.scales, header.offsets = np.full(3, 0.001), ORIGIN
@@ -68,7 +68,7 @@ def total_bounds(n: int):
 
 
 def write_whole(n: int, path: str) -> float:
-    from slope_change_provider.pointcloud_io import write_point_cloud
+    from slope_change_provider.io import write_point_cloud
 
     parts = [tile_points(n, tile) for tile in range(TILES_PER_SIDE**2)]
     xyz = np.concatenate([p[0] for p in parts])

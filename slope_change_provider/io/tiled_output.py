@@ -33,17 +33,12 @@ import laspy
 import lazrs
 import numpy as np
 
-from .. import copc
-from ..atomic import atomic_destination, current_transaction, output_extension, replace_path
-from ..pointcloud_io import (
-    PointCloud,
-    PointCloudError,
-    _ExtraBytesRanges,
-    _las_layout,
-    _output_wkt,
-    _point_records,
-    output_format,
-)
+from . import copc
+from .atomic import atomic_destination, current_transaction, output_extension, replace_path
+from .cloud import PointCloud, PointCloudError
+from .crs import stored_wkt
+from .formats import output_format
+from .las import _ExtraBytesRanges, _las_layout, _point_records
 
 #: depth of the octree nodes whose columns are the tiles of a ``.copc.laz`` (4^2 = 16 tiles)
 TILE_DEPTH = 2
@@ -133,7 +128,7 @@ class _Layout:
         )
         self._new = {name: np.zeros(2, dtype) for name, dtype in attribute_dtypes.items()}
         self.metadata = template.metadata if metadata is None else metadata
-        self.crs_wkt = _output_wkt(crs_wkt, template.crs_wkt)
+        self.crs_wkt = stored_wkt(crs_wkt, template.crs_wkt)
         header = self.header()
         self.scales, self.offsets = header.scales, header.offsets
         self.lo = self.stored(lo)

@@ -15,33 +15,24 @@ import textwrap
 import laspy
 import numpy as np
 import pytest
+from io_checks import stored, wkt2, write_tiled
 from locations import REPO
 
 from slope_change_provider.io import PointCloud, copc, write_point_cloud
 
 
-def wkt2(wkt):
-    """The WKT2 a QGIS CRS object gives back for ``wkt`` (what the algorithms pass)."""
-    from osgeo import osr
-
-    srs = osr.SpatialReference()
-    srs.ImportFromWkt(wkt)
-    return srs.ExportToWkt(["FORMAT=WKT2_2019"])
-
-
-@pytest.fixture(scope="module")
-def big_copc(tmp_path_factory, textured_slope, computed_results, utm42):
-    """A 1.2 M-point COPC output whose octree is at least three levels deep."""
+@pytest.fixture(scope="module", params=["written whole", "streamed in tiles"])
+def big_copc(request, tmp_path_factory, textured_slope, computed_results, utm42):
+    """A 1.2 M-point COPC output whose octree is at least three levels deep, written in
+    memory or streamed from 16 tiles of its octree (see io/tiled_output.py)."""
     cloud = textured_slope(1_200_000)
     new = computed_results(cloud.n)
     path = str(tmp_path_factory.mktemp("copc") / "slope.copc.laz")
-    write_point_cloud(path, cloud, new, crs_wkt=wkt2(utm42))
+    if request.param == "written whole":
+        write_point_cloud(path, cloud, new, crs_wkt=wkt2(utm42))
+    else:
+        write_tiled(path, cloud, new, crs_wkt=wkt2(utm42))
     return path, cloud, new
-
-
-def stored(cloud, header):
-    """The coordinates as the file stores them (rounded to the LAS grid), file units."""
-    return np.round((cloud.xyz - header.offsets) / header.scales) * header.scales + header.offsets
 
 
 def assert_header_and_ranges_equal_the_data(path, cloud, new):

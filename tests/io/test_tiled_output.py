@@ -1,8 +1,8 @@
 """Outputs written tile by tile (slope_change_provider/io/tiled_output.py).
 
 A ``.copc.laz`` streamed from 16 tiles passes the same independent checks as the in-memory
-writer's (copclib, laspy's CopcReader box queries, header counts and ranges: the test
-functions of test_copc_independent run here on the tiled file) and holds the same points with
+writer's (copclib, laspy's CopcReader box queries, header counts and ranges:
+test_copc_independent runs its checks on a streamed file too) and holds the same points with
 the same attributes; a ``.vpc`` opens in QGIS 3.40 as one layer and reads back equal.
 """
 
@@ -14,54 +14,22 @@ import os
 import laspy
 import numpy as np
 import pytest
-from test_copc_independent import (  # noqa: F401 (run here on the tiled COPC)
+from io_checks import (
     UTM42,
+    bounds,
     computed_results,
+    grid_tiles,
     stored,
-    test_copc_box_queries_equal_a_brute_force_filter,
-    test_copc_header_and_extra_bytes_ranges_equal_the_data,
-    test_copclib_reads_every_node_and_validates_spatial_bounds,
-    test_every_point_lies_in_its_node_cube,
+    subset,
     textured_slope,
     wkt2,
+    write_tiled,
 )
 
-from slope_change_provider.atomic import OutputTransaction
 from slope_change_provider.engine.progress import Canceled
+from slope_change_provider.io import read_point_cloud, write_point_cloud
+from slope_change_provider.io.atomic import OutputTransaction
 from slope_change_provider.io.tiled_output import open_tiled_writer, vpc_tile_folder
-from slope_change_provider.pointcloud_io import PointCloud, read_point_cloud, write_point_cloud
-
-
-def subset(cloud: PointCloud, index: np.ndarray) -> PointCloud:
-    """The points ``index`` of ``cloud``, with its header, CRS and metadata."""
-    attributes = {name: values[index] for name, values in cloud.attributes.items()}
-    return PointCloud(
-        cloud.xyz[index], attributes, cloud.crs_wkt, cloud.metadata, cloud.source, cloud._header
-    )
-
-
-def bounds(cloud):
-    return cloud.xyz.min(axis=0), cloud.xyz.max(axis=0)
-
-
-def write_tiled(path, cloud, new, tiles=None, **options):
-    """Write ``cloud`` with ``new`` to ``path`` tile by tile: by the COPC writer's own tiles,
-    or by the tile number ``tiles`` (n,) of each point for a VPC."""
-    dtypes = {name: values.dtype for name, values in new.items()}
-    with open_tiled_writer(path, cloud, dtypes, bounds(cloud), **options) as writer:
-        if tiles is None:
-            tiles = writer.tile_index(cloud.xyz)
-        for tile in np.unique(tiles):
-            index = np.flatnonzero(tiles == tile)
-            writer.add_tile(subset(cloud, index), {k: v[index] for k, v in new.items()})
-
-
-def grid_tiles(xyz, count_per_side):
-    """The number of the square of a ``count_per_side``² grid holding each point."""
-    lo, hi = xyz.min(axis=0), xyz.max(axis=0)
-    cell = np.minimum((xyz[:, :2] - lo[:2]) / (hi - lo)[:2] * count_per_side, count_per_side - 1)
-    cell = cell.astype(int)
-    return cell[:, 0] * count_per_side + cell[:, 1]
 
 
 @pytest.fixture(scope="module")
