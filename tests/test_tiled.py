@@ -13,6 +13,7 @@ from clouds import read_las, write_las
 
 from slope_change_provider.engine.morphometry import morphometry
 from slope_change_provider.engine.normal_distance import normal_distance
+from slope_change_provider.engine.progress import Canceled, Progress
 from slope_change_provider.execution import ExecutionSettings
 from slope_change_provider.io import read_point_cloud, write_point_cloud
 from slope_change_provider.workflow.tiled import (
@@ -22,6 +23,7 @@ from slope_change_provider.workflow.tiled import (
     TileInput,
     plan_run,
     run_tiled,
+    run_to_output,
 )
 
 DENSITY = 62.5  # points per m²: a cube of half-side 1 m holds about 250 points
@@ -120,3 +122,64 @@ def test_normal_distance_with_averaging_in_many_tiles_equals_the_whole_clouds(tm
     ]
     _assert_same(_tiles_by_point(str(folder), names), xyz, expected, names)
     assert np.nanmin(expected["avg_distance"]) < -0.3  # the scar is there, and averaged
+
+
+def _points_of(path, names):
+    """Every point of an output (COPC or VPC) as {stored (x, y, z): attribute values}."""
+    cloud = read_point_cloud(path)
+    values = np.column_stack([np.asarray(cloud.attributes[name], dtype=float) for name in names])
+    rows = dict(zip(map(tuple, cloud.xyz), values))
+    assert len(rows) == cloud.n, "a point was written twice"
+    return rows
+
+
+@pytest.mark.parametrize("extension", [".copc.laz", ".vpc"])
+def test_a_tiled_run_writes_one_output_equal_to_the_whole_cloud_run(tmp_path, extension):
+    import copclib
+
+    source = write_las(tmp_path / "slope.las", _slope(60_000, 5))
+    step = MorphometryStep(cube_half_side=1.0, min_points=10)
+    inputs = [TileInput(source, (1.0, 1.0, 1.0), step.halo_m)]
+    output = str(tmp_path / f"out{extension}")
+    dtypes = {
+        "normal_x": np.float32,
+        "normal_y": np.float32,
+        "normal_z": np.float32,
+        "azimuth": np.float32,
+        "slope": np.float32,
+        "roughness": np.float32,
+        "density": np.float32,
+        "neighbours": np.int32,
+    }
+    results = run_to_output(
+        step, inputs, output, dtypes, {"metadata": {"run": "tiled"}}, SMALL, bytes_per_point=300
+    )
+    assert sum(1 for result in results if result.path) >= 4
+    xyz = _stored(source)
+    expected = morphometry(xyz, 1.0, 10)
+    names = ["normal_x", "azimuth", "slope", "roughness", "neighbours"]
+    _assert_same(_points_of(output, names), xyz, expected, names)
+    leftovers = [name for name in os.listdir(tmp_path) if name.startswith(".")]
+    assert leftovers == [], leftovers
+    if extension == ".copc.laz":
+        reader = copclib.FileReader(output)
+        assert reader.ValidateSpatialBounds()
+        assert read_point_cloud(output).metadata == {"run": "tiled"}
+
+
+def test_a_failing_tiled_run_leaves_nothing(tmp_path):
+    source = write_las(tmp_path / "slope.las", _slope(20_000, 6))
+    step = MorphometryStep(cube_half_side=1.0, min_points=10)
+    inputs = [TileInput(source, (1.0, 1.0, 1.0), step.halo_m)]
+    with pytest.raises(Canceled):
+        run_to_output(
+            step,
+            inputs,
+            str(tmp_path / "out.copc.laz"),
+            {"slope": np.float32},
+            {},
+            SMALL,
+            300,
+            Progress(None, lambda: True),
+        )
+    assert sorted(os.listdir(tmp_path)) == ["slope.las"]

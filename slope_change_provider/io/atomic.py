@@ -229,3 +229,16 @@ def atomic_destination(path):
         with contextlib.suppress(OSError):
             os.remove(temporary)
         raise
+
+
+@contextlib.contextmanager
+def temporary_folder(near):
+    """Yield a new hidden folder in the folder of the file ``near`` for a run's scratch files
+    (``.sc<pid>-<n>.tiles``); removed at the end, on failure, and when stale."""
+    folder = _new_temporary(os.path.join(os.path.dirname(os.path.abspath(near)), "scratch.tiles"))
+    os.mkdir(folder)
+    try:
+        yield folder
+    finally:
+        _remove_path(folder)
+

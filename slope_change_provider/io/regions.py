@@ -699,3 +699,20 @@ def _process_alive(pid: int) -> bool:
     except PermissionError:
         return True
     return True
+
+
+def empty_cloud(path: str) -> PointCloud:
+    """A cloud of no point with every dimension, header, CRS and metadata the whole cloud
+    ``path`` has (a template for writing its points), from its headers alone."""
+    kind = _kind(path)
+    if kind in ("copc", "las"):
+        source = _LasSource(path)
+        return source.cloud(np.empty(0, source.dtype))
+    if kind == "text":
+        source = _TextSource(path)
+        return source.cloud(np.empty((0, len(source.names)), np.float64))
+    reader = _CollectionRegions(path, kind)
+    header = reader.assets[0].header
+    return PointCloud(
+        np.empty((0, 3)), dict(reader.empty), reader.crs_wkt, reader.metadata, path, header
+    )

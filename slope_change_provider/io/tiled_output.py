@@ -180,12 +180,7 @@ class TiledWriter:
         """The tile (0 .. tile_count - 1) of each point ``xyz`` (n, 3, file units). A tile given
         to :meth:`add_tile` of a ``.copc.laz`` must hold every point of the tiles it covers and
         only those; a ``.vpc`` takes any tiles."""
-        stored = self.layout.stored(xyz)
-        keys = [
-            _node_index(stored[:, axis], self.corner[axis], self.side, self.depth)
-            for axis in (0, 1)
-        ]
-        return keys[0] * (1 << self.depth) + keys[1]
+        return column_index(self.layout.stored(xyz), self.corner, self.side, self.depth)
 
     def add_tile(self, tile: PointCloud, new_attributes: dict[str, np.ndarray]) -> None:
         """Write the points of ``tile`` with their ``new_attributes`` (one array per name
@@ -479,6 +474,14 @@ def _write_hierarchy(dest, header, laz_vlr, keys: np.ndarray, counts: np.ndarray
     header.number_of_evlrs = 1
     dest.write(copc._EVLR_HEADER.pack(0, b"copc", 1000, entries.nbytes, b"COPC hierarchy"))
     dest.write(entries.tobytes())
+
+
+def column_index(stored_xyz: np.ndarray, corner, side: float, depth: int) -> np.ndarray:
+    """The column of depth-``depth`` octree nodes (x index × 2^depth + y index) of a root
+    cube (``corner``, ``side``) holding each point of ``stored_xyz`` (as stored, file units):
+    the tiles of a tiled output."""
+    keys = [_node_index(stored_xyz[:, axis], corner[axis], side, depth) for axis in (0, 1)]
+    return keys[0] * (1 << depth) + keys[1]
 
 
 def _node_index(values: np.ndarray, corner: float, side: float, depth: int) -> np.ndarray:

@@ -22,10 +22,12 @@ import numpy as np
 from ..engine.morphometry import morphometry
 from ..engine.normal_distance import normal_distance
 from ..engine.progress import Progress
-from ..engine.tiles import Tile, plan_tiles
+from ..engine.tiles import Box, Tile, plan_tiles
 from ..execution import ExecutionSettings, run_tasks
-from ..io import PointCloud, write_point_cloud
-from ..io.regions import cloud_extent, open_region_reader
+from ..io import PointCloud, read_point_cloud, write_point_cloud
+from ..io.atomic import temporary_folder
+from ..io.regions import cloud_extent, empty_cloud, open_region_reader
+from ..io.tiled_output import column_index, open_tiled_writer
 
 #: ``step(clouds, xyz_in_metres, progress) -> attributes`` of every point of ``clouds[0]``
 Step = Callable[[list, list, Progress], dict]
@@ -83,9 +85,11 @@ def run_tiled(
     write_settings: dict,
     settings: TiledSettings,
     progress: Progress | None = None,
+    grid: ColumnGrid | None = None,
 ) -> list[TileResult]:
     """Run ``step`` on every tile; the results of each tile's core points are written to
-    a COPC tile in ``folder`` (``write_settings``: ``metadata`` and ``crs_wkt``)."""
+    a tile file in ``folder`` (``write_settings``: ``metadata`` and ``crs_wkt``). With a
+    ``grid``, a tile's core points are those of its column of the grid."""
     progress = progress or Progress()
     if len(tiles) > 1 and settings.execution.in_process:
         readers = [
@@ -101,7 +105,7 @@ def run_tiled(
         readers = [item.path for item in inputs]
     try:
         arguments = [
-            (step, inputs, readers, tile, _tile_path(folder, tile), write_settings)
+            (step, inputs, readers, tile, _tile_path(folder, tile), write_settings, grid)
             for tile in tiles
         ]
         return run_tasks(run_tile, arguments, settings.execution, progress.sub(0.1, 1.0))
@@ -111,7 +115,7 @@ def run_tiled(
                 reader.close()
 
 
-def run_tile(step, inputs, readers, tile, path, write_settings, progress=None) -> TileResult:
+def run_tile(step, inputs, readers, tile, path, write_settings, grid, progress=None) -> TileResult:
     """One task: read every input around ``tile``, run ``step``, write the core points."""
     progress = progress or Progress()
     clouds = [
@@ -120,7 +124,7 @@ def run_tile(step, inputs, readers, tile, path, write_settings, progress=None) -
         )
         for item, reader in zip(inputs, readers)
     ]
-    core = tile.in_core(clouds[0].xyz)
+    core = tile.in_core(clouds[0].xyz) if grid is None else grid.holds(tile, clouds[0].xyz)
     if not core.any():
         return TileResult(None, 0, {})
     xyz_m = [cloud.xyz * np.asarray(item.factors) for cloud, item in zip(clouds, inputs)]
@@ -163,6 +167,103 @@ def _input_tiles(tiles: list[Tile], item: TileInput) -> list[Tile]:
 
 def _tile_path(folder: str, tile: Tile) -> str:
     return os.path.join(folder, f"tile_{tile.column}_{tile.row}.copc.laz")
+
+
+@dataclass(frozen=True)
+class ColumnGrid:
+    """The tiles of a tiled output (see io/tiled_output.py): the columns of its octree's
+    nodes at ``depth``, in a root cube of ``corner`` and ``side`` (file units), over
+    coordinates rounded as the output stores them (``scales``, ``offsets``)."""
+
+    corner: tuple
+    side: float
+    depth: int
+    scales: tuple
+    offsets: tuple
+
+    @classmethod
+    def of(cls, writer) -> ColumnGrid:
+        """The grid of a tiled writer."""
+        layout = writer.layout
+        return cls(
+            tuple(writer.corner),
+            writer.side,
+            writer.depth,
+            tuple(layout.scales),
+            tuple(layout.offsets),
+        )
+
+    def holds(self, tile: Tile, xyz: np.ndarray) -> np.ndarray:
+        """Mask of the points ``xyz`` in ``tile``'s column, as the writer assigns them."""
+        scales, offsets = np.asarray(self.scales), np.asarray(self.offsets)
+        stored = np.round((xyz - offsets) / scales) * scales + offsets
+        column = column_index(stored, self.corner, self.side, self.depth)
+        return column == tile.column * (1 << self.depth) + tile.row
+
+    def tiles(self, halo: float) -> list[Tile]:
+        """Every column as a tile, its core box the column's (one rounding step wider, the
+        exact test is :meth:`holds`) and its halo the core grown by ``halo`` (file units)."""
+        count, step = 1 << self.depth, self.side / (1 << self.depth)
+        slack = float(np.max(self.scales))
+        tiles = []
+        for column in range(count):
+            for row in range(count):
+                x, y = self.corner[0] + column * step, self.corner[1] + row * step
+                core = Box(x - slack, y - slack, x + step + slack, y + step + slack)
+                tiles.append(Tile(column, row, core, core.grown(halo), True, True))
+        return tiles
+
+
+def grid_depth(extent, halo: float, budget_bytes: float, bytes_per_point: float) -> int:
+    """The depth of the output's column grid whose columns (side = the root cube's side /
+    2^depth) are no larger than the tiles :func:`plan_tiles` sizes for the budget."""
+    tiles = plan_tiles(extent, halo, budget_bytes, bytes_per_point)
+    if len(tiles) == 1:
+        return 0
+    side = max(extent.maxs[axis] - extent.mins[axis] for axis in range(3))
+    tile_side = tiles[0].core.xmax - tiles[0].core.xmin
+    return max(0, math.ceil(math.log2(side / tile_side)))
+
+
+def run_to_output(
+    step: Step,
+    inputs: list[TileInput],
+    output_path: str,
+    new_dtypes: dict,
+    write_settings: dict,
+    settings: TiledSettings,
+    bytes_per_point: float,
+    progress: Progress | None = None,
+) -> list[TileResult]:
+    """Run ``step`` tile by tile and write the output ``path`` (``.copc.laz`` or ``.vpc``)
+    as the tiles finish, never holding more than the tasks' tiles in memory.
+
+    The tasks write their core points to scratch tiles in a hidden folder beside the
+    output; the tiles are then added to the tiled writer one by one and removed.
+    ``new_dtypes``: the attributes the step adds, by name."""
+    progress = progress or Progress()
+    extent = cloud_extent(inputs[0].path)
+    halo = max(item.halo_m / item.factors[0] for item in inputs)
+    depth = grid_depth(extent, halo, settings.task_budget_bytes(), bytes_per_point)
+    bounds = (np.asarray(extent.mins), np.asarray(extent.maxs))
+    template = empty_cloud(inputs[0].path)
+    with open_tiled_writer(
+        output_path, template, new_dtypes, bounds, tile_depth=depth, **write_settings
+    ) as writer:
+        grid = ColumnGrid.of(writer)
+        tiles = grid.tiles(halo)
+        with temporary_folder(output_path) as folder:
+            results = run_tiled(
+                step, inputs, tiles, folder, {"metadata": {}}, settings, progress.sub(0, 0.9), grid
+            )
+            for number, result in enumerate(results):
+                if result.path is not None:
+                    tile = read_point_cloud(result.path)
+                    new = {name: tile.attributes.pop(name) for name in new_dtypes}
+                    writer.add_tile(tile, new)
+                    os.remove(result.path)
+                progress.sub(0.9, 1.0).step((number + 1) / len(results))
+    return results
 
 
 def prism_reach_m(base_half_side: float, full_length: float) -> float:
