@@ -1,17 +1,18 @@
-"""The errors Slope Change reports to the user in one sentence.
+"""The errors Slope Change reports to the user, free of QGIS.
 
-Only these (and a cancel) become plain messages; any other exception is a fault of Slope
-Change, reported with its traceback in the log.
+Only these become one-sentence messages for a geologist (the QGIS adapter turns them into a
+``QgsProcessingException`` with ``str(error)``); any other exception is a fault of Slope
+Change and keeps its traceback.
 """
 
 
 class SlopeChangeError(Exception):
-    """An error the user can fix; its text is one sentence for a geologist."""
+    """An error the user can fix; ``str()`` is one sentence: what is wrong, what to do."""
 
 
 class InputError(SlopeChangeError):
-    """The user's data or files are at fault (what is wrong, what to do)."""
+    """The user's data or files are at fault (a damaged cloud, a missing file, a full disk)."""
 
 
 class ParameterError(SlopeChangeError):
-    """A setting is wrong (which one, what to give instead)."""
+    """A setting is wrong (a length out of range, options that exclude each other)."""

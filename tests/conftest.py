@@ -12,16 +12,9 @@ import sys
 import sysconfig
 
 import pytest
-from paths import BUILD, PLUGIN_NAME, REPO, SAMPLE, SHARED_DATA  # noqa: F401 (re-exported)
+from locations import BUILD, PLUGIN_NAME, REPO
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-
-#: for tests on the real clouds of ../shared/data (beside the repository in CI): skipped on a
-#: machine without it, but never in CI (``CI=true``), where a missing folder fails the test
-needs_shared_data = pytest.mark.skipif(
-    not os.path.isdir(SHARED_DATA) and os.environ.get("CI", "").lower() != "true",
-    reason="the shared data folder is not beside the repository",
-)
 
 
 def _link_plugin():

@@ -6,7 +6,7 @@ import ast
 import os
 
 import pytest
-from paths import REPO
+from locations import REPO
 
 CORE = os.path.join(REPO, "slope_change_provider")
 ALGORITHMS = os.path.join(REPO, "algorithms")

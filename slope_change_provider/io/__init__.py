@@ -1,6 +1,16 @@
-"""The I/O package's public API (a stub re-exporting the old modules until the split lands)."""
+"""Reading and writing point clouds (LAS/LAZ 1.2–1.4, COPC, EPT, VPC, ASCII text) and the
+atomic writing of every output of a run, free of QGIS. This is the package's public API;
+importing it needs no laspy (the plugin loads without it and says what to install).
 
-from ..atomic import (
+* ``formats``: the one table of formats; :func:`read_point_cloud`, :func:`write_point_cloud`,
+  :func:`output_format`, :data:`INPUT_FILE_ENDINGS`.
+* ``cloud``: :class:`PointCloud` and :class:`PointCloudError` (an ``errors.InputError``).
+* ``las``, ``copc``, ``collections`` (EPT/VPC), ``text``: one module per kind of file.
+* ``crs``: WKT units and kinds; ``atomic``: temporary names and the run's output transaction.
+* ``regions``: reading a cloud box by box (import ``io.regions`` itself: it needs laspy).
+"""
+
+from .atomic import (
     OutputTransaction,
     atomic_destination,
     current_transaction,
@@ -8,22 +18,20 @@ from ..atomic import (
     output_extension,
     remove_stale_temporaries,
 )
-from ..pointcloud_io import (
-    PointCloud,
-    PointCloudError,
+from .cloud import CHUNK_POINTS, PointCloud, PointCloudError, survey_date
+from .crs import is_geographic, vertical_unit_factor
+from .formats import (
+    FORMATS,
+    INPUT_FILE_ENDINGS,
     file_survey_date,
-    is_geographic,
     output_format,
     read_point_cloud,
-    survey_date,
-    vertical_unit_factor,
     write_point_cloud,
 )
 
-#: file endings read as point clouds without any QGIS provider
-INPUT_FILE_ENDINGS = (".las", ".laz", ".txt", ".csv", ".xyz", ".asc", ".pts", ".json", ".vpc")
-
 __all__ = [
+    "CHUNK_POINTS",
+    "FORMATS",
     "INPUT_FILE_ENDINGS",
     "OutputTransaction",
     "PointCloud",

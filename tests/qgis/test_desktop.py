@@ -10,7 +10,7 @@ import subprocess
 
 import numpy as np
 import pytest
-from paths import REPO
+from locations import REPO
 
 SCRIPT = os.path.join(REPO, "scripts", "desktop_screenshots.sh")
 ALGORITHMS = ("morphometry", "normaldistance", "levelofdetection", "clusterzones")

@@ -11,7 +11,7 @@ import sysconfig
 import zipfile
 
 import pytest
-from paths import REPO
+from locations import REPO
 
 SAMPLE = os.path.join(REPO, "resources", "sample", "mountain_2021.laz")
 REQUIRED = [
