@@ -235,11 +235,12 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             self.addOutput(QgsProcessingOutputNumber(name, description))
 
     def add_report_output(self):
-        """``REPORT``: the HTML report shown in the Results Viewer."""
+        """``REPORT``: the HTML report; the Results Viewer names its entry after the
+        output's description, so that it names the algorithm ("Cluster Zones report")."""
         self.addParameter(
             QgsProcessingParameterFileDestination(
                 "REPORT",
-                self.tr("Report"),
+                self.tr("{} report").format(self.displayName()),
                 fileFilter=self.tr("HTML files (*.html)"),
                 optional=True,
                 createByDefault=True,

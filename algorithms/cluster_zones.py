@@ -91,7 +91,8 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
             )
         totals = zone_totals(result.zones)
         if report_path:
-            zones_report(input_path, settings, field, lod, result, totals).write(report_path)
+            report = zones_report(input_path, settings, field, lod, result, totals, survey, values)
+            report.write(report_path)
         feedback.setProgress(100)
         return {
             p.ZONES: zones_id,

@@ -4,7 +4,10 @@ caller with :meth:`Report.write`, inside its output transaction)."""
 from __future__ import annotations
 
 import datetime
+import math
 import os
+
+import numpy as np
 
 from ..engine.zones import ClusterResult
 from ..report import Report
@@ -12,47 +15,95 @@ from .change import DISTANCE_UNITS, MORPHOMETRY_UNITS
 from .lod import LodResult
 from .series import EVOLUTION_FIELDS, SeriesResult
 from .settings import DistanceSettings, LodSettings, NormalSettings, SeriesSettings, ZoneSettings
-from .zones import KIND, no_zone_reason, zones_of_sign
+from .survey import Survey
+from .zones import KIND, no_zone_reason, volume_error, zones_of_sign
+
+#: the attributes of a Normal Distance output that say whether a point's change is
+#: significant: the level of detection each compares |distance| with, and its rule
+SIGNIFICANCE_CRITERIA = {
+    "significant": ("lod95", "the point's own 95 % level of detection"),
+    "significant_m3c2": ("lod95_m3c2", "M3C2's 95 % level of detection (Lague et al. 2013)"),
+}
 
 
-def attributes_report(title, source, settings, attributes, units, histograms, diverging=()):
-    """Parameters, statistics of ``attributes`` (those with ``units``) and their histograms."""
+def attributes_report(title, source, settings, attributes, units):
+    """A report with the parameters and the statistics of ``attributes`` (those with
+    ``units``); the caller adds the charts."""
     report = Report(title, subtitle=source)
     report.add_parameters(settings)
     report.add_summary_table({name: attributes[name] for name in units}, units)
-    for name in histograms:
-        report.add_histogram(
-            name, attributes[name], units.get(name, ""), diverging=name in diverging
-        )
     return report
 
 
 def morphometry_report(source: str, settings: NormalSettings, attributes: dict) -> Report:
-    """Morphometry: its attributes' statistics and histograms."""
-    return attributes_report(
-        "Morphometry",
-        source,
-        settings.metadata(),
-        attributes,
-        MORPHOMETRY_UNITS,
-        histograms=["azimuth", "slope", "roughness", "density"],
+    """Morphometry: its attributes' statistics, the azimuth (dip direction) as a rose
+    diagram with circular statistics, histograms of the others."""
+    report = attributes_report(
+        "Morphometry", source, settings.metadata(), attributes, MORPHOMETRY_UNITS
     )
+    report.add_heading("Dip direction")
+    report.add_rose("azimuth", attributes["azimuth"])
+    report.add_heading("Slope, roughness and density")
+    for name in ("slope", "roughness", "density"):
+        report.add_histogram(name, attributes[name], MORPHOMETRY_UNITS[name])
+    return report
 
 
 def distance_report(source: str, settings: DistanceSettings, attributes: dict) -> Report:
-    """Normal Distance: the distances' (and the planes') statistics and histograms."""
+    """Normal Distance: the distances' (and the planes') statistics, the share of
+    significant points by each criterion, and histograms of the distances (linear and log
+    counts, with mean, ±σ and ± the median LoD95 drawn)."""
     units = dict(DISTANCE_UNITS)
     if settings.normal_mode != "vertical":
         units.update(MORPHOMETRY_UNITS)
-    return attributes_report(
-        "Normal Distance",
-        source,
-        settings.metadata(),
-        attributes,
-        units,
-        histograms=["distance", "avg_distance", "lod95", "lod95_m3c2"],
-        diverging=("distance", "avg_distance"),
+    report = attributes_report("Normal Distance", source, settings.metadata(), attributes, units)
+    report.add_table(
+        ["criterion", "rule", "significant points", "valid points", "share (%)"],
+        significance_rows(attributes),
+        caption="Points whose change is significant, by each criterion (no-data points left out)",
     )
+    report.add_heading("Distances")
+    lod95 = np.asarray(attributes["lod95"], dtype=float)
+    median_lod = float(np.nanmedian(lod95)) if np.isfinite(lod95).any() else math.nan
+    for name in ("distance", "avg_distance"):
+        lines = spread_lines(attributes[name])
+        if math.isfinite(median_lod):
+            lines.update({"−LoD95 (median)": -median_lod, "+LoD95 (median)": median_lod})
+        for log_counts in (False, True):
+            report.add_histogram(
+                name, attributes[name], "m", lines=lines, diverging=True, log_counts=log_counts
+            )
+    report.add_heading("Levels of detection")
+    for name in ("lod95", "lod95_m3c2"):
+        report.add_histogram(name, attributes[name], "m")
+    return report
+
+
+def significance_rows(attributes: dict) -> list[list]:
+    """One row per significance attribute present: its rule, how many points are
+    significant, how many have both a distance and that LoD (the others cannot be), and
+    the share in %."""
+    rows = []
+    distance = np.asarray(attributes["distance"], dtype=float)
+    for name, (lod_name, rule) in SIGNIFICANCE_CRITERIA.items():
+        if name not in attributes or lod_name not in attributes:
+            continue
+        valid = np.isfinite(distance) & np.isfinite(np.asarray(attributes[lod_name], float))
+        count = int(np.count_nonzero(np.asarray(attributes[name])[valid]))
+        total = int(np.count_nonzero(valid))
+        share = 100.0 * count / total if total else None
+        rows.append([name, f"|distance| > {lod_name}: {rule}", count, total, share])
+    return rows
+
+
+def spread_lines(values) -> dict[str, float]:
+    """Mean and mean ± σ of the finite ``values``, as histogram lines ({} when none)."""
+    arr = np.asarray(values, dtype=float)
+    finite = arr[np.isfinite(arr)]
+    if finite.size == 0:
+        return {}
+    mean, std = float(finite.mean()), float(finite.std())
+    return {"mean": mean, "−σ": mean - std, "+σ": mean + std}
 
 
 def lod_report(source: str, settings: LodSettings, result: LodResult, stable_values) -> Report:
@@ -60,13 +111,15 @@ def lod_report(source: str, settings: LodSettings, result: LodResult, stable_val
     report = Report("Level of Detection", subtitle=source)
     report.add_parameters({**settings.metadata(), "level of detection (m)": result.lod})
     mean, std, lod = result.mean, result.std, result.lod
-    report.add_histogram(
-        settings.field,
-        stable_values,
-        "m",
-        lines={"mean": mean, "−σ": mean - std, "+σ": mean + std, "−LoD": -lod, "+LoD": lod},
-        diverging=True,
-    )
+    for log_counts in (False, True):
+        report.add_histogram(
+            settings.field,
+            stable_values,
+            "m",
+            lines={"mean": mean, "−σ": mean - std, "+σ": mean + std, "−LoD": -lod, "+LoD": lod},
+            diverging=True,
+            log_counts=log_counts,
+        )
     columns = ["points", "valid", "no_data", "mean", "std", "rmse", "p95_abs", "median"]
     statistics = result.statistics
     rows = [
@@ -86,9 +139,18 @@ def lod_report(source: str, settings: LodSettings, result: LodResult, stable_val
 
 
 def zones_report(
-    source: str, settings: ZoneSettings, field: str, lod: float, result: ClusterResult, totals
+    source: str,
+    settings: ZoneSettings,
+    field: str,
+    lod: float,
+    result: ClusterResult,
+    totals: dict,
+    survey: Survey,
+    values: np.ndarray,
 ) -> Report:
-    """The thesis' tables 3–4 as one table, zones per sign and a bar chart of areas."""
+    """The thesis' tables 3–4, a map of the zones, their volumes with uncertainty
+    (± LoD × area) and totals per sign, and the distribution of ``values`` (m, the
+    attribute ``field`` of ``survey``) in each zone."""
     report = Report("Cluster Zones", subtitle=source)
     report.add_parameters({**settings.metadata(), "field": field, "lod": lod})
     report.add_table(
@@ -115,20 +177,45 @@ def zones_report(
         ),
     )
     report.add_table(
-        ["sign", "zones", "area (m²)", "volume (m³)"],
+        ["sign", "zones", "area (m²)", "volume (m³)", "± volume (m³)"],
         [
             [
                 KIND[sign],
                 totals[f"{label}_ZONES"],
                 totals[f"{label}_AREA"],
                 totals[f"{label}_VOLUME"],
+                sum(volume_error(zone, lod) for zone in result.zones if zone.sign == sign),
             ]
             for sign, label in ((-1, "NEGATIVE"), (1, "POSITIVE"))
         ],
-        caption="Zones per sign",
+        caption=(
+            "Zones per sign; ± volume = LoD × area summed over the zones (the error volume "
+            "of a DEM of difference, as GCD reports it)"
+        ),
     )
-    _zone_table(report, result)
-    if result.zones:
+    if not result.zones:
+        report.add_paragraph(no_zone_reason(result, settings, lod, field))
+    else:
+        crs = survey.crs.name if survey.crs else "CRS unknown, coordinates taken as metres"
+        report.add_heading("Zone map")
+        report.add_zone_map(
+            [
+                {
+                    "ring": zone.ring,
+                    "sign": zone.sign,
+                    "area_m2": zone.area_m2,
+                    "zone_id": zone.zone_id,
+                }
+                for zone in result.zones
+            ],
+            crs_name=crs,
+            caption="Map of the zones (outline on each zone's plane, seen from above)",
+        )
+        report.add_heading("Zones")
+        _zone_table(report, result)
+        _volume_table(report, result, survey, lod)
+        report.add_heading("Change in each zone")
+        _distribution_table(report, result, values, field)
         report.add_bar_chart(
             [str(zone.zone_id) for zone in result.zones],
             [float(zone.area_m2) for zone in result.zones],
@@ -136,8 +223,6 @@ def zones_report(
             colors=["#2166ac" if zone.sign < 0 else "#b2182b" for zone in result.zones],
             caption="Area of each zone (blue: negative, red: positive)",
         )
-    else:
-        report.add_paragraph(no_zone_reason(result, settings, lod, field))
     if result.degenerate:
         report.add_table(
             ["points", "why it was not drawn"],
@@ -181,10 +266,93 @@ def _zone_table(report: Report, result: ClusterResult) -> None:
     report.add_table(headers, rows, caption="Zones (as the thesis' tables 3–4)")
 
 
+def _volume_table(report: Report, result: ClusterResult, survey: Survey, lod: float) -> None:
+    """Each zone's centroid (file units), true and map areas, volume and its uncertainty."""
+    centroids = survey.to_file_units(np.asarray([zone.centroid for zone in result.zones]))
+    rows = [
+        [
+            zone.zone_id,
+            float(x),
+            float(y),
+            float(z),
+            zone.area_m2,
+            zone.map_area_m2,
+            zone.volume_m3,
+            volume_error(zone, lod),
+        ]
+        for zone, (x, y, z) in zip(result.zones, centroids)
+    ]
+    report.add_table(
+        [
+            "zone",
+            "centroid x",
+            "centroid y",
+            "centroid z",
+            "area (m²)",
+            "map area (m²)",
+            "volume (m³)",
+            "± volume (m³)",
+        ],
+        rows,
+        caption=(
+            "Centroids (in the cloud's coordinates), true area (on the zone's plane) and map "
+            f"area (horizontal projection), volume and its uncertainty LoD × area (LoD = {lod:g} m)"
+        ),
+    )
+
+
+def _distribution_table(report: Report, result: ClusterResult, values, field: str) -> None:
+    """Percentiles of ``values`` (m) over the points of each zone."""
+    values = np.asarray(values, dtype=float)
+    rows = []
+    for zone in result.zones:
+        inside = values[zone.member_index]
+        inside = inside[np.isfinite(inside)]
+        percentiles = np.percentile(inside, [5, 25, 50, 75, 95]) if inside.size else [None] * 5
+        rows.append([zone.zone_id, KIND[zone.sign], int(inside.size), *map(_number, percentiles)])
+    report.add_table(
+        ["zone", "kind", "points", "P5 (m)", "P25 (m)", "median (m)", "P75 (m)", "P95 (m)"],
+        rows,
+        caption=f"Distribution of '{field}' over the points of each zone",
+    )
+
+
+def _number(value):
+    return None if value is None else float(value)
+
+
 def series_report(series: SeriesResult, settings: SeriesSettings) -> Report:
-    """Periods, the evolution sheet and each zone's cumulative displacement over time."""
+    """A first page with each zone's latest alert level, then the periods, the evolution
+    sheet (rates and alert levels) and one chart per zone of its displacement over time."""
     paths, dates = series.paths, series.dates
     report = Report("Change Series", subtitle=", ".join(os.path.basename(p) for p in paths))
+    report.add_heading("Latest alert levels")
+    latest = latest_rows(series.rows)
+    if latest:
+        report.add_table(
+            ["zone", "kind", "last period", "to", "rate (mm/h)", "cumulative (m)", "alert"],
+            [
+                [
+                    row["track_id"],
+                    KIND[row["sign"]],
+                    row["period"],
+                    row["end_date"],
+                    row["interval_rate_mm_per_h"],
+                    row["cumulative_dist"],
+                    row["alert"] or "no thresholds given",
+                ]
+                for row in latest
+            ],
+            caption=(
+                "Each zone followed across the periods, at the last period it was found in: "
+                "its current rate (interval rate, mm/h) and the alert level of that rate "
+                f"(pre-alarm above {_threshold(settings.pre_alarm)}, alarm above "
+                f"{_threshold(settings.alarm)})"
+            ),
+        )
+    else:
+        report.add_paragraph("No zone exceeds the level of detection in any period.")
+    report.add_heading("Surveys and periods")
     report.add_parameters(settings.metadata())
     report.add_table(
         ["survey", "date"],
@@ -199,6 +367,7 @@ def series_report(series: SeriesResult, settings: SeriesSettings) -> Report:
         ],
         caption="Periods",
     )
+    report.add_heading("Zone evolution")
     headers = list(EVOLUTION_FIELDS)
     report.add_table(
         headers,
@@ -209,19 +378,36 @@ def series_report(series: SeriesResult, settings: SeriesSettings) -> Report:
             "deformation / accumulation."
         ),
     )
-    lines = {}
-    for row in series.rows:
-        label = f"zone {row['track_id']} ({KIND[row['sign']].split(' ')[0]})"
-        x, y = lines.setdefault(label, ([dates[0]], [0.0]))
-        x.append(datetime.date.fromisoformat(row["end_date"]))
-        y.append(row["cumulative_dist"])
-    if lines:
+    for track, rows in tracks(series.rows).items():
+        label = f"zone {track} ({KIND[rows[0]['sign']]})"
         report.add_line_chart(
-            lines,
+            {
+                label: (
+                    [dates[0]] + [datetime.date.fromisoformat(r["end_date"]) for r in rows],
+                    [0.0] + [r["cumulative_dist"] for r in rows],
+                )
+            },
             "survey date",
             "cumulative mean displacement (m)",
-            caption="Cumulative displacement of each zone followed across periods",
+            caption=f"Cumulative displacement of {label} since the first survey",
         )
-    else:
-        report.add_paragraph("No zone exceeds the level of detection in any period.")
     return report
+
+
+def tracks(rows: list[dict]) -> dict[int, list[dict]]:
+    """The evolution rows of each followed zone (track id), in period order."""
+    grouped: dict[int, list[dict]] = {}
+    for row in rows:
+        grouped.setdefault(row["track_id"], []).append(row)
+    return grouped
+
+
+def latest_rows(rows: list[dict]) -> list[dict]:
+    """The last evolution row of each followed zone, alarms first, then by track id."""
+    order = {"alarm": 0, "pre-alarm": 1}
+    last = [track_rows[-1] for track_rows in tracks(rows).values()]
+    return sorted(last, key=lambda row: (order.get(row["alert"], 2), row["track_id"]))
+
+
+def _threshold(rate) -> str:
+    return "— (not given)" if rate is None else f"{rate:g} mm/h"

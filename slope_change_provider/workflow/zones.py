@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from ..engine.progress import Progress
@@ -29,6 +31,7 @@ ZONE_FIELDS = {
     "mean_dy": "double",
     "mean_dz": "double",
     "volume_m3": "double",
+    "volume_error_m3": "double",
     "azimuth": "double",
     "slope": "double",
     "mean_roughness": "double",
@@ -44,7 +47,8 @@ ZONE_FIELDS = {
 ZONE_MEASURES = tuple(
     name
     for name in ZONE_FIELDS
-    if name.startswith(("area", "map_area", "mean_", "min_", "max_", "volume", "azimuth", "slope"))
+    if name in {f.name for f in dataclasses.fields(Zone)}
+    and name not in ("zone_id", "sign", "n_points")
 )
 
 
@@ -142,10 +146,17 @@ def zone_attributes(zone: Zone, survey: Survey, lod: float, factor: float) -> di
         centroid_x=float(centroid[0]),
         centroid_y=float(centroid[1]),
         centroid_z=float(centroid[2]),
+        volume_error_m3=volume_error(zone, lod),
         lod=lod,
         factor=factor,
     )
     return values
+
+
+def volume_error(zone: Zone, lod: float) -> float:
+    """The uncertainty (m³) of a zone's volume: LoD × its true area, as GCD's error volume
+    (Wheaton et al. 2010): every point of the zone may be off by up to the LoD."""
+    return float(lod) * float(zone.area_m2)
 
 
 def zone_outline(zone: Zone, survey: Survey) -> np.ndarray:

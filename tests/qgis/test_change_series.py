@@ -2,6 +2,7 @@
 
 import csv
 import os
+import re
 from pathlib import Path
 
 import laspy
@@ -102,6 +103,22 @@ def test_the_scar_and_the_bulge_are_followed_and_grow(series_against_reference):
             speed = abs(float(row["interval_rate_mm_per_h"]))
             expected = "alarm" if speed > 0.05 else "pre-alarm" if speed > 0.01 else "ordinary"
             assert row["alert"] == expected
+
+
+def test_the_report_opens_with_the_latest_alert_level_of_each_zone(series_against_reference):
+    folder, _, rows = series_against_reference
+    html = Path(folder, "series.html").read_text(encoding="utf-8")
+    headings = re.findall(r"<h2[^>]*>([^<]*)</h2>", html)
+    assert headings[0] == "Latest alert levels"
+    first_page = html[html.index("Latest alert levels") : html.index("<h2", html.index("Latest"))]
+    summary = re.findall(r"<tr><td>(\d+)</td>.*?<td class=\"text\">([a-z-]+)</td></tr>", first_page)
+    latest = {}
+    for row in rows:  # the evolution table is in period order
+        latest[row["track_id"]] = row["alert"]
+    assert dict(summary) == latest and set(latest.values()) <= {"ordinary", "pre-alarm", "alarm"}
+    # one chart per followed zone
+    assert html.count('class="series"') >= len(latest)
+    assert len(re.findall(r"Cumulative displacement of zone \d+", html)) >= len(latest)
 
 
 def test_each_against_the_previous_sums_the_displacements(qgis_process, tmp_path):

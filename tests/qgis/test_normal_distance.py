@@ -31,6 +31,7 @@ def _run(parameters):
 
 def test_known_offset_along_the_normal(qgis_app, shifted_pair, tmp_path):
     from qgis.core import QgsPointCloudLayer
+    from slope_change.slope_change_provider.report import format_number
 
     reference, compared, _ = shifted_pair
     output = str(tmp_path / "nd.copc.laz")
@@ -58,6 +59,18 @@ def test_known_offset_along_the_normal(qgis_app, shifted_pair, tmp_path):
     assert np.mean(data["significant"][inner]) > 0.95
     html = Path(report).read_text(encoding="utf-8")
     assert "avg_distance" in html and "<svg" in html
+    # the share of significant points of each criterion, as counted in the output
+    for name, lod in (("significant", "lod95"), ("significant_m3c2", "lod95_m3c2")):
+        valid = np.isfinite(data["distance"]) & np.isfinite(data[lod])
+        count = int(np.count_nonzero(data[name][valid]))
+        row = f'<td class="text">{name}</td><td class="text">|distance| &gt; {lod}'
+        assert row in html
+        share = format_number(100.0 * count / valid.sum())
+        assert (
+            f"<td>{format_number(count)}</td><td>{format_number(int(valid.sum()))}</td><td>{share}</td>"
+            in html
+        )
+    assert "frequencies on a logarithmic axis" in html and "LoD95 (median)" in html
 
 
 def test_sign_reverses_when_the_epochs_are_swapped(qgis_app, shifted_pair, tmp_path):
