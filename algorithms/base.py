@@ -504,18 +504,26 @@ def _tr(text):
 
 
 class LayerStyler(QgsProcessingLayerPostProcessorInterface):
-    """Applies a QML style of resources/styles to an output when QGIS loads it.
+    """Applies a QML style of resources/styles to an output when QGIS loads it, then a 3D
+    renderer matching it and, when the level of detection ``lod`` (m) is known, the grey
+    band of non-significant change on the distance ramp.
 
     QGIS owns a post-processor and deletes it with the run's context: each output of each
     run gets a new one (see :func:`style_on_load`)."""
 
-    def __init__(self, style_path):
+    def __init__(self, style_path, lod=None):
         super().__init__()
         self.style_path = style_path
+        self.lod = lod
 
     def postProcessLayer(self, layer, context, feedback):
+        from .styles import add_3d_renderer, grey_lod_band
+
         if layer is not None and layer.isValid():
             layer.loadNamedStyle(self.style_path)
+            if self.lod:
+                grey_lod_band(layer, self.lod)
+            add_3d_renderer(layer)
             layer.triggerRepaint()
 
 
@@ -527,11 +535,12 @@ _STYLERS = []
 _STYLERS_LOCK = threading.Lock()  # algorithms run in background threads
 
 
-def style_on_load(context, output, style_name):
-    """Style ``output`` with resources/styles/``style_name`` when QGIS loads it on completion
-    (the toolbox does; ``qgis_process`` does not load outputs)."""
+def style_on_load(context, output, style_name, lod=None):
+    """Style ``output`` with resources/styles/``style_name`` (and the LoD band when ``lod``,
+    m, is known) when QGIS loads it on completion (the toolbox does; ``qgis_process`` does
+    not load outputs)."""
     if output and context.willLoadLayerOnCompletion(output):
-        styler = LayerStyler(os.path.join(STYLES_DIR, style_name))
+        styler = LayerStyler(os.path.join(STYLES_DIR, style_name), lod)
         with _STYLERS_LOCK:
             _STYLERS[:] = [kept for kept in _STYLERS if not sip.isdeleted(kept)] + [styler]
         context.layerToLoadOnCompletionDetails(output).setPostProcessor(styler)

@@ -2,7 +2,6 @@
 plain :class:`StableAreas`, zones and the evolution table written as features, styled."""
 
 import os
-import shutil
 
 from qgis.core import (
     QgsFeature,
@@ -19,6 +18,7 @@ from ..slope_change_provider.errors import InputError
 from ..slope_change_provider.resources import STYLES_DIR
 from .base import new_field, qgis_crs, style_on_load
 from .compat import POLYGON_GEOMETRY
+from .styles import add_3d_renderer
 
 ZONES_STYLE = os.path.join(STYLES_DIR, "zones.qml")
 
@@ -109,11 +109,12 @@ def style_zones(zones_id, context):
     layer = QgsVectorLayer(zones_id, "zones", "ogr") if not zones_id.startswith("memory:") else None
     if layer is not None and layer.isValid():
         layer.loadNamedStyle(ZONES_STYLE)
+        add_3d_renderer(layer)
         if layer.dataProvider().storageType() == "GPKG":
             layer.saveStyleToDatabase("zones", "Slope Change zones", True, "")
         elif layer.dataProvider().name() == "ogr":  # e.g. a shapefile: a .qml beside it
             path = layer.source().split("|")[0]
-            shutil.copyfile(ZONES_STYLE, os.path.splitext(path)[0] + ".qml")
+            layer.saveNamedStyle(os.path.splitext(path)[0] + ".qml")
     from ..slope_change_provider.io import current_transaction
 
     transaction = current_transaction()  # QGIS loads the file under its final name

@@ -51,7 +51,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         )
         if output_path:
             self.write_flags(output_path, survey, settings, values, stable, result, progress)
-        style_on_load(context, output_path, "distance.qml")
+        style_on_load(context, output_path, "distance.qml", lod=result.lod)
         if report_path:
             lod_report(input_path, settings, result, values[stable.inside]).write(report_path)
         feedback.setProgress(100)

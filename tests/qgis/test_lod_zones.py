@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from clouds import ORIGIN, read_las, write_las
+from layer_styles import renderer_3d
 
 NOISE = 0.05  # m, σ of avg_distance on stable ground
 SCAR = {"centre": (-25.0, 0.0), "radius": 6.0, "change": -0.6}
@@ -350,3 +351,124 @@ def test_a_factor_below_the_whole_zone_threshold_is_warned(qgis_app, tmp_path, f
         assert warned == (factor < 4.3), feedback.warnings
     assert len(areas[2.0]) > 1 and sum(areas[2.0]) < 0.9 * np.pi * 100
     assert len(areas[5.0]) == 1 and areas[5.0][0] == pytest.approx(np.pi * 100, rel=0.08)
+
+
+def _report_tags(path):
+    """(tag, attributes) of every element of the HTML report at ``path``, and its text."""
+    from html.parser import HTMLParser
+
+    class Tags(HTMLParser):
+        def __init__(self):
+            super().__init__()
+            self.tags, self.text = [], []
+
+        def handle_starttag(self, tag, attrs):
+            self.tags.append((tag, dict(attrs)))
+
+        def handle_data(self, data):
+            self.text.append(data)
+
+    parser = Tags()
+    parser.feed(Path(path).read_text(encoding="utf-8"))
+    return parser.tags, " ".join(parser.text)
+
+
+def test_zones_report_maps_each_zone_and_gives_volume_uncertainty(
+    qgis_app, changed_cloud, tmp_path
+):
+    from qgis.core import QgsVectorLayer
+
+    lod = 0.25
+    zones_path, report = str(tmp_path / "zones.gpkg"), str(tmp_path / "zones.html")
+    _zones({"INPUT": changed_cloud, "LOD": lod, "ZONES": zones_path, "REPORT": report})
+    features = list(QgsVectorLayer(zones_path, "zones", "ogr").getFeatures())
+    assert len(features) == 2
+    for feature in features:  # GCD's error volume: LoD × area
+        assert feature["volume_error_m3"] == pytest.approx(lod * feature["area_m2"])
+
+    tags, text = _report_tags(report)
+    polygons = [a for tag, a in tags if tag == "polygon" and a.get("class") == "zone"]
+    assert sorted(a["data-zone"] for a in polygons) == sorted(str(f["zone_id"]) for f in features)
+    assert "EPSG:32633" in text or "WGS 84 / UTM zone 33N" in text
+    assert any(a.get("class") == "scale-bar" for _, a in tags)
+    for feature in features:  # the uncertainty column shows LoD × area (4 digits)
+        assert report_number(lod * feature["area_m2"]) in text
+    total = sum(lod * f["area_m2"] for f in features if f["sign"] < 0)
+    assert report_number(total) in text
+    assert "Distribution of 'avg_distance' over the points of each zone" in text
+
+
+def report_number(value):
+    """``value`` as the reports write it."""
+    from slope_change.slope_change_provider.report import format_number
+
+    return format_number(value)
+
+
+def test_styled_zones_carry_a_3d_polygon_symbol_at_their_altitude(
+    qgis_app, changed_cloud, tmp_path
+):
+    from qgis._3d import Qgs3D
+    from qgis.core import QgsVectorLayer
+
+    Qgs3D.initialize()  # as the desktop: the 3D renderers' registry, to read 3D styles
+    zones_path = str(tmp_path / "zones.gpkg")
+    _zones({"INPUT": changed_cloud, "LOD": 0.25, "ZONES": zones_path})
+    layer = QgsVectorLayer(zones_path, "zones", "ogr")  # with the style stored in the file
+    renderer = renderer_3d(layer)
+    assert renderer is not None and renderer.get("type") == "rulebased"
+    rules = {rule.get("filter"): rule for rule in renderer.iter("rule")}
+    assert set(rules) == {'"sign" = -1', '"sign" = 1'}
+    for rule in rules.values():
+        symbol = rule.find("symbol")
+        assert symbol.get("type") == "polygon"
+        assert symbol.find("data").get("alt-clamping") == "absolute"  # PolygonZ on its plane
+    blue, red = (rules[f'"sign" = {s}'].find("symbol/material").get("diffuse") for s in (-1, 1))
+    assert blue.startswith("33,102,172") and red.startswith("202,0,32")
+
+
+def test_the_lod_output_is_styled_with_a_grey_lod_band_and_a_3d_ramp(
+    qgis_app, changed_cloud, tmp_path
+):
+    from qgis.core import (
+        QgsApplication,
+        QgsPointCloudLayer,
+        QgsProcessingContext,
+        QgsProcessingFeedback,
+        QgsProcessingOutputLayerDefinition,
+        QgsProject,
+    )
+    from slope_change.algorithms.styles import NEUTRAL_GREY
+
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    output = str(tmp_path / "flags.copc.laz")
+    algorithm = QgsApplication.processingRegistry().createAlgorithmById(
+        "slopechange:levelofdetection"
+    )
+    parameters = {
+        "INPUT": changed_cloud,
+        "STABLE_AREAS": _polygon_layer(STABLE),
+        "OUTPUT": QgsProcessingOutputLayerDefinition(output, QgsProject.instance()),
+    }
+    result, ok = algorithm.run(parameters, context, QgsProcessingFeedback())
+    assert ok
+    layer = QgsPointCloudLayer(output, "flags", "copc")
+    assert layer.isValid()
+    details = context.layerToLoadOnCompletionDetails(output)
+    details.postProcessor().postProcessLayer(layer, context, QgsProcessingFeedback())
+    lod = result["LOD"]
+    grey = (NEUTRAL_GREY.red(), NEUTRAL_GREY.green(), NEUTRAL_GREY.blue())
+    shader = layer.renderer().colorRampShader()
+    assert shader.minimumValue() == pytest.approx(-shader.maximumValue())  # centred on 0
+    for value in (-0.99 * lod, 0.0, 0.99 * lod):
+        ok, *rgba = shader.shade(value)
+        assert ok and tuple(rgba[:3]) == grey, value
+    for value in (-3 * lod, 3 * lod):
+        ok, *rgba = shader.shade(value)
+        assert ok and tuple(rgba[:3]) != grey, value
+    renderer = renderer_3d(layer)
+    assert renderer is not None and renderer.get("type") == "pointcloud"
+    symbol = renderer.find("symbol")
+    assert symbol.get("type") == "color-ramp"
+    assert symbol.get("rendering-parameter") == layer.renderer().attribute() == "avg_distance"

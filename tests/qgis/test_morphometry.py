@@ -1,11 +1,13 @@
 """Morphometry in the real QGIS: processing.run, qgis_process, the dialog, a model, bad input."""
 
 import os
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 from clouds import plane_points, read_las, write_las
+from layer_styles import style_xml
 from models import build_model
 
 ALGORITHM = "slopechange:morphometry"
@@ -67,6 +69,12 @@ def test_processing_run_writes_a_loadable_copc_with_the_right_values(
     assert html.count("<svg") >= 4
     for name in ("azimuth", "slope", "roughness", "density"):
         assert name in html
+    # the dip direction as a rose with its circular mean (the plane faces 45°), no histogram
+    assert "Rose diagram of azimuth" in html and "Histogram of azimuth" not in html
+    petals = re.findall(r'class="petal" data-count="(\d+)"', html)
+    assert sum(map(int, petals)) == np.isfinite(data["azimuth"]).sum()
+    mean = re.search(r"mean direction \(°\)</td><td>([0-9.]+)</td>", html)
+    assert float(mean.group(1)) == pytest.approx(45.0, abs=1.0)
 
 
 def test_qgis_process_json_run(qgis_process, north_east_plane, tmp_path):
@@ -249,6 +257,17 @@ def test_outputs_load_styled_when_the_toolbox_loads_them(qgis_app, north_east_pl
     assert layer is not None and layer.isValid()
     assert layer.renderer().type() == "ramp"
     assert layer.renderer().attribute() == "slope"
+    # a 3D map view shows it at once, with the 2D style's ramp
+    style = style_xml(layer)
+    symbol = style.find("renderer-3d/symbol")
+    assert symbol.get("type") == "color-ramp" and symbol.get("rendering-parameter") == "slope"
+    assert (symbol.get("color-ramp-shader-min"), symbol.get("color-ramp-shader-max")) == ("0", "90")
+
+    def stops(shader):
+        return [(item.get("value"), item.get("color")) for item in shader.iter("item")]
+
+    assert stops(symbol.find("colorrampshader")) == stops(style.find("renderer/colorrampshader"))
+    assert len(stops(symbol.find("colorrampshader"))) >= 3
     QgsProject.instance().removeMapLayer(layer)
 
 
@@ -263,3 +282,18 @@ def test_a_wrong_output_is_refused_before_the_work(
     with pytest.raises(QgsProcessingException, match=words):
         _run({"INPUT": north_east_plane, "OUTPUT": str(tmp_path / name)})
     assert os.listdir(tmp_path) == []
+
+
+def test_each_report_is_named_after_its_algorithm_in_the_results_viewer(qgis_app):
+    from qgis.core import QgsApplication, QgsProcessingOutputHtml
+
+    provider = QgsApplication.processingRegistry().providerById("slopechange")
+    named = {}
+    for algorithm in provider.algorithms():
+        report = algorithm.outputDefinition("REPORT")
+        if report is not None:  # the Results Viewer lists an HTML output by its description
+            assert isinstance(report, QgsProcessingOutputHtml)
+            named[algorithm.displayName()] = report.description()
+    assert named["Cluster Zones"] == "Cluster Zones report"
+    assert all(text == f"{name} report" for name, text in named.items()), named
+    assert len(named) >= 5
