@@ -36,14 +36,15 @@ text-align:left;padding-top:0.3em}
 svg text{font-family:Helvetica,Arial,sans-serif;font-size:11px;fill:#222}
 footer{margin-top:3em;color:#888;font-size:0.8em}
 svg{max-width:100%;height:auto}
+table.print-part{display:none}
 @media print{@page{size:A4;margin:14mm 12mm}
 body{margin:0;max-width:none;padding:0;font-size:10pt}
 h2{page-break-before:always;break-before:page}h2.first{page-break-before:avoid;break-before:auto}
 table{display:table;width:100%;table-layout:auto;font-size:8pt;overflow:visible}
 th,td{white-space:normal;overflow-wrap:anywhere;padding:0.15em 0.3em}
 figure,tr{page-break-inside:avoid;break-inside:avoid}thead{display:table-header-group}
-table.print-part{display:table}table.wide{display:none}}
-table.print-part{display:none}
+table.print-part{display:table}table.wide{display:none}
+h2{page-break-after:avoid;break-after:avoid}}
 """
 
 #: tables wider than this many columns are printed in parts of this many columns (the first,

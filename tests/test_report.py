@@ -6,6 +6,8 @@ import datetime
 import math
 import os
 import re
+import shutil
+import subprocess
 from html.parser import HTMLParser
 
 import numpy as np
@@ -311,6 +313,40 @@ def test_wide_tables_print_in_parts_that_keep_every_column():
     printed = {h for header in _header_rows(rep.html())[1:] for h in header}
     assert printed == set(headers)
     assert "@media print" in rep.html() and "size:A4" in rep.html()
+
+
+@pytest.mark.skipif(
+    not (shutil.which("chromium") and shutil.which("pdftotext")),
+    reason="needs headless Chromium and poppler's pdftotext",
+)
+def test_a_printed_wide_table_shows_every_column_on_a4(tmp_path):
+    headers = ["zone"] + [f"column{i:02d}" for i in range(20)]
+    rep = Report("t")
+    rep.add_table(headers, [[f"z{r}"] + list(range(20)) for r in range(3)], caption="zones")
+    rep.write(str(tmp_path / "wide.html"))
+    pdf = tmp_path / "wide.pdf"
+    subprocess.run(
+        [
+            "chromium",
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--no-pdf-header-footer",
+            f"--print-to-pdf={pdf}",
+            (tmp_path / "wide.html").as_uri(),
+        ],
+        capture_output=True,
+        timeout=120,
+        check=True,
+    )
+    text = subprocess.run(
+        ["pdftotext", "-layout", str(pdf), "-"], capture_output=True, text=True, check=True
+    ).stdout
+    for header in headers:  # the parts are printed, the whole (too wide) table is not
+        assert header in text
+    info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True).stdout
+    assert "(A4)" in info
+    assert max(len(line) for line in text.splitlines()) < 160  # nothing cut off the page
 
 
 def test_sections_after_the_first_start_a_new_printed_page():
