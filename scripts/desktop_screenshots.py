@@ -2,7 +2,8 @@
 
 Runs inside QGIS (``qgis --code``): the sample job (Morphometry → Normal Distance → Cluster
 Zones on the mountain epochs, skipped when its outputs exist), then the Processing toolbox,
-each algorithm's dialog and the styled result on the map, saved as PNG files. Then, as a
+each algorithm's dialog, the styled result on the map and in a 3D map view (its count of
+drawn pixels logged as ``3d view: N of M pixels drawn``), saved as PNG files. Then, as a
 user tuning a parameter would, it runs every algorithm twice from its dialog with the outputs
 loaded on completion, records each run (success, report, the style of each loaded layer) in
 ``second_runs/runs.json`` and saves the map of each second run; and exits.
@@ -22,8 +23,9 @@ from qgis.core import (
     QgsVectorLayer,
 )
 from qgis.gui import QgsProcessingAlgorithmDialogBase
-from qgis.PyQt.QtCore import QEventLoop, QSize, Qt, QThreadPool, QTimer
+from qgis.PyQt.QtCore import QEventLoop, QPoint, QSize, Qt, QThreadPool, QTimer
 from qgis.utils import iface, plugins
+from slope_change.algorithms.styles import add_3d_renderer
 
 REPO = os.environ["SLOPE_CHANGE_REPO"]
 SCREENSHOTS = os.environ["SLOPE_CHANGE_SCREENSHOTS"]
@@ -33,6 +35,7 @@ SAMPLE = os.path.join(REPO, "resources", "sample")
 STYLES = os.path.join(REPO, "resources", "styles")
 WINDOW = QSize(1600, 1000)
 CANVAS_WIDTH = 1000  # px of the saved canvas image (keeps the PNG small)
+VIEW_3D = "Slope Change 3D"
 
 #: the workflow model's inputs for the sample (resources/sample/README.md)
 with open(os.path.join(SAMPLE, "workflow.json"), encoding="utf-8") as _parameters:
@@ -213,6 +216,7 @@ def add_cloud(path, name, style):
     message, ok = cloud.loadNamedStyle(os.path.join(STYLES, style))
     if not ok:
         raise RuntimeError(f"{style}: {message}")
+    add_3d_renderer(cloud)  # as the toolbox's styler does on loading an output
     QgsProject.instance().setCrs(cloud.crs())
     QgsProject.instance().addMapLayer(cloud)
     return cloud
@@ -277,6 +281,67 @@ def save_window(name):
     iface.messageBar().clearWidgets()
     settle()
     return save(iface.mainWindow(), name)
+
+
+def save_3d_view(timeout=120.0):
+    """The map's layers in a new 3D map view (their 3D renderers from the styles), seen
+    obliquely from the south without terrain; saved as map_3d.png from the screen (the view
+    is drawn with OpenGL, which a widget grab misses). Logs how many pixels differ from
+    the view's background colour."""
+    from qgis._3d import Qgs3DMapScene
+    from qgis.core import QgsVector3D
+
+    canvas = iface.createNewMapCanvas3D(VIEW_3D)
+    if canvas is None:
+        raise RuntimeError("QGIS did not open a 3D map view")
+    settings = canvas.mapSettings()
+    settings.setTerrainRenderingEnabled(False)
+    cloud = QgsProject.instance().mapLayersByName("Normal distance 2021 → 2022")[0]
+    extent = cloud.extent()
+    z_range = cloud.elevationProperties().calculateZRange(cloud)
+    centre = settings.mapToWorldCoordinates(
+        QgsVector3D(
+            extent.center().x(), extent.center().y(), (z_range.lower() + z_range.upper()) / 2
+        )
+    )
+    distance = 1.1 * max(extent.width(), extent.height())
+    settle(2.0)
+    canvas.cameraController().setLookingAtPoint(centre, distance, 50.0, 0.0)
+    end = time.monotonic() + timeout
+    scene = canvas.scene()
+    while time.monotonic() < end:
+        settle(1.0)
+        if (
+            scene.sceneState() == Qgs3DMapScene.SceneState.Ready
+            and not scene.totalPendingJobsCount()
+        ):
+            break
+    settle(3.0)
+    corner = canvas.mapToGlobal(QPoint(0, 0))
+    image = (
+        QgsApplication.primaryScreen()
+        .grabWindow(0, corner.x(), corner.y(), canvas.width(), canvas.height())
+        .toImage()
+    )
+    path = os.path.join(SCREENSHOTS, "map_3d.png")
+    if image.width() > CANVAS_WIDTH:
+        image = image.scaledToWidth(CANVAS_WIDTH, Qt.TransformationMode.SmoothTransformation)
+    if not image.save(path, "PNG"):
+        raise RuntimeError(f"could not write {path}")
+    background = settings.backgroundColor().rgb() & 0xFFFFFF
+    drawn = sum(
+        1
+        for y in range(0, image.height(), 2)
+        for x in range(0, image.width(), 2)
+        if image.pixel(x, y) & 0xFFFFFF != background
+    )
+    total = len(range(0, image.height(), 2)) * len(range(0, image.width(), 2))
+    log(f"screenshot {path} ({image.width()}x{image.height()})")
+    log(f"3d view: {drawn} of {total} pixels drawn")
+    settings.setLayers([])  # nothing left in the scene when QGIS removes the layers
+    settle(0.5)
+    iface.closeMapCanvas3D(VIEW_3D)
+    settle(0.5)
 
 
 def run_from_dialog(algorithm, parameters, log_path, timeout=120.0):
@@ -416,6 +481,10 @@ def take_screenshots():
         save_window("map_window")
         save_canvas()
         run_every_algorithm_twice()
+        # last: a 3D view left open while layers are removed crashes QGIS 3.40
+        # (Qgs3DMapScene::removeLayerEntity on a deleted layer)
+        load_results()
+        save_3d_view()
         log("done")
     except Exception:  # noqa: BLE001 (any failure must reach the log, then QGIS must exit)
         log("ERROR " + traceback.format_exc())

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Screenshots of Slope Change in the real QGIS desktop, under Xvfb, in a throw-away profile
-# with the plugin (this working tree) installed and enabled. Runs the sample job first when
+# with the plugin (this working tree) installed and enabled, and a report printed on A4. Runs the sample job first when
 # its outputs are missing. Usage:
 #   scripts/desktop_screenshots.sh [SCREENSHOT_FOLDER [OUTPUT_FOLDER]]
 # defaults docs/screenshots and output/desktop; the log is OUTPUT_FOLDER/desktop_screenshots.log.
@@ -41,6 +41,21 @@ timeout 300 xvfb-run -a -s "-screen 0 1600x1000x24 -dpi 96" \
   qgis --nologo --noversioncheck --profiles-path "$profiles" \
   --code "$here/scripts/desktop_screenshots.py" >"$output/qgis.out" 2>&1 || status=$?
 log="$output/desktop_screenshots.log"
+# A report as printed on A4 (headless Chromium's print to PDF, pages drawn by poppler): the
+# second Cluster Zones run's report, its first page and its zone map's page.
+report="$output/second_runs/clusterzones_2.html"
+chromium="$(command -v chromium || command -v chromium-browser || true)"
+if [ -n "$chromium" ] && command -v pdftoppm >/dev/null && [ -f "$report" ]; then
+  timeout 120 "$chromium" --headless --no-sandbox --disable-gpu --no-pdf-header-footer \
+    --print-to-pdf="$output/report.pdf" "file://$report" >"$output/chromium.out" 2>&1
+  for page in 1 2; do
+    pdftoppm -png -r 60 -f "$page" -l "$page" -singlefile "$output/report.pdf" \
+      "$screenshots/report_a4_page$page"
+  done
+  echo "report printed: $output/report.pdf, $(pdfinfo "$output/report.pdf" | grep Pages)" >>"$log"
+else
+  echo "report not printed: needs chromium, pdftoppm and $report" >>"$log"
+fi
 [ -f "$log" ] && cat "$log"
 if ! grep -qx done "$log" 2>/dev/null; then
   echo "Desktop screenshots failed (QGIS exit status $status): see $log and $output/qgis.out" >&2

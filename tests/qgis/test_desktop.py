@@ -5,6 +5,7 @@ runs every algorithm twice from its dialog in the same session, outputs loaded o
 
 import json
 import os
+import re
 import shutil
 import subprocess
 
@@ -174,3 +175,30 @@ def test_the_map_of_each_second_run_shows_the_styled_result(second_runs, qgis_ap
         }
         counts = {hue: int(hues[hue].sum()) for hue in least}
         assert all(counts[hue] >= least[hue] for hue in least), (name, counts)
+
+
+def test_the_3d_view_of_the_sample_outputs_is_not_empty(screenshots, qgis_app):
+    from qgis.PyQt.QtGui import QImage
+
+    shots, output = screenshots
+    log = (output / "desktop_screenshots.log").read_text(encoding="utf-8")
+    drawn, total = map(int, re.search(r"3d view: (\d+) of (\d+) pixels drawn", log).groups())
+    assert drawn > 0.05 * total, log  # the clouds and zones, not the bare background
+    image = QImage(str(shots / "map_3d.png"))
+    assert not image.isNull() and image.width() > 300
+
+
+@pytest.mark.skipif(not shutil.which("chromium"), reason="needs headless Chromium")
+def test_a_report_prints_on_a4_pages(screenshots, qgis_app):
+    from qgis.PyQt.QtGui import QImage
+
+    shots, output = screenshots
+    info = subprocess.run(
+        ["pdfinfo", str(output / "report.pdf")], capture_output=True, text=True, check=True
+    ).stdout
+    # A4 is 595 × 842 pt
+    width, height = map(float, re.search(r"Page size:\s+([\d.]+) x ([\d.]+) pts", info).groups())
+    assert (round(width), round(height)) == (595, 842)
+    for page in (1, 2):
+        image = QImage(str(shots / f"report_a4_page{page}.png"))
+        assert image.width() == round(595 / 72 * 60) and image.height() == round(842 / 72 * 60)
