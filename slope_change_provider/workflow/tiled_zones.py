@@ -5,9 +5,10 @@ Cluster Zones (thesis 4.3) runs in three passes over the tiles of a plan (see
 :mod:`..engine.tiled_clustering` for why each gives the whole-cloud result):
 
 1. spacing: each tile finds, for the significant points of its core, the nearest other
-   point of their sign in its halo box (looking farther for the few whose answer is not
-   certain there) and sums the distances; the sums give each sign's mean nearest-neighbour
-   distance, hence the link distance (or DBSCAN eps) F × mean(minDist);
+   point of their sign in its halo box and sums the distances; the few whose answer is not
+   certain there (an isolated point near the border) are looked up in one more read of
+   every tile near enough. The sums give each sign's mean nearest-neighbour distance,
+   hence the link distance (or DBSCAN eps) F × mean(minDist);
 2. clusters: each tile clusters the significant points of its core grown by the link
    distance (2·eps for DBSCAN), writes its core's clustered points to a temporary file,
    and tells which of its clusters hold points other tiles own (identified by their
@@ -37,6 +38,7 @@ moments; a run whose stable points alone exceed the budget stops with a clear me
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import os
@@ -46,6 +48,7 @@ import uuid
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from ..engine.progress import Progress
 from ..engine.stable_areas import level_of_detection, points_in_polygons, stable_statistics
@@ -191,26 +194,15 @@ class TiledZones:
         """The zones, numbered as the in-memory run numbers them."""
         progress = progress or Progress()
         extent = cloud_extent(self.source.path)
-        whole = Box(extent.mins[0], extent.mins[1], extent.maxs[0], extent.maxs[1])
-        grow = spacing_halo(extent)
-        arguments = [(self.source, self.options.lod, whole) for _ in self.tiles]
-        sums = self._tasks(_spacing_task, grow, arguments, progress.sub(0.0, 0.3))
         result = TiledZonesResult(tile_count=len(self.tiles))
         links = {}
-        for sign in SIGNS:
-            total = math.fsum(s[sign][0] for s in sums)
-            count = sum(s[sign][1] for s in sums)
+        for sign, (total, count) in self._spacing(extent, progress.sub(0.0, 0.35)).items():
             links[sign] = self.options.factor * total / count if count > 1 else np.nan
             result.n_significant[sign] = int(count)
             result.link_distance[sign] = float(links[sign])
         reach = 2.0 if self.options.method == "dbscan" else 1.0
         halo_m = max([reach * v for v in links.values() if v > 0] or [0.0])
-        grid = _CoreGrid(self.tiles)
-        arguments = [
-            (self.source, self.options, links, grid, self._file(k)) for k in range(len(self.tiles))
-        ]
-        grow = halo_m / self.source.metres_per_unit
-        clusters = self._tasks(_cluster_task, grow, arguments, progress.sub(0.3, 0.7))
+        clusters = self._clusters(links, halo_m, progress.sub(0.35, 0.7))
         describe = progress.sub(0.7, 1.0)
         for part, sign in enumerate(SIGNS):
             tables = [c[sign][0] for c in clusters]
@@ -240,21 +232,59 @@ class TiledZones:
 
     # -- passes
 
-    def _tasks(self, task, grow: float, arguments, progress):
-        """``task(reader, tile, *arguments[k])`` for every tile, its halo ``grow`` units."""
+    @property
+    def execution(self):
+        return self.settings.execution
+
+    @contextlib.contextmanager
+    def _reading(self, grow: float, progress: Progress):
+        """A reader shared by the tasks (a path for cluster workers) and the tiles, their
+        halo ``grow`` file units."""
         tiles = [dataclasses.replace(t, halo=t.core.grown(grow)) for t in self.tiles]
         reader = self.source.path
-        if len(tiles) > 1 and self.settings.execution.in_process:
-            reader = open_region_reader(
-                self.source.path, tiles, True, self.folder, progress.sub(0.0, 0.3)
-            )
-            progress = progress.sub(0.3, 1.0)
+        if len(tiles) > 1 and self.execution.in_process:
+            reader = open_region_reader(self.source.path, tiles, True, self.folder, progress)
         try:
-            work = [(reader, tile, *more) for tile, more in zip(tiles, arguments)]
-            return run_tasks(task, work, self.settings.execution, progress)
+            yield reader, tiles
         finally:
             if not isinstance(reader, str):
                 reader.close()
+
+    def _clusters(self, links: dict, halo_m: float, progress: Progress) -> list:
+        """Pass 2: every tile's clusters, read with a halo of ``halo_m`` metres."""
+        grid = _CoreGrid(self.tiles)
+        with self._reading(halo_m / self.source.metres_per_unit, progress.sub(0, 0.3)) as (
+            reader,
+            tiles,
+        ):
+            work = [
+                (reader, tile, self.source, self.options, links, grid, self._file(k))
+                for k, tile in enumerate(tiles)
+            ]
+            return run_tasks(_cluster_task, work, self.execution, progress.sub(0.3, 1.0))
+
+    def _spacing(self, extent, progress: Progress) -> dict:
+        """Pass 1: per sign, the sum of the nearest-neighbour distances (m) of the
+        significant points, and their number. The points whose nearest neighbour may lie
+        beyond their tile's halo are looked up in the cores of every tile near enough."""
+        whole = Box(extent.mins[0], extent.mins[1], extent.maxs[0], extent.maxs[1])
+        with self._reading(spacing_halo(extent), progress.sub(0.0, 0.3)) as (reader, tiles):
+            work = [(reader, tile, self.source, self.options.lod, whole) for tile in tiles]
+            parts = run_tasks(_spacing_task, work, self.execution, progress.sub(0.3, 0.8))
+            unsure = {
+                sign: [np.concatenate([p[sign][k] for p in parts]) for k in range(2, 6)]
+                for sign in SIGNS
+            }
+            near = [tile for tile in tiles if _any_near(tile.core, unsure, self.source)]
+            work = [(reader, tile, self.source, self.options.lod, unsure) for tile in near]
+            farther = run_tasks(_nearest_task, work, self.execution, progress.sub(0.8, 1.0))
+        sums = {}
+        for sign in SIGNS:
+            found = [unsure[sign][3]] + [f[sign] for f in farther]
+            nearest = np.minimum.reduce(found)
+            total = math.fsum([*(p[sign][0] for p in parts), math.fsum(nearest)])
+            sums[sign] = (total, sum(p[sign][1] for p in parts))
+        return sums
 
     def _file(self, number: int) -> str:
         return os.path.join(self.folder, f"tile_{number}")
@@ -396,8 +426,10 @@ def _signed(values: np.ndarray, lod: float, sign: int) -> np.ndarray:
 
 
 def _spacing_task(reader, tile, source, lod, whole, progress=None) -> dict:
-    """Pass 1: per sign, the sum (exactly rounded) and count of the nearest-neighbour
-    distances (m) of the tile's core significant points."""
+    """Pass 1 in a tile, per sign: the exactly rounded sum of the nearest-neighbour
+    distances (m) of its core significant points that are certain, their number, and the
+    others' positions, coordinates (m), XY (file units) and nearest distance found so far
+    (m)."""
     cloud, positions = _read(reader, tile)
     values = _distances(cloud, source)
     core = tile.in_core(cloud.xyz)
@@ -407,45 +439,54 @@ def _spacing_task(reader, tile, source, lod, whole, progress=None) -> dict:
         query = np.flatnonzero(core[index])
         margin = box_margin_m(cloud.xyz[index[query]], tile.halo, source.metres_per_unit, whole)
         found, certain = nearest_in_box(values["xyz"][index], query, margin)
-        if not certain.all():
-            unsure = np.flatnonzero(~certain)
-            found[unsure] = _look_farther(
-                reader,
-                tile,
-                source,
-                lod,
-                whole,
-                sign,
-                positions[index[query[unsure]]],
-                found[unsure],
-            )
-        sums[sign] = (math.fsum(found), int(query.size))
+        unsure = index[query[~certain]]
+        sums[sign] = (
+            math.fsum(found[certain]),
+            int(query.size),
+            positions[unsure],
+            values["xyz"][unsure],
+            cloud.xyz[unsure, :2],
+            found[~certain],
+        )
         if progress is not None:
-            progress.step(1.0)
+            progress.step((sign + 2) / 3)
     return sums
 
 
-def _look_farther(reader, tile, source, lod, whole, sign, wanted, found) -> np.ndarray:
-    """Nearest-neighbour distances (m) of the points at positions ``wanted``, reading boxes
-    around the tile ever wider until each answer is certain."""
-    grow = tile.halo.xmax - tile.core.xmax
-    distances = np.full(wanted.size, np.inf)
-    certain = np.zeros(wanted.size, dtype=bool)
-    while not certain.all():
-        finite = found[np.isfinite(found)]
-        needed = finite.max(initial=0.0) / source.metres_per_unit
-        grow = max(2.0 * grow, needed, tile.core.xmax - tile.core.xmin)
-        box = tile.core.grown(grow)
-        cloud, positions = _read(reader, box)
-        values = _distances(cloud, source)
+def _any_near(core: Box, unsure: dict, source: DistanceInput) -> bool:
+    """Whether the nearest neighbour of a point ``unsure`` may lie in the ``core`` box."""
+    for _, _, xy, found in unsure.values():
+        reach = found / source.metres_per_unit
+        near = (
+            (xy[:, 0] + reach >= core.xmin)
+            & (xy[:, 0] - reach <= core.xmax)
+            & (xy[:, 1] + reach >= core.ymin)
+            & (xy[:, 1] - reach <= core.ymax)
+        )
+        if near.any():
+            return True
+    return False
+
+
+def _nearest_task(reader, tile, source, lod, unsure, progress=None) -> dict:
+    """Per sign, the distance (m) from each point ``unsure`` to the nearest other
+    significant point of its sign in the tile's core (inf: none)."""
+    cloud, positions = _read(reader, tile)
+    values = _distances(cloud, source)
+    core = tile.in_core(cloud.xyz)
+    nearest = {}
+    for sign, (wanted, xyz_m, _, _) in unsure.items():
         index = _signed(values["value"], lod, sign)
-        order = np.argsort(positions[index])
-        todo = np.flatnonzero(~certain)
-        query = order[np.searchsorted(positions[index], wanted[todo], sorter=order)]
-        margin = box_margin_m(cloud.xyz[index[query]], box, source.metres_per_unit, whole)
-        distances[todo], certain[todo] = nearest_in_box(values["xyz"][index], query, margin)
-        found = distances[~certain]
-    return distances
+        index = index[core[index]]
+        nearest[sign] = np.full(wanted.size, np.inf)
+        if index.size and wanted.size:
+            distances, found = cKDTree(values["xyz"][index]).query(xyz_m, k=2, workers=1)
+            position = np.append(positions[index], -1)[found]  # -1: no such neighbour
+            itself = position[:, 0] == wanted
+            nearest[sign] = np.where(itself, distances[:, 1], distances[:, 0])
+        if progress is not None:
+            progress.step((sign + 2) / 3)
+    return nearest
 
 
 def _cluster_task(reader, tile, source, options, links, grid, path, progress=None) -> dict:
