@@ -4,11 +4,11 @@ output of 3 M points (default).
 The cloud: a gently sloping surface (random points, ~100 per m²) whose distances are 2 cm
 noise plus 300 discs of change (0.5–6 m radius, ±0.1–0.4 m); LoD 0.06 m, single
 linkage with F = 4.5 (or DBSCAN), zones of at least 10 points. "memory las" reads the
-whole LAS and calls ``cluster_zones`` as the adapter does ("memory copc" the same from the COPC copy, whose
-points are in another order); "tiled las" and "tiled copc" run ``TiledZones`` over tiles
-planned for a small budget (many tiles). Each figure runs in a fresh process so that
-its peak resident memory (resource.getrusage) is its own; the zones are then compared:
-count, ids of every point, areas.
+whole LAS and calls ``cluster_zones`` as the adapter does ("memory copc": the same from
+the COPC copy, whose points are in another order); "tiled las" and "tiled copc" run
+``TiledZones`` over tiles planned for a small budget (many tiles). Each figure runs in a
+fresh process so that its peak resident memory (resource.getrusage) is its own; the zones
+are then compared: count, ids of every point, areas.
 
     .venv/bin/python bench/bench_tiled_zones.py [millions of points] [--method dbscan]
 """
