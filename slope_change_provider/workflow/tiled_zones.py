@@ -161,7 +161,8 @@ def spacing_halo(extent) -> float:
 class TiledZones:
     """Cluster Zones of ``source`` over ``tiles``; a context manager that keeps the tiles'
     temporary files (in a new folder of ``temp_folder``) until it is closed, so that
-    :meth:`zone_ids_of_tile` can give each tile's zone ids. :meth:`run` does the work."""
+    :meth:`zone_ids_of_tile` can give each tile's zone ids. :meth:`run` does the work. On a
+    Dask cluster, ``temp_folder`` must be a folder the workers share with this process."""
 
     def __init__(
         self,
@@ -234,6 +235,7 @@ class TiledZones:
 
     @property
     def execution(self):
+        """Where the tasks run (:class:`..execution.ExecutionSettings`)."""
         return self.settings.execution
 
     @contextlib.contextmanager
