@@ -18,8 +18,8 @@ from slope_change_provider.engine.stable_areas import (
 from slope_change_provider.engine.tiles import plan_tiles
 from slope_change_provider.engine.zones import cluster_zones
 from slope_change_provider.execution import ExecutionSettings
+from slope_change_provider.io import read_point_cloud, write_point_cloud
 from slope_change_provider.io.regions import cloud_extent
-from slope_change_provider.pointcloud_io import read_point_cloud, write_point_cloud
 from slope_change_provider.workflow.tiled import TiledSettings
 from slope_change_provider.workflow.tiled_zones import (
     DistanceInput,
