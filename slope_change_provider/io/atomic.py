@@ -241,4 +241,3 @@ def temporary_folder(near):
         yield folder
     finally:
         _remove_path(folder)
-
