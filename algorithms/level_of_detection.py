@@ -245,7 +245,10 @@ def compute_lod(algorithm, values, polygon_index, names, lod_settings, feedback)
     value), with the statistics per polygon; logs what it found."""
     import numpy as np
 
-    from ..slope_change_provider.engine.stable_areas import level_of_detection, stable_statistics
+    from ..slope_change_provider.engine.stable_areas import (
+        lod_from_stable_values,
+        stable_statistics,
+    )
 
     tr = algorithm.tr
     field, method = lod_settings["field"], lod_settings["method"]
@@ -268,7 +271,7 @@ def compute_lod(algorithm, values, polygon_index, names, lod_settings, feedback)
             ).format(valid, FEW_STABLE_POINTS)
         )
     result = algorithm.run_engine(
-        level_of_detection,
+        lod_from_stable_values,
         values[stable],
         method,
         user_value=lod_settings["user_value"],

@@ -6,8 +6,8 @@ import pytest
 
 from slope_change_provider.engine.normal_distance import (
     Z95,
-    level_of_detection,
     normal_distance,
+    point_level_of_detection,
 )
 
 #: plane side (m) at least; the counted points are those one prism base from the edges
@@ -35,7 +35,7 @@ def unchanged_pair(normal, density, noise, seed, side=SIDE):
 
 
 def test_formula_by_hand():
-    lod = level_of_detection(np.array([0.02]), np.array([0.03]), np.array([9]), 0.01)
+    lod = point_level_of_detection(np.array([0.02]), np.array([0.03]), np.array([9]), 0.01)
     assert lod[0] == pytest.approx(Z95 * (np.sqrt(0.02**2 + 0.03**2 / 9) + 0.01))
 
 

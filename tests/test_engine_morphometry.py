@@ -157,7 +157,7 @@ def test_kernel_normals_equal_brute_force_in_double_precision():
     normal, rough = np.empty((count, 3)), np.empty(count)
     counts = np.empty(count, dtype=np.int32)
     rows = grid.box_scratch_rows(1.0, 0.3)
-    module._plane_fit_kernel(*cells.arrays, 1.0, 10, rows, normal, rough, counts, 0, count)
+    module._plane_fit_kernel(cells.cells, 1.0, 10, rows, normal, rough, counts, 0, count)
     neighbours, normals, roughness = brute_force.plane_fit(cells.xyz, 1.0, 10)
     np.testing.assert_array_equal(counts, neighbours)
     valid = ~np.isnan(normals[:, 0])

@@ -14,9 +14,9 @@ from test_engine_morphometry import noisy_plane, plane_normal  # noqa: E402
 from slope_change_provider.engine.morphometry import morphometry  # noqa: E402
 from slope_change_provider.engine.normal_distance import (  # noqa: E402
     cube_average,
-    level_of_detection,
     m3c2_level_of_detection,
     normal_distance,
+    point_level_of_detection,
 )
 from slope_change_provider.engine.progress import Canceled, Progress  # noqa: E402
 
@@ -175,7 +175,7 @@ def test_level_of_detection_by_hand():
     assert m3c2_level_of_detection(0.02, 50, 0.03, 40, 0.01) == pytest.approx(
         1.96 * (np.sqrt(0.0004 / 50 + 0.0009 / 40) + 0.01)
     )
-    assert level_of_detection(0.02, 0.03, 40, 0.01) == pytest.approx(
+    assert point_level_of_detection(0.02, 0.03, 40, 0.01) == pytest.approx(
         1.96 * (np.sqrt(0.0004 + 0.0009 / 40) + 0.01)
     )
     for flag, lod in (("significant", "lod95"), ("significant_m3c2", "lod95_m3c2")):

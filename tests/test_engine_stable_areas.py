@@ -6,7 +6,7 @@ from matplotlib.path import Path
 
 from slope_change_provider.engine.progress import Canceled, Progress
 from slope_change_provider.engine.stable_areas import (
-    level_of_detection,
+    lod_from_stable_values,
     points_in_polygons,
     stable_statistics,
 )
@@ -141,15 +141,15 @@ def test_each_lod_method_against_numpy(correct_bias):
         "user": 0.25,
     }
     for method, lod in expected.items():
-        result = level_of_detection(values, method, user_value=0.25, correct_bias=correct_bias)
+        result = lod_from_stable_values(values, method, user_value=0.25, correct_bias=correct_bias)
         assert result["lod"] == pytest.approx(lod, rel=1e-12), method
         assert result["mean"] == pytest.approx(valid.mean(), rel=1e-12)
         assert result["std"] == pytest.approx(std, rel=1e-12)
         assert result["rmse"] == pytest.approx(np.sqrt((valid**2).mean()), rel=1e-12)
         assert result["stable_points"] == valid.size
         assert result["bias_corrected"] is correct_bias
-    biased = level_of_detection(values, "p95abs", correct_bias=False)["lod"]
-    unbiased = level_of_detection(values, "p95abs", correct_bias=True)["lod"]
+    biased = lod_from_stable_values(values, "p95abs", correct_bias=False)["lod"]
+    unbiased = lod_from_stable_values(values, "p95abs", correct_bias=True)["lod"]
     assert unbiased < biased  # the 0.04 m offset no longer inflates the threshold
 
 
@@ -157,21 +157,21 @@ def test_lod_sigma_recovers_the_noise_of_stable_areas():
     rng = np.random.default_rng(7)
     noise = 0.13  # the San Leo LoD
     stable = rng.normal(0.0, noise, 4000)
-    assert abs(level_of_detection(stable, "std")["lod"] - noise) < 0.1 * noise
-    assert abs(level_of_detection(stable, "1.96std")["lod"] - 1.96 * noise) < 0.1 * 1.96 * noise
+    assert abs(lod_from_stable_values(stable, "std")["lod"] - noise) < 0.1 * noise
+    assert abs(lod_from_stable_values(stable, "1.96std")["lod"] - 1.96 * noise) < 0.1 * 1.96 * noise
 
 
 def test_lod_errors_are_clear():
     with pytest.raises(ValueError, match="No valid distance"):
-        level_of_detection(np.array([np.nan, np.nan]), "std")
+        lod_from_stable_values(np.array([np.nan, np.nan]), "std")
     with pytest.raises(ValueError, match="No valid distance"):
-        level_of_detection(np.array([]), "p95abs")
+        lod_from_stable_values(np.array([]), "p95abs")
     with pytest.raises(ValueError, match="positive value"):
-        level_of_detection(np.array([0.1, 0.2]), "user")
+        lod_from_stable_values(np.array([0.1, 0.2]), "user")
     with pytest.raises(ValueError, match="positive value"):
-        level_of_detection(np.array([0.1, 0.2]), "user", user_value=-0.1)
+        lod_from_stable_values(np.array([0.1, 0.2]), "user", user_value=-0.1)
     with pytest.raises(ValueError, match="Unknown Level of Detection method"):
-        level_of_detection(np.array([0.1, 0.2]), "mad")
+        lod_from_stable_values(np.array([0.1, 0.2]), "mad")
     with pytest.raises(ValueError, match="at least 2"):
-        level_of_detection(np.array([0.1, np.nan]), "std")
-    assert level_of_detection(None, "user", user_value=0.2)["lod"] == 0.2
+        lod_from_stable_values(np.array([0.1, np.nan]), "std")
+    assert lod_from_stable_values(None, "user", user_value=0.2)["lod"] == 0.2

@@ -15,6 +15,7 @@ distance) use this module; the numba kernels are compiled once and cached on dis
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numba import prange
@@ -42,6 +43,18 @@ _TILE = 16
 _DENSE_COLUMNS = 1 << 22
 
 
+class CellGrid(NamedTuple):
+    """The arrays of a :class:`Grid` the kernels read, passed to them as one argument."""
+
+    xyz: np.ndarray  # (n, 3) float64, the points in cell order
+    keys: np.ndarray  # (m,) int64, sorted numbers of the occupied cells
+    starts: np.ndarray  # (m + 1,) int64, first sorted point of each occupied cell
+    columns: np.ndarray  # (nx * ny + 1,) int64, first occupied cell of each column, or (0,)
+    origin: np.ndarray  # (3,) float64, lower corner of cell (0, 0, 0)
+    dims: np.ndarray  # (3,) int64, number of cells along x, y, z
+    cell_size: float  # m
+
+
 @dataclass
 class Grid:
     """Points of a cloud sorted by the cell of side ``cell_size`` (m) holding them."""
@@ -56,9 +69,9 @@ class Grid:
     cell_size: float
 
     @property
-    def arrays(self) -> tuple:
-        """The arguments describing the grid, in the order the kernels take them."""
-        return (
+    def cells(self) -> CellGrid:
+        """The grid as the kernels take it."""
+        return CellGrid(
             self.xyz,
             self.keys,
             self.starts,
@@ -169,7 +182,7 @@ def build_grid(
     ``corners`` (lower, upper), covering ``xyz``, puts several clouds on the same cells.
     ``progress`` is stepped between the phases (about 0.5 s apart at 10 M points).
     """
-    progress = progress or Progress()
+    progress = Progress.optional(progress)
     if not cell_size > 0:
         raise ValueError("The cell size must be positive.")
     xyz = np.ascontiguousarray(xyz, dtype=np.float64)
@@ -209,8 +222,9 @@ def _cell_index(value, origin, cell_size, size):
 
 
 @jit
-def _column_run(keys, starts, columns, dims, ix, iy, iz_low, iz_high):
+def _column_run(grid, ix, iy, iz_low, iz_high):
     """Sorted-point run ``(first, end)`` of column (ix, iy) between two cell heights."""
+    keys, starts, columns, dims = grid.keys, grid.starts, grid.columns, grid.dims
     column = _column_number(ix, iy, dims)
     low = column * dims[2] + iz_low
     high = column * dims[2] + iz_high
@@ -234,8 +248,10 @@ def _column_run(keys, starts, columns, dims, ix, iy, iz_low, iz_high):
 
 
 @jit
-def box_runs(keys, starts, columns, origin, dims, cell_size, low, high, runs):
-    """Point runs of the cells overlapping the box ``[low, high]``; returns their count."""
+def box_runs(grid, low, high, runs):
+    """Point runs of the cells of ``grid`` (a :class:`CellGrid`) overlapping the box
+    ``[low, high]``; returns their count."""
+    origin, dims, cell_size = grid.origin, grid.dims, grid.cell_size
     ix0 = max(_cell_index(low[0], origin[0], cell_size, dims[0]), 0)
     ix1 = min(_cell_index(high[0], origin[0], cell_size, dims[0]), dims[0] - 1)
     iy0 = max(_cell_index(low[1], origin[1], cell_size, dims[1]), 0)
@@ -247,12 +263,23 @@ def box_runs(keys, starts, columns, origin, dims, cell_size, low, high, runs):
         return 0
     for ix in range(ix0, ix1 + 1):
         for iy in range(iy0, iy1 + 1):
-            first, end = _column_run(keys, starts, columns, dims, ix, iy, iz0, iz1)
+            first, end = _column_run(grid, ix, iy, iz0, iz1)
             if end > first:
                 runs[count, 0] = first
                 runs[count, 1] = end
                 count += 1
     return count
+
+
+@jit
+def cube_runs(grid, centre, half_side, low, high, runs):
+    """:func:`box_runs` of the cube of ``half_side`` (m) around ``centre`` (3,), widened by a
+    hair so that points on its faces are candidates; ``low``/``high`` (3,) are scratch."""
+    pad = 1e-6 * grid.cell_size
+    for k in range(3):
+        low[k] = centre[k] - half_side - pad
+        high[k] = centre[k] + half_side + pad
+    return box_runs(grid, low, high, runs)
 
 
 def box_scratch_rows(half_side: float, cell_size: float) -> int:
@@ -267,8 +294,9 @@ def prism_scratch_rows(half_base: float, half_length: float, cell_size: float) -
 
 
 @jit
-def prism_columns(origin, dims, cell_size, p, n, u, v, half_base, half_length, z_low, z_high):
-    """Columns of cells crossed by the prism centred on ``p``, with a height range each.
+def prism_columns(grid, p, n, u, v, half_base, half_length, z_low, z_high):
+    """Columns of cells of ``grid`` crossed by the prism centred on ``p``, with a height
+    range each.
 
     The prism has axis ``n``, square base of half-side ``half_base`` spanned by ``u`` and
     ``v`` (all unit vectors) and half-length ``half_length``. It is cut along its axis into
@@ -277,6 +305,7 @@ def prism_columns(origin, dims, cell_size, p, n, u, v, half_base, half_length, z
     visited, not the whole bounding box of the prism. Fills ``z_low``/``z_high`` (empty
     columns get z_low > z_high) and returns the column block ``(ix0, iy0, ny, count)``.
     """
+    origin, dims, cell_size = grid.origin, grid.dims, grid.cell_size
     ex = half_base * (abs(u[0]) + abs(v[0]))
     ey = half_base * (abs(u[1]) + abs(v[1]))
     ez = half_base * (abs(u[2]) + abs(v[2]))
@@ -336,16 +365,14 @@ def prism_axes(n, u, v):
 
 
 @jit
-def column_runs(keys, starts, columns, dims, block, z_low, z_high, runs):
+def column_runs(grid, block, z_low, z_high, runs):
     """Point runs of the columns of ``block`` (from :func:`prism_columns`) between their
     heights ``z_low``/``z_high``; returns their count."""
     ix0, iy0, ny, count = block
     found = 0
     for c in range(count):
         if z_low[c] <= z_high[c]:
-            first, end = _column_run(
-                keys, starts, columns, dims, ix0 + c // ny, iy0 + c % ny, z_low[c], z_high[c]
-            )
+            first, end = _column_run(grid, ix0 + c // ny, iy0 + c % ny, z_low[c], z_high[c])
             if end > first:
                 runs[found, 0] = first
                 runs[found, 1] = end
@@ -353,25 +380,36 @@ def column_runs(keys, starts, columns, dims, block, z_low, z_high, runs):
     return found
 
 
-def run_blocks(kernel, count: int, arguments: tuple, progress: Progress | None) -> None:
+@jit
+def chunk_count(first, end):
+    """Parallel work items of the queries ``first``..``end - 1``, CHUNK_SIZE each."""
+    return (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
+
+
+@jit
+def chunk_queries(first, end, item):
+    """First and end (excluded) query of work item ``item`` (see :func:`chunk_count`)."""
+    return first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)
+
+
+def run_blocks(kernel, count: int, arguments: tuple, progress: Progress | None = None) -> None:
     """Call ``kernel(*arguments, first, end)`` over ``count`` queries in blocks.
 
     The kernel call holds :data:`KERNEL_LOCK`; ``progress.step`` runs between blocks, so a
     cancellation is seen within one block (well under a second).
     """
+    progress = Progress.optional(progress)
     for first in range(0, count, BLOCK_SIZE):
         end = min(first + BLOCK_SIZE, count)
         with KERNEL_LOCK:
             kernel(*arguments, first, end)
-        if progress is not None:
-            progress.step(end / count)
+        progress.step(end / count)
 
 
 @jit
-def _prism_candidates(grid_arrays, points, normals, half_base, half_length, rows):
+def _prism_candidates(grid, points, normals, half_base, half_length, rows):
     """Candidate points the prism search visits (the runs of :func:`column_runs`) in one
     grid for each of ``points`` (k, 3) with its ``normals`` (k, 3, unit)."""
-    _, keys, starts, columns, origin, dims, cell_size = grid_arrays
     visited = np.zeros(points.shape[0])
     runs = np.empty((rows, 2), dtype=np.int64)
     z_low = np.empty(rows, dtype=np.int64)
@@ -381,10 +419,8 @@ def _prism_candidates(grid_arrays, points, normals, half_base, half_length, rows
     for i in range(points.shape[0]):
         n = normals[i]
         prism_axes(n, u, v)
-        block = prism_columns(
-            origin, dims, cell_size, points[i], n, u, v, half_base, half_length, z_low, z_high
-        )
-        found = column_runs(keys, starts, columns, dims, block, z_low, z_high, runs)
+        block = prism_columns(grid, points[i], n, u, v, half_base, half_length, z_low, z_high)
+        found = column_runs(grid, block, z_low, z_high, runs)
         for r in range(found):
             visited[i] += runs[r, 1] - runs[r, 0]
     return visited
@@ -409,7 +445,7 @@ def prism_search_work(grids, points, normals, half_base, half_length, samples=25
     unit = np.ascontiguousarray(normals[pick] / lengths[pick, None])
     where = np.ascontiguousarray(points[pick], dtype=np.float64)
     for grid in grids:
-        visited = _prism_candidates(grid.arrays, where, unit, half_base, half_length, rows)
+        visited = _prism_candidates(grid.cells, where, unit, half_base, half_length, rows)
         work += float(np.mean(visited))
     return work
 

@@ -12,12 +12,13 @@ import numpy as np
 from numba import prange
 
 from .grid import (
-    CHUNK_SIZE,
     CUBE_CELL_FRACTION,
-    box_runs,
     box_scratch_rows,
     build_grid,
     check_cube_size,
+    chunk_count,
+    chunk_queries,
+    cube_runs,
     run_blocks,
 )
 from .jit import jit, parallel_jit
@@ -76,38 +77,19 @@ def smallest_eigenvector(c):
 
 
 @parallel_jit
-def _plane_fit_kernel(
-    gxyz,
-    keys,
-    starts,
-    columns,
-    origin,
-    dims,
-    cell_size,
-    half_side,
-    min_points,
-    rows,
-    normal,
-    rough,
-    counts,
-    first,
-    end,
-):
-    pad = 1e-6 * cell_size
-    items = (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
-    for item in prange(items):
+def _plane_fit_kernel(grid, half_side, min_points, rows, normal, rough, counts, first, end):
+    gxyz = grid.xyz
+    for item in prange(chunk_count(first, end)):
         runs = np.empty((rows, 2), dtype=np.int64)
         low = np.empty(3)
         high = np.empty(3)
         scatter = np.empty((3, 3))
-        for i in range(first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)):
+        start, stop = chunk_queries(first, end, item)
+        for i in range(start, stop):
             px = gxyz[i, 0]
             py = gxyz[i, 1]
             pz = gxyz[i, 2]
-            for k in range(3):
-                low[k] = gxyz[i, k] - half_side - pad
-                high[k] = gxyz[i, k] + half_side + pad
-            nruns = box_runs(keys, starts, columns, origin, dims, cell_size, low, high, runs)
+            nruns = cube_runs(grid, gxyz[i], half_side, low, high, runs)
             m = 0
             sx = sy = sz = 0.0
             sxx = sxy = sxz = syy = syz = szz = 0.0
@@ -218,14 +200,14 @@ def morphometry(
     if not half_side > 0:
         raise ValueError("The cube half-side must be positive.")
     check_cube_size(xyz, half_side, "neighbourhood cube half-side R")
-    progress = progress or Progress()
+    progress = Progress.optional(progress)
     count = xyz.shape[0]
     grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side, progress=progress.sub(0.0, 0.05))
     normal = np.empty((count, 3))
     rough = np.empty(count)
     counts = np.empty(count, dtype=np.int32)
     rows = box_scratch_rows(half_side, grid.cell_size)
-    arguments = (*grid.arrays, half_side, max(int(min_points), 3), rows, normal, rough, counts)
+    arguments = (grid.cells, half_side, max(int(min_points), 3), rows, normal, rough, counts)
     run_blocks(_plane_fit_kernel, count, arguments, progress.sub(0.05, 0.95))
     order = grid.order
     del grid

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numba import prange
 
-from .grid import CHUNK_SIZE, Grid, box_runs, build_grid, run_blocks
+from .grid import Grid, build_grid, chunk_count, chunk_queries, cube_runs, run_blocks
 from .jit import jit, parallel_jit
 from .progress import Progress
 
@@ -39,44 +39,25 @@ def _insert(best_d2, best_j, found, k, d2, j):
 
 
 @parallel_jit
-def _knn_kernel(
-    gxyz,
-    keys,
-    starts,
-    columns,
-    origin,
-    dims,
-    cell_size,
-    queries,
-    k,
-    start_half,
-    max_distance,
-    skip_self,
-    distance,
-    index,
-    first,
-    end,
-):
+def _knn_kernel(grid, queries, k, start_half, max_distance, skip_self, distance, index, first, end):
+    gxyz, cell_size = grid.xyz, grid.cell_size
     pad = 1e-6 * cell_size
     max2 = max_distance * max_distance
-    items = (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
-    for item in prange(items):
+    for item in prange(chunk_count(first, end)):
         rows = (np.int64(np.floor(2.0 * start_half / cell_size)) + 3) ** 2
         runs = np.empty((rows, 2), dtype=np.int64)
         low = np.empty(3)
         high = np.empty(3)
         best_d2 = np.empty(k)
         best_j = np.empty(k, dtype=np.int64)
-        for i in range(first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)):
+        start, stop = chunk_queries(first, end, item)
+        for i in range(start, stop):
             h = min(start_half, max_distance)
             while True:
                 need = (np.int64(np.floor(2.0 * (h + pad) / cell_size)) + 3) ** 2
                 if need > runs.shape[0]:
                     runs = np.empty((need, 2), dtype=np.int64)
-                for a in range(3):
-                    low[a] = queries[i, a] - h - pad
-                    high[a] = queries[i, a] + h + pad
-                nruns = box_runs(keys, starts, columns, origin, dims, cell_size, low, high, runs)
+                nruns = cube_runs(grid, queries[i], h, low, high, runs)
                 found = 0
                 for r in range(nruns):
                     for j in range(runs[r, 0], runs[r, 1]):
@@ -149,7 +130,7 @@ def nearest_neighbours(
     if max_distance == np.inf and grid.xyz.shape[0]:
         max_distance = float(np.linalg.norm(grid.dims * grid.cell_size)) + grid.cell_size
     arguments = (
-        *grid.arrays,
+        grid.cells,
         queries,
         int(k),
         float(grid.cell_size),

@@ -15,15 +15,16 @@ import numpy as np
 from numba import prange
 
 from .grid import (
-    CHUNK_SIZE,
     CUBE_CELL_FRACTION,
     bounds,
-    box_runs,
     box_scratch_rows,
     build_grid,
     check_cube_size,
     check_prism_size,
+    chunk_count,
+    chunk_queries,
     column_runs,
+    cube_runs,
     prism_axes,
     prism_columns,
     prism_scratch_rows,
@@ -69,19 +70,20 @@ def _prism_stats(xyz, runs, count, p, n, u, v, half_base, half_length):
 
 @parallel_jit
 def _prism_kernel(
-    origin, dims, cell_size, rxyz, rkeys, rstarts, rcolumns, cxyz, ckeys, cstarts, ccolumns,
-    normals, half_base, half_length, rows, distance, n_compared, n_reference, spread_compared,
-    spread_reference, first, end,
+    reference, compared, normals, half_base, half_length, rows, distance, n_compared,
+    n_reference, spread_compared, spread_reference, first, end,
 ):  # fmt: skip
-    items = (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
-    for item in prange(items):
+    """Both clouds are on the same cells: the columns of a prism serve both grids."""
+    rxyz = reference.xyz
+    for item in prange(chunk_count(first, end)):
         runs = np.empty((rows, 2), dtype=np.int64)
         zl = np.empty(rows, dtype=np.int64)
         zh = np.empty(rows, dtype=np.int64)
         n = np.empty(3)
         u = np.empty(3)
         v = np.empty(3)
-        for i in range(first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)):
+        start, stop = chunk_queries(first, end, item)
+        for i in range(start, stop):
             p = rxyz[i]
             norm = np.sqrt(normals[i, 0] ** 2 + normals[i, 1] ** 2 + normals[i, 2] ** 2)
             if not norm > 0.0:  # NaN normal (too few neighbours) or zero
@@ -91,18 +93,15 @@ def _prism_kernel(
             for k in range(3):
                 n[k] = normals[i, k] / norm
             prism_axes(n, u, v)
-            # Both clouds are on the same cells: the prism's columns serve both.
-            block = prism_columns(
-                origin, dims, cell_size, p, n, u, v, half_base, half_length, zl, zh
-            )
-            found = column_runs(ckeys, cstarts, ccolumns, dims, block, zl, zh, runs)
+            block = prism_columns(reference, p, n, u, v, half_base, half_length, zl, zh)
+            found = column_runs(compared, block, zl, zh, runs)
             count, mean, spread = _prism_stats(
-                cxyz, runs, found, p, n, u, v, half_base, half_length
+                compared.xyz, runs, found, p, n, u, v, half_base, half_length
             )
             n_compared[i] = count
             distance[i] = mean
             spread_compared[i] = spread
-            found = column_runs(rkeys, rstarts, rcolumns, dims, block, zl, zh, runs)
+            found = column_runs(reference, block, zl, zh, runs)
             count, mean, spread = _prism_stats(
                 rxyz, runs, found, p, n, u, v, half_base, half_length
             )
@@ -110,7 +109,7 @@ def _prism_kernel(
             spread_reference[i] = spread
 
 
-def level_of_detection(spread_reference, spread_compared, n_compared, error=0.0):
+def point_level_of_detection(spread_reference, spread_compared, n_compared, error=0.0):
     """Level of detection at 95 % (m) of this tool's distance, which starts at the reference
     point itself rather than at the mean of the reference points (thesis 4.1.2.2): the
     point's own scatter σ₁ counts whole, 1.96 · (sqrt(σ₁² + σ₂²/n₂) + registration error).
@@ -128,7 +127,7 @@ def m3c2_level_of_detection(spread_reference, n_reference, spread_compared, n_co
     """M3C2's level of detection at 95 % (m), Lague et al. (2013) eq. 1:
     1.96 · (sqrt(σ₁²/n₁ + σ₂²/n₂) + registration error), the uncertainty of a distance
     between the two prism means (for comparisons with CloudCompare, PDAL, py4dgeo; far too
-    small for :func:`level_of_detection`'s distance). NaN where a spread is NaN."""
+    small for :func:`point_level_of_detection`'s distance). NaN where a spread is NaN."""
     with np.errstate(divide="ignore", invalid="ignore"):
         sigma = np.sqrt(
             np.asarray(spread_reference, dtype=np.float64) ** 2 / n_reference
@@ -138,20 +137,15 @@ def m3c2_level_of_detection(spread_reference, n_reference, spread_compared, n_co
 
 
 @parallel_jit
-def _cube_average_kernel(
-    gxyz, keys, starts, columns, origin, dims, cell_size, half_side, rows, values, mean, first, end
-):
-    pad = 1e-6 * cell_size
-    items = (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
-    for item in prange(items):
+def _cube_average_kernel(grid, half_side, rows, values, mean, first, end):
+    gxyz = grid.xyz
+    for item in prange(chunk_count(first, end)):
         runs = np.empty((rows, 2), dtype=np.int64)
         low = np.empty(3)
         high = np.empty(3)
-        for i in range(first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)):
-            for k in range(3):
-                low[k] = gxyz[i, k] - half_side - pad
-                high[k] = gxyz[i, k] + half_side + pad
-            nruns = box_runs(keys, starts, columns, origin, dims, cell_size, low, high, runs)
+        start, stop = chunk_queries(first, end, item)
+        for i in range(start, stop):
+            nruns = cube_runs(grid, gxyz[i], half_side, low, high, runs)
             px = gxyz[i, 0]
             py = gxyz[i, 1]
             pz = gxyz[i, 2]
@@ -177,13 +171,13 @@ def cube_average(xyz, values, half_side, progress: Progress | None = None) -> np
     values = np.asarray(values, dtype=np.float64)
     if half_side <= 0:
         return values.copy()
-    progress = progress or Progress()
+    progress = Progress.optional(progress)
     half_side = float(half_side)
     check_cube_size(xyz, half_side, "averaging cube half-side Ra")
     grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side, progress=progress.sub(0.0, 0.1))
     sorted_mean = np.empty(values.shape[0])
     rows = box_scratch_rows(half_side, grid.cell_size)
-    arguments = (*grid.arrays, half_side, rows, values[grid.order], sorted_mean)
+    arguments = (grid.cells, half_side, rows, values[grid.order], sorted_mean)
     run_blocks(_cube_average_kernel, values.shape[0], arguments, progress.sub(0.1, 1.0))
     mean = np.empty_like(sorted_mean)
     mean[grid.order] = sorted_mean
@@ -195,7 +189,7 @@ def normal_distance(
     compared_xyz,
     normals,
     base_half_side,
-    max_length,
+    prism_full_length,
     average_half_side,
     registration_error=0.0,
     progress: Progress | None = None,
@@ -204,13 +198,14 @@ def normal_distance(
 
     For reference point p with unit normal n (``normals`` (n, 3), oriented), a point q is in
     the prism when |(q−p)·u| ≤ r, |(q−p)·v| ≤ r and |(q−p)·n| ≤ Za/2, with r =
-    ``base_half_side`` (m), Za = ``max_length`` (m, full length centred on p) and u, v from
+    ``base_half_side`` (m), Za = ``prism_full_length`` (m, the FULL length of the prism,
+    centred on p: Za/2 on each side; the QGIS parameter MAX_LENGTH) and u, v from
     :func:`prism_axes` (the local frame of eqs 16–17). ``distance`` (m) = n · (barycentre of
     the compared prism points − p), positive along n, NaN for an empty prism; unlike M3C2 it
     starts at p, not at the reference barycentre. ``distance_x/y/z`` = distance · n.
     ``compared_points``/``reference_points``: prism counts in each cloud;
     ``spread_compared``/``spread_reference``: their standard deviation along n (ddof 1, NaN
-    below 2 points); ``lod95``: :func:`level_of_detection` with ``registration_error`` (m),
+    below 2 points); ``lod95``: :func:`point_level_of_detection` with ``registration_error`` (m),
     the 95 % uncertainty of ``distance``, and ``significant`` = |distance| > lod95;
     ``lod95_m3c2``: :func:`m3c2_level_of_detection`, M3C2's mean-to-mean threshold, and
     ``significant_m3c2`` = |distance| > lod95_m3c2 (for comparisons only); ``avg_distance``:
@@ -222,12 +217,12 @@ def normal_distance(
     compared_xyz = np.ascontiguousarray(compared_xyz, dtype=np.float64)
     normals = np.asarray(normals, dtype=np.float64)
     half_base = float(base_half_side)
-    half_length = 0.5 * float(max_length)
+    half_length = 0.5 * float(prism_full_length)
     if not (half_base > 0 and half_length > 0):
         raise ValueError("The prism base half-side and length must be positive.")
     if normals.shape != reference_xyz.shape:
         raise ValueError("There must be one normal (x, y, z) per reference point.")
-    progress = progress or Progress()
+    progress = Progress.optional(progress)
     count = reference_xyz.shape[0]
     corners = bounds(reference_xyz, compared_xyz)
     reference = build_grid(reference_xyz, half_base, corners, progress.sub(0.0, 0.03))
@@ -241,11 +236,8 @@ def normal_distance(
     spread_reference = np.empty(count)
     rows = prism_scratch_rows(half_base, half_length, half_base)
     arguments = (
-        reference.origin,
-        reference.dims,
-        half_base,
-        *reference.arrays[:4],
-        *compared.arrays[:4],
+        reference.cells,
+        compared.cells,
         sorted_normals,
         half_base,
         half_length,
@@ -272,7 +264,7 @@ def normal_distance(
         result[name][order] = values
     del distance, n_compared, n_reference, spread_compared, spread_reference, order
     distance = result["distance"]
-    lod95 = level_of_detection(
+    lod95 = point_level_of_detection(
         result["spread_reference"],
         result["spread_compared"],
         result["compared_points"],

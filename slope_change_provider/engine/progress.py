@@ -33,6 +33,12 @@ class Progress:
         self.start = start
         self.end = end
 
+    @staticmethod
+    def optional(progress: Optional[Progress]) -> Progress:
+        """``progress``, or a silent Progress that never stops when it is None: the one way
+        an engine function takes an optional ``progress`` argument."""
+        return Progress() if progress is None else progress
+
     def canceled(self) -> bool:
         """True when the user has asked to stop."""
         return bool(self._is_canceled and self._is_canceled())

@@ -174,7 +174,7 @@ def stable_statistics(values: np.ndarray, polygon_index: np.ndarray, n_polygons:
     return {"overall": _statistics(values[inside]), "polygons": [_statistics(g) for g in groups]}
 
 
-def level_of_detection(
+def lod_from_stable_values(
     values, method: str, user_value: float | None = None, correct_bias: bool = False
 ) -> dict:
     """Level of Detection (m) from the distances on the stable areas (thesis 4.2).
