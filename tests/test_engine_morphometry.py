@@ -1,5 +1,6 @@
 """Morphometry engine: plane fit in the neighbourhood cube (thesis 4.1.2.1)."""
 
+import importlib
 import os
 import sys
 
@@ -147,7 +148,9 @@ def test_fast_path_equals_brute_force():
 
 def test_kernel_normals_equal_brute_force_in_double_precision():
     from slope_change_provider.engine import grid
-    from slope_change_provider.engine import morphometry as module
+
+    # the module, not the public function of the same name
+    module = importlib.import_module("slope_change_provider.engine.morphometry")
 
     rng = np.random.default_rng(12)
     count = 2000

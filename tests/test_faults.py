@@ -5,6 +5,7 @@ that used to be accepted silently. Each time: one plain message, nothing left, n
 import contextlib
 import errno
 import hashlib
+import importlib
 import os
 import resource
 import signal
@@ -558,7 +559,9 @@ def test_an_unexpected_error_is_one_message_and_its_traceback_goes_to_the_log(
     qgis_app, tmp_path, monkeypatch
 ):
     from qgis.core import QgsProcessingException, QgsProcessingFeedback
-    from slope_change.slope_change_provider.engine import morphometry
+
+    # the module (the package's name ``morphometry`` is the public function)
+    morphometry = importlib.import_module("slope_change.slope_change_provider.engine.morphometry")
 
     class Recorder(QgsProcessingFeedback):
         def __init__(self):

@@ -104,7 +104,7 @@ def statistical_outliers(xyz: np.ndarray, k: int, std_ratio: float, progress=Non
             f"Statistical outlier removal with k = {k} needs more than {k} points; "
             f"{xyz.shape[0]} are left."
         )
-    progress = progress or Progress()
+    progress = Progress.optional(progress)
     grid = neighbour_grid(xyz, k, progress=progress.sub(0.0, 0.2))
     distance, _ = nearest_neighbours(grid, None, k, progress=progress.sub(0.2, 1.0))
     mean = np.empty(xyz.shape[0])
@@ -115,7 +115,7 @@ def statistical_outliers(xyz: np.ndarray, k: int, std_ratio: float, progress=Non
 
 def isolated_points(xyz: np.ndarray, n: int, radius: float, progress=None) -> np.ndarray:
     """Points with fewer than ``n`` other points within ``radius`` (m, distance ≤ radius)."""
-    progress = progress or Progress()
+    progress = Progress.optional(progress)
     grid = neighbour_grid(xyz, n, progress=progress.sub(0.0, 0.2))
     _, index = nearest_neighbours(grid, None, n, radius, progress.sub(0.2, 1.0))
     isolated = np.empty(xyz.shape[0], dtype=bool)
@@ -138,7 +138,7 @@ def clean(
     each (n,); ``exclude_mask`` (n,) bool, True inside the exclusion areas. Raises
     ValueError for k, N ≤ 0, a radius ≤ 0 or a filter missing its attribute.
     """
-    progress = progress or Progress()
+    progress = Progress.optional(progress)
     xyz = np.ascontiguousarray(xyz, dtype=np.float64)
     count = xyz.shape[0]
     _check(settings, count, classification, returns, exclude_mask)

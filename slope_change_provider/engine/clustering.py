@@ -18,6 +18,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from .jit import jit
+from .progress import Progress
 
 _REACH = 2  # cells of side d/√3 within distance d of a cell: at most 2 cells away per axis
 _CELLS_PER_CHUNK = 1 << 16
@@ -43,6 +44,7 @@ def mean_nearest_neighbour_distance(xyz, progress=None) -> float:
     """Mean over the points of the distance (m) to their nearest other point (thesis
     mean(minDist)); NaN for fewer than two points."""
     xyz = _check_xyz(xyz)
+    progress = Progress.optional(progress)
     if xyz.shape[0] < 2:
         return float("nan")
     tree = cKDTree(xyz)
@@ -50,8 +52,7 @@ def mean_nearest_neighbour_distance(xyz, progress=None) -> float:
     for start in range(0, xyz.shape[0], _QUERY_CHUNK):
         distances, _ = tree.query(xyz[start : start + _QUERY_CHUNK], k=2, workers=-1)
         total += distances[:, 1].sum()
-        if progress is not None:
-            progress.step(min(start + _QUERY_CHUNK, xyz.shape[0]) / xyz.shape[0])
+        progress.step(min(start + _QUERY_CHUNK, xyz.shape[0]) / xyz.shape[0])
     return float(total / xyz.shape[0])
 
 
@@ -106,108 +107,106 @@ def _any_pair_within(points, a0, a1, b0, b1, limit2):
     return False
 
 
+#: Cells at most _REACH cells away along each axis: the stencil of every cell search.
+_STENCIL = (2 * _REACH + 1) ** 3
+
+
+@jit
+def _cell_ijk(key, dims):
+    """Cell indices (i, j, k) of the cell number ``key`` of a grid of ``dims`` cells."""
+    nz = dims[2]
+    return key // (nz * dims[1]), (key // nz) % dims[1], key % nz
+
+
+@jit
+def _neighbour_cells(keys, dims, i, j, k, forward, found):
+    """Occupied cells (rows of the sorted cell numbers ``keys``) at most _REACH cells away
+    from cell (i, j, k) along each axis, which may lie outside the grid; fills ``found``
+    (_STENCIL,) in ascending order and returns their count. ``forward`` keeps only the
+    cells whose column (i, j) comes at or after the cell's own, so a pass over all cells
+    meets each pair of neighbouring columns once."""
+    ny, nz = dims[1], dims[2]
+    k_lo = max(k - _REACH, 0)
+    k_hi = min(k + _REACH, nz - 1)
+    count = 0
+    if k_lo > k_hi:
+        return 0
+    for di in range(0 if forward else -_REACH, _REACH + 1):
+        ii = i + di
+        if ii < 0 or ii >= dims[0]:
+            continue
+        for dj in range(-_REACH, _REACH + 1):
+            jj = j + dj
+            if (forward and di == 0 and dj < 0) or jj < 0 or jj >= ny:
+                continue
+            base = (ii * ny + jj) * nz
+            d = np.searchsorted(keys, base + k_lo)
+            while d < keys.shape[0] and keys[d] <= base + k_hi:
+                found[count] = d
+                count += 1
+                d += 1
+    return count
+
+
 @jit
 def _link_cells(keys, start, points, dims, limit2, parent, c0, c1):
     """Union the cells c0..c1-1 with later cells holding a pair of points within the limit."""
-    ny, nz = dims[1], dims[2]
+    found = np.empty(_STENCIL, dtype=np.int64)
     for c in range(c0, c1):
-        key = keys[c]
-        k = key % nz
-        j = (key // nz) % ny
-        i = key // (nz * ny)
-        for di in range(0, _REACH + 1):
-            ii = i + di
-            if ii >= dims[0]:
-                break
-            for dj in range(-_REACH, _REACH + 1):
-                jj = j + dj
-                if (di == 0 and dj < 0) or jj < 0 or jj >= ny:
-                    continue
-                base = (ii * ny + jj) * nz
-                lo = base + max(k - _REACH, 0)
-                hi = base + min(k + _REACH, nz - 1)
-                d = np.searchsorted(keys, lo)
-                while d < keys.shape[0] and keys[d] <= hi:
-                    if d > c:
-                        rc = _find(parent, c)
-                        rd = _find(parent, d)
-                        if rc != rd and _any_pair_within(
-                            points, start[c], start[c + 1], start[d], start[d + 1], limit2
-                        ):
-                            parent[max(rc, rd)] = min(rc, rd)
-                    d += 1
+        i, j, k = _cell_ijk(keys[c], dims)
+        for f in range(_neighbour_cells(keys, dims, i, j, k, True, found)):
+            d = found[f]
+            if d > c:
+                rc = _find(parent, c)
+                rd = _find(parent, d)
+                if rc != rd and _any_pair_within(
+                    points, start[c], start[c + 1], start[d], start[d + 1], limit2
+                ):
+                    parent[max(rc, rd)] = min(rc, rd)
 
 
 @jit
 def _count_neighbours(keys, start, points, dims, limit2, enough, c0, c1, counts):
     """Neighbours within the limit of each point of cells c0..c1-1, counted up to enough."""
-    ny, nz = dims[1], dims[2]
+    found = np.empty(_STENCIL, dtype=np.int64)
     for c in range(c0, c1):
-        key = keys[c]
-        k = key % nz
-        j = (key // nz) % ny
-        i = key // (nz * ny)
         for p in range(start[c], start[c + 1]):
             counts[p] = start[c + 1] - start[c] - 1
-        for di in range(-_REACH, _REACH + 1):
-            ii = i + di
-            if ii < 0 or ii >= dims[0]:
+        i, j, k = _cell_ijk(keys[c], dims)
+        for f in range(_neighbour_cells(keys, dims, i, j, k, False, found)):
+            d = found[f]
+            if d == c:
                 continue
-            for dj in range(-_REACH, _REACH + 1):
-                jj = j + dj
-                if jj < 0 or jj >= ny:
+            for p in range(start[c], start[c + 1]):
+                if counts[p] >= enough:
                     continue
-                base = (ii * ny + jj) * nz
-                lo = base + max(k - _REACH, 0)
-                hi = base + min(k + _REACH, nz - 1)
-                d = np.searchsorted(keys, lo)
-                while d < keys.shape[0] and keys[d] <= hi:
-                    if d != c:
-                        for p in range(start[c], start[c + 1]):
-                            if counts[p] >= enough:
-                                continue
-                            for q in range(start[d], start[d + 1]):
-                                dx = points[q, 0] - points[p, 0]
-                                dy = points[q, 1] - points[p, 1]
-                                dz = points[q, 2] - points[p, 2]
-                                if dx * dx + dy * dy + dz * dz <= limit2:
-                                    counts[p] += 1
-                    d += 1
+                for q in range(start[d], start[d + 1]):
+                    dx = points[q, 0] - points[p, 0]
+                    dy = points[q, 1] - points[p, 1]
+                    dz = points[q, 2] - points[p, 2]
+                    if dx * dx + dy * dy + dz * dz <= limit2:
+                        counts[p] += 1
 
 
 @jit
 def _nearest_in_cells(query, cells, keys, start, points, dims, limit2):
     """Index (grid order) of the nearest grid point within the limit of each query, -1 if none;
     ties go to the lower index."""
-    ny, nz = dims[1], dims[2]
     nearest = np.full(query.shape[0], -1, dtype=np.int64)
+    found = np.empty(_STENCIL, dtype=np.int64)
     for p in range(query.shape[0]):
         best = limit2
-        i, j, k = cells[p, 0], cells[p, 1], cells[p, 2]
-        for di in range(-_REACH, _REACH + 1):
-            ii = i + di
-            if ii < 0 or ii >= dims[0]:
-                continue
-            for dj in range(-_REACH, _REACH + 1):
-                jj = j + dj
-                if jj < 0 or jj >= ny:
-                    continue
-                k_lo = max(k - _REACH, 0)
-                k_hi = min(k + _REACH, nz - 1)
-                if k_lo > k_hi:
-                    continue
-                base = (ii * ny + jj) * nz
-                d = np.searchsorted(keys, base + k_lo)
-                while d < keys.shape[0] and keys[d] <= base + k_hi:
-                    for q in range(start[d], start[d + 1]):
-                        dx = points[q, 0] - query[p, 0]
-                        dy = points[q, 1] - query[p, 1]
-                        dz = points[q, 2] - query[p, 2]
-                        dist2 = dx * dx + dy * dy + dz * dz
-                        if dist2 < best or (dist2 == best and (nearest[p] < 0 or q < nearest[p])):
-                            best = dist2
-                            nearest[p] = q
-                    d += 1
+        count = _neighbour_cells(keys, dims, cells[p, 0], cells[p, 1], cells[p, 2], False, found)
+        for f in range(count):
+            d = found[f]
+            for q in range(start[d], start[d + 1]):
+                dx = points[q, 0] - query[p, 0]
+                dy = points[q, 1] - query[p, 1]
+                dz = points[q, 2] - query[p, 2]
+                dist2 = dx * dx + dy * dy + dz * dz
+                if dist2 < best or (dist2 == best and (nearest[p] < 0 or q < nearest[p])):
+                    best = dist2
+                    nearest[p] = q
     return nearest
 
 
@@ -228,8 +227,7 @@ def _components(grid: _CellGrid, distance: float, progress) -> np.ndarray:
         _link_cells(
             grid.keys, grid.start, grid.points, grid.dims, distance * distance, parent, c0, c1
         )
-        if progress is not None:
-            progress.step(n_done / len(chunks))
+        progress.step(n_done / len(chunks))
     return np.repeat(_all_roots(parent), np.diff(grid.start))
 
 
@@ -272,7 +270,7 @@ def single_linkage(xyz, link_distance, progress=None) -> np.ndarray:
     canonical = _canonical_order(xyz)
     grid = _CellGrid(xyz[canonical], _cell_side(link_distance))
     in_canonical = np.empty(xyz.shape[0], dtype=np.int64)
-    in_canonical[grid.order] = _components(grid, link_distance, progress)
+    in_canonical[grid.order] = _components(grid, link_distance, Progress.optional(progress))
     labels = np.empty(xyz.shape[0], dtype=np.int32)
     labels[canonical] = _canonical_labels(in_canonical)
     return labels
@@ -292,6 +290,7 @@ def dbscan(xyz, eps, min_neighbours, progress=None) -> np.ndarray:
     n = xyz.shape[0]
     if n == 0:
         return np.zeros(0, dtype=np.int32)
+    progress = Progress.optional(progress)
     canonical = _canonical_order(xyz)
     ordered = xyz[canonical]
     side = _cell_side(eps)
@@ -310,8 +309,7 @@ def dbscan(xyz, eps, min_neighbours, progress=None) -> np.ndarray:
             c1,
             counts,
         )
-        if progress is not None:
-            progress.step(0.5 * n_done / len(chunks))
+        progress.step(0.5 * n_done / len(chunks))
     core = np.zeros(n, dtype=bool)
     core[grid.order] = counts >= int(min_neighbours)
     group = np.full(n, -1, dtype=np.int64)
@@ -319,8 +317,7 @@ def dbscan(xyz, eps, min_neighbours, progress=None) -> np.ndarray:
     if core_index.size:
         core_grid = _CellGrid(ordered[core_index], side)
         core_group = np.empty(core_index.size, dtype=np.int64)
-        sub = None if progress is None else progress.sub(0.5, 0.9)
-        core_group[core_grid.order] = _components(core_grid, eps, sub)
+        core_group[core_grid.order] = _components(core_grid, eps, progress.sub(0.5, 0.9))
         group[core_index] = core_group
         other = np.flatnonzero(~core)
         nearest = _nearest_in_cells(
@@ -334,8 +331,7 @@ def dbscan(xyz, eps, min_neighbours, progress=None) -> np.ndarray:
         )
         border = nearest >= 0
         group[other[border]] = core_group[core_grid.order[nearest[border]]]
-    if progress is not None:
-        progress.step(1.0)
+    progress.step(1.0)
     labels = np.empty(n, dtype=np.int32)
     labels[canonical] = _canonical_labels(group)
     return labels

@@ -178,7 +178,7 @@ class _Pairs:
     """Nearest reference point of moved driving points, and their residuals."""
 
     def __init__(self, reference_xyz, reference_normals, settings, progress):
-        progress = progress or Progress()
+        progress = Progress.optional(progress)
         self.grid = neighbour_grid(reference_xyz, 1, progress=progress.sub(0.0, 0.3))
         self.max_distance = float(settings.max_correspondence_distance)
         self.plane = settings.method == "point_to_plane"
@@ -294,7 +294,7 @@ def register(
     are found, :class:`NotConvergedError` when ``max_iterations`` steps do not converge.
     """
     settings = settings or RegistrationSettings()
-    progress = progress or Progress()
+    progress = Progress.optional(progress)
     reference_xyz = np.ascontiguousarray(reference_xyz, dtype=np.float64)
     compared_xyz = np.ascontiguousarray(compared_xyz, dtype=np.float64)
     if reference_normals is not None:

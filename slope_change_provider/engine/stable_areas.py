@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from .jit import jit
+from .progress import Progress
 
 LOD_METHODS = ("std", "1.96std", "p95abs", "user")
 _POINTS_PER_CHUNK = 1 << 20
@@ -104,6 +105,7 @@ def points_in_polygons(
     overlapping polygons counts once, for the first. Points are pre-selected by each
     polygon's bounding box (on the points sorted by x), then tested by a numba kernel.
     """
+    progress = Progress.optional(progress)
     xy = np.asarray(xy, dtype=np.float64)
     n = xy.shape[0]
     result = np.full(n, -1, dtype=np.int32)
@@ -125,10 +127,8 @@ def points_in_polygons(
                 chunk = candidates[start : start + _POINTS_PER_CHUNK]
                 inside = _even_odd_inside(xy[chunk, 0], xy[chunk, 1], x1, y1, x2, y2, *bands, y_lo)
                 result[chunk[inside]] = i
-                if progress is not None:
-                    progress.step((i + start / candidates.size) / len(polygons))
-        if progress is not None:
-            progress.step((i + 1) / len(polygons))
+                progress.step((i + start / candidates.size) / len(polygons))
+        progress.step((i + 1) / len(polygons))
     return result
 
 

@@ -16,6 +16,8 @@ import numpy as np
 from scipy.spatial import ConvexHull, Delaunay, QhullError
 
 from .clustering import dbscan, mean_nearest_neighbour_distance, single_linkage
+from .orientation import azimuth_slope, face_towards
+from .progress import Progress
 
 HULLS = ("convex", "concave")
 CLUSTER_METHODS = ("linkage", "dbscan")
@@ -28,8 +30,6 @@ WHOLE_ZONE_FACTOR = 4.3
 #: share of each sign's progress: spacing, clustering, zones
 _SIGN_STAGES = ((0.0, 0.3), (0.3, 0.8), (0.8, 1.0))
 _COLLINEAR = "collinear or coincident points"
-#: as morphometry: faces steeper than 90° minus this (degrees) take their facing direction
-VERTICAL_TOLERANCE_DEG = 1.0
 
 
 @dataclass
@@ -204,21 +204,6 @@ def _facing(components, distance, members):
     return parts.mean(axis=0) if parts.size else None
 
 
-def _azimuth_slope(normal, facing):
-    """Azimuth (dip direction, degrees clockwise from north) and slope (degrees) of the
-    upward normal, as in morphometry: atan2(n_x, n_y), acos|n_z|. A face within
-    VERTICAL_TOLERANCE_DEG of vertical takes the direction it faces (towards the sensor, from
-    the points' oriented normals) when known, as its upward dip direction is unstable."""
-    nx, ny, nz = normal
-    if abs(nz) < np.sin(np.radians(VERTICAL_TOLERANCE_DEG)) and facing is not None:
-        if nx * facing[0] + ny * facing[1] < 0:
-            nx, ny = -nx, -ny
-    azimuth = float(np.degrees(np.arctan2(nx, ny)) % 360.0)
-    if azimuth >= 360.0 or not (nx or ny):
-        azimuth = 0.0
-    return azimuth, float(np.degrees(np.arccos(min(abs(nz), 1.0))))
-
-
 def _subset(values, index):
     return None if values is None else np.asarray(values)[index]
 
@@ -270,6 +255,7 @@ def describe_zones(
     """
     if hull not in HULLS:
         raise ValueError(f"Unknown hull {hull!r}; use one of {', '.join(HULLS)}.")
+    progress = Progress.optional(progress)
     xyz = np.asarray(xyz, dtype=np.float64)
     labels = np.asarray(labels)
     distance = np.asarray(distance, dtype=np.float64)
@@ -278,8 +264,7 @@ def describe_zones(
     counts = np.bincount(labels[members_all]) if members_all.size else np.zeros(0, np.int64)
     zones, degenerate = [], []
     for label, members in enumerate(np.split(groups, np.cumsum(counts)[:-1])):
-        if progress is not None:
-            progress.step(label / max(len(counts), 1))
+        progress.step(label / max(len(counts), 1))
         if members.size == 0:
             continue
         points = xyz[members]
@@ -305,7 +290,7 @@ def describe_zones(
         dxyz = np.full(3, np.nan)
         if components is not None:
             dxyz = np.array([_mean_or_nan(np.asarray(components)[members, i]) for i in range(3)])
-        azimuth, slope = _azimuth_slope(normal, _facing(components, d, members))
+        azimuth, slope = azimuth_slope(face_towards(normal, _facing(components, d, members))[None])
         zones.append(
             Zone(
                 zone_id=first_zone_id + len(zones),
@@ -316,8 +301,8 @@ def describe_zones(
                 map_area_m2=_shoelace(offsets),
                 centroid=centroid,
                 normal=normal,
-                azimuth=azimuth,
-                slope=slope,
+                azimuth=float(azimuth[0]),
+                slope=float(slope[0]),
                 mean_dist=mean_dist,
                 min_dist=float(np.nanmin(d)),
                 max_dist=float(np.nanmax(d)),
@@ -369,6 +354,7 @@ def cluster_zones(
         )
     if hull not in HULLS:
         raise ValueError(f"Unknown hull {hull!r}; use one of {', '.join(HULLS)}.")
+    progress = Progress.optional(progress)
     xyz = np.asarray(xyz, dtype=np.float64)
     values = np.asarray(values, dtype=np.float64)
     with np.errstate(invalid="ignore"):
@@ -378,9 +364,7 @@ def cluster_zones(
         index = np.flatnonzero(significant & (sign * values > 0))
         points = xyz[index]
         spacing_progress, cluster_progress, zone_progress = (
-            [None] * 3
-            if progress is None
-            else [progress.sub((part + a) / 2, (part + b) / 2) for a, b in _SIGN_STAGES]
+            progress.sub((part + a) / 2, (part + b) / 2) for a, b in _SIGN_STAGES
         )
         link = (
             factor * mean_nearest_neighbour_distance(points, spacing_progress)
@@ -420,6 +404,5 @@ def cluster_zones(
             info["member_index"] = index[info["member_index"]]
         result.zones.extend(zones)
         result.degenerate.extend(degenerate)
-    if progress is not None:
-        progress.step(1.0)
+    progress.step(1.0)
     return result
