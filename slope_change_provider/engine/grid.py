@@ -248,6 +248,18 @@ def _column_run(grid, ix, iy, iz_low, iz_high):
 
 
 @jit
+def _append_run(grid, ix, iy, iz_low, iz_high, runs, count):
+    """Append the run of column (ix, iy) between two cell heights to the first ``count``
+    rows of ``runs`` when it holds points; returns the new count."""
+    first, end = _column_run(grid, ix, iy, iz_low, iz_high)
+    if end > first:
+        runs[count, 0] = first
+        runs[count, 1] = end
+        count += 1
+    return count
+
+
+@jit
 def box_runs(grid, low, high, runs):
     """Point runs of the cells of ``grid`` (a :class:`CellGrid`) overlapping the box
     ``[low, high]``; returns their count."""
@@ -263,11 +275,7 @@ def box_runs(grid, low, high, runs):
         return 0
     for ix in range(ix0, ix1 + 1):
         for iy in range(iy0, iy1 + 1):
-            first, end = _column_run(grid, ix, iy, iz0, iz1)
-            if end > first:
-                runs[count, 0] = first
-                runs[count, 1] = end
-                count += 1
+            count = _append_run(grid, ix, iy, iz0, iz1, runs, count)
     return count
 
 
@@ -372,11 +380,7 @@ def column_runs(grid, block, z_low, z_high, runs):
     found = 0
     for c in range(count):
         if z_low[c] <= z_high[c]:
-            first, end = _column_run(grid, ix0 + c // ny, iy0 + c % ny, z_low[c], z_high[c])
-            if end > first:
-                runs[found, 0] = first
-                runs[found, 1] = end
-                found += 1
+            found = _append_run(grid, ix0 + c // ny, iy0 + c % ny, z_low[c], z_high[c], runs, found)
     return found
 
 

@@ -1,24 +1,19 @@
 """Normal Distance engine: square prism comparison and cube averaging (thesis 4.1.2.2)."""
 
-import os
-import sys
-
+import brute_force
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
-import brute_force  # noqa: E402
-from test_engine_morphometry import noisy_plane, plane_normal  # noqa: E402
-
-from slope_change_provider.engine.morphometry import morphometry  # noqa: E402
-from slope_change_provider.engine.normal_distance import (  # noqa: E402
+from slope_change_provider.engine.morphometry import morphometry
+from slope_change_provider.engine.normal_distance import (
     cube_average,
     m3c2_level_of_detection,
     normal_distance,
     point_level_of_detection,
 )
-from slope_change_provider.engine.progress import Canceled, Progress  # noqa: E402
+from slope_change_provider.engine.progress import Canceled, Progress
+
+from .planes import noisy_plane, plane_normal
 
 
 def normals_of(xyz, half_side=1.0):

@@ -16,26 +16,23 @@ import os
 
 import numpy as np
 import pytest
-from conftest import SHARED_DATA
 from scipy.spatial import cKDTree
 
 from slope_change_provider.engine.morphometry import morphometry
 from slope_change_provider.engine.normal_distance import normal_distance
 from slope_change_provider.pointcloud_io import read_point_cloud
 
-AUTZEN = os.path.join(SHARED_DATA, "pdal_autzen_bmx_2010_2023")
 NORMAL_RADIUS, CYLINDER_RADIUS, HALF_LENGTH = 1.390432, 2.890432, 5.5
-
-pytestmark = pytest.mark.skipif(not os.path.isdir(AUTZEN), reason="shared data not present")
 
 
 @pytest.fixture(scope="module")
-def distances_at_core_points():
-    reference = read_point_cloud(os.path.join(AUTZEN, "autzen-bmx-2010.las"))
-    compared = read_point_cloud(os.path.join(AUTZEN, "autzen-bmx-2023.las"))
-    pdal = np.genfromtxt(os.path.join(AUTZEN, "autzen-bmx-m3c2.txt"), delimiter=",", names=True)
+def distances_at_core_points(real_data):
+    autzen = real_data("autzen")
+    reference = read_point_cloud(os.path.join(autzen, "autzen-bmx-2010.las"))
+    compared = read_point_cloud(os.path.join(autzen, "autzen-bmx-2023.las"))
+    pdal = np.genfromtxt(os.path.join(autzen, "autzen-bmx-m3c2.txt"), delimiter=",", names=True)
     cloudcompare = np.genfromtxt(
-        os.path.join(AUTZEN, "autzen-bmx-cc.txt"), delimiter=",", names=True
+        os.path.join(autzen, "autzen-bmx-cc.txt"), delimiter=",", names=True
     )
     core = np.column_stack([pdal["X"], pdal["Y"], pdal["Z"]])
     gap, core_index = cKDTree(reference.xyz).query(core)

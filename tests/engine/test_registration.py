@@ -8,7 +8,10 @@ import numpy as np
 import pytest
 
 sys.path.insert(
-    0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bench")
+    0,
+    os.path.join(
+        os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "bench"
+    ),
 )
 
 from synthetic import rough_slope  # noqa: E402

@@ -1,24 +1,19 @@
 """Cleaning engine: classes, returns, exclusion areas, statistical outliers, isolated points."""
 
-import os
-import sys
-
 import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
-from clouds import ORIGIN  # noqa: E402
-
-from slope_change_provider.engine.cleaning import (  # noqa: E402
+from slope_change_provider.engine.cleaning import (
     CleaningSettings,
     Reason,
     clean,
     isolated_points,
     statistical_outliers,
 )
-from slope_change_provider.engine.progress import Canceled, Progress  # noqa: E402
+from slope_change_provider.engine.progress import Canceled, Progress
+
+from .planes import ORIGIN
 
 
 def rough_ground(count, seed=0, side=30.0, noise=0.01):

@@ -6,34 +6,31 @@ r = 0.10 m; mountain ground: r = 3.9 m). A cube of the same half-side holds a li
 roughness is slightly larger.
 """
 
-import os
-
 import numpy as np
 import pytest
-from conftest import SHARED_DATA, needs_shared_data
 
 from slope_change_provider.engine.morphometry import morphometry
 from slope_change_provider.pointcloud_io import read_point_cloud
 
 CASES = {
-    # README figures: median slope, 90th percentile, share steeper than 30°, median roughness (m)
+    # data set (tests/engine/conftest.py), R (m), README figures: median slope,
+    # 90th percentile, share steeper than 30°, median roughness (m)
     "outcrop": (
-        "cloudcompare_qcompass_rock_outcrop/example_data.laz",
+        "outcrop",
         0.10,
         30.5,
         53.7,
         0.51,
         0.005,
     ),
-    "mountain": ("pdal_hexbin_crop_mountain_als/hexbin-crop.las", 3.9, 25.7, 34.7, 0.26, 0.09),
+    "mountain": ("mountain", 3.9, 25.7, 34.7, 0.26, 0.09),
 }
 
 
-@needs_shared_data
 @pytest.mark.parametrize("case", sorted(CASES))
-def test_slopes_agree_with_the_readme_estimates(case):
-    path, half_side, median, p90, steep, roughness = CASES[case]
-    cloud = read_point_cloud(os.path.join(SHARED_DATA, path))
+def test_slopes_agree_with_the_readme_estimates(case, real_data):
+    data_set, half_side, median, p90, steep, roughness = CASES[case]
+    cloud = read_point_cloud(real_data(data_set))
     xyz = cloud.xyz
     if "classification" in cloud.attributes and case == "mountain":
         xyz = xyz[cloud.attributes["classification"] == 2]  # ground, as the README
