@@ -84,6 +84,10 @@ _MODULE_OF = {
     ),
     **dict.fromkeys(("nearest_neighbours", "neighbour_grid"), "neighbours"),
     **dict.fromkeys(("build_grid", "Grid", "CellGrid", "prism_scratch_rows"), "grid"),
+    **dict.fromkeys(
+        ("plan_tiles", "Tile", "Box", "Extent", "MemoryBudgetError", "halo_points"),
+        "tiles",
+    ),
 }
 
 __all__ = ["Canceled", "Progress", *_MODULE_OF]
