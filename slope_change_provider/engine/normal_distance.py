@@ -184,6 +184,52 @@ def cube_average(xyz, values, half_side, progress: Progress | None = None) -> np
     return mean
 
 
+def _prism_search(reference_xyz, compared_xyz, normals, half_base, half_length, progress):
+    """Prism counts, mean distance and spreads along the normals (see :func:`normal_distance`)
+    of every reference point, in input order, as a dict of arrays."""
+    count = reference_xyz.shape[0]
+    corners = bounds(reference_xyz, compared_xyz)
+    reference = build_grid(reference_xyz, half_base, corners, progress.sub(0.0, 0.0375))
+    compared = build_grid(compared_xyz, half_base, corners, progress.sub(0.0375, 0.075))
+    sorted_normals = np.ascontiguousarray(normals[reference.order])
+    check_prism_size((reference, compared), reference.xyz, sorted_normals, half_base, half_length)
+    distance = np.empty(count)
+    n_compared = np.empty(count, dtype=np.int32)
+    n_reference = np.empty(count, dtype=np.int32)
+    spread_compared = np.empty(count)
+    spread_reference = np.empty(count)
+    rows = prism_scratch_rows(half_base, half_length, half_base)
+    arguments = (
+        reference.cells,
+        compared.cells,
+        sorted_normals,
+        half_base,
+        half_length,
+        rows,
+        distance,
+        n_compared,
+        n_reference,
+        spread_compared,
+        spread_reference,
+    )
+    run_blocks(_prism_kernel, count, arguments, progress.sub(0.075, 1.0))
+    del sorted_normals, compared
+    order = reference.order
+    del reference
+    result = {}
+    for name, values in (
+        ("distance", distance),
+        ("compared_points", n_compared),
+        ("reference_points", n_reference),
+        ("spread_compared", spread_compared),
+        ("spread_reference", spread_reference),
+    ):
+        result[name] = np.empty_like(values)
+        result[name][order] = values
+    del distance, n_compared, n_reference, spread_compared, spread_reference, order
+    return result
+
+
 def normal_distance(
     reference_xyz,
     compared_xyz,
@@ -223,46 +269,9 @@ def normal_distance(
     if normals.shape != reference_xyz.shape:
         raise ValueError("There must be one normal (x, y, z) per reference point.")
     progress = Progress.optional(progress)
-    count = reference_xyz.shape[0]
-    corners = bounds(reference_xyz, compared_xyz)
-    reference = build_grid(reference_xyz, half_base, corners, progress.sub(0.0, 0.03))
-    compared = build_grid(compared_xyz, half_base, corners, progress.sub(0.03, 0.06))
-    sorted_normals = np.ascontiguousarray(normals[reference.order])
-    check_prism_size((reference, compared), reference.xyz, sorted_normals, half_base, half_length)
-    distance = np.empty(count)
-    n_compared = np.empty(count, dtype=np.int32)
-    n_reference = np.empty(count, dtype=np.int32)
-    spread_compared = np.empty(count)
-    spread_reference = np.empty(count)
-    rows = prism_scratch_rows(half_base, half_length, half_base)
-    arguments = (
-        reference.cells,
-        compared.cells,
-        sorted_normals,
-        half_base,
-        half_length,
-        rows,
-        distance,
-        n_compared,
-        n_reference,
-        spread_compared,
-        spread_reference,
+    result = _prism_search(
+        reference_xyz, compared_xyz, normals, half_base, half_length, progress.sub(0.0, 0.8)
     )
-    run_blocks(_prism_kernel, count, arguments, progress.sub(0.06, 0.8))
-    del sorted_normals, compared
-    order = reference.order
-    del reference
-    result = {}
-    for name, values in (
-        ("distance", distance),
-        ("compared_points", n_compared),
-        ("reference_points", n_reference),
-        ("spread_compared", spread_compared),
-        ("spread_reference", spread_reference),
-    ):
-        result[name] = np.empty_like(values)
-        result[name][order] = values
-    del distance, n_compared, n_reference, spread_compared, spread_reference, order
     distance = result["distance"]
     lod95 = point_level_of_detection(
         result["spread_reference"],

@@ -22,6 +22,7 @@ the middle of the swing instead of cycling.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -261,6 +262,86 @@ def _independent_cells(xyz: np.ndarray, side: float) -> int:
     return int(np.unique((cells[:, 0] * dims[1] + cells[:, 1]) * dims[2] + cells[:, 2]).size)
 
 
+def _driving_points(compared_xyz, stable_mask, needed, where, settings):
+    """Indices (n,) and coordinates (n, 3) of the compared points that drive the fit,
+    nearby points next to each other in memory (faster searches); too few are refused."""
+    driving = (
+        np.arange(compared_xyz.shape[0])
+        if stable_mask is None
+        else np.flatnonzero(np.asarray(stable_mask, dtype=bool))
+    )
+    if driving.size < needed:
+        raise TooFewPointsError(
+            f"Only {driving.size} compared points lie {where}; the registration needs at least "
+            f"{needed}. Draw larger or more stable areas.",
+            int(driving.size),
+            needed,
+        )
+    spatial = build_grid(compared_xyz[driving], 16.0 * settings.max_correspondence_distance)
+    return driving[spatial.order], spatial.xyz
+
+
+def _fitted(residual, needed, where, settings, trim, strict=True):
+    """Paired driving points kept for the fit (the largest |residual| trimmed when ``trim``);
+    too few are refused when ``strict``, else none is kept."""
+    keep = np.isfinite(residual)
+    found = int(np.count_nonzero(keep))
+    if found < needed and not strict:
+        return np.zeros_like(keep)
+    if found < needed:
+        raise TooFewPointsError(
+            f"Only {found} compared points {where} have a reference point within "
+            f"{settings.max_correspondence_distance:g} m; the registration needs at least "
+            f"{needed}. Check that the surveys overlap, give a coarse initial "
+            "transformation or a larger correspondence distance.",
+            found,
+            needed,
+        )
+    if trim:
+        limit = np.quantile(np.abs(residual[keep]), 1.0 - settings.trim_fraction)
+        keep &= np.abs(residual) <= limit
+    return keep
+
+
+def _iterate(pairs, points, matrix, surveyed, fitted, settings, progress):
+    """The ICP steps from ``matrix`` until the largest displacement of a step is below the
+    convergence distance: (matrix, RMS of each step, number of steps). ``surveyed``: the
+    pairs of the unmoved ``points``; a step undoing the last one is halved."""
+    rigid = settings.motion == "rigid"
+    steps = int(settings.max_iterations)
+    curve = []
+    previous = None
+    fraction = 1.0
+    for iteration in range(steps):
+        step_progress = progress.sub(iteration / steps, (iteration + 1) / steps)
+        moved = apply_transform(matrix, points)
+        unmoved = iteration == 0 and np.array_equal(matrix, np.eye(4))
+        q, n, _, residual = surveyed if unmoved else pairs.match(moved, step_progress)
+        keep = fitted(residual)
+        curve.append(_rms(residual[keep]))
+        if settings.method == "point_to_plane":
+            step = _point_to_plane_step(moved[keep], n[keep], residual[keep], rigid)
+        else:
+            step = _point_to_point_step(moved[keep], q[keep], rigid)
+        displacement = apply_transform(step.matrix(), moved) - moved
+        if previous is not None and np.einsum("ij,ij->", displacement, previous) < 0:
+            fraction *= 0.5  # the step undoes the last one: pairs flip back and forth
+            displacement = apply_transform(step.matrix(fraction), moved) - moved
+        matrix = step.matrix(fraction) @ matrix
+        previous = displacement
+        largest = float(np.max(np.linalg.norm(displacement, axis=1)))
+        if largest < settings.convergence:
+            return matrix, curve, iteration + 1
+    raise NotConvergedError(
+        f"The registration did not converge in {steps} iterations: the last step still "
+        f"moved points by {largest:.2g} m (convergence {settings.convergence:g} m), with an "
+        f"RMS of {curve[-1]:.4g} m. Allow more iterations, a larger convergence distance, "
+        "or give a coarse initial transformation.",
+        float(curve[-1]),
+        steps,
+    )
+
+
 def register(
     reference_xyz: np.ndarray,
     reference_normals: np.ndarray | None,
@@ -305,87 +386,21 @@ def register(
     rigid = settings.motion == "rigid"
     needed = POINTS_PER_UNKNOWN * (6 if rigid else 3)
     where = "inside the stable areas" if stable_mask is not None else "in the compared survey"
-    driving = (
-        np.arange(compared_xyz.shape[0])
-        if stable_mask is None
-        else np.flatnonzero(np.asarray(stable_mask, dtype=bool))
-    )
-    if driving.size < needed:
-        raise TooFewPointsError(
-            f"Only {driving.size} compared points lie {where}; the registration needs at least "
-            f"{needed}. Draw larger or more stable areas.",
-            int(driving.size),
-            needed,
-        )
-    # Nearby driving points next to each other in memory: faster searches.
-    spatial = build_grid(compared_xyz[driving], 16.0 * settings.max_correspondence_distance)
-    driving = driving[spatial.order]
-    points = spatial.xyz
-    del spatial
+    driving, points = _driving_points(compared_xyz, stable_mask, needed, where, settings)
     pairs = _Pairs(reference_xyz, reference_normals, settings, progress.sub(0.0, 0.1))
-    trim = stable_mask is None and settings.trim_fraction > 0
-
-    def fitted(residual, strict=True):
-        """Paired driving points kept for the fit (largest |residual| trimmed); too few
-        are refused when ``strict``, else none is kept."""
-        keep = np.isfinite(residual)
-        found = int(np.count_nonzero(keep))
-        if found < needed and not strict:
-            return np.zeros_like(keep)
-        if found < needed:
-            raise TooFewPointsError(
-                f"Only {found} compared points {where} have a reference point within "
-                f"{settings.max_correspondence_distance:g} m; the registration needs at least "
-                f"{needed}. Check that the surveys overlap, give a coarse initial "
-                "transformation or a larger correspondence distance.",
-                found,
-                needed,
-            )
-        if trim:
-            limit = np.quantile(np.abs(residual[keep]), 1.0 - settings.trim_fraction)
-            keep &= np.abs(residual) <= limit
-        return keep
-
-    steps = int(settings.max_iterations)
+    fitted = functools.partial(
+        _fitted,
+        needed=needed,
+        where=where,
+        settings=settings,
+        trim=stable_mask is None and settings.trim_fraction > 0,
+    )
     surveyed = pairs.match(points)
     residuals_before = surveyed[3]
     rms_before = _rms(residuals_before[fitted(residuals_before, strict=False)])
-    curve = []
-    converged = False
-    previous = None
-    fraction = 1.0
-    for iteration in range(steps):
-        step_progress = progress.sub(
-            0.1 + 0.85 * iteration / steps, 0.1 + 0.85 * (iteration + 1) / steps
-        )
-        moved = apply_transform(matrix, points)
-        unmoved = iteration == 0 and np.array_equal(matrix, np.eye(4))
-        q, n, _, residual = surveyed if unmoved else pairs.match(moved, step_progress)
-        keep = fitted(residual)
-        curve.append(_rms(residual[keep]))
-        if settings.method == "point_to_plane":
-            step = _point_to_plane_step(moved[keep], n[keep], residual[keep], rigid)
-        else:
-            step = _point_to_point_step(moved[keep], q[keep], rigid)
-        displacement = apply_transform(step.matrix(), moved) - moved
-        if previous is not None and np.einsum("ij,ij->", displacement, previous) < 0:
-            fraction *= 0.5  # the step undoes the last one: pairs flip back and forth
-            displacement = apply_transform(step.matrix(fraction), moved) - moved
-        matrix = step.matrix(fraction) @ matrix
-        previous = displacement
-        largest = float(np.max(np.linalg.norm(displacement, axis=1)))
-        if largest < settings.convergence:
-            converged = True
-            break
-    if not converged:
-        raise NotConvergedError(
-            f"The registration did not converge in {steps} iterations: the last step still "
-            f"moved points by {largest:.2g} m (convergence {settings.convergence:g} m), with an "
-            f"RMS of {curve[-1]:.4g} m. Allow more iterations, a larger convergence distance, "
-            "or give a coarse initial transformation.",
-            float(curve[-1]),
-            steps,
-        )
+    matrix, curve, iterations = _iterate(
+        pairs, points, matrix, surveyed, fitted, settings, progress.sub(0.1, 0.95)
+    )
     moved = apply_transform(matrix, points)
     _, _, vectors, residuals_after = pairs.match(moved)
     keep = fitted(residuals_after)
@@ -399,7 +414,7 @@ def register(
         rotation_deg=rotation_angles(matrix[:3, :3]),
         translation=matrix[:3, 3].copy(),
         centroid_shift=apply_transform(matrix, points.mean(axis=0)[None])[0] - points.mean(axis=0),
-        iterations=iteration + 1,
+        iterations=iterations,
         rms_curve=np.asarray(curve),
         rms_before=rms_before,
         rms_after=rms_after,
