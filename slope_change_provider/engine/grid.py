@@ -20,7 +20,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import prange
 
-from .jit import KERNEL_LOCK, jit, parallel_jit
+from .jit import KERNEL_LOCK, inline_jit, jit, parallel_jit
 from .progress import Progress
 
 #: Query points handed to one kernel call; one call takes well under 0.5 s.
@@ -82,7 +82,7 @@ class Grid:
         )
 
 
-@jit
+@inline_jit
 def _column_number(ix, iy, dims):
     """Number of column (ix, iy), tile-major (``dims`` x and y are multiples of the tile)."""
     return (
@@ -210,7 +210,7 @@ def build_grid(
     return Grid(sorted_xyz, order, cell_keys, starts, columns, origin, dims, float(cell_size))
 
 
-@jit
+@inline_jit
 def _cell_index(value, origin, cell_size, size):
     """Index of the cell holding coordinate ``value``, clamped to ``[-1, size]``."""
     i = np.floor((value - origin) / cell_size)
@@ -221,7 +221,7 @@ def _cell_index(value, origin, cell_size, size):
     return np.int64(i)
 
 
-@jit
+@inline_jit
 def _column_run(grid, ix, iy, iz_low, iz_high):
     """Sorted-point run ``(first, end)`` of column (ix, iy) between two cell heights."""
     keys, starts, columns, dims = grid.keys, grid.starts, grid.columns, grid.dims
@@ -247,7 +247,7 @@ def _column_run(grid, ix, iy, iz_low, iz_high):
     return starts[first], starts[a]
 
 
-@jit
+@inline_jit
 def _append_run(grid, ix, iy, iz_low, iz_high, runs, count):
     """Append the run of column (ix, iy) between two cell heights to the first ``count``
     rows of ``runs`` when it holds points; returns the new count."""
@@ -259,7 +259,7 @@ def _append_run(grid, ix, iy, iz_low, iz_high, runs, count):
     return count
 
 
-@jit
+@inline_jit
 def box_runs(grid, low, high, runs):
     """Point runs of the cells of ``grid`` (a :class:`CellGrid`) overlapping the box
     ``[low, high]``; returns their count."""
@@ -279,7 +279,7 @@ def box_runs(grid, low, high, runs):
     return count
 
 
-@jit
+@inline_jit
 def cube_runs(grid, centre, half_side, low, high, runs):
     """:func:`box_runs` of the cube of ``half_side`` (m) around ``centre`` (3,), widened by a
     hair so that points on its faces are candidates; ``low``/``high`` (3,) are scratch."""
@@ -301,7 +301,7 @@ def prism_scratch_rows(half_base: float, half_length: float, cell_size: float) -
     return box_scratch_rows(half_base * np.sqrt(2.0) + half_length, cell_size)
 
 
-@jit
+@inline_jit
 def prism_columns(grid, p, n, u, v, half_base, half_length, z_low, z_high):
     """Columns of cells of ``grid`` crossed by the prism centred on ``p``, with a height
     range each.
@@ -372,7 +372,7 @@ def prism_axes(n, u, v):
     v[2] = n[0] * u[1] - n[1] * u[0]
 
 
-@jit
+@inline_jit
 def column_runs(grid, block, z_low, z_high, runs):
     """Point runs of the columns of ``block`` (from :func:`prism_columns`) between their
     heights ``z_low``/``z_high``; returns their count."""
@@ -384,13 +384,13 @@ def column_runs(grid, block, z_low, z_high, runs):
     return found
 
 
-@jit
+@inline_jit
 def chunk_count(first, end):
     """Parallel work items of the queries ``first``..``end - 1``, CHUNK_SIZE each."""
     return (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
 
 
-@jit
+@inline_jit
 def chunk_queries(first, end, item):
     """First and end (excluded) query of work item ``item`` (see :func:`chunk_count`)."""
     return first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)

@@ -41,3 +41,5 @@ KERNEL_LOCK = threading.Lock()
 
 jit = numba.njit(cache=True, fastmath=False, nogil=True)
 parallel_jit = numba.njit(parallel=True, cache=True, fastmath=False, nogil=True)
+#: small helpers of the kernels, inlined into them (no call, no reference counting)
+inline_jit = numba.njit(cache=True, fastmath=False, nogil=True, inline="always")
