@@ -20,7 +20,7 @@ from scipy.spatial import cKDTree
 
 from slope_change_provider.engine.morphometry import morphometry
 from slope_change_provider.engine.normal_distance import normal_distance
-from slope_change_provider.pointcloud_io import read_point_cloud
+from slope_change_provider.io import read_point_cloud
 
 NORMAL_RADIUS, CYLINDER_RADIUS, HALF_LENGTH = 1.390432, 2.890432, 5.5
 

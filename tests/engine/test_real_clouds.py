@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from slope_change_provider.engine.morphometry import morphometry
-from slope_change_provider.pointcloud_io import read_point_cloud
+from slope_change_provider.io import read_point_cloud
 
 CASES = {
     # data set (tests/engine/conftest.py), R (m), README figures: median slope,
