@@ -12,20 +12,18 @@ import numpy as np
 from numba import prange
 
 from .grid import (
-    CHUNK_SIZE,
     CUBE_CELL_FRACTION,
-    box_runs,
     box_scratch_rows,
     build_grid,
     check_cube_size,
+    chunk_count,
+    chunk_queries,
+    cube_runs,
     run_blocks,
 )
 from .jit import jit, parallel_jit
+from .orientation import azimuth_slope, orient_normals
 from .progress import Progress
-
-#: Planes steeper than 90° minus this angle (degrees) count as vertical faces: their azimuth
-#: is the facing direction of the oriented normal, not the (unstable) upward dip direction.
-VERTICAL_TOLERANCE_DEG = 1.0
 
 
 @jit
@@ -76,38 +74,19 @@ def smallest_eigenvector(c):
 
 
 @parallel_jit
-def _plane_fit_kernel(
-    gxyz,
-    keys,
-    starts,
-    columns,
-    origin,
-    dims,
-    cell_size,
-    half_side,
-    min_points,
-    rows,
-    normal,
-    rough,
-    counts,
-    first,
-    end,
-):
-    pad = 1e-6 * cell_size
-    items = (end - first + CHUNK_SIZE - 1) // CHUNK_SIZE
-    for item in prange(items):
+def _plane_fit_kernel(grid, half_side, min_points, rows, normal, rough, counts, first, end):
+    gxyz = grid.xyz
+    for item in prange(chunk_count(first, end)):
         runs = np.empty((rows, 2), dtype=np.int64)
         low = np.empty(3)
         high = np.empty(3)
         scatter = np.empty((3, 3))
-        for i in range(first + item * CHUNK_SIZE, min(first + (item + 1) * CHUNK_SIZE, end)):
+        start, stop = chunk_queries(first, end, item)
+        for i in range(start, stop):
             px = gxyz[i, 0]
             py = gxyz[i, 1]
             pz = gxyz[i, 2]
-            for k in range(3):
-                low[k] = gxyz[i, k] - half_side - pad
-                high[k] = gxyz[i, k] + half_side + pad
-            nruns = box_runs(keys, starts, columns, origin, dims, cell_size, low, high, runs)
+            nruns = cube_runs(grid, gxyz[i], half_side, low, high, runs)
             m = 0
             sx = sy = sz = 0.0
             sxx = sxy = sxz = syy = syz = szz = 0.0
@@ -152,47 +131,6 @@ def _plane_fit_kernel(
             rough[i] = np.sqrt(max(smallest, 0.0) / (m - 1))
 
 
-def orient_normals(normals, xyz, orientation="up", sensor_position=None) -> np.ndarray:
-    """Flip unit normals (n, 3) into the chosen half-space (thesis 4.1.2.2, sign convention).
-
-    ``"up"``: n_z ≥ 0. ``"sensor"``: n · (sensor_position − p) ≥ 0, i.e. towards the
-    scanner at ``sensor_position`` (x, y, z in cloud units). NaN normals stay NaN.
-    """
-    normals = np.array(normals, dtype=np.float64, copy=True)
-    if orientation == "up":
-        flip = normals[:, 2] < 0
-    elif orientation == "sensor":
-        if sensor_position is None:
-            raise ValueError("Orientation towards the sensor needs the sensor position.")
-        towards = np.asarray(sensor_position, dtype=np.float64).reshape(1, 3) - xyz
-        flip = np.einsum("ij,ij->i", normals, towards) < 0
-    else:
-        raise ValueError(f"Unknown normal orientation {orientation!r}: use 'up' or 'sensor'.")
-    normals[flip] *= -1.0
-    return normals
-
-
-def azimuth_slope(normals) -> tuple[np.ndarray, np.ndarray]:
-    """Azimuth (dip direction) and slope in degrees of planes of unit normals (n, 3).
-
-    Geological convention, a well-defined form of thesis eqs 14–15: with the normal turned
-    upward (n_z ≥ 0), azimuth = atan2(n_x, n_y), clockwise from grid north (+y), in
-    [0, 360), i.e. the direction the plane dips towards; slope = acos(|n_z|) in [0, 90].
-    Faces within :data:`VERTICAL_TOLERANCE_DEG` of vertical keep the given (oriented)
-    normal's horizontal direction, the facing direction (a face looking west: 270). A
-    horizontal plane has slope 0 and azimuth 0. NaN normals give NaN.
-    """
-    normals = np.asarray(normals, dtype=np.float64)
-    nx, ny, nz = normals[:, 0], normals[:, 1], normals[:, 2]
-    vertical = np.abs(nz) < np.sin(np.radians(VERTICAL_TOLERANCE_DEG))
-    sign = np.where((nz < 0) & ~vertical, -1.0, 1.0)
-    ex, ey = sign * nx, sign * ny
-    azimuth = np.degrees(np.arctan2(ex, ey)) % 360.0
-    azimuth[(azimuth >= 360.0) | ((ex == 0) & (ey == 0))] = 0.0
-    slope = np.degrees(np.arccos(np.clip(np.abs(nz), 0.0, 1.0)))
-    return azimuth, slope
-
-
 def morphometry(
     xyz,
     cube_half_side,
@@ -218,14 +156,14 @@ def morphometry(
     if not half_side > 0:
         raise ValueError("The cube half-side must be positive.")
     check_cube_size(xyz, half_side, "neighbourhood cube half-side R")
-    progress = progress or Progress()
+    progress = Progress.optional(progress)
     count = xyz.shape[0]
     grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side, progress=progress.sub(0.0, 0.05))
     normal = np.empty((count, 3))
     rough = np.empty(count)
     counts = np.empty(count, dtype=np.int32)
     rows = box_scratch_rows(half_side, grid.cell_size)
-    arguments = (*grid.arrays, half_side, max(int(min_points), 3), rows, normal, rough, counts)
+    arguments = (grid.cells, half_side, max(int(min_points), 3), rows, normal, rough, counts)
     run_blocks(_plane_fit_kernel, count, arguments, progress.sub(0.05, 0.95))
     order = grid.order
     del grid
