@@ -51,7 +51,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..engine.progress import Progress
-from ..engine.stable_areas import level_of_detection, points_in_polygons, stable_statistics
+from ..engine.stable_areas import lod_from_stable_values, points_in_polygons, stable_statistics
 from ..engine.tiled_clustering import (
     box_margin_m,
     core_points,
@@ -535,7 +535,7 @@ def tiled_level_of_detection(
     progress: Progress | None = None,
 ):
     """Level of Detection (thesis 4.2) and statistics per polygon (as
-    :func:`..engine.stable_areas.level_of_detection` and ``stable_statistics``) of the
+    :func:`..engine.stable_areas.lod_from_stable_values` and ``stable_statistics``) of the
     distances of the points inside ``polygons`` (each ``[exterior, holes...]`` in the
     cloud's file units; ``owners``: the polygon number of each, default its own), read
     tile by tile; also the number of stable points."""
@@ -564,7 +564,7 @@ def tiled_level_of_detection(
     polygon = np.concatenate([p[2] for p in parts] or [np.empty(0, np.int32)])[order]
     owners = np.arange(len(polygons)) if owners is None else np.asarray(owners)
     polygon = owners[polygon].astype(np.int32)
-    lod = level_of_detection(values, method, user_value, correct_bias)
+    lod = lod_from_stable_values(values, method, user_value, correct_bias)
     count_polygons = int(owners.max(initial=-1)) + 1
     return lod, stable_statistics(values, polygon, count_polygons), count
 

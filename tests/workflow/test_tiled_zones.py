@@ -11,7 +11,7 @@ from clouds import write_las
 
 from slope_change_provider.engine.stable_areas import (
     LOD_METHODS,
-    level_of_detection,
+    lod_from_stable_values,
     points_in_polygons,
     stable_statistics,
 )
@@ -240,7 +240,7 @@ def test_level_of_detection_in_tiles_equals_the_whole_cloud(tmp_path, extension,
     user = 0.05 if method == "user" else None
     tiles = _tiles(path, 25)
     for correct_bias in (False, True):
-        want = level_of_detection(values[index >= 0], method, user, correct_bias)
+        want = lod_from_stable_values(values[index >= 0], method, user, correct_bias)
         got, statistics, count = tiled_level_of_detection(
             DistanceInput(path, "distance"),
             polygons,
