@@ -4,10 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..engine.grid import prism_scratch_rows
-from ..engine.morphometry import morphometry
-from ..engine.normal_distance import normal_distance
-from ..engine.progress import Progress
+from ..engine import Progress, morphometry, normal_distance, prism_scratch_rows
 from ..errors import InputError, ParameterError
 from .guard import engine_refusals
 from .log import Log
