@@ -9,7 +9,7 @@ import os
 
 import numpy as np
 
-from ..engine.zones import ClusterResult
+from ..engine import ClusterResult
 from ..report import Report
 from .change import DISTANCE_UNITS, MORPHOMETRY_UNITS
 from .lod import LodResult

@@ -16,9 +16,15 @@ import datetime
 from dataclasses import dataclass, field
 from typing import Callable
 
-from ..engine.progress import Progress
-from ..engine.series import Period, epoch_order, evolution_rows, make_periods, track_zones
-from ..engine.zones import Zone
+from ..engine import (
+    Period,
+    Progress,
+    Zone,
+    epoch_order,
+    evolution_rows,
+    make_periods,
+    track_zones,
+)
 from ..errors import InputError, ParameterError
 from ..io import file_survey_date
 from .change import measure_change

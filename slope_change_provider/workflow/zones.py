@@ -6,8 +6,7 @@ import dataclasses
 
 import numpy as np
 
-from ..engine.progress import Progress
-from ..engine.zones import WHOLE_ZONE_FACTOR, ClusterResult, Zone, cluster_zones
+from ..engine import WHOLE_ZONE_FACTOR, ClusterResult, Progress, Zone, cluster_zones
 from ..errors import ParameterError
 from .guard import engine_refusals
 from .log import Log
