@@ -41,6 +41,7 @@ timeout 300 xvfb-run -a -s "-screen 0 1600x1000x24 -dpi 96" \
   qgis --nologo --noversioncheck --profiles-path "$profiles" \
   --code "$here/scripts/desktop_screenshots.py" >"$output/qgis.out" 2>&1 || status=$?
 log="$output/desktop_screenshots.log"
+[ -f "$log" ] && cat "$log"
 # A report as printed on A4 (headless Chromium's print to PDF, pages drawn by poppler): the
 # second Cluster Zones run's report, its first page and its zone map's page.
 report="$output/second_runs/clusterzones_2.html"
@@ -52,11 +53,10 @@ if [ -n "$chromium" ] && command -v pdftoppm >/dev/null && [ -f "$report" ]; the
     pdftoppm -png -r 60 -f "$page" -l "$page" -singlefile "$output/report.pdf" \
       "$screenshots/report_a4_page$page"
   done
-  echo "report printed: $output/report.pdf, $(pdfinfo "$output/report.pdf" | grep Pages)" >>"$log"
+  echo "report printed: $output/report.pdf, $(pdfinfo "$output/report.pdf" | grep Pages)"
 else
-  echo "report not printed: needs chromium, pdftoppm and $report" >>"$log"
+  echo "report not printed: needs chromium, pdftoppm and $report"
 fi
-[ -f "$log" ] && cat "$log"
 if ! grep -qx done "$log" 2>/dev/null; then
   echo "Desktop screenshots failed (QGIS exit status $status): see $log and $output/qgis.out" >&2
   exit 1

@@ -151,12 +151,13 @@ def test_every_loaded_output_carries_its_style_in_both_runs(second_runs):
 
 
 #: what the map of each second run must show, in pixels of each hue (at least): the scar
-#: (blue) and the bulge (red) in the change styles on unchanged ground (green); steep
-#: slopes in red and gentle ones in green for Morphometry
+#: (blue) and the bulge (red) in the change styles on unchanged ground (green; grey within
+#: the LoD, once Level of Detection knows it); steep slopes in red and gentle ones in green
+#: for Morphometry
 SECOND_RUN_MAPS = {
     "morphometry": {"red": 5000, "green": 2000},
     "normaldistance": {"blue": 1000, "red": 500, "green": 50_000},
-    "levelofdetection": {"blue": 1000, "red": 500, "green": 50_000},
+    "levelofdetection": {"blue": 1000, "red": 500, "grey": 50_000, "green": 0},
     "clusterzones": {"blue": 3000, "red": 2000},
     "changeseries": {"blue": 3000, "red": 3000},
     "workflow": {"blue": 1000, "red": 500, "green": 50_000},
@@ -172,9 +173,12 @@ def test_the_map_of_each_second_run_shows_the_styled_result(second_runs, qgis_ap
             "blue": (blue > red + 40) & (blue > green),
             "red": (red > blue + 40) & (red > green + 40),
             "green": (green > red + 40) & (green > blue + 40),
+            "grey": (abs(red - green) < 12) & (abs(green - blue) < 12) & (red > 150) & (red < 230),
         }
         counts = {hue: int(hues[hue].sum()) for hue in least}
         assert all(counts[hue] >= least[hue] for hue in least), (name, counts)
+        if "grey" in least:  # no green left: the whole LoD band is grey
+            assert counts["green"] < 0.01 * counts["grey"], (name, counts)
 
 
 def test_the_3d_view_of_the_sample_outputs_is_not_empty(screenshots, qgis_app):
