@@ -344,6 +344,55 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         crs_of = self.crs_resolver(parameters, context)
         return open_survey(path, crs_of, label, FeedbackLog(feedback), progress)
 
+    def header_survey(self, path, label, parameters, context, feedback):
+        """The survey in ``path`` from its headers only (no point read): its CRS and units,
+        for a run tile by tile."""
+        from ..slope_change_provider.io.regions import empty_cloud
+        from ..slope_change_provider.workflow import make_survey
+
+        cloud = empty_cloud(path)
+        crs = self.crs_resolver(parameters, context)(cloud)
+        return make_survey(cloud, crs, label, FeedbackLog(feedback))
+
+    def runs_in_tiles(self, paths, bytes_per_point, tiled, output_path, feedback):
+        """True when the clouds ``paths`` are processed tile by tile (too large for the
+        memory limit, a Dask scheduler given, or a .vpc output); says so in the log. A
+        tiled run writes .copc.laz or .vpc only."""
+        from ..slope_change_provider.io import output_format
+        from ..slope_change_provider.io.regions import cloud_extent
+        from ..slope_change_provider.workflow.tiled import needs_tiles
+
+        points = max(cloud_extent(path).point_count for path in paths)
+        tiles = needs_tiles(points, bytes_per_point, tiled) or output_path.lower().endswith(".vpc")
+        if tiles and output_format(output_path) not in ("copc", "vpc"):
+            raise QgsProcessingException(
+                self.tr(
+                    "{:,} points do not fit the memory limit of {:g} GB, so they are processed "
+                    "tile by tile, and a cloud written tile by tile must be a .copc.laz or a "
+                    ".vpc (virtual point cloud). Choose one of these for {}, or raise "
+                    "MEMORY_LIMIT."
+                ).format(points, tiled.memory_limit_gb, output_path)
+            )
+        if tiles:
+            where = tiled.execution.scheduler_address or self.tr("this computer")
+            feedback.pushInfo(
+                self.tr("{:,} points: processed tile by tile on {} (memory limit {:g} GB)").format(
+                    points, where, tiled.memory_limit_gb
+                )
+            )
+        return tiles
+
+    def log_tiles(self, summary, feedback):
+        """The tile count and this process's peak memory, after a tiled run."""
+        import resource
+
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
+        feedback.pushInfo(
+            self.tr("{} tiles with points; peak memory of this process {:.2f} GB").format(
+                summary.tiles, peak
+            )
+        )
+
     def progress(self, feedback):
         """An engine :class:`Progress` that drives ``feedback``."""
         return Progress(feedback.setProgress, feedback.isCanceled)

@@ -6,6 +6,7 @@ from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsFeatureSink,
     QgsProcessing,
+    QgsProcessingParameterDefinition,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
@@ -21,6 +22,7 @@ if Qgis.versionInt() >= 33600:
     POLYGON_GEOMETRY = Qgis.GeometryType.Polygon
     FAST_INSERT = QgsFeatureSink.Flag.FastInsert
     WKT_PREFERRED = Qgis.CrsWktVariant.Preferred
+    ADVANCED = Qgis.ProcessingParameterFlag.Advanced
 else:
     DOUBLE = QgsProcessingParameterNumber.Double
     INTEGER = QgsProcessingParameterNumber.Integer
@@ -32,3 +34,4 @@ else:
     POLYGON_GEOMETRY = QgsWkbTypes.PolygonGeometry
     FAST_INSERT = QgsFeatureSink.FastInsert
     WKT_PREFERRED = QgsCoordinateReferenceSystem.WKT_PREFERRED
+    ADVANCED = QgsProcessingParameterDefinition.FlagAdvanced

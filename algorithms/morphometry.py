@@ -15,6 +15,7 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
         self.add_point_cloud_input(p.INPUT, self.tr("Point cloud (reference survey)"))
         p.add_normal_parameters(self)
         self.add_crs_override()
+        p.add_scaling_parameters(self)
         self.add_point_cloud_output(p.OUTPUT, self.tr("Morphometry"))
         self.add_report_output()
         self.add_number_outputs(
@@ -29,6 +30,7 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
 
         from ..slope_change_provider.io import write_point_cloud
         from ..slope_change_provider.workflow import compute_morphometry, morphometry_report
+        from ..slope_change_provider.workflow.tiled import MORPHOMETRY_BYTES_PER_POINT
 
         settings = p.read_normal_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
@@ -36,6 +38,13 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
         input_path = self.point_cloud_path(parameters, p.INPUT, context)
         self.check_outputs(parameters, context, [input_path], [p.OUTPUT])
         progress = self.progress(feedback)
+        tiled = p.read_scaling_parameters(self, parameters, context)
+        if self.runs_in_tiles(
+            [input_path], MORPHOMETRY_BYTES_PER_POINT, tiled, output_path, feedback
+        ):
+            return self.run_in_tiles(
+                parameters, context, feedback, input_path, output_path, settings, tiled
+            )
 
         feedback.pushInfo(self.tr("Reading {}").format(input_path))
         survey = self.survey(
@@ -62,4 +71,28 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
             p.REPORT: report_path,
             "POINTS": survey.cloud.n,
             "NO_DATA_POINTS": int(np.isnan(attributes["normal_x"]).sum()),
+        }
+
+    def run_in_tiles(self, parameters, context, feedback, input_path, output_path, settings, tiled):
+        """Morphometry of a survey too large for memory, tile by tile (see workflow.tiled)."""
+        from ..slope_change_provider.workflow import check_planes, morphometry_report
+        from ..slope_change_provider.workflow.tiled import morphometry_tiled
+
+        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
+        survey = self.header_survey(input_path, "input", parameters, context, feedback)
+        metadata = {"algorithm": "morphometry", **settings.metadata()}
+        summary = morphometry_tiled(
+            survey, output_path, settings, tiled, metadata, self.progress(feedback)
+        )
+        self.log_tiles(summary, feedback)
+        check_planes(summary.points, summary.counts, settings, FeedbackLog(feedback))
+        style_on_load(context, output_path, "slope.qml")
+        if report_path:
+            morphometry_report(input_path, settings, summary.sample).write(report_path)
+        feedback.setProgress(100)
+        return {
+            p.OUTPUT: output_path,
+            p.REPORT: report_path,
+            "POINTS": summary.points,
+            "NO_DATA_POINTS": summary.counts["no_data"],
         }

@@ -1,5 +1,7 @@
 """Processing algorithm ``slopechange:normaldistance`` (thesis 4.1.2.2, Routine 1 second half)."""
 
+from qgis.core import QgsProcessingException
+
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
 
@@ -16,6 +18,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         self.add_point_cloud_input(p.COMPARED, self.tr("Compared cloud (e.g. later survey)"))
         p.add_distance_parameters(self)
         self.add_crs_override()
+        p.add_scaling_parameters(self)
         self.add_point_cloud_output(p.OUTPUT, self.tr("Normal distances"))
         self.add_report_output()
         self.add_number_outputs(
@@ -35,6 +38,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
             distance_report,
             measure_change,
         )
+        from ..slope_change_provider.workflow.tiled import DISTANCE_BYTES_PER_POINT
 
         settings = p.read_distance_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
@@ -43,6 +47,12 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         compared_path = self.point_cloud_path(parameters, p.COMPARED, context)
         self.check_outputs(parameters, context, [reference_path, compared_path], [p.OUTPUT])
         progress = self.progress(feedback)
+        tiled = p.read_scaling_parameters(self, parameters, context)
+        paths = [reference_path, compared_path]
+        if self.runs_in_tiles(paths, DISTANCE_BYTES_PER_POINT, tiled, output_path, feedback):
+            return self.run_in_tiles(
+                parameters, context, feedback, paths, output_path, settings, tiled
+            )
 
         reference = self.survey(
             reference_path, "reference", parameters, context, feedback, progress.sub(0.0, 0.05)
@@ -75,6 +85,54 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         if report_path:
             source = f"{reference_path} → {compared_path}"
             distance_report(source, settings, attributes).write(report_path)
+        feedback.setProgress(100)
+        return {
+            p.OUTPUT: output_path,
+            p.REPORT: report_path,
+            "POINTS": summary["points"],
+            "NO_DATA_POINTS": summary["no_data"],
+            "SIGNIFICANT_POINTS": summary["significant"],
+            "SIGNIFICANT_M3C2_POINTS": summary["significant_m3c2"],
+            "MEDIAN_DISTANCE": summary["median"],
+        }
+
+    def run_in_tiles(self, parameters, context, feedback, paths, output_path, settings, tiled):
+        """Normal Distance of surveys too large for memory, tile by tile (workflow.tiled)."""
+        import numpy as np
+
+        from ..slope_change_provider.workflow import check_same_crs, distance_report
+        from ..slope_change_provider.workflow.tiled import normal_distance_tiled
+
+        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
+        reference, compared = (
+            self.header_survey(path, label, parameters, context, feedback)
+            for path, label in zip(paths, ("reference", "compared"))
+        )
+        check_same_crs(reference, compared)
+        metadata = {"algorithm": "normaldistance", "compared": paths[1], **settings.metadata()}
+        result = normal_distance_tiled(
+            reference, compared, output_path, settings, tiled, metadata, self.progress(feedback)
+        )
+        self.log_tiles(result, feedback)
+        if result.points == result.counts.get("no_data", 0):
+            raise QgsProcessingException(
+                self.tr(
+                    "No reference point found any compared point in its prism: the clouds {} "
+                    "and {} do not overlap. Check that both clouds are in the same CRS and cover "
+                    "the same area, or lengthen the prism (Za)."
+                ).format(*paths)
+            )
+        distances = result.sample.get("distance", np.zeros(0))
+        summary = {
+            **result.counts,
+            "points": result.points,
+            "median": float(np.nanmedian(distances)) if np.isfinite(distances).any() else None,
+        }
+        self.log_summary(summary, feedback)
+        style_on_load(context, output_path, "distance.qml")
+        if report_path:
+            source = f"{paths[0]} → {paths[1]}"
+            distance_report(source, settings, result.sample).write(report_path)
         feedback.setProgress(100)
         return {
             p.OUTPUT: output_path,

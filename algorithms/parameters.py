@@ -27,7 +27,7 @@ from ..slope_change_provider.workflow import (
     ZoneSettings,
     parse_sensor_position,
 )
-from .compat import DOUBLE, POLYGON_LAYER
+from .compat import ADVANCED, DOUBLE, POLYGON_LAYER
 
 # inputs and outputs
 INPUT = "INPUT"
@@ -74,6 +74,12 @@ PRE_ALARM_RATE = "PRE_ALARM_RATE"
 ALARM_RATE = "ALARM_RATE"
 
 LOD_SCOPES = ("period", "shared")
+# the size of a run (TiledSettings)
+MEMORY_LIMIT = "MEMORY_LIMIT"
+DASK_SCHEDULER = "DASK_SCHEDULER"
+#: the provider setting (Options → Processing → Providers → Slope change) that gives
+#: DASK_SCHEDULER its default
+DASK_SCHEDULER_SETTING = "SLOPECHANGE_DASK_SCHEDULER"
 
 
 def add_normal_parameters(algorithm):
@@ -298,3 +304,49 @@ def optional_number(algorithm, parameters, name, context):
     if parameters.get(name) in (None, ""):
         return None
     return algorithm.parameterAsDouble(parameters, name, context)
+
+
+def add_scaling_parameters(algorithm):
+    """MEMORY_LIMIT (GB) and DASK_SCHEDULER, advanced: how a survey too large for memory is
+    cut into tiles, and where the tiles are computed (:class:`TiledSettings`)."""
+    tr = algorithm.tr
+    memory = QgsProcessingParameterNumber(
+        MEMORY_LIMIT,
+        tr("Memory limit (GB; larger surveys are processed tile by tile)"),
+        DOUBLE,
+        defaultValue=2.0,
+        minValue=0.001,
+        maxValue=4096.0,
+    )
+    scheduler = QgsProcessingParameterString(
+        DASK_SCHEDULER,
+        tr("Dask scheduler (e.g. tcp://10.0.0.5:8786; empty: this computer)"),
+        optional=True,
+    )
+    for parameter in (memory, scheduler):
+        parameter.setFlags(parameter.flags() | ADVANCED)
+        algorithm.addParameter(parameter)
+
+
+def read_scaling_parameters(algorithm, parameters, context):
+    """The values of :func:`add_scaling_parameters`; an empty scheduler takes the provider
+    setting's address."""
+    from ..slope_change_provider.execution import ExecutionSettings
+    from ..slope_change_provider.workflow.tiled import TiledSettings
+
+    address = algorithm.parameterAsString(parameters, DASK_SCHEDULER, context).strip()
+    if not address:
+        address = provider_setting(DASK_SCHEDULER_SETTING)
+    return TiledSettings(
+        memory_limit_gb=algorithm.parameterAsDouble(parameters, MEMORY_LIMIT, context),
+        execution=ExecutionSettings(scheduler_address=address),
+    )
+
+
+def provider_setting(name) -> str:
+    """A Processing setting of the provider as text ('' when Processing has none)."""
+    try:
+        from processing.core.ProcessingConfig import ProcessingConfig
+    except ImportError:
+        return ""
+    return str(ProcessingConfig.getSetting(name) or "").strip()

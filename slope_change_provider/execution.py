@@ -15,12 +15,13 @@ from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
 from .engine.progress import Canceled, Progress
+from .errors import ParameterError
 
 #: how long a scheduler may take to answer, and to have a worker, before the run stops (s)
 CONNECT_TIMEOUT_S = 10.0
 
 
-class ClusterError(ValueError):
+class ClusterError(ParameterError):
     """The Dask cluster cannot run the tasks; the message says why and what to do."""
 
 

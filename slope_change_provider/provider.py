@@ -38,6 +38,33 @@ class SlopeChangeProvider(QgsProcessingProvider):
     def svgIconPath(self):
         return ICON_PATH
 
+    def load(self):
+        """Register the provider's settings (the default Dask scheduler), then its
+        algorithms."""
+        from processing.core.ProcessingConfig import ProcessingConfig, Setting
+
+        from ..algorithms.parameters import DASK_SCHEDULER_SETTING
+
+        ProcessingConfig.settingIcons[self.name()] = self.icon()
+        ProcessingConfig.addSetting(
+            Setting(
+                self.name(),
+                DASK_SCHEDULER_SETTING,
+                self.tr("Dask scheduler address for large surveys (empty: this computer)"),
+                "",
+            )
+        )
+        ProcessingConfig.readSettings()
+        self.refreshAlgorithms()
+        return True
+
+    def unload(self):
+        from processing.core.ProcessingConfig import ProcessingConfig
+
+        from ..algorithms.parameters import DASK_SCHEDULER_SETTING
+
+        ProcessingConfig.removeSetting(DASK_SCHEDULER_SETTING)
+
     def loadAlgorithms(self):
         from ..algorithms import algorithm_classes
 

@@ -47,7 +47,7 @@ def _stored(path):
 def _tiles_by_point(folder, names):
     """Every written tile's points as {stored (x, y, z): attribute values}."""
     rows = {}
-    for path in sorted(glob.glob(os.path.join(folder, "tile_*.copc.laz"))):
+    for path in sorted(glob.glob(os.path.join(folder, "tile_*.las"))):
         data = read_las(path)
         xyz = np.column_stack([data.x, data.y, data.z])
         values = np.column_stack([np.asarray(data[name], dtype=float) for name in names])

@@ -23,7 +23,11 @@ DENSITY_SAFETY = 2.0
 
 class MemoryBudgetError(ValueError):
     """The memory budget cannot hold even one tile with its halo; the message names the
-    smallest budget that can."""
+    smallest budget that can (``needed_gb``)."""
+
+    def __init__(self, message: str, needed_gb: float):
+        super().__init__(message)
+        self.needed_gb = needed_gb
 
 
 @dataclass(frozen=True)
@@ -135,7 +139,8 @@ def plan_tiles(
             f"The memory limit of {memory_limit_bytes / 1e9:.3g} GB is too small: one tile "
             f"with its halo of {halo:g} units holds about {needed * 1e9 / bytes_per_point:,.0f}"
             f" points and needs at least {math.ceil(needed * 100) / 100:.2f} GB. Raise the "
-            "memory limit to at least that, or use a smaller neighbourhood."
+            "memory limit to at least that, or use a smaller neighbourhood.",
+            needed,
         )
     side = math.sqrt(budget_points / (density * safety)) - 2.0 * halo
     columns, rows = (max(1, math.ceil(s / side)) for s in size)

@@ -37,6 +37,7 @@ class Format:
     writer: str | None = None
     compressed: bool = False  # written through the LAZ compressor lazrs
     noun: str | None = None  # for messages: "a text file (.txt, .csv, ...)"
+    atomic: bool = False  # the writer itself makes the output appear whole (several files)
 
     def read(self) -> Callable[[str, Progress | None], PointCloud]:
         """The function ``(path, progress) -> PointCloud`` that reads this format."""
@@ -67,7 +68,15 @@ FORMATS = (
         noun="text file",
     ),
     Format("ept", (".json",), "collections:read_collection"),  # ept.json
-    Format("vpc", (".vpc",), "collections:read_collection"),
+    Format(
+        "vpc",
+        (".vpc",),
+        "collections:read_collection",
+        "tiled_output:write_vpc",
+        compressed=True,
+        noun="virtual point cloud of COPC tiles",
+        atomic=True,
+    ),
 )
 
 #: the file endings read as point clouds without any QGIS provider
@@ -87,7 +96,8 @@ def file_format(path: str) -> Format | None:
 
 
 def output_format(path: str) -> str:
-    """The format written for ``path`` by its extension: "copc", "las", "laz" or "text"."""
+    """The format written for ``path`` by its extension: "copc", "las", "laz", "text" or
+    "vpc"."""
     return _output(path).name
 
 
@@ -155,6 +165,9 @@ def write_point_cloud(
     progress = progress or Progress()
     write = kind.write()
     try:
+        if kind.atomic:
+            write(path, kind.name, cloud, new_attributes, metadata, crs_wkt, progress)
+            return
         with atomic_destination(path) as temporary:
             write(temporary, kind.name, cloud, new_attributes, metadata, crs_wkt, progress)
     except (OSError, RuntimeError, laspy.LaspyException) as error:  # LazrsError: RuntimeError

@@ -25,6 +25,7 @@ Every output of a run is committed together through the run's output transaction
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import json
 import os
 import shutil
@@ -96,6 +97,27 @@ def open_tiled_writer(
             with contextlib.closing(writer):
                 yield writer
                 writer.finish()
+
+
+def write_vpc(path, kind, cloud, new_attributes, metadata, crs_wkt, progress) -> None:
+    """Write a whole cloud as a virtual point cloud (the ``.vpc`` writer of io.formats): its
+    points in the COPC tiles of the output's tile grid, in the folder beside it."""
+    dtypes = {name: values.dtype for name, values in new_attributes.items()}
+    bounds = (cloud.xyz.min(axis=0), cloud.xyz.max(axis=0))
+    with open_tiled_writer(path, cloud, dtypes, bounds, crs_wkt, metadata) as writer:
+        tiles = writer.tile_index(cloud.xyz)
+        order = np.argsort(tiles, kind="stable")
+        starts = np.flatnonzero(np.diff(tiles[order], prepend=-1))
+        for number, members in enumerate(np.split(order, starts[1:])):
+            tile = dataclasses.replace(
+                cloud,
+                xyz=cloud.xyz[members],
+                attributes={name: values[members] for name, values in cloud.attributes.items()},
+            )
+            writer.add_tile(
+                tile, {name: values[members] for name, values in new_attributes.items()}
+            )
+            progress.step((number + 1) / len(starts))
 
 
 @contextlib.contextmanager

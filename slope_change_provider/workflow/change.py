@@ -51,9 +51,22 @@ def compute_morphometry(
     """Best-fit plane of every point's neighbourhood cube (thesis 4.1.2.1): normal,
     azimuth, slope (°), roughness (m), density; refuses a cloud where no plane fits."""
     attributes = fit_planes(survey, settings, progress)
-    n, min_points = survey.cloud.n, settings.min_points
-    sparse = int((attributes["neighbours"] < min_points).sum())
-    no_data = int(np.isnan(attributes["normal_x"]).sum())
+    check_planes(survey.cloud.n, plane_counts(attributes, settings), settings, log)
+    return attributes
+
+
+def plane_counts(attributes: dict, settings: NormalSettings) -> dict:
+    """Points with fewer than N_min neighbours ("sparse") and without a plane ("no_data")."""
+    return {
+        "sparse": int((attributes["neighbours"] < settings.min_points).sum()),
+        "no_data": int(np.isnan(attributes["normal_x"]).sum()),
+    }
+
+
+def check_planes(n: int, counts: dict, settings: NormalSettings, log: Log) -> None:
+    """Refuse a cloud of ``n`` points where no plane fits; warn of the points without one
+    (``counts``: see :func:`plane_counts`)."""
+    sparse, no_data, min_points = counts["sparse"], counts["no_data"], settings.min_points
     if sparse == n:
         raise InputError(
             f"No point has {min_points} neighbours within {settings.cube_half_side} m: the "
@@ -76,7 +89,6 @@ def compute_morphometry(
             f"{no_data - sparse:,} points have neighbours on one line or at one spot only: "
             "their attributes are no-data."
         )
-    return attributes
 
 
 def fit_planes(survey: Survey, settings: NormalSettings, progress: Progress) -> dict:

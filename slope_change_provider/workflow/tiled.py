@@ -22,12 +22,15 @@ import numpy as np
 from ..engine.morphometry import morphometry
 from ..engine.normal_distance import normal_distance
 from ..engine.progress import Progress
-from ..engine.tiles import Box, Tile, plan_tiles
+from ..engine.tiles import Box, MemoryBudgetError, Tile, plan_tiles
+from ..errors import ParameterError
 from ..execution import ExecutionSettings, run_tasks
 from ..io import PointCloud, read_point_cloud, write_point_cloud
 from ..io.atomic import temporary_folder
 from ..io.regions import cloud_extent, empty_cloud, open_region_reader
 from ..io.tiled_output import column_index, open_tiled_writer
+from .change import plane_counts
+from .settings import NormalSettings
 
 #: ``step(clouds, xyz_in_metres, progress) -> attributes`` of every point of ``clouds[0]``
 Step = Callable[[list, list, Progress], dict]
@@ -62,12 +65,13 @@ class TiledSettings:
 
 @dataclass(frozen=True)
 class TileResult:
-    """What one task wrote: its COPC tile (None when its core holds no point) and the
-    number of core points."""
+    """What one task wrote: its tile file (None when its core holds no point), the number
+    of core points, no-data counts per attribute and a regular sample of the attributes."""
 
     path: str | None
     points: int
     counts: dict
+    sample: dict = field(default_factory=dict)
 
 
 def plan_run(inputs: list[TileInput], settings: TiledSettings, bytes_per_point: float):
@@ -131,16 +135,9 @@ def run_tile(step, inputs, readers, tile, path, write_settings, grid, progress=N
     attributes = step(clouds, xyz_m, progress)
     kept = {name: values[core] for name, values in attributes.items()}
     write_point_cloud(path, subset(clouds[0], core), kept, **write_settings)
-    return TileResult(path, int(core.sum()), step_counts(kept))
-
-
-def step_counts(attributes: dict) -> dict:
-    """Counts a caller sums over tiles: no-data values per attribute."""
-    return {
-        name: int(np.isnan(values).sum())
-        for name, values in attributes.items()
-        if np.issubdtype(values.dtype, np.floating)
-    }
+    every = max(1, int(core.sum()) // REPORT_SAMPLE_PER_TILE)
+    sample = {name: values[::every] for name, values in kept.items()}
+    return TileResult(path, int(core.sum()), step.counts(kept), sample)
 
 
 def subset(cloud: PointCloud, keep: np.ndarray) -> PointCloud:
@@ -166,7 +163,7 @@ def _input_tiles(tiles: list[Tile], item: TileInput) -> list[Tile]:
 
 
 def _tile_path(folder: str, tile: Tile) -> str:
-    return os.path.join(folder, f"tile_{tile.column}_{tile.row}.copc.laz")
+    return os.path.join(folder, f"tile_{tile.column}_{tile.row}.las")
 
 
 @dataclass(frozen=True)
@@ -244,7 +241,17 @@ def run_to_output(
     progress = progress or Progress()
     extent = cloud_extent(inputs[0].path)
     halo = max(item.halo_m / item.factors[0] for item in inputs)
-    depth = grid_depth(extent, halo, settings.task_budget_bytes(), bytes_per_point)
+    try:
+        depth = grid_depth(extent, halo, settings.task_budget_bytes(), bytes_per_point)
+    except MemoryBudgetError as error:
+        share = settings.memory_limit_gb * 1e9 / settings.task_budget_bytes()
+        needed = math.ceil(error.needed_gb * share * 100) / 100
+        raise ParameterError(
+            f"The memory limit of {settings.memory_limit_gb:g} GB is too small for "
+            f"neighbourhoods reaching {halo:g} units: one tile with its halo needs "
+            f"{error.needed_gb:.2f} GB, and {share:g} tiles are computed at a time. Set the "
+            f"memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB."
+        ) from None
     bounds = (np.asarray(extent.mins), np.asarray(extent.maxs))
     template = empty_cloud(inputs[0].path)
     with open_tiled_writer(
@@ -286,6 +293,10 @@ class MorphometryStep:
     def halo_m(self) -> float:
         return self.cube_half_side
 
+    def counts(self, attributes: dict) -> dict:
+        """Points without a plane and with too few neighbours (summed over the tiles)."""
+        return plane_counts(attributes, NormalSettings(self.cube_half_side, self.min_points))
+
     def __call__(self, clouds, xyz_m, progress):
         return morphometry(
             xyz_m[0],
@@ -308,6 +319,14 @@ class NormalDistanceStep:
     full_length: float
     average_half_side: float
     registration_error: float = 0.0
+
+    def counts(self, attributes: dict) -> dict:
+        """Points without distance, beyond lod95 and beyond lod95_m3c2 (summed over tiles)."""
+        return {
+            "no_data": int((~np.isfinite(attributes["distance"])).sum()),
+            "significant": int(attributes["significant"].sum()),
+            "significant_m3c2": int(attributes["significant_m3c2"].sum()),
+        }
 
     def halos_m(self) -> tuple[float, float]:
         """How far around a tile the reference and the compared points are needed: the
@@ -338,3 +357,139 @@ class NormalDistanceStep:
             )
         )
         return attributes
+
+
+#: what one task holds per point of its halo box, measured with bench/bench_tiled.py (the
+#: whole process stays under the budget plus a fixed overhead for these figures)
+MORPHOMETRY_BYTES_PER_POINT = 400.0
+DISTANCE_BYTES_PER_POINT = 700.0  # per reference point, with the compared points around it
+#: points of each tile kept for the report's histograms
+REPORT_SAMPLE_PER_TILE = 20_000
+
+
+def needs_tiles(point_count: int, bytes_per_point: float, settings: TiledSettings) -> bool:
+    """True when a run cannot be held whole within the budget, or must go to a cluster."""
+    budget = settings.memory_limit_gb * 1e9
+    return not settings.execution.in_process or point_count * bytes_per_point > budget
+
+
+@dataclass
+class TiledSummary:
+    """What a tiled run reports: points written, the step's counts summed over the tiles,
+    tiles with points, and a regular sample of every attribute (at most
+    :data:`REPORT_SAMPLE_PER_TILE` a tile)."""
+
+    points: int
+    counts: dict
+    tiles: int
+    sample: dict
+
+
+def summarise(results: list[TileResult]) -> TiledSummary:
+    """The run's summary from its tiles' results."""
+    written = [result for result in results if result.points]
+    counts = {}
+    for result in written:
+        for name, value in result.counts.items():
+            counts[name] = counts.get(name, 0) + value
+    names = written[0].sample if written else {}
+    sample = {name: np.concatenate([result.sample[name] for result in written]) for name in names}
+    return TiledSummary(sum(result.points for result in written), counts, len(written), sample)
+
+
+def morphometry_tiled(survey, output_path, settings, tiled, metadata, progress=None):
+    """Morphometry (thesis 4.1.2.1) of the survey's file tile by tile into ``output_path``
+    (.copc.laz or .vpc); ``survey`` gives the file, its CRS and units (its cloud may be
+    empty: only the headers are read here)."""
+    step = MorphometryStep(
+        settings.cube_half_side,
+        settings.min_points,
+        settings.orientation,
+        _sensor_in_metres(survey, settings.sensor_position),
+    )
+    inputs = [TileInput(survey.cloud.source, survey.factors, step.halo_m)]
+    results = run_to_output(
+        step,
+        inputs,
+        output_path,
+        MORPHOMETRY_DTYPES,
+        {"metadata": metadata, "crs_wkt": survey.crs_wkt},
+        tiled,
+        MORPHOMETRY_BYTES_PER_POINT,
+        progress,
+    )
+    return summarise(results)
+
+
+def normal_distance_tiled(
+    reference, compared, output_path, settings, tiled, metadata, progress=None
+):
+    """Normal Distance (thesis 4.1.2.2) from the reference's file to the compared one's,
+    tile by tile into ``output_path`` (.copc.laz or .vpc)."""
+    normals = None
+    dtypes = dict(DISTANCE_DTYPES)
+    if settings.normal_mode != "vertical":
+        planes = settings.normal
+        normals = MorphometryStep(
+            planes.cube_half_side,
+            planes.min_points,
+            planes.orientation,
+            _sensor_in_metres(reference, planes.sensor_position),
+        )
+        dtypes.update(MORPHOMETRY_DTYPES)
+    step = NormalDistanceStep(
+        normals,
+        settings.base_half_side,
+        settings.prism_full_length,
+        settings.average_half_side,
+        settings.registration_error,
+    )
+    reference_halo, compared_halo = step.halos_m()
+    inputs = [
+        TileInput(reference.cloud.source, reference.factors, reference_halo),
+        TileInput(compared.cloud.source, compared.factors, compared_halo),
+    ]
+    results = run_to_output(
+        step,
+        inputs,
+        output_path,
+        dtypes,
+        {"metadata": metadata, "crs_wkt": reference.crs_wkt},
+        tiled,
+        DISTANCE_BYTES_PER_POINT,
+        progress,
+    )
+    return summarise(results)
+
+
+def _sensor_in_metres(survey, position):
+    if position is None:
+        return None
+    return tuple(survey.to_metres(np.asarray([position], dtype=float))[0])
+
+
+#: the attributes the steps add, with their types in the output (as write_point_cloud stores
+#: them after the engine: float32 angles and lengths, int32 counts, uint8 flags)
+MORPHOMETRY_DTYPES = {
+    **{f"normal_{axis}": np.dtype(np.float32) for axis in "xyz"},
+    "azimuth": np.dtype(np.float32),
+    "slope": np.dtype(np.float32),
+    "roughness": np.dtype(np.float32),
+    "density": np.dtype(np.float32),
+    "neighbours": np.dtype(np.int32),
+}
+DISTANCE_DTYPES = {
+    **{
+        name: np.dtype(np.float32)
+        for name in ("distance", "distance_x", "distance_y", "distance_z")
+    },
+    "avg_distance": np.dtype(np.float32),
+    "compared_points": np.dtype(np.int32),
+    "reference_points": np.dtype(np.int32),
+    "spread_reference": np.dtype(np.float32),
+    "spread_compared": np.dtype(np.float32),
+    "lod95": np.dtype(np.float32),
+    "lod95_m3c2": np.dtype(np.float32),
+    "significant": np.dtype(np.uint8),
+    "significant_m3c2": np.dtype(np.uint8),
+}

@@ -1,0 +1,135 @@
+"""Surveys larger than the memory limit, in the real QGIS: Morphometry and Normal Distance
+forced into many tiles (MEMORY_LIMIT) give every point the value of the in-memory run, as
+one .copc.laz or .vpc that QGIS loads; a silent Dask scheduler, a too small budget and an
+output that cannot be written tile by tile are refused with a sentence and no file."""
+
+import os
+import time
+
+import numpy as np
+import pytest
+from clouds import write_las
+
+from slope_change_provider.io import read_point_cloud
+
+DENSITY = 62.5  # points per m²: about 250 points in a cube of half-side 1 m
+
+
+def _slope(path, count, seed, scar=False):
+    rng = np.random.default_rng(seed)
+    side = np.sqrt(count / DENSITY)
+    x, y = rng.uniform(0, side, (2, count))
+    z = 0.45 * x + 1.5 * np.sin(x / 9.0) * np.cos(y / 7.0) + rng.normal(0, 0.01, count)
+    if scar:
+        z -= 0.5 * np.exp(-(((x - 0.5 * side) ** 2 + (y - 0.5 * side) ** 2) / 9.0))
+    return write_las(path, np.column_stack([x + 500_000.0, y + 4_600_000.0, z + 300.0]))
+
+
+def _run(algorithm, parameters):
+    import processing
+
+    return processing.run(f"slopechange:{algorithm}", parameters)
+
+
+def _by_point(path, names):
+    cloud = read_point_cloud(path)
+    order = np.lexsort(cloud.xyz.T[::-1])
+    return cloud.xyz[order], {name: cloud.attributes[name][order] for name in names}
+
+
+def _assert_same_points(tiled, whole, names):
+    (xyz_a, a), (xyz_b, b) = _by_point(tiled, names), _by_point(whole, names)
+    np.testing.assert_array_equal(xyz_a, xyz_b)
+    for name in names:
+        np.testing.assert_array_equal(a[name], b[name], err_msg=name)
+
+
+@pytest.mark.parametrize("extension", [".copc.laz", ".vpc"])
+def test_morphometry_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path, extension):
+    from qgis.core import QgsPointCloudLayer
+
+    source = _slope(tmp_path / "slope.las", 40_000, 1)
+    whole = str(tmp_path / "whole.copc.laz")
+    tiled = str(tmp_path / f"tiled{extension}")
+    _run("morphometry", {"INPUT": source, "OUTPUT": whole})
+    result = _run("morphometry", {"INPUT": source, "OUTPUT": tiled, "MEMORY_LIMIT": 0.01})
+    assert result["POINTS"] == 40_000
+    names = ["normal_x", "azimuth", "slope", "roughness", "neighbours"]
+    _assert_same_points(tiled, whole, names)
+    layer = QgsPointCloudLayer(tiled, "tiled", "vpc" if extension == ".vpc" else "copc")
+    assert layer.isValid() and layer.pointCount() == 40_000
+    assert layer.crs().authid() == "EPSG:32633"
+    assert "slope" in [attribute.name() for attribute in layer.attributes().attributes()]
+    assert not [name for name in os.listdir(tmp_path) if name.startswith(".")]
+
+
+def test_normal_distance_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path):
+    reference = _slope(tmp_path / "a.las", 30_000, 2)
+    compared = _slope(tmp_path / "b.las", 30_000, 3, scar=True)
+    common = {"REFERENCE": reference, "COMPARED": compared, "MAX_LENGTH": 3.0}
+    whole = str(tmp_path / "whole.copc.laz")
+    tiled = str(tmp_path / "tiled.copc.laz")
+    expected = _run("normaldistance", {**common, "OUTPUT": whole})
+    result = _run("normaldistance", {**common, "OUTPUT": tiled, "MEMORY_LIMIT": 0.04})
+    names = ["distance", "avg_distance", "lod95", "significant", "normal_z"]
+    _assert_same_points(tiled, whole, names)
+    for key in ("POINTS", "NO_DATA_POINTS", "SIGNIFICANT_POINTS"):
+        assert result[key] == expected[key]
+    assert result["MEDIAN_DISTANCE"] == pytest.approx(expected["MEDIAN_DISTANCE"], abs=0.01)
+
+
+def _refusal(algorithm, parameters):
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException) as error:
+        _run(algorithm, parameters)
+    message = str(error.value)
+    assert "Traceback" not in message
+    return message
+
+
+def test_a_silent_dask_scheduler_is_refused_within_15_s_and_writes_nothing(qgis_app, tmp_path):
+    source = _slope(tmp_path / "slope.las", 5_000, 4)
+    start = time.monotonic()
+    message = _refusal(
+        "morphometry",
+        {
+            "INPUT": source,
+            "OUTPUT": str(tmp_path / "out.copc.laz"),
+            "DASK_SCHEDULER": "tcp://127.0.0.1:9",
+        },
+    )
+    assert time.monotonic() - start < 15.0
+    assert message.startswith("The Dask scheduler at tcp://127.0.0.1:9 does not answer")
+    assert "dask scheduler" in message
+    assert sorted(os.listdir(tmp_path)) == ["slope.las"]
+
+
+def test_a_budget_too_small_for_one_tile_names_the_minimum(qgis_app, tmp_path):
+    source = _slope(tmp_path / "slope.las", 40_000, 5)
+    parameters = {"INPUT": source, "OUTPUT": str(tmp_path / "out.copc.laz"), "MEMORY_LIMIT": 0.001}
+    message = _refusal("morphometry", {**parameters, "CUBE_HALF_SIDE": 3.0})
+    assert "too small" in message and "MEMORY_LIMIT) to at least" in message
+    assert sorted(os.listdir(tmp_path)) == ["slope.las"]
+
+
+def test_a_tiled_run_refuses_an_output_that_cannot_be_written_tile_by_tile(qgis_app, tmp_path):
+    source = _slope(tmp_path / "slope.las", 20_000, 6)
+    parameters = {"INPUT": source, "OUTPUT": str(tmp_path / "out.las"), "MEMORY_LIMIT": 0.005}
+    message = _refusal("morphometry", parameters)
+    assert ".copc.laz" in message and ".vpc" in message and "MEMORY_LIMIT" in message
+    assert sorted(os.listdir(tmp_path)) == ["slope.las"]
+
+
+def test_qgis_process_runs_in_tiles_and_says_so(qgis_process, tmp_path):
+    source = _slope(tmp_path / "slope.las", 40_000, 7)
+    code, result, stderr = qgis_process(
+        "slopechange:morphometry",
+        INPUT=source,
+        OUTPUT=str(tmp_path / "out.vpc"),
+        MEMORY_LIMIT=0.01,
+    )
+    assert code == 0, stderr
+    assert result["results"]["POINTS"] == 40_000
+    log = result["log"]["info"] if isinstance(result.get("log"), dict) else str(result)
+    assert "tile by tile" in str(log) and "tiles with points" in str(log)
