@@ -78,11 +78,11 @@ def main(millions: float, algorithm: str) -> None:
         count = int(millions * 1e6)
         reference = os.path.join(folder, "a.laz")
         write_laz(reference, rough_slope(count, 0))
-        inputs = [f"--INPUT={reference}"]
+        inputs = [f"INPUT={reference}"]
         if algorithm == "normaldistance":
             compared = os.path.join(folder, "b.laz")
             write_laz(compared, rough_slope(count, 1, changed=True))
-            inputs = [f"--REFERENCE={reference}", f"--COMPARED={compared}", "--MAX_LENGTH=3"]
+            inputs = [f"REFERENCE={reference}", f"COMPARED={compared}", "MAX_LENGTH=3"]
         env = environment(os.path.join(folder, "profile"))
         cases = {"tiled, MEMORY_LIMIT=2": "2", "in memory (MEMORY_LIMIT=1000)": "1000"}
         for label, limit in cases.items():
