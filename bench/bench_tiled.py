@@ -93,9 +93,8 @@ def main(millions: float, algorithm: str) -> None:
                     f"slopechange:{algorithm}",
                     "--",
                     *inputs,
-                    f"--OUTPUT={output}",
-                    f"--MEMORY_LIMIT={limit}",
-                    "--REPORT=",
+                    f"OUTPUT={output}",
+                    f"MEMORY_LIMIT={limit}",
                 ],
             )
             print(
