@@ -7,8 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..engine.progress import Progress
-from ..engine.stable_areas import lod_from_stable_values, points_in_polygons, stable_statistics
+from ..engine import Progress, lod_from_stable_values, points_in_polygons, stable_statistics
 from ..errors import InputError, ParameterError
 from .guard import engine_refusals
 from .log import Log

@@ -6,7 +6,7 @@ from __future__ import annotations
 import datetime
 import os
 
-from ..engine.zones import ClusterResult
+from ..engine import ClusterResult
 from ..report import Report
 from .change import DISTANCE_UNITS, MORPHOMETRY_UNITS
 from .lod import LodResult
