@@ -19,6 +19,7 @@ from slope_change_provider.io import (
     output_format,
     read_point_cloud,
     text,
+    tiled_output,
     write_point_cloud,
 )
 
@@ -50,7 +51,7 @@ def test_the_readers_and_writers_of_the_table_are_the_modules_functions():
         "laz": (las.read_las, las.write_las),
         "text": (text.read_text, text.write_text),
         "ept": (collections.read_collection, None),
-        "vpc": (collections.read_collection, None),
+        "vpc": (collections.read_collection, tiled_output.write_vpc),
     }
 
 
