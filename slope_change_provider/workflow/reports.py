@@ -9,6 +9,7 @@ import os
 from ..engine.zones import ClusterResult
 from ..report import Report
 from .change import DISTANCE_UNITS, MORPHOMETRY_UNITS
+from .cleaning import REASON_NAMES
 from .lod import LodResult
 from .series import EVOLUTION_FIELDS, SeriesResult
 from .settings import DistanceSettings, LodSettings, NormalSettings, SeriesSettings, ZoneSettings
@@ -224,4 +225,87 @@ def series_report(series: SeriesResult, settings: SeriesSettings) -> Report:
         )
     else:
         report.add_paragraph("No zone exceeds the level of detection in any period.")
+    return report
+
+
+def registration_report(source: str, settings, result) -> Report:
+    """Co-registration: the matrix, the rotation angles and translation, the residuals'
+    histograms before and after, the residuals per stable polygon and the convergence curve
+    (``result`` a :class:`~.registration.Coregistration`)."""
+    fit = result.fit
+    report = Report("Co-registration", subtitle=source)
+    report.add_parameters(
+        {
+            **settings.metadata(),
+            "RMS before (m)": fit.rms_before,
+            "RMS after (m)": fit.rms_after,
+            "registration error (m)": fit.registration_error,
+            "iterations": fit.iterations,
+            "fitted points": fit.driving_points,
+        }
+    )
+    report.add_table(
+        ["row", "1", "2", "3", "4"],
+        [[str(i + 1), *map(float, row)] for i, row in enumerate(result.matrix_file)],
+        caption="Transformation (TRANSFORM, in the compared cloud's file units): moved point "
+        "= matrix × (x, y, z, 1)",
+    )
+    report.add_table(
+        ["", "x", "y", "z"],
+        [
+            ["rotation about (°)", *map(float, fit.rotation_deg)],
+            ["translation of the origin (m)", *map(float, fit.translation)],
+            ["motion of the stable points' centroid (m)", *map(float, fit.centroid_shift)],
+        ],
+        caption="The motion in metres: R = Rz · Ry · Rx",
+    )
+    for label, values in (("before", fit.residuals_before), ("after", fit.residuals_after)):
+        report.add_histogram(f"residual {label}", values, "m", diverging=True)
+    columns = ["mean", "std", "rmse"]
+    rows = []
+    for number, name in enumerate(result.names):
+        before, after = result.before["polygons"][number], result.after["polygons"][number]
+        rows.append(
+            [name, before["valid"]] + [before[c] for c in columns] + [after[c] for c in columns]
+        )
+    report.add_table(
+        [
+            "area",
+            "points",
+            "mean before",
+            "σ before",
+            "RMSE before",
+            "mean after",
+            "σ after",
+            "RMSE after",
+        ],
+        rows,
+        caption="Residuals (m) per stable polygon, before and after. A polygon whose mean or σ "
+        "after the fit stands out from the others has probably moved: leave it out.",
+    )
+    curve = fit.rms_curve
+    report.add_line_chart(
+        {"RMS": (list(range(len(curve))), [float(v) for v in curve])},
+        "iteration",
+        "RMS of the residuals (m)",
+        caption="Convergence: RMS of the fitted residuals before each step and after the last",
+    )
+    return report
+
+
+def cleaning_report(source: str, settings, result) -> Report:
+    """Cleaning: the points removed per reason (``result`` an engine CleaningResult)."""
+    from ..engine.cleaning import Reason
+
+    report = Report("Clean Cloud", subtitle=source)
+    report.add_parameters({**settings.metadata(), "outlier limit (m)": result.outlier_limit})
+    total = max(sum(result.counts.values()), 1)
+    report.add_table(
+        ["reason", "points", "share"],
+        [
+            [REASON_NAMES[why], result.counts[why], f"{result.counts[why] / total:.2%}"]
+            for why in Reason
+        ],
+        caption="Points kept and removed per reason (the first filter that removed a point)",
+    )
     return report

@@ -17,6 +17,9 @@ LOD_METHODS = ("std", "1.96std", "p95abs", "user")
 CLUSTER_METHODS = ("linkage", "dbscan")
 HULLS = ("convex", "concave")
 SERIES_MODES = ("reference", "previous")
+MOTIONS = ("rigid", "translation")
+REGISTRATION_METHODS = ("point_to_plane", "point_to_point")
+RETURN_CHOICES = ("all", "first", "last", "single")
 
 #: the attributes Normal Distance writes that are distances (m)
 DISTANCE_FIELDS = ("avg_distance", "distance", "distance_x", "distance_y", "distance_z")
@@ -115,6 +118,65 @@ class ZoneSettings:
 
 
 @dataclass(frozen=True)
+class CoregistrationSettings:
+    """Co-registration of a survey onto the reference by ICP (thesis 2, 5.1.2): the
+    reference's planes (for point-to-plane), the motion ("rigid" or "translation"), the
+    method ("point_to_plane" or "point_to_point"), the largest correspondence distance (m),
+    the iterations, the convergence distance (m) and an initial 4×4 transformation (rows,
+    in the compared cloud's file units; None: identity)."""
+
+    normal: NormalSettings = field(default_factory=NormalSettings)
+    motion: str = "rigid"
+    method: str = "point_to_plane"
+    max_distance: float = 1.0
+    max_iterations: int = 50
+    convergence: float = 1e-4
+    initial_transform: tuple[tuple[float, ...], ...] | None = None
+
+    def metadata(self) -> dict:
+        return {
+            "cube_half_side": self.normal.cube_half_side,
+            "motion": self.motion,
+            "registration_method": self.method,
+            "max_distance": self.max_distance,
+            "max_iterations": self.max_iterations,
+            "convergence": self.convergence,
+            "initial_transform": None
+            if self.initial_transform is None
+            else [list(row) for row in self.initial_transform],
+        }
+
+
+@dataclass(frozen=True)
+class CleaningSettings:
+    """Which points of a survey to keep (engine.cleaning): LAS classes (None: all), returns
+    ("all", "first", "last", "single"), statistical outlier removal (k neighbours, None:
+    off; limit mean + n·σ) and isolated points (fewer than N neighbours, None: off, within
+    the radius in m)."""
+
+    classes: tuple[int, ...] | None = None
+    returns: str = "all"
+    sor_neighbours: int | None = None
+    sor_std_ratio: float = 2.0
+    min_neighbours: int | None = None
+    radius: float = 1.0
+
+    def __post_init__(self):
+        for value, what in (
+            (self.sor_neighbours, "SOR_NEIGHBOURS (k)"),
+            (self.min_neighbours, "MIN_NEIGHBOURS (N)"),
+        ):
+            if value is not None and value <= 0:
+                raise ParameterError(
+                    f"{what} must be a whole number of at least 1 (got {value}); leave it "
+                    "empty to switch that filter off."
+                )
+
+    def metadata(self) -> dict:
+        return {**asdict(self), "classes": None if self.classes is None else list(self.classes)}
+
+
+@dataclass(frozen=True)
 class SeriesSettings:
     """A series: every step's settings, the periods ("reference": each survey against the
     first; "previous": against the one before), one LoD per period or one shared, and
@@ -127,6 +189,7 @@ class SeriesSettings:
     shared_lod: bool = False
     pre_alarm: float | None = None
     alarm: float | None = None
+    registration: CoregistrationSettings | None = None  # None: the surveys as they are
 
     def __post_init__(self):
         if self.pre_alarm is not None and self.alarm is not None and self.pre_alarm >= self.alarm:
@@ -143,6 +206,8 @@ class SeriesSettings:
             **self.zones.metadata(),
             "pre_alarm_mm_per_h": self.pre_alarm,
             "alarm_mm_per_h": self.alarm,
+            "register": self.registration is not None,
+            **(self.registration.metadata() if self.registration is not None else {}),
         }
 
 

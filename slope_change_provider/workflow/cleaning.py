@@ -1,0 +1,106 @@
+"""Cleaning a survey before comparison (thesis 2, 5.1.2: vegetation and outliers removed):
+chosen LAS classes and returns kept, exclusion polygons, statistical outliers and isolated
+points removed (engine.cleaning), distances in metres."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..engine.cleaning import CleaningResult, Reason, clean
+from ..engine.cleaning import CleaningSettings as EngineSettings
+from ..engine.progress import Progress
+from ..errors import InputError
+from ..io import PointCloud
+from .guard import engine_refusals
+from .lod import StableAreas, stable_points
+from .log import Log
+from .settings import CleaningSettings, LodSettings
+from .survey import Survey
+from .tiled import subset
+
+#: the words of each removal reason (log, report, help); the ``reason`` attribute holds the code
+REASON_NAMES = {
+    Reason.KEPT: "kept",
+    Reason.CLASSIFICATION: "classification not kept",
+    Reason.RETURN: "return not kept",
+    Reason.EXCLUDED_AREA: "inside an exclusion area",
+    Reason.STATISTICAL_OUTLIER: "statistical outlier",
+    Reason.ISOLATED: "isolated point",
+}
+
+
+@dataclass
+class Cleaned:
+    """The engine's ``result`` (keep mask, reason per point, counts), the ``kept`` cloud and
+    the ``removed`` cloud (its ``reason`` given apart, uint8)."""
+
+    result: CleaningResult
+    kept: PointCloud
+    removed: PointCloud
+    removed_reason: np.ndarray
+
+
+def clean_survey(
+    survey: Survey,
+    settings: CleaningSettings,
+    exclude_areas: StableAreas | None,
+    log: Log,
+    progress: Progress,
+) -> Cleaned:
+    """The points of ``survey`` kept by the filters of ``settings`` (engine.cleaning.clean)
+    and those removed, with their reason; logs the counts per reason."""
+    cloud = survey.cloud
+    classification = _dimension(cloud, "classification", "keep chosen classes", settings.classes)
+    returns = None
+    if settings.returns != "all":
+        returns = tuple(
+            _dimension(cloud, name, f"keep the {settings.returns} returns", True)
+            for name in ("return_number", "number_of_returns")
+        )
+    exclude = None
+    if exclude_areas is not None:
+        exclude = stable_points(
+            survey, exclude_areas, LodSettings(), progress.sub(0.0, 0.05)
+        ).inside
+    engine = EngineSettings(
+        classes=settings.classes,
+        returns=settings.returns,
+        outlier_neighbours=settings.sor_neighbours,
+        outlier_std_ratio=settings.sor_std_ratio,
+        isolated_neighbours=settings.min_neighbours,
+        isolated_radius=settings.radius,
+    )
+    with engine_refusals():
+        result = clean(
+            survey.xyz_metres, engine, classification, returns, exclude, progress.sub(0.05, 1.0)
+        )
+    kept = result.counts[Reason.KEPT]
+    if kept == 0:
+        raise InputError(
+            f"The filters remove all {cloud.n:,} points of {cloud.source}: keep more classes "
+            "or returns, or loosen the outlier filters."
+        )
+    log.info(
+        f"Kept {kept:,} of {cloud.n:,} points; removed: "
+        + ", ".join(
+            f"{result.counts[why]:,} {REASON_NAMES[why]}" for why in Reason if why != Reason.KEPT
+        )
+    )
+    removed = ~result.keep
+    return Cleaned(
+        result, subset(cloud, result.keep), subset(cloud, removed), result.reason[removed]
+    )
+
+
+def _dimension(cloud: PointCloud, name: str, purpose: str, wanted) -> np.ndarray | None:
+    """The cloud's dimension ``name`` when ``wanted`` (None otherwise); refused when absent."""
+    if wanted is None:
+        return None
+    if name not in cloud.attributes:
+        raise InputError(
+            f"The cloud {cloud.source} has no '{name}' dimension, needed to {purpose}: leave "
+            "that filter off for this cloud."
+        )
+    return cloud.attributes[name]

@@ -1,0 +1,248 @@
+"""Co-registration on stable areas (thesis 2, 5.1.2): the compared survey moved onto the
+reference by ICP driven by the points inside the stable polygons, before any comparison.
+
+The engine fits in metres; the 4×4 matrices a user reads or writes (INITIAL_TRANSFORM,
+TRANSFORM) are in the compared cloud's file units, as CloudCompare's ``-APPLY_TRANS``
+applies them to the file's coordinates: ``M_file = F⁻¹ · M_metres · F``, F the diagonal of
+metre factors (x, y, z, 1).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..engine.progress import Progress
+from ..engine.registration import (
+    NotConvergedError,
+    RegistrationError,
+    RegistrationResult,
+    TooFewPointsError,
+    apply_transform,
+    register,
+)
+from ..engine.registration import RegistrationSettings as EngineSettings
+from ..engine.stable_areas import stable_statistics
+from ..errors import InputError, ParameterError
+from ..io import PointCloud
+from .change import fit_planes, reference_morphometry
+from .lod import StableAreas, StablePoints, stable_points
+from .log import Log
+from .settings import CoregistrationSettings, LodSettings
+from .survey import Survey, check_same_crs
+
+
+@dataclass
+class Coregistration:
+    """A fitted co-registration: the engine's ``fit`` (metres), the 4×4 ``matrix_file`` in
+    the compared cloud's file units (what TRANSFORM holds), the moved survey, and the
+    residual statistics (m) per stable polygon before and after (``names``: the polygons,
+    or "whole overlap" without stable areas)."""
+
+    fit: RegistrationResult
+    matrix_file: np.ndarray
+    moved: Survey
+    names: list[str]
+    before: dict
+    after: dict
+
+
+def _scale(survey: Survey) -> np.ndarray:
+    """F: the 4×4 diagonal of the survey's metre factors."""
+    return np.diag([*survey.factors, 1.0])
+
+
+def to_file_units(matrix_metres: np.ndarray, survey: Survey) -> np.ndarray:
+    """The 4×4 acting on metres as one acting on the survey's file units (F⁻¹ M F)."""
+    scale = _scale(survey)
+    return np.linalg.inv(scale) @ matrix_metres @ scale
+
+
+def to_metres(matrix_file: np.ndarray, survey: Survey) -> np.ndarray:
+    """The inverse of :func:`to_file_units` (F M F⁻¹)."""
+    scale = _scale(survey)
+    return scale @ matrix_file @ np.linalg.inv(scale)
+
+
+def read_transform(text: str, source: str) -> tuple[tuple[float, ...], ...]:
+    """The 4×4 matrix of a transformation file (CloudCompare's layout: 4 lines of 4 numbers
+    separated by spaces, tabs, commas or semicolons); refuses anything else."""
+    rows = [
+        line.replace(",", " ").replace(";", " ").split()
+        for line in text.splitlines()
+        if line.strip()
+    ]
+    try:
+        matrix = np.array([[float(value) for value in row] for row in rows], dtype=float)
+    except ValueError:
+        matrix = np.empty(0)
+    shape_ok = len(rows) == 4 and all(len(row) == 4 for row in rows)
+    if not shape_ok or matrix.shape != (4, 4) or not np.all(np.isfinite(matrix)):
+        raise ParameterError(
+            f"The transformation file {source} is not a 4×4 matrix of numbers: it must hold 4 "
+            "lines of 4 numbers separated by spaces (the last line 0 0 0 1), as CloudCompare "
+            "writes them."
+        )
+    if not np.allclose(matrix[3], (0.0, 0.0, 0.0, 1.0)):
+        raise ParameterError(
+            f"The last line of the transformation file {source} must be 0 0 0 1 (a rigid "
+            f"motion); it is {' '.join(f'{v:g}' for v in matrix[3])}."
+        )
+    return tuple(tuple(float(v) for v in row) for row in matrix)
+
+
+def transform_text(matrix: np.ndarray) -> str:
+    """The 4×4 ``matrix`` as CloudCompare reads and writes it: 4 lines of 4 numbers
+    separated by spaces (fixed-point, 12 decimals)."""
+    return "".join(" ".join(f"{value:.12f}" for value in row) + "\n" for row in matrix)
+
+
+def check_overlap(reference: Survey, compared: Survey, margin: float) -> None:
+    """Refuse two surveys whose extents (widened by ``margin`` m) do not overlap."""
+    low_r, high_r = reference.xyz_metres.min(axis=0), reference.xyz_metres.max(axis=0)
+    low_c, high_c = compared.xyz_metres.min(axis=0), compared.xyz_metres.max(axis=0)
+    if np.all(low_c <= high_r + margin) and np.all(low_r <= high_c + margin):
+        return
+    raise InputError(
+        "The reference and the compared clouds do not overlap (reference x {:.1f}–{:.1f}, "
+        "y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}, in their CRS): check that "
+        "both are in the same CRS and cover the same slope, or give a coarse "
+        "INITIAL_TRANSFORM.".format(
+            *_extent(reference.cloud.xyz),
+            *_extent(compared.cloud.xyz),
+        )
+    )
+
+
+def _extent(xyz):
+    return xyz[:, 0].min(), xyz[:, 0].max(), xyz[:, 1].min(), xyz[:, 1].max()
+
+
+def reference_normals(reference: Survey, settings: CoregistrationSettings, log: Log, progress):
+    """The reference's unit normals (n, 3): its Morphometry's when made with the same R
+    (as Normal Distance reuses them), else fitted now; None for point-to-point."""
+    if settings.method != "point_to_plane":
+        return None
+    attributes = reference_morphometry(reference, settings.normal, log)
+    if attributes is None:
+        log.info(f"Fitting the reference's local planes (R = {settings.normal.cube_half_side} m)")
+        attributes = fit_planes(reference, settings.normal, progress)
+    return np.column_stack(
+        [attributes["normal_x"], attributes["normal_y"], attributes["normal_z"]]
+    ).astype(float)
+
+
+def coregister(
+    reference: Survey,
+    compared: Survey,
+    areas: StableAreas | None,
+    settings: CoregistrationSettings,
+    log: Log,
+    progress: Progress,
+) -> Coregistration:
+    """Move ``compared`` onto ``reference`` by ICP on the points of ``compared`` inside the
+    stable ``areas`` (or on the whole overlap, the largest residuals trimmed): the fit, the
+    matrix in file units, the moved survey and the residuals per stable polygon."""
+    check_same_crs(reference, compared)
+    initial = None
+    if settings.initial_transform is not None:
+        initial = to_metres(np.array(settings.initial_transform), compared)
+    start = (
+        compared.xyz_metres if initial is None else apply_transform(initial, compared.xyz_metres)
+    )
+    check_overlap(reference, dataclasses.replace(compared, _metres=start), settings.max_distance)
+    stable = _stable(compared, areas, progress.sub(0.0, 0.05))
+    normals = reference_normals(reference, settings, log, progress.sub(0.05, 0.35))
+    engine = EngineSettings(
+        motion=settings.motion,
+        method=settings.method,
+        max_correspondence_distance=settings.max_distance,
+        max_iterations=settings.max_iterations,
+        convergence=settings.convergence,
+        initial_transform=initial,
+    )
+    log.info(
+        f"Registering on {int(stable.inside.sum()):,} stable points"
+        if stable.names
+        else "Registering on the whole overlap (the 10 % largest residuals left out)"
+    )
+    try:
+        fit = register(
+            reference.xyz_metres,
+            normals,
+            compared.xyz_metres,
+            engine,
+            stable.inside if stable.names else None,
+            progress.sub(0.35, 0.95),
+        )
+    except TooFewPointsError as error:
+        raise InputError(f"{error}{_counts(stable)}") from None
+    except NotConvergedError as error:
+        raise InputError(f"{error} Nothing was written.") from None
+    except RegistrationError as error:
+        raise ParameterError(str(error)) from None
+    matrix_file = to_file_units(fit.matrix, compared)
+    moved_cloud = dataclasses.replace(
+        compared.cloud, xyz=np.ascontiguousarray(apply_transform(matrix_file, compared.cloud.xyz))
+    )
+    moved = dataclasses.replace(compared, cloud=moved_cloud, _metres=None)
+    names, before, after = _residual_statistics(fit, stable, compared.cloud.n)
+    _log_fit(fit, log)
+    return Coregistration(fit, matrix_file, moved, names, before, after)
+
+
+def _stable(compared: Survey, areas: StableAreas | None, progress) -> StablePoints:
+    """The stable polygon of each compared point (Level of Detection's stable_points)."""
+    if areas is None:
+        return StablePoints(np.full(compared.cloud.n, -1, dtype=np.int32))
+    return stable_points(compared, areas, LodSettings(), progress)
+
+
+def _counts(stable: StablePoints) -> str:
+    """' Points per stable polygon: a 12, b 40.' ('' without polygons)."""
+    if not stable.names:
+        return ""
+    counts = np.bincount(stable.polygon_index[stable.inside], minlength=len(stable.names))
+    listed = ", ".join(f"{name} {count:,}" for name, count in zip(stable.names, counts))
+    return f" Points per stable polygon: {listed}."
+
+
+def _residual_statistics(fit: RegistrationResult, stable: StablePoints, n: int):
+    """Residual statistics (m) per stable polygon (or of the whole overlap), before and after."""
+    names = stable.names or ["whole overlap"]
+    index = np.full(n, -1, dtype=np.int32)
+    index[fit.driving_index] = stable.polygon_index[fit.driving_index] if stable.names else 0
+    tables = []
+    for residuals in (fit.residuals_before, fit.residuals_after):
+        values = np.full(n, np.nan)
+        values[fit.driving_index] = residuals
+        tables.append(stable_statistics(values, index, len(names)))
+    return names, tables[0], tables[1]
+
+
+def _log_fit(fit: RegistrationResult, log: Log) -> None:
+    rx, ry, rz = fit.rotation_deg
+    tx, ty, tz = fit.centroid_shift
+    log.info(
+        f"Converged in {fit.iterations} iterations on {fit.driving_points:,} points: rotation "
+        f"{rx:.4f}°, {ry:.4f}°, {rz:.4f}° about x, y, z; stable points moved by {tx:.4f}, "
+        f"{ty:.4f}, {tz:.4f} m; RMS {fit.rms_before:.4f} m → {fit.rms_after:.4f} m; "
+        f"registration error {fit.registration_error:.4f} m"
+    )
+
+
+def moved_metadata(cloud: PointCloud, reference_path: str, settings, fit) -> dict:
+    """The metadata stored in the moved survey: its own, and the registration's."""
+    return {
+        **cloud.metadata,
+        "registration": {
+            "reference": reference_path,
+            **settings.metadata(),
+            "matrix_metres": fit.matrix.tolist(),
+            "rms_before": fit.rms_before,
+            "rms_after": fit.rms_after,
+            "registration_error": fit.registration_error,
+        },
+    }
