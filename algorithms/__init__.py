@@ -4,12 +4,16 @@
 def algorithm_classes():
     """The algorithm classes the provider offers, in toolbox order."""
     from .change_series import ChangeSeriesAlgorithm
+    from .clean_cloud import CleanCloudAlgorithm
     from .cluster_zones import ClusterZonesAlgorithm
     from .level_of_detection import LevelOfDetectionAlgorithm
     from .morphometry import MorphometryAlgorithm
     from .normal_distance import NormalDistanceAlgorithm
+    from .registration import RegistrationAlgorithm
 
     return [
+        CleanCloudAlgorithm,
+        RegistrationAlgorithm,
         MorphometryAlgorithm,
         NormalDistanceAlgorithm,
         LevelOfDetectionAlgorithm,

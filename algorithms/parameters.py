@@ -9,6 +9,7 @@ the engine.
 from qgis.core import (
     QgsProcessingParameterBoolean,
     QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsProcessingParameterString,
 )
@@ -17,9 +18,14 @@ from ..slope_change_provider.workflow import (
     CLUSTER_METHODS,
     HULLS,
     LOD_METHODS,
+    MOTIONS,
     NORMAL_MODES,
     ORIENTATIONS,
+    REGISTRATION_METHODS,
+    RETURN_CHOICES,
     SERIES_MODES,
+    CleaningSettings,
+    CoregistrationSettings,
     DistanceSettings,
     LodSettings,
     NormalSettings,
@@ -27,7 +33,7 @@ from ..slope_change_provider.workflow import (
     ZoneSettings,
     parse_sensor_position,
 )
-from .compat import DOUBLE, POLYGON_LAYER
+from .compat import DOUBLE, INTEGER, POLYGON_LAYER
 
 # inputs and outputs
 INPUT = "INPUT"
@@ -72,6 +78,25 @@ DATES = "DATES"
 MODE = "MODE"
 PRE_ALARM_RATE = "PRE_ALARM_RATE"
 ALARM_RATE = "ALARM_RATE"
+REGISTER = "REGISTER"  # Change Series: register each later survey first
+# the co-registration (CoregistrationSettings)
+MOTION = "MOTION"
+REGISTRATION_METHOD = "REGISTRATION_METHOD"  # METHOD's name in Change Series
+MAX_DISTANCE = "MAX_DISTANCE"
+MAX_ITERATIONS = "MAX_ITERATIONS"
+CONVERGENCE = "CONVERGENCE"
+INITIAL_TRANSFORM = "INITIAL_TRANSFORM"
+TRANSFORM = "TRANSFORM"
+RMS_BEFORE = "RMS_BEFORE"
+RMS_AFTER = "RMS_AFTER"
+# the cleaning (CleaningSettings)
+CLASSES = "CLASSES"
+RETURNS = "RETURNS"
+SOR_NEIGHBOURS = "SOR_NEIGHBOURS"
+SOR_STD_RATIO = "SOR_STD_RATIO"
+RADIUS = "RADIUS"
+EXCLUDE_AREAS = "EXCLUDE_AREAS"
+REMOVED = "REMOVED"
 
 LOD_SCOPES = ("period", "shared")
 
@@ -148,11 +173,7 @@ def add_lod_parameters(algorithm, method_name=METHOD):
     """Stable areas, distance field, method (parameter ``method_name``), user value and
     bias correction (:class:`LodSettings`; the polygons are read by the algorithm)."""
     tr = algorithm.tr
-    algorithm.addParameter(
-        QgsProcessingParameterFeatureSource(
-            STABLE_AREAS, tr("Stable areas (polygons)"), [POLYGON_LAYER], optional=True
-        )
-    )
+    add_polygons_parameter(algorithm, STABLE_AREAS, tr("Stable areas (polygons)"))
     add_field_parameter(algorithm)
     algorithm.add_choice(
         method_name,
@@ -175,6 +196,13 @@ def add_lod_parameters(algorithm, method_name=METHOD):
             tr("Subtract the mean stable distance (registration offset)"),
             defaultValue=False,
         )
+    )
+
+
+def add_polygons_parameter(algorithm, name, description):
+    """An optional polygon layer (stable areas, exclusion areas), in any CRS."""
+    algorithm.addParameter(
+        QgsProcessingParameterFeatureSource(name, description, [POLYGON_LAYER], optional=True)
     )
 
 
@@ -270,6 +298,17 @@ def add_series_parameters(algorithm):
         ],
     )
     add_clustering_parameters(algorithm, CLUSTER_METHOD)
+    algorithm.addParameter(
+        QgsProcessingParameterBoolean(
+            REGISTER,
+            tr(
+                "Register each later survey to the reference on the stable areas first (its "
+                "registration error then replaces REGISTRATION_ERROR)"
+            ),
+            defaultValue=False,
+        )
+    )
+    add_registration_parameters(algorithm, REGISTRATION_METHOD, with_normals=False)
     for name, description in (
         (PRE_ALARM_RATE, tr("Pre-alarm rate (mm/h; empty: no alert levels)")),
         (ALARM_RATE, tr("Alarm rate (mm/h)")),
@@ -282,8 +321,15 @@ def add_series_parameters(algorithm):
 def read_series_parameters(algorithm, parameters, context) -> SeriesSettings:
     """The values of :func:`add_series_parameters`."""
     scope = LOD_SCOPES[algorithm.parameterAsEnum(parameters, LOD_SCOPE, context)]
+    distance = read_distance_parameters(algorithm, parameters, context)
+    registration = None
+    if algorithm.parameterAsBool(parameters, REGISTER, context):
+        registration = read_registration_parameters(
+            algorithm, parameters, context, REGISTRATION_METHOD, distance.normal
+        )
     return SeriesSettings(
-        distance=read_distance_parameters(algorithm, parameters, context),
+        distance=distance,
+        registration=registration,
         lod=read_lod_parameters(algorithm, parameters, context, LOD_METHOD),
         zones=read_clustering_parameters(algorithm, parameters, context, CLUSTER_METHOD),
         mode=SERIES_MODES[algorithm.parameterAsEnum(parameters, MODE, context)],
@@ -298,3 +344,164 @@ def optional_number(algorithm, parameters, name, context):
     if parameters.get(name) in (None, ""):
         return None
     return algorithm.parameterAsDouble(parameters, name, context)
+
+
+def add_registration_parameters(algorithm, method_name=METHOD, with_normals=True):
+    """Motion, ICP method (parameter ``method_name``), R of the reference's normals (unless
+    the algorithm adds it already), largest correspondence distance, iterations,
+    convergence (:class:`CoregistrationSettings`; INITIAL_TRANSFORM is added apart)."""
+    tr = algorithm.tr
+    algorithm.add_choice(
+        MOTION,
+        tr("Motion"),
+        [tr("Rigid (rotation and translation, 6 DOF)"), tr("Translation only")],
+    )
+    algorithm.add_choice(
+        method_name,
+        tr("Registration method"),
+        [tr("Point-to-plane ICP (default)"), tr("Point-to-point ICP")],
+    )
+    if with_normals:
+        algorithm.add_length(
+            CUBE_HALF_SIDE,
+            tr("Cube half-side R of the reference's normals (m)"),
+            1.0,
+            minimum=1e-6,
+        )
+    algorithm.add_length(MAX_DISTANCE, tr("Largest correspondence distance (m)"), 1.0, minimum=1e-6)
+    algorithm.add_count(MAX_ITERATIONS, tr("Largest number of iterations"), 50, 1)
+    parameter = QgsProcessingParameterNumber(
+        CONVERGENCE,
+        tr("Convergence: stop when the last step moved no point more than (m)"),
+        DOUBLE,
+        defaultValue=1e-4,
+        minValue=1e-9,
+        maxValue=1.0,
+    )
+    parameter.setMetadata({"widget_wrapper": {"decimals": 6}})
+    algorithm.addParameter(parameter)
+
+
+def add_initial_transform_parameter(algorithm):
+    """``INITIAL_TRANSFORM``: an optional 4×4 text file (e.g. from a coarse alignment)."""
+    algorithm.addParameter(
+        QgsProcessingParameterFile(
+            INITIAL_TRANSFORM,
+            algorithm.tr("Initial transformation (4×4 text file, e.g. from CloudCompare)"),
+            optional=True,
+            fileFilter=algorithm.tr("Text files (*.txt *.mat *.csv);;All files (*)"),
+        )
+    )
+
+
+def read_registration_parameters(
+    algorithm, parameters, context, method_name=METHOD, normal=None
+) -> CoregistrationSettings:
+    """The values of :func:`add_registration_parameters` and INITIAL_TRANSFORM; ``normal``
+    the planes' settings when the algorithm has its own (else R only)."""
+    from ..slope_change_provider.errors import InputError
+    from ..slope_change_provider.workflow import read_transform
+
+    number = algorithm.parameterAsDouble
+    initial = None
+    path = ""
+    if algorithm.parameterDefinition(INITIAL_TRANSFORM) is not None:
+        path = algorithm.parameterAsFile(parameters, INITIAL_TRANSFORM, context)
+    if path:
+        try:
+            with open(path, encoding="utf-8") as handle:
+                text = handle.read()
+        except (OSError, UnicodeDecodeError) as error:
+            raise InputError(
+                f"The transformation file {path} cannot be read ({error}): give a text file "
+                "of 4 lines of 4 numbers."
+            ) from None
+        initial = read_transform(text, path)
+    if normal is None:
+        normal = NormalSettings(cube_half_side=number(parameters, CUBE_HALF_SIDE, context))
+    return CoregistrationSettings(
+        normal=normal,
+        motion=MOTIONS[algorithm.parameterAsEnum(parameters, MOTION, context)],
+        method=REGISTRATION_METHODS[algorithm.parameterAsEnum(parameters, method_name, context)],
+        max_distance=number(parameters, MAX_DISTANCE, context),
+        max_iterations=algorithm.parameterAsInt(parameters, MAX_ITERATIONS, context),
+        convergence=number(parameters, CONVERGENCE, context),
+        initial_transform=initial,
+    )
+
+
+def add_cleaning_parameters(algorithm):
+    """Classes, returns, statistical outlier removal (k, n), isolated points (N, radius) and
+    exclusion polygons (:class:`CleaningSettings`; the polygons are read by the algorithm)."""
+    tr = algorithm.tr
+    algorithm.addParameter(
+        QgsProcessingParameterString(
+            CLASSES,
+            tr("LAS classes kept, e.g. 2 or 2, 3 (empty: every class)"),
+            optional=True,
+        )
+    )
+    algorithm.add_choice(
+        RETURNS,
+        tr("Returns kept"),
+        [
+            tr("All"),
+            tr("First (return number 1)"),
+            tr("Last (return number = number of returns)"),
+            tr("Single (one return)"),
+        ],
+    )
+    for name, description in (
+        (SOR_NEIGHBOURS, tr("Statistical outlier removal: neighbours k (empty: off)")),
+        (
+            MIN_NEIGHBOURS,
+            tr("Isolated points: fewer neighbours than N within the radius (empty: off)"),
+        ),
+    ):
+        algorithm.addParameter(
+            QgsProcessingParameterNumber(name, description, INTEGER, optional=True)
+        )
+    algorithm.addParameter(
+        QgsProcessingParameterNumber(
+            SOR_STD_RATIO,
+            tr("Statistical outlier removal: limit mean + n·σ, n"),
+            DOUBLE,
+            defaultValue=2.0,
+            minValue=0.0,
+        )
+    )
+    algorithm.add_length(RADIUS, tr("Isolated points: radius (m)"), 1.0, minimum=1e-6)
+    add_polygons_parameter(
+        algorithm, EXCLUDE_AREAS, tr("Exclusion areas (polygons, e.g. vegetation drawn by hand)")
+    )
+
+
+def read_cleaning_parameters(algorithm, parameters, context) -> CleaningSettings:
+    """The values of :func:`add_cleaning_parameters` but the polygons."""
+    from ..slope_change_provider.errors import ParameterError
+
+    text = algorithm.parameterAsString(parameters, CLASSES, context) or ""
+    parts = text.replace(";", " ").replace(",", " ").split()
+    try:
+        classes = tuple(int(part) for part in parts) or None
+    except ValueError:
+        raise ParameterError(
+            f"CLASSES must be LAS class numbers separated by commas, e.g. 2 or 2, 3 (got '{text}')."
+        ) from None
+    if classes is not None and not all(0 <= value <= 255 for value in classes):
+        raise ParameterError(f"LAS classes are numbers from 0 to 255 (got '{text}').")
+    return CleaningSettings(
+        classes=classes,
+        returns=RETURN_CHOICES[algorithm.parameterAsEnum(parameters, RETURNS, context)],
+        sor_neighbours=optional_count(algorithm, parameters, SOR_NEIGHBOURS, context),
+        sor_std_ratio=algorithm.parameterAsDouble(parameters, SOR_STD_RATIO, context),
+        min_neighbours=optional_count(algorithm, parameters, MIN_NEIGHBOURS, context),
+        radius=algorithm.parameterAsDouble(parameters, RADIUS, context),
+    )
+
+
+def optional_count(algorithm, parameters, name, context):
+    """A whole-number parameter's value, None when left empty."""
+    if parameters.get(name) in (None, ""):
+        return None
+    return algorithm.parameterAsInt(parameters, name, context)

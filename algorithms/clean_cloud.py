@@ -1,0 +1,87 @@
+"""Processing algorithm ``slopechange:cleancloud`` (thesis 2, 5.1.2): a survey cleaned of
+unwanted classes and returns, vegetation drawn by hand and outliers."""
+
+from . import parameters as p
+from .base import FeedbackLog, SlopeChangeAlgorithm
+from .layers import read_stable_areas
+
+#: the count output of each removal reason (engine.cleaning.Reason names)
+COUNT_OUTPUTS = {
+    "KEPT": "Points kept",
+    "CLASSIFICATION": "Removed: classification not kept",
+    "RETURN": "Removed: return not kept",
+    "EXCLUDED_AREA": "Removed: inside an exclusion area",
+    "STATISTICAL_OUTLIER": "Removed: statistical outliers",
+    "ISOLATED": "Removed: isolated points",
+}
+
+
+class CleanCloudAlgorithm(SlopeChangeAlgorithm):
+    """Keep chosen classes and returns; remove exclusion areas, outliers and isolated points."""
+
+    ALGORITHM_ID = "cleancloud"
+    DISPLAY_NAME = "Clean Cloud"
+    TAGS = "cleaning,filter,outlier,noise,sor,vegetation,classification,returns,point cloud"
+
+    def initAlgorithm(self, config=None):
+        self.add_point_cloud_input(p.INPUT, self.tr("Survey to clean"))
+        p.add_cleaning_parameters(self)
+        self.add_crs_override()
+        self.add_point_cloud_output(p.OUTPUT, self.tr("Cleaned cloud"))
+        self.add_point_cloud_output(
+            p.REMOVED, self.tr("Removed points (with their reason)"), optional=True
+        )
+        self.add_report_output()
+        self.add_number_outputs(
+            {f"{name}_POINTS": self.tr(text) for name, text in COUNT_OUTPUTS.items()}
+        )
+
+    def run_algorithm(self, parameters, context, feedback):
+        from ..slope_change_provider.io import write_point_cloud
+        from ..slope_change_provider.workflow import clean_survey, cleaning_report
+
+        settings = p.read_cleaning_parameters(self, parameters, context)
+        output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
+        removed_path = self.point_cloud_output(parameters, p.REMOVED, context, required=False)
+        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
+        input_path = self.point_cloud_path(parameters, p.INPUT, context)
+        exclude_path = self.layer_path(parameters, p.EXCLUDE_AREAS, context)
+        self.check_outputs(parameters, context, [input_path, exclude_path], [p.OUTPUT, p.REMOVED])
+        progress = self.progress(feedback)
+
+        survey = self.survey(
+            input_path, "input", parameters, context, feedback, progress.sub(0.0, 0.2)
+        )
+        source = self.parameterAsSource(parameters, p.EXCLUDE_AREAS, context)
+        areas = read_stable_areas(source, survey, context, feedback)
+        cleaned = clean_survey(
+            survey, settings, areas, FeedbackLog(feedback), progress.sub(0.2, 0.7)
+        )
+        metadata = {**survey.cloud.metadata, "cleaning": settings.metadata()}
+        write_point_cloud(
+            output_path,
+            cleaned.kept,
+            {},
+            metadata=metadata,
+            crs_wkt=survey.crs_wkt,
+            progress=progress.sub(0.7, 0.9),
+        )
+        if removed_path:
+            write_point_cloud(
+                removed_path,
+                cleaned.removed,
+                {"reason": cleaned.removed_reason},
+                metadata=metadata,
+                crs_wkt=survey.crs_wkt,
+                progress=progress.sub(0.9, 0.98),
+            )
+        if report_path:
+            cleaning_report(input_path, settings, cleaned.result).write(report_path)
+        feedback.setProgress(100)
+        counts = {why.name: count for why, count in cleaned.result.counts.items()}
+        return {
+            p.OUTPUT: output_path,
+            p.REMOVED: removed_path,
+            p.REPORT: report_path,
+            **{f"{name}_POINTS": counts[name] for name in COUNT_OUTPUTS},
+        }

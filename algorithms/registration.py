@@ -1,0 +1,113 @@
+"""Processing algorithm ``slopechange:registration`` (thesis 2, 5.1.2): co-registration of a
+survey onto the reference by ICP on stable areas."""
+
+from qgis.core import QgsProcessingParameterFileDestination
+
+from . import parameters as p
+from .base import FeedbackLog, SlopeChangeAlgorithm
+from .layers import read_stable_areas
+
+
+class RegistrationAlgorithm(SlopeChangeAlgorithm):
+    """Move the compared survey onto the reference, fitted on the stable areas."""
+
+    ALGORITHM_ID = "registration"
+    DISPLAY_NAME = "Co-registration on Stable Areas"
+    TAGS = "registration,icp,alignment,co-registration,stable areas,point cloud,lidar,transform"
+
+    def initAlgorithm(self, config=None):
+        self.add_point_cloud_input(p.REFERENCE, self.tr("Reference cloud (stays in place)"))
+        self.add_point_cloud_input(p.COMPARED, self.tr("Compared cloud (the survey to move)"))
+        p.add_polygons_parameter(
+            self,
+            p.STABLE_AREAS,
+            self.tr("Stable areas (polygons; empty: the whole overlap, robustly)"),
+        )
+        p.add_registration_parameters(self)
+        p.add_initial_transform_parameter(self)
+        self.add_crs_override()
+        self.add_point_cloud_output(p.OUTPUT, self.tr("Registered (moved) compared cloud"))
+        self.addParameter(
+            QgsProcessingParameterFileDestination(
+                p.TRANSFORM,
+                self.tr("Transformation (4×4 text, CloudCompare's layout)"),
+                fileFilter=self.tr("Text files (*.txt)"),
+                optional=True,
+                createByDefault=True,
+            )
+        )
+        self.add_report_output()
+        self.add_number_outputs(
+            {
+                p.RMS_BEFORE: self.tr("RMS of the stable residuals before (m)"),
+                p.RMS_AFTER: self.tr("RMS of the stable residuals after (m)"),
+                p.REGISTRATION_ERROR: self.tr(
+                    "Registration error (m), for Normal Distance's REGISTRATION_ERROR"
+                ),
+                "ITERATIONS": self.tr("Iterations"),
+                "FITTED_POINTS": self.tr("Points that drove the fit"),
+            }
+        )
+
+    def run_algorithm(self, parameters, context, feedback):
+        from ..slope_change_provider.io import atomic_destination, write_point_cloud
+        from ..slope_change_provider.workflow import (
+            coregister,
+            moved_metadata,
+            registration_report,
+            transform_text,
+        )
+
+        settings = p.read_registration_parameters(self, parameters, context)
+        output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
+        transform_path = self.parameterAsFileOutput(parameters, p.TRANSFORM, context)
+        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
+        reference_path = self.point_cloud_path(parameters, p.REFERENCE, context)
+        compared_path = self.point_cloud_path(parameters, p.COMPARED, context)
+        stable_path = self.layer_path(parameters, p.STABLE_AREAS, context)
+        self.check_outputs(
+            parameters,
+            context,
+            [reference_path, compared_path, stable_path],
+            [p.OUTPUT, p.TRANSFORM],
+        )
+        progress = self.progress(feedback)
+
+        reference = self.survey(
+            reference_path, "reference", parameters, context, feedback, progress.sub(0.0, 0.05)
+        )
+        compared = self.survey(
+            compared_path, "compared", parameters, context, feedback, progress.sub(0.05, 0.1)
+        )
+        source = self.parameterAsSource(parameters, p.STABLE_AREAS, context)
+        areas = read_stable_areas(source, compared, context, feedback)
+        result = coregister(
+            reference, compared, areas, settings, FeedbackLog(feedback), progress.sub(0.1, 0.85)
+        )
+        fit = result.fit
+        write_point_cloud(
+            output_path,
+            result.moved.cloud,
+            {},
+            metadata=moved_metadata(compared.cloud, reference_path, settings, fit),
+            crs_wkt=compared.crs_wkt,
+            progress=progress.sub(0.85, 0.98),
+        )
+        if transform_path:
+            with atomic_destination(transform_path) as temporary:
+                with open(temporary, "w", encoding="utf-8") as handle:
+                    handle.write(transform_text(result.matrix_file))
+        if report_path:
+            source_text = f"{compared_path} → {reference_path}"
+            registration_report(source_text, settings, result).write(report_path)
+        feedback.setProgress(100)
+        return {
+            p.OUTPUT: output_path,
+            p.TRANSFORM: transform_path,
+            p.REPORT: report_path,
+            p.RMS_BEFORE: fit.rms_before,
+            p.RMS_AFTER: fit.rms_after,
+            p.REGISTRATION_ERROR: fit.registration_error,
+            "ITERATIONS": fit.iterations,
+            "FITTED_POINTS": fit.driving_points,
+        }
