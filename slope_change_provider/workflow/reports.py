@@ -200,6 +200,12 @@ def series_report(series: SeriesResult, settings: SeriesSettings) -> Report:
         ],
         caption="Periods",
     )
+    if series.registration_errors:
+        report.add_table(
+            ["survey", "registration error (m)"],
+            [[os.path.basename(p), e] for p, e in series.registration_errors.items()],
+            caption="Each later survey registered onto the reference on the stable areas first",
+        )
     headers = list(EVOLUTION_FIELDS)
     report.add_table(
         headers,

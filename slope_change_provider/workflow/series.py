@@ -12,7 +12,9 @@ found on the cloud as written, as Cluster Zones finds them on a Normal Distance 
 
 from __future__ import annotations
 
+import dataclasses
 import datetime
+import math
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -33,6 +35,7 @@ from .lod import (
     stable_points,
 )
 from .log import Log
+from .registration import coregister
 from .settings import SeriesSettings
 from .survey import Survey
 from .zones import find_zones
@@ -92,6 +95,7 @@ class SeriesResult:
     surveys: list[Survey] = field(default_factory=list)
     track_ids: list[list[int]] = field(default_factory=list)
     rows: list[dict] = field(default_factory=list)
+    registration_errors: dict[str, float] = field(default_factory=dict)  # m, per survey path
 
     @property
     def tracks(self) -> int:
@@ -173,7 +177,13 @@ def run_series(
     stable_of = _StableIndex(io.stable_areas, settings)
     first = io.load(series.paths[0], "reference", progress.sub(0.0, 0.05))
     stable_of(series.paths[0], first)  # stable areas that miss the surveys stop at once
-    handles, stable_values = _measure_periods(series, first, settings, io, stable_of, log, progress)
+    load = io.load
+    if settings.registration is not None:
+        series.registration_errors[series.paths[0]] = 0.0
+        load = _registering(io, first, settings, series.registration_errors, log)
+    handles, stable_values = _measure_periods(
+        series, first, settings, load, io, stable_of, log, progress
+    )
     lod_results = _period_lods(series, stable_values, settings, log)
     series.lods = [result.lod for result in lod_results]
     _zones_of_periods(series, handles, lod_results, settings, io, log, progress)
@@ -193,8 +203,34 @@ class _StableIndex:
         return self.cache[path]
 
 
-def _measure_periods(series, first, settings, io, stable_of, log, progress):
-    """Pass 1: the normal distances of every period, written, and their stable distances."""
+def _registering(io, first, settings, errors, log):
+    """A ``load`` that registers each later survey onto ``first`` on its stable areas (the
+    Co-registration step), keeping its registration error (m) in ``errors`` by path."""
+
+    def load(path, label, progress):
+        survey = io.load(path, label, progress.sub(0.0, 0.3))
+        log.info(f"Registering {path} onto the reference")
+        result = coregister(
+            first, survey, io.stable_areas(survey), settings.registration, log, progress.sub(0.3, 1)
+        )
+        errors[path] = result.fit.registration_error
+        return result.moved
+
+    return load
+
+
+def _period_distance_settings(settings, errors, reference, compared):
+    """The Normal Distance settings of a period: with registration, the registration
+    error is that of both surveys of the period combined (sqrt(e_ref² + e_comp²))."""
+    if settings.registration is None:
+        return settings.distance
+    error = math.hypot(errors[reference], errors[compared])
+    return dataclasses.replace(settings.distance, registration_error=error)
+
+
+def _measure_periods(series, first, settings, load, io, stable_of, log, progress):
+    """Pass 1: the normal distances of every period, written, and their stable distances
+    (the later surveys read by ``load``, registered or not)."""
     paths, periods, field_name = series.paths, series.periods, settings.lod.field
     clouds = {paths[0]: first}
     handles, stable_values = [], []
@@ -203,16 +239,17 @@ def _measure_periods(series, first, settings, io, stable_of, log, progress):
             0.05 + 0.6 * number / len(periods), 0.05 + 0.6 * (number + 1) / len(periods)
         )
         log.info(f"Period {period.label}: {paths[period.reference]} → {paths[period.compared]}")
-        reference = _cached(clouds, paths[period.reference], "reference", io, step.sub(0.0, 0.1))
-        compared = _cached(clouds, paths[period.compared], "compared", io, step.sub(0.1, 0.2))
-        attributes = measure_change(
-            reference, compared, settings.distance, log, step.sub(0.2, 0.85)
+        reference = _cached(clouds, paths[period.reference], "reference", load, step.sub(0.0, 0.1))
+        compared = _cached(clouds, paths[period.compared], "compared", load, step.sub(0.1, 0.2))
+        distance = _period_distance_settings(
+            settings, series.registration_errors, paths[period.reference], paths[period.compared]
         )
+        attributes = measure_change(reference, compared, distance, log, step.sub(0.2, 0.85))
         metadata = {
             "algorithm": "normaldistance",
             "compared": paths[period.compared],
             "period": period.label,
-            **settings.distance.metadata(),
+            **distance.metadata(),
         }
         handles.append(io.write_period(period, reference, attributes, metadata, step.sub(0.85, 1)))
         stable = stable_of(paths[period.reference], reference)
@@ -228,10 +265,10 @@ def _measure_periods(series, first, settings, io, stable_of, log, progress):
     return handles, stable_values
 
 
-def _cached(clouds, path, label, io, progress) -> Survey:
-    """The survey at ``path``, read once and kept in ``clouds``."""
+def _cached(clouds, path, label, load, progress) -> Survey:
+    """The survey at ``path``, read once by ``load`` and kept in ``clouds``."""
     if path not in clouds:
-        clouds[path] = io.load(path, label, progress)
+        clouds[path] = load(path, label, progress)
     return clouds[path]
 
 
