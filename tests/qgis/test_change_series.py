@@ -373,3 +373,47 @@ def test_lod_names_the_stable_areas_and_warns_only_without_correct_bias(
         text = report.read_text(encoding="utf-8")
         assert "west scree (1)" in text and "east bench (2)" in text
         assert "polygon 1" not in text
+
+
+def test_registration_step_removes_the_offset_before_measuring(offset_surveys, tmp_path):
+    """REGISTER: the later survey is moved down by the 0.08 m offset on the stable areas
+    first; its registration error goes on to Normal Distance; the scar keeps its 0.5 m."""
+    import json
+
+    import numpy as np
+    import processing
+    from clouds import ORIGIN
+
+    folder, (first, second), stable = offset_surveys
+    output = tmp_path / "periods"
+    processing.run(
+        "slopechange:changeseries",
+        {
+            **OFFSET_PARAMETERS,
+            **OFFSET_ZONES,
+            "REFERENCE": first,
+            "EPOCHS": [second],
+            "DATES": "2024-01-01,2024-02-01",
+            "STABLE_AREAS": stable,
+            "LOD_METHOD": 2,
+            "REGISTER": True,
+            "MOTION": 1,
+            "MAX_DISTANCE": 0.5,
+            "OUTPUT_FOLDER": str(output),
+            "ZONES": str(tmp_path / "zones.gpkg"),
+            "EVOLUTION": str(tmp_path / "evolution.csv"),
+            "REPORT": str(tmp_path / "series.html"),
+        },
+    )
+    period = laspy.read(str(output / "distances_A.copc.laz"))
+    x, y = period.x - ORIGIN[0], period.y - ORIGIN[1]
+    distance = np.asarray(period["avg_distance"])
+    stable_ground = (x > 2) & (x < 10) & (y > 2) & (y < 22)
+    assert abs(np.nanmean(distance[stable_ground])) < 0.005  # 0.08 m without REGISTER
+    scar = (x > 19) & (x < 23) & (y > 19) & (y < 23)
+    assert np.nanmedian(distance[scar]) == pytest.approx(-0.5, abs=0.02)
+    vlr = next(v for v in period.header.vlrs if v.user_id == "SlopeChange")
+    metadata = json.loads(vlr.record_data)
+    assert 0 < metadata["registration_error"] < 0.002
+    with open(tmp_path / "series.html", encoding="utf-8") as report:
+        assert "registration error (m)" in report.read()
