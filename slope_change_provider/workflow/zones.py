@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..engine.progress import Progress
-from ..engine.zones import WHOLE_ZONE_FACTOR, ClusterResult, Zone, cluster_zones
+from ..engine import WHOLE_ZONE_FACTOR, ClusterResult, Progress, Zone, cluster_zones
 from ..errors import ParameterError
 from .guard import engine_refusals
 from .log import Log
