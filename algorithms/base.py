@@ -25,6 +25,7 @@ from qgis.core import (
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFileDestination,
+    QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudDestination,
     QgsProcessingParameterPointCloudLayer,
@@ -42,7 +43,7 @@ from ..slope_change_provider.dependencies import install_hint, missing_packages
 from ..slope_change_provider.engine.progress import Canceled, Progress
 from ..slope_change_provider.errors import SlopeChangeError
 from ..slope_change_provider.resources import HELP_DIR, ICON_PATH, STYLES_DIR
-from .compat import DOUBLE, FAST_INSERT, INTEGER, WKT_PREFERRED
+from .compat import ADVANCED, DOUBLE, FAST_INSERT, INTEGER, POINT_CLOUDS, WKT_PREFERRED
 
 #: the errors of a write that found no room: no space, file too large, quota
 FULL_DISK = (errno.ENOSPC, errno.EFBIG, getattr(errno, "EDQUOT", errno.ENOSPC))
@@ -71,8 +72,10 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def __init__(self):
         super().__init__()
-        # names of the point cloud input parameters, filled by add_point_cloud_input
+        # names of the point cloud input parameters, filled by add_point_cloud_input and
+        # add_point_clouds_input (several clouds)
         self._point_cloud_inputs = []
+        self._point_cloud_lists = []
 
     # --- identity -------------------------------------------------------------------------
     #: set by each algorithm: its id, the name shown, comma-separated search tags; the help
@@ -94,10 +97,14 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         return self.tr(self.TAGS).split(",")
 
     def shortHelpString(self):
-        """resources/help/<id>.html on one line: the dialog makes a paragraph of every line."""
+        """resources/help/<id>.html on one line (the dialog makes a paragraph of every line);
+        in ``qgis_process``, which prints it as it is, plain text instead."""
         path = os.path.join(HELP_DIR, f"{self.ALGORITHM_ID}.html")
         with open(path, encoding="utf-8") as help_file:
-            return " ".join(self.tr(help_file.read()).split())
+            text = " ".join(self.tr(help_file.read()).split())
+        from qgis.core import QgsApplication
+
+        return plain_text(text) if QgsApplication.platform() == "qgis_process" else text
 
     def createInstance(self):
         return type(self)()
@@ -177,6 +184,12 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             QgsProcessingParameterPointCloudLayer(name, description, optional=optional)
         )
 
+    def add_point_clouds_input(self, name, description):
+        """Several point clouds: layers of the project or files (LAS/LAZ too without PDAL,
+        see :meth:`checkParameterValues`), from the dialog, a batch or ``qgis_process``."""
+        self._point_cloud_lists.append(name)
+        self.addParameter(QgsProcessingParameterMultipleLayers(name, description, POINT_CLOUDS))
+
     def add_crs_override(self):
         """``CRS``: replaces the CRS read from the cloud(s); needed when a file has none."""
         self.addParameter(
@@ -186,9 +199,14 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
                 optional=True,
             )
         )
+        self.mark_advanced("CRS")
 
     def add_length(self, name, description, default, minimum=0.0, optional=False):
-        """A length in metres (a decimal number parameter, at most :data:`LONGEST_LENGTH`)."""
+        """A length in metres (mm shown: 3 decimals; at most :data:`LONGEST_LENGTH`)."""
+        self.add_decimal(name, description, default, minimum, LONGEST_LENGTH, 3, optional)
+
+    def add_decimal(self, name, description, default, minimum, maximum, decimals, optional=False):
+        """A decimal number parameter whose spin box shows ``decimals`` decimals."""
         parameter = QgsProcessingParameterNumber(
             name,
             description,
@@ -196,9 +214,9 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             defaultValue=default,
             optional=optional,
             minValue=minimum,
-            maxValue=LONGEST_LENGTH,
+            maxValue=maximum,
         )
-        parameter.setMetadata({"widget_wrapper": {"decimals": 3}})
+        parameter.setMetadata({"widget_wrapper": {"decimals": decimals}})
         self.addParameter(parameter)
 
     def add_count(self, name, description, default, minimum):
@@ -228,6 +246,12 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
                 name, description, optional=optional, createByDefault=not optional
             )
         )
+
+    def mark_advanced(self, *names):
+        """Show the parameters ``names`` (rarely changed) under "Advanced parameters"."""
+        for name in names:
+            definition = self.parameterDefinition(name)
+            definition.setFlags(definition.flags() | ADVANCED)
 
     def add_number_outputs(self, outputs):
         """Number outputs (a model can pass them on), from {name: description}."""
@@ -262,14 +286,15 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             if name in self._point_cloud_inputs and isinstance(value, str) and value:
                 if os.path.isfile(value):
                     continue
-                if os.path.isdir(value) and not value.lower().endswith(".json"):
-                    return False, self.tr(
-                        "{} is a folder; give a point cloud file (for an EPT, its ept.json)."
-                    ).format(value)
-                if _looks_like_path(value) and not _is_layer(value, context):
-                    return False, self.tr(
-                        "The point cloud file {} does not exist. Check the path and the name."
-                    ).format(value)
+                problem = self.point_cloud_problem(value, context)
+                if problem:
+                    return False, problem
+            if name in self._point_cloud_lists and value not in (None, "", []):
+                entries = value if isinstance(value, (list, tuple)) else [value]
+                problems = [self.point_cloud_problem(entry, context) for entry in entries]
+                if any(problems):
+                    return False, next(filter(None, problems))
+                continue  # every entry is a file or a layer (a LAS file is no layer here)
             if isinstance(definition, QgsProcessingParameterCrs) and isinstance(value, str):
                 if value.strip() and not self.parameterAsCrs(parameters, name, context).isValid():
                     return False, self.tr(
@@ -280,6 +305,25 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
                 return False, rejection(definition, value)
         return True, ""
 
+    def point_cloud_problem(self, value, context):
+        """Why the point cloud entry ``value`` (a path, a layer name or id, a layer) can be
+        neither read as a file nor found as a layer; '' when it can."""
+        if not isinstance(value, str) or os.path.isfile(value):
+            return ""
+        if os.path.isdir(value) and not value.lower().endswith(".json"):
+            return self.tr(
+                "{} is a folder; give a point cloud file (for an EPT, its ept.json)."
+            ).format(value)
+        if _looks_like_path(value) and not _is_layer(value, context):
+            return self.tr(
+                "The point cloud file {} does not exist. Check the path and the name."
+            ).format(value)
+        if not _looks_like_path(value) and not _is_layer(value, context):
+            return self.tr(
+                "{} is neither a point cloud file nor a layer of the project. Check the name."
+            ).format(value)
+        return ""
+
     # --- reading and writing --------------------------------------------------------------
     def point_cloud_path(self, parameters, name, context):
         """The file behind a point cloud input: the path given, or the layer's file."""
@@ -289,8 +333,25 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         layer = self.parameterAsPointCloudLayer(parameters, name, context)
         if layer is None:
             raise QgsProcessingException(self.invalidPointCloudError(parameters, name))
-        parts = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source())
-        return parts.get("path") or layer.source()
+        return _layer_file(layer)
+
+    def point_cloud_paths(self, parameters, name, context):
+        """The files behind a several-point-clouds input, in the order given: each entry's
+        path, or its layer's file."""
+        value = parameters.get(name)
+        entries = value if isinstance(value, (list, tuple)) else [value]
+        paths = []
+        for entry in filter(lambda entry: entry not in (None, ""), entries):
+            if isinstance(entry, str) and os.path.isfile(entry):
+                paths.append(os.path.abspath(entry))
+                continue
+            layer = entry
+            if isinstance(entry, str):
+                layer = QgsProcessingUtils.mapLayerFromString(entry, context)
+            if layer is None:
+                raise QgsProcessingException(self.point_cloud_problem(entry, context))
+            paths.append(_layer_file(layer))
+        return paths
 
     def point_cloud_output(self, parameters, name, context, required=True):
         """Where to write the point cloud output ``name``; a temporary COPC file when a
@@ -436,6 +497,19 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         problem = destinations_problem(self, parameters, context, names, inputs)
         if problem:
             raise QgsProcessingException(problem)
+
+
+def plain_text(html_text):
+    """``html_text`` as plain text: one paragraph per <p>, "- " before each list item, the
+    tags dropped and the entities (&gt;, &amp;) decoded."""
+    import html
+    import re
+
+    text = re.sub(r"\s*<li>\s*", "\n- ", html_text, flags=re.IGNORECASE)
+    text = re.sub(r"\s*</?(p|ul|ol|br|h\d)\b[^>]*>\s*", "\n\n", text, flags=re.IGNORECASE)
+    text = html.unescape(re.sub(r"</?[a-zA-Z][^>]*>", "", text))
+    text = re.sub(r"\n{3,}", "\n\n", re.sub(r"[ \t]+", " ", text))
+    return "\n".join(line.strip() for line in text.strip().splitlines())
 
 
 def qgis_crs(survey):
@@ -657,6 +731,12 @@ def _looks_like_path(value):
     from ..slope_change_provider.io import INPUT_FILE_ENDINGS
 
     return value.lower().endswith(INPUT_FILE_ENDINGS) or "/" in value or os.sep in value
+
+
+def _layer_file(layer):
+    """The file of a point cloud layer (the .copc.laz, the ept.json, the .vpc)."""
+    parts = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source())
+    return parts.get("path") or layer.source()
 
 
 def _is_layer(value, context):

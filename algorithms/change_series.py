@@ -7,13 +7,12 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
-    QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterString,
 )
 
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm, qgis_crs
-from .compat import FILES, NO_GEOMETRY, POLYGON_LAYER, POLYGON_Z, TABLE
+from .compat import NO_GEOMETRY, POLYGON_LAYER, POLYGON_Z, TABLE
 from .layers import fields_of, read_stable_areas, row_feature, style_zones, zone_feature
 
 
@@ -26,10 +25,8 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(p.REFERENCE, self.tr("Reference cloud (first survey)"))
-        self.addParameter(
-            QgsProcessingParameterMultipleLayers(
-                p.EPOCHS, self.tr("Later surveys (point cloud files)"), FILES
-            )
+        self.add_point_clouds_input(
+            p.EPOCHS, self.tr("Later surveys (point cloud layers or files)")
         )
         self.addParameter(
             QgsProcessingParameterString(
@@ -118,10 +115,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
     def survey_paths(self, parameters, context):
         """The reference's file and the later surveys' files, checked to exist."""
         paths = [self.point_cloud_path(parameters, p.REFERENCE, context)]
-        paths += [
-            os.path.abspath(path)
-            for path in self.parameterAsFileList(parameters, p.EPOCHS, context)
-        ]
+        paths += self.point_cloud_paths(parameters, p.EPOCHS, context)
         if len(paths) < 2:
             raise QgsProcessingException(
                 self.tr("Give at least one later survey (EPOCHS) to compare with the reference.")

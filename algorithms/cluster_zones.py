@@ -17,7 +17,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         from qgis.core import QgsProcessingParameterFeatureSink
 
         self.add_point_cloud_input(p.INPUT, self.tr("Normal Distance output"))
-        p.add_field_parameter(self)
+        p.add_field_parameter(self, p.INPUT)
         self.add_length(p.LOD, self.tr("Level of detection (m)"), 0.1, minimum=0.0)
         p.add_clustering_parameters(self)
         self.add_crs_override()

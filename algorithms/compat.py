@@ -6,6 +6,7 @@ from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsFeatureSink,
     QgsProcessing,
+    QgsProcessingParameterDefinition,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
@@ -15,7 +16,8 @@ if Qgis.versionInt() >= 33600:
     INTEGER = Qgis.ProcessingNumberParameterType.Integer
     POLYGON_LAYER = Qgis.ProcessingSourceType.VectorPolygon
     TABLE = Qgis.ProcessingSourceType.Vector
-    FILES = Qgis.ProcessingSourceType.File
+    POINT_CLOUDS = Qgis.ProcessingSourceType.PointCloud
+    ADVANCED = Qgis.ProcessingParameterFlag.Advanced
     POLYGON_Z = Qgis.WkbType.PolygonZ
     NO_GEOMETRY = Qgis.WkbType.NoGeometry
     POLYGON_GEOMETRY = Qgis.GeometryType.Polygon
@@ -26,7 +28,8 @@ else:
     INTEGER = QgsProcessingParameterNumber.Integer
     POLYGON_LAYER = QgsProcessing.TypeVectorPolygon
     TABLE = QgsProcessing.TypeVector
-    FILES = QgsProcessing.TypeFile
+    POINT_CLOUDS = QgsProcessing.TypePointCloud
+    ADVANCED = QgsProcessingParameterDefinition.FlagAdvanced
     POLYGON_Z = QgsWkbTypes.PolygonZ
     NO_GEOMETRY = QgsWkbTypes.NoGeometry
     POLYGON_GEOMETRY = QgsWkbTypes.PolygonGeometry

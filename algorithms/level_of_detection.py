@@ -14,7 +14,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
 
     def initAlgorithm(self, config=None):
         self.add_point_cloud_input(p.INPUT, self.tr("Normal Distance output"))
-        p.add_lod_parameters(self)
+        p.add_lod_parameters(self, cloud=p.INPUT)
         self.add_crs_override()
         self.add_point_cloud_output(
             p.OUTPUT, self.tr("Cloud with stable and significant flags"), optional=True

@@ -9,7 +9,7 @@ the engine.
 from qgis.core import (
     QgsProcessingParameterBoolean,
     QgsProcessingParameterFeatureSource,
-    QgsProcessingParameterNumber,
+    QgsProcessingParameterPointCloudAttribute,
     QgsProcessingParameterString,
 )
 
@@ -27,7 +27,8 @@ from ..slope_change_provider.workflow import (
     ZoneSettings,
     parse_sensor_position,
 )
-from .compat import DOUBLE, POLYGON_LAYER
+from .base import LONGEST_LENGTH
+from .compat import POLYGON_LAYER
 
 # inputs and outputs
 INPUT = "INPUT"
@@ -75,6 +76,9 @@ ALARM_RATE = "ALARM_RATE"
 
 LOD_SCOPES = ("period", "shared")
 
+#: the largest alert rate (mm/h) a parameter takes: 10 m/h is a collapse, not a rate to watch
+LARGEST_RATE = 10000.0
+
 
 def add_normal_parameters(algorithm):
     """R, N_min and the normals' orientation (:class:`NormalSettings`)."""
@@ -95,6 +99,7 @@ def add_normal_parameters(algorithm):
             optional=True,
         )
     )
+    algorithm.mark_advanced(MIN_POINTS, NORMAL_ORIENTATION, SENSOR_POSITION)
 
 
 def read_normal_parameters(algorithm, parameters, context) -> NormalSettings:
@@ -129,6 +134,7 @@ def add_distance_parameters(algorithm):
         [tr("Local normal (thesis)"), tr("Vertical (DEM of difference)")],
     )
     algorithm.add_length(REGISTRATION_ERROR, tr("Registration error (m)"), 0.0)
+    algorithm.mark_advanced(AVERAGE_HALF_SIDE, NORMAL_MODE, REGISTRATION_ERROR)
 
 
 def read_distance_parameters(algorithm, parameters, context) -> DistanceSettings:
@@ -144,16 +150,17 @@ def read_distance_parameters(algorithm, parameters, context) -> DistanceSettings
     )
 
 
-def add_lod_parameters(algorithm, method_name=METHOD):
-    """Stable areas, distance field, method (parameter ``method_name``), user value and
-    bias correction (:class:`LodSettings`; the polygons are read by the algorithm)."""
+def add_lod_parameters(algorithm, method_name=METHOD, cloud=None):
+    """Stable areas, distance field (an attribute of the input ``cloud``, or a name when the
+    field is computed), method (parameter ``method_name``), user value and bias correction
+    (:class:`LodSettings`; the polygons are read by the algorithm)."""
     tr = algorithm.tr
     algorithm.addParameter(
         QgsProcessingParameterFeatureSource(
             STABLE_AREAS, tr("Stable areas (polygons)"), [POLYGON_LAYER], optional=True
         )
     )
-    add_field_parameter(algorithm)
+    add_field_parameter(algorithm, cloud)
     algorithm.add_choice(
         method_name,
         tr("Level of detection"),
@@ -164,11 +171,7 @@ def add_lod_parameters(algorithm, method_name=METHOD):
             tr("User value"),
         ],
     )
-    algorithm.addParameter(
-        QgsProcessingParameterNumber(
-            LOD_VALUE, tr("User level of detection (m)"), DOUBLE, optional=True, minValue=0.0
-        )
-    )
+    algorithm.add_length(LOD_VALUE, tr("User level of detection (m)"), None, optional=True)
     algorithm.addParameter(
         QgsProcessingParameterBoolean(
             CORRECT_BIAS,
@@ -176,19 +179,32 @@ def add_lod_parameters(algorithm, method_name=METHOD):
             defaultValue=False,
         )
     )
+    algorithm.mark_advanced(CORRECT_BIAS)
 
 
-def add_field_parameter(algorithm):
-    """``FIELD``: the distance attribute (m) the level of detection and the zones use."""
+def add_field_parameter(algorithm, cloud=None):
+    """``FIELD``: the distance attribute (m) the level of detection and the zones use,
+    picked among the attributes of the point cloud input ``cloud`` (typed when the input is
+    a file QGIS cannot open, or when there is no such input: then it is advanced)."""
+    description = algorithm.tr("Distance attribute")
+    if cloud is None:
+        algorithm.addParameter(
+            QgsProcessingParameterString(FIELD, description, defaultValue="avg_distance")
+        )
+        algorithm.mark_advanced(FIELD)
+        return
     algorithm.addParameter(
-        QgsProcessingParameterString(
-            FIELD, algorithm.tr("Distance attribute"), defaultValue="avg_distance"
+        QgsProcessingParameterPointCloudAttribute(
+            FIELD, description, defaultValue="avg_distance", parentLayerParameterName=cloud
         )
     )
 
 
 def read_field(algorithm, parameters, context) -> str:
-    """The value of :func:`add_field_parameter`."""
+    """The value of :func:`add_field_parameter` (a one-item list from a picked attribute)."""
+    value = parameters.get(FIELD)
+    if isinstance(value, (list, tuple)):
+        return str(value[0]).strip() if value else ""
     return algorithm.parameterAsString(parameters, FIELD, context).strip()
 
 
@@ -218,20 +234,14 @@ def add_clustering_parameters(algorithm, method_name=METHOD):
             tr("DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)"),
         ],
     )
-    algorithm.add_length(FACTOR, tr("Multiplication factor F"), 10.0, minimum=0.0)
+    algorithm.add_decimal(FACTOR, tr("Multiplication factor F"), 10.0, 0.0, LONGEST_LENGTH, 1)
     algorithm.add_count(MIN_NEIGHBOURS, tr("DBSCAN: minimum neighbours of a core point"), 5, 1)
     algorithm.add_count(MIN_ZONE_POINTS, tr("Minimum points per zone"), 10, 3)
     algorithm.add_choice(HULL, tr("Zone outline"), [tr("Convex hull (thesis)"), tr("Concave hull")])
-    algorithm.addParameter(
-        QgsProcessingParameterNumber(
-            CONCAVE_RATIO,
-            tr("Concave hull ratio (0 = tightest, 1 = convex)"),
-            DOUBLE,
-            defaultValue=0.3,
-            minValue=0.0,
-            maxValue=1.0,
-        )
+    algorithm.add_decimal(
+        CONCAVE_RATIO, tr("Concave hull ratio (0 = tightest, 1 = convex)"), 0.3, 0.0, 1.0, 2
     )
+    algorithm.mark_advanced(MIN_NEIGHBOURS, HULL, CONCAVE_RATIO)
 
 
 def read_clustering_parameters(algorithm, parameters, context, method_name=METHOD):
@@ -274,9 +284,7 @@ def add_series_parameters(algorithm):
         (PRE_ALARM_RATE, tr("Pre-alarm rate (mm/h; empty: no alert levels)")),
         (ALARM_RATE, tr("Alarm rate (mm/h)")),
     ):
-        algorithm.addParameter(
-            QgsProcessingParameterNumber(name, description, DOUBLE, optional=True, minValue=0.0)
-        )
+        algorithm.add_decimal(name, description, None, 0.0, LARGEST_RATE, 2, optional=True)
 
 
 def read_series_parameters(algorithm, parameters, context) -> SeriesSettings:
