@@ -482,6 +482,9 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         finally:
             sink = None  # closes the file
         if transaction is not None and _is_file_destination(destination):
+            written_path = transaction.written_path(destination.split("|")[0])
+            if output_extension(written_path).lower() == ".csv":
+                quote_only_text(written_path)
             # some drivers (CSV) drop a failed write silently: read the file back
             written = QgsVectorLayer(sink_id, "written", "ogr")
             if not written.isValid() or written.featureCount() != count:
@@ -497,6 +500,17 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         problem = destinations_problem(self, parameters, context, names, inputs)
         if problem:
             raise QgsProcessingException(problem)
+
+
+def quote_only_text(path):
+    """Rewrite the CSV file ``path`` with quotes only where a value needs them (a comma, a
+    quote, a line break): GDAL's CSV driver quotes whole numbers as if they were text."""
+    import csv
+
+    with open(path, newline="", encoding="utf-8") as table:
+        rows = list(csv.reader(table))
+    with open(path, "w", newline="", encoding="utf-8") as table:
+        csv.writer(table, lineterminator=os.linesep).writerows(rows)
 
 
 def plain_text(html_text):
