@@ -12,7 +12,6 @@ import sys
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODEL = os.path.join(REPO, "resources", "models", "slope_change_workflow.model3")
-FILTER = "Point clouds (*.las *.laz *.copc.laz *.txt *.csv *.xyz)"
 
 from qgis.core import (  # noqa: E402 (QT_QPA_PLATFORM must be set first)
     QgsProcessing,
@@ -22,8 +21,8 @@ from qgis.core import (  # noqa: E402 (QT_QPA_PLATFORM must be set first)
     QgsProcessingModelOutput,
     QgsProcessingModelParameter,
     QgsProcessingParameterEnum,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
+    QgsProcessingParameterPointCloudLayer,
     QgsProcessingParameterVectorLayer,
 )
 from qgis.PyQt.QtCore import QPointF  # noqa: E402
@@ -80,10 +79,8 @@ def build_model():
         }
     )
     inputs = [
-        QgsProcessingParameterFile(
-            "reference", "Reference cloud (first survey)", fileFilter=FILTER
-        ),
-        QgsProcessingParameterFile("compared", "Compared cloud (later survey)", fileFilter=FILTER),
+        QgsProcessingParameterPointCloudLayer("reference", "Reference cloud (first survey)"),
+        QgsProcessingParameterPointCloudLayer("compared", "Compared cloud (later survey)"),
         QgsProcessingParameterVectorLayer(
             "stable_areas",
             "Stable areas (polygons; not needed with a user LoD)",

@@ -3,7 +3,12 @@
 import configparser
 import os
 
-from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingProvider
+from qgis.core import (
+    QgsProcessingModelAlgorithm,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterPointCloudLayer,
+    QgsProcessingProvider,
+)
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
@@ -53,6 +58,7 @@ class SlopeChangeProvider(QgsProcessingProvider):
         if workflow is not None:
             workflow.fromFile(WORKFLOW_MODEL)
             workflow.updateDestinationParameters()
+            workflow.add_number_results()
 
     def defaultPointCloudFileExtension(self):
         # COPC loads as a point cloud layer in every QGIS build, with or without PDAL.
@@ -65,8 +71,20 @@ class SlopeChangeProvider(QgsProcessingProvider):
         return "gpkg"
 
 
+#: the workflow's number results: name -> (step, the step's output, description)
+NUMBER_RESULTS = {
+    "LOD": ("level_of_detection", "LOD", "Level of detection (m)"),
+    "ZONE_COUNT": ("cluster_zones", "ZONE_COUNT", "Zones"),
+    "NEGATIVE_ZONES": ("cluster_zones", "NEGATIVE_ZONES", "Negative zones (detachment)"),
+    "POSITIVE_ZONES": ("cluster_zones", "POSITIVE_ZONES", "Positive zones (bulge, deposit)"),
+    "NEGATIVE_AREA": ("cluster_zones", "NEGATIVE_AREA", "Total area of the negative zones (m²)"),
+    "POSITIVE_AREA": ("cluster_zones", "POSITIVE_AREA", "Total area of the positive zones (m²)"),
+}
+
+
 class WorkflowModel(QgsProcessingModelAlgorithm):
-    """The shipped workflow model under a stable id, ``slopechange:workflow``."""
+    """The shipped workflow model under a stable id, ``slopechange:workflow``; its results
+    also give the steps' numbers (:data:`NUMBER_RESULTS`)."""
 
     @classmethod
     def from_file(cls, path):
@@ -75,7 +93,28 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         model.fromFile(path)
         model.setSourceFilePath(path)
         model.updateDestinationParameters()  # the model's outputs, for help and qgis_process
+        model.add_number_results()
         return model
+
+    def add_number_results(self):
+        """Declare :data:`NUMBER_RESULTS` as outputs (a model declares only its files)."""
+        for name, (_, _, description) in NUMBER_RESULTS.items():
+            if self.outputDefinition(name) is None:
+                self.addOutput(
+                    QgsProcessingOutputNumber(
+                        name, QCoreApplication.translate("WorkflowModel", description)
+                    )
+                )
+
+    def processAlgorithm(self, parameters, context, feedback):
+        """Run the steps; the results add the level of detection, the zone counts and the
+        total areas of the zones of each sign."""
+        results = super().processAlgorithm(parameters, context, feedback)
+        steps = context.modelResult().childResults()
+        for name, (step, output, _) in NUMBER_RESULTS.items():
+            if step in steps:
+                results[name] = steps[step].outputs().get(output)
+        return results
 
     def name(self):
         return "workflow"
@@ -84,7 +123,7 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         """Refuse, before step 1, a number out of range and any output that could not be
         written (a report that is not HTML, a folder, a missing or read-only folder), so
         that no step runs for nothing and no step's output is left by a later refusal."""
-        from ..algorithms.base import destinations_problem, numbers_problem
+        from ..algorithms.base import destinations_problem, numbers_problem, rejection
 
         names = [definition.name() for definition in self.destinationParameterDefinitions()]
         problem = numbers_problem(self, parameters) or destinations_problem(
@@ -92,7 +131,14 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         )
         if problem:
             return False, problem
-        return super().checkParameterValues(parameters, context)
+        for definition in self.parameterDefinitions():
+            value = parameters.get(definition.name())
+            if isinstance(definition, QgsProcessingParameterPointCloudLayer):
+                if isinstance(value, str) and os.path.isfile(value):
+                    continue  # a LAS/LAZ file, which QGIS without PDAL cannot open: the steps can
+            if not definition.checkValueIsAcceptable(value, context):
+                return False, rejection(definition, value)
+        return True, ""
 
     def displayName(self):
         return QCoreApplication.translate("WorkflowModel", "Slope change workflow (model)")

@@ -177,17 +177,36 @@ def test_workflow_model_runs_from_the_toolbox_id(qgis_process, tmp_path):
     )
     assert code == 0, stderr
     source = ogr.Open(zones)  # the layer lives only as long as its data source
-    signs = sorted(feature.GetField("sign") for feature in source.GetLayer(0))
+    features = list(source.GetLayer(0))
+    signs = sorted(feature.GetField("sign") for feature in features)
     assert signs == [-1, 1]
+    # the steps' numbers are results of the model: the LoD given, the zones written
+    numbers = result["results"]
+    assert numbers["LOD"] == pytest.approx(0.3)
+    assert (numbers["ZONE_COUNT"], numbers["NEGATIVE_ZONES"], numbers["POSITIVE_ZONES"]) == (
+        2,
+        1,
+        1,
+    )
+    for sign, name in ((-1, "NEGATIVE_AREA"), (1, "POSITIVE_AREA")):
+        area = sum(f.GetField("area_m2") for f in features if f.GetField("sign") == sign)
+        assert numbers[name] == pytest.approx(area, rel=1e-3)
     assert os.path.exists(tmp_path / "nd.copc.laz") and os.path.exists(tmp_path / "zones.html")
 
 
 def test_workflow_model_file_opens_in_the_model_designer(qgis_app):
     from processing.modeler.ModelerDialog import ModelerDialog
-    from qgis.core import QgsApplication, QgsProcessingModelAlgorithm
+    from qgis.core import (
+        QgsApplication,
+        QgsProcessingModelAlgorithm,
+        QgsProcessingParameterPointCloudLayer,
+    )
 
     registered = QgsApplication.processingRegistry().algorithmById("slopechange:workflow")
     assert registered is not None
+    for name in ("reference", "compared"):  # pickable from the project's point cloud layers
+        definition = registered.parameterDefinition(name)
+        assert isinstance(definition, QgsProcessingParameterPointCloudLayer)
     assert {"zones", "normal_distances_cloud", "cluster_zones_report"} <= {
         output.name() for output in registered.outputDefinitions()
     }
