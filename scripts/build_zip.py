@@ -18,6 +18,7 @@ INCLUDED = [
     "LICENSE",
     "README.md",
     "requirements.txt",
+    "constraints.txt",
     "slope_change_provider",
     "algorithms",
     "resources/icon.svg",

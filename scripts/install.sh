@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Install everything Slope Change needs on Debian 12 (bookworm) or 13 (trixie), as root:
 # QGIS 3.40 LTR from Debian, scipy/matplotlib from Debian, and a venv with the pinned PyPI
-# packages (requirements*.txt) that sees the system's PyQGIS and numpy.
+# packages (ranges in requirements*.txt, versions pinned by constraints.txt) that sees the
+# system's PyQGIS and numpy.
 # Idempotent: a second run only checks. Usage: scripts/install.sh [--test]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -47,8 +48,8 @@ trap 'rm -f "$constraints"' EXIT
 /usr/bin/python3 -c 'import numpy; print("numpy==" + numpy.__version__)' >"$constraints"
 reqs=(-r "$here/requirements.txt")
 [ "$with_test" = 1 ] && reqs+=(-r "$here/requirements-test.txt")
-stamp="$venv/.installed-$(cat "$here"/requirements*.txt "$constraints" | sha1sum | cut -c1-12)-$with_test"
+stamp="$venv/.installed-$(cat "$here"/requirements*.txt "$here/constraints.txt" "$constraints" | sha1sum | cut -c1-12)-$with_test"
 if [ ! -f "$stamp" ]; then
-  "$venv/bin/pip" install -q --disable-pip-version-check -c "$constraints" "${reqs[@]}"
+  "$venv/bin/pip" install -q --disable-pip-version-check -c "$here/constraints.txt" -c "$constraints" "${reqs[@]}"
   touch "$stamp"
 fi

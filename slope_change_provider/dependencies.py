@@ -1,6 +1,9 @@
 """Which of the plugin's PyPI dependencies are missing, and how to install them.
 
-The packages go into a folder of the QGIS profile (``python/slope_change_packages``), which
+The packages are listed as ranges in the plugin's requirements.txt (which QPIP reads) and
+pinned to the tested versions in constraints.txt. Without QPIP the plugin installs them itself
+(:func:`install_arguments`, run by the start-up notice's Install button) into a folder of
+the QGIS profile (``python/slope_change_packages``), which
 the plugin adds to the end of ``sys.path``: pip's ``--target`` installs there for QGIS's own
 Python on every OS, needs no administrator rights, is allowed on Debian and Ubuntu where the
 system Python is externally managed (PEP 668), and changes nothing for other programs. The
@@ -12,18 +15,35 @@ import importlib.metadata
 import importlib.util
 import os
 import platform
+import re
 import shlex
 import subprocess
 import sys
 
-#: import name -> the pip requirement the plugin is tested with (requirements.txt)
-REQUIRED = {
-    "numpy": "numpy",
-    "scipy": "scipy",
-    "laspy": "laspy==2.6.1",
-    "lazrs": "lazrs==0.7.0",
-    "numba": "numba==0.61.2",
-}
+from .resources import PLUGIN_DIR
+
+
+def _requirements(file_name):
+    """{package name: requirement line} of a pip requirements file of the plugin folder."""
+    requirements = {}
+    with open(os.path.join(PLUGIN_DIR, file_name), encoding="utf-8") as lines:
+        for line in lines:
+            requirement = line.split("#")[0].strip()
+            if requirement:
+                requirements[re.split(r"[<>=!~;\[ ]", requirement)[0]] = requirement
+    return requirements
+
+
+def _required():
+    """Import name -> the pip requirement: the version tested (constraints.txt) for the
+    packages pip installs, the range of requirements.txt for numpy and scipy, which come
+    with QGIS (the import names are the package names)."""
+    pins = _requirements("constraints.txt")
+    return {name: pins.get(name, line) for name, line in _requirements("requirements.txt").items()}
+
+
+#: import name -> pip requirement, in the order of requirements.txt
+REQUIRED = _required()
 
 #: the numpy versions numba 0.61.2 works with: at least the first, below the second
 NUMBA_NUMPY_RANGE = ((1, 24), (2, 3))
@@ -40,12 +60,27 @@ def packages_folder():
     return os.path.join(QgsApplication.qgisSettingsDirPath(), PACKAGES_FOLDER_NAME)
 
 
+def qpip_folder():
+    """The site-packages folder where QPIP installs (``pip --prefix`` into the profile's
+    ``python/dependencies``); QPIP adds it only in the desktop, not in ``qgis_process``."""
+    from qgis.core import QgsApplication
+
+    prefix = os.path.join(QgsApplication.qgisSettingsDirPath(), "python", "dependencies")
+    if platform.system() == "Windows":
+        return os.path.join(prefix, "Lib", "site-packages")
+    version = f"python{sys.version_info.major}.{sys.version_info.minor}"
+    return os.path.join(prefix, "lib", version, "site-packages")
+
+
 def add_packages_folder():
-    """Make the packages of :func:`packages_folder` importable (after QGIS's own)."""
-    folder = os.path.normpath(packages_folder())
-    if folder not in sys.path:
-        sys.path.append(folder)
-        importlib.invalidate_caches()
+    """Make the packages of :func:`packages_folder` and of QPIP's folder importable (after
+    QGIS's own), also when a folder was made after the start (an install in this session):
+    Python forgets that it found no folder there."""
+    for folder in (os.path.normpath(packages_folder()), os.path.normpath(qpip_folder())):
+        if folder not in sys.path:
+            sys.path.append(folder)
+        sys.path_importer_cache.pop(folder, None)
+    importlib.invalidate_caches()
 
 
 def missing_packages():
@@ -72,7 +107,7 @@ def install_requirements(requirements, installed_numpy):
     QGIS has. numba then comes in the version tested when that numpy suits it, otherwise in
     the version pip finds for that numpy."""
     low, high = NUMBA_NUMPY_RANGE
-    wanted = [req for req in requirements if req != "numpy"]
+    wanted = [req for req in requirements if not req.startswith("numpy")]
     if installed_numpy is None:
         return [f"numpy>={low[0]}.{low[1]},<{high[0]}.{high[1]}", *wanted]
     if not low <= _version_tuple(installed_numpy) < high:
@@ -105,9 +140,11 @@ def _is_debian_like():
     return "debian" in f"{release.get('ID', '')} {release.get('ID_LIKE', '')}".split()
 
 
-def install_command(requirements, folder=None):
-    """The one command that installs ``requirements`` for QGIS's Python on this OS."""
-    words = [
+def install_arguments(requirements, folder=None):
+    """The words of the pip command that installs ``requirements`` for QGIS's Python into
+    the profile's packages folder (or ``folder``); pip's own environment variables
+    (PIP_INDEX_URL, PIP_FIND_LINKS, PIP_NO_INDEX...) apply."""
+    return [
         qgis_python(),
         "-m",
         "pip",
@@ -116,6 +153,11 @@ def install_command(requirements, folder=None):
         folder or packages_folder(),
         *install_requirements(requirements, numpy_version()),
     ]
+
+
+def install_command(requirements, folder=None):
+    """The one command that installs ``requirements`` for QGIS's Python on this OS."""
+    words = install_arguments(requirements, folder)
     if platform.system() == "Windows":
         return subprocess.list2cmdline(words)
     return shlex.join(words)

@@ -241,3 +241,107 @@ def test_numpy_is_pinned_and_numba_follows_it(dependencies):
     assert requirements(["numba==0.61.2"], "1.21.5") == ["numpy==1.21.5", "numba"]
     assert requirements(["numba==0.61.2"], "2.3.0") == ["numpy==2.3.0", "numba"]
     assert requirements(["numpy", "laspy==2.6.1"], None) == ["numpy>=1.24,<2.3", "laspy==2.6.1"]
+
+
+#: run by QGIS's own Python in a fresh profile: the desktop start-up with a real message bar
+#: (no main window: ``iface`` gives only the bar), the notice's Install button clicked, the
+#: install task awaited, then an algorithm run in the same session
+NOTICE_SCRIPT = """
+import json, os, sys, time
+from qgis.core import QgsApplication, QgsTask
+app = QgsApplication([], True)
+QgsApplication.initQgis()
+sys.path.append("/usr/share/qgis/python/plugins")
+from processing.core.Processing import Processing
+Processing.initialize()
+import processing
+from qgis.gui import QgsMessageBar
+from qgis.PyQt.QtWidgets import QPushButton
+
+class Iface:
+    bar = QgsMessageBar()
+    def messageBar(self):
+        return self.bar
+
+sys.path.insert(0, sys.argv[1])
+import slope_change
+iface = Iface()
+plugin = slope_change.classFactory(iface)
+plugin.initGui()
+report = {"profile": QgsApplication.qgisSettingsDirPath()}
+report["notices"] = [item.text() for item in iface.bar.items()]
+buttons = [b for item in iface.bar.items() for b in item.findChildren(QPushButton) if b.text()]
+report["buttons"] = [button.text() for button in buttons]
+buttons[0].click()
+done = (QgsTask.Complete, QgsTask.Terminated)
+def shown():
+    return [item.text() for item in iface.bar.items()]
+while plugin.task.status() not in done or shown() in ([], report["notices"]):
+    app.processEvents()
+    time.sleep(0.05)
+report["after"] = shown()
+result = processing.run("slopechange:morphometry", {
+    "INPUT": sys.argv[2], "CUBE_HALF_SIDE": 3, "OUTPUT": sys.argv[3]})
+report["points"] = result["POINTS"]
+print("REPORT" + json.dumps(report))
+"""
+
+
+@pytest.fixture(scope="module")
+def local_wheels(tmp_path_factory):
+    """The wheels the installer needs, downloaded once into a folder of this session."""
+    from slope_change_provider import dependencies
+
+    folder = tmp_path_factory.mktemp("wheels")
+    python = f"/usr/bin/python{sys.version_info.major}.{sys.version_info.minor}"
+    numpy = subprocess.run(
+        [python, "-c", "import numpy; print(numpy.__version__)"], capture_output=True, text=True
+    ).stdout.strip()
+    wanted = dependencies.install_requirements(
+        [dependencies.REQUIRED[name] for name in ("laspy", "lazrs", "numba")], numpy
+    )
+    downloaded = subprocess.run(
+        [python, "-m", "pip", "download", "-q", "--dest", str(folder), *wanted],
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+    assert downloaded.returncode == 0, downloaded.stderr
+    return folder
+
+
+@pytest.mark.skipif(not _debian_with_pip(), reason="needs Debian/Ubuntu and python3-pip")
+def test_fresh_profile_gets_the_notice_and_its_install_button_makes_the_algorithms_run(
+    plugin_zip, local_wheels, tmp_path_factory, tmp_path
+):
+    """QGIS's own Python without laspy, lazrs and numba: the start-up notice names them; its
+    Install button installs them from a local wheel folder (no index) in a background task,
+    and Morphometry then runs in the same session, without restarting QGIS."""
+    config = tmp_path_factory.mktemp("profile_for_the_notice")
+    env = _fresh_profile(plugin_zip, config)
+    env.pop("PYTHONPATH", None)  # QGIS's Python alone
+    env.update(PIP_NO_INDEX="1", PIP_FIND_LINKS=str(local_wheels))
+    env["PIP_DISABLE_PIP_VERSION_CHECK"] = "1"
+    plugins = config / "profiles" / "default" / "python" / "plugins"
+    script = tmp_path / "notice.py"
+    script.write_text(NOTICE_SCRIPT, encoding="utf-8")
+    python = f"/usr/bin/python{sys.version_info.major}.{sys.version_info.minor}"
+    output = tmp_path / "m.copc.laz"
+    completed = subprocess.run(
+        [python, str(script), str(plugins), SAMPLE, str(output)],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+    lines = [line for line in completed.stdout.splitlines() if line.startswith("REPORT")]
+    assert completed.returncode == 0 and lines, completed.stdout[-3000:] + completed.stderr[-3000:]
+    report = json.loads(lines[0][len("REPORT") :])
+    assert report["profile"].startswith(str(config))
+    assert len(report["notices"]) == 1
+    assert all(name in report["notices"][0] for name in ("laspy", "lazrs", "numba"))
+    assert report["buttons"] == ["Install"]
+    assert report["after"] == ["The packages are installed: the algorithms run now."]
+    assert report["points"] == 35318 and output.stat().st_size > 100_000
+    folder = config / "profiles" / "default" / "python" / "slope_change_packages"
+    assert (folder / "numba").is_dir() and (folder / "laspy").is_dir()
