@@ -85,7 +85,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
     TAGS = ""
 
     def tr(self, text):
-        return QCoreApplication.translate(type(self).__name__, text)
+        """``text`` in the language of QGIS (i18n/; one context for the whole plugin)."""
+        return _tr(text)
 
     def name(self):
         return self.ALGORITHM_ID
@@ -94,7 +95,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         return self.tr(self.DISPLAY_NAME)
 
     def tags(self):
-        return self.tr(self.TAGS).split(",")
+        """The search tags in English and in the language of QGIS."""
+        return list(dict.fromkeys(self.TAGS.split(",") + self.tr(self.TAGS).split(",")))
 
     def shortHelpString(self):
         """resources/help/<id>.html on one line (the dialog makes a paragraph of every line);
@@ -587,7 +589,7 @@ def destinations_problem(algorithm, parameters, context, names, inputs=()):
 
 
 def _tr(text):
-    return QCoreApplication.translate("SlopeChangeAlgorithm", text)
+    return QCoreApplication.translate("SlopeChange", text)
 
 
 class LayerStyler(QgsProcessingLayerPostProcessorInterface):

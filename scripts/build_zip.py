@@ -26,6 +26,7 @@ INCLUDED = [
     "resources/styles",
     "resources/help",
     "resources/models",
+    "i18n",
 ]
 
 

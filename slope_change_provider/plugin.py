@@ -21,7 +21,7 @@ _TRANSLATORS = []
 
 
 def _tr(text):
-    return QCoreApplication.translate("SlopeChangePlugin", text)
+    return QCoreApplication.translate("SlopeChange", text)
 
 
 def qgis_locale():

@@ -15,6 +15,15 @@ from qgis.PyQt.QtGui import QIcon
 from .resources import ICON_PATH, PLUGIN_DIR, WORKFLOW_MODEL
 
 
+def _tr(text):
+    return QCoreApplication.translate("SlopeChange", text)
+
+
+def translatable(text):
+    """``text`` unchanged, marked for scripts/update_translations.py (translated when used)."""
+    return text
+
+
 def plugin_version():
     """The ``version`` of metadata.txt."""
     metadata = configparser.ConfigParser()
@@ -27,6 +36,9 @@ class SlopeChangeProvider(QgsProcessingProvider):
 
     def id(self):
         return "slopechange"
+
+    def tr(self, text):
+        return _tr(text)
 
     def name(self):
         return self.tr("Slope change")
@@ -73,12 +85,28 @@ class SlopeChangeProvider(QgsProcessingProvider):
 
 #: the workflow's number results: name -> (step, the step's output, description)
 NUMBER_RESULTS = {
-    "LOD": ("level_of_detection", "LOD", "Level of detection (m)"),
-    "ZONE_COUNT": ("cluster_zones", "ZONE_COUNT", "Zones"),
-    "NEGATIVE_ZONES": ("cluster_zones", "NEGATIVE_ZONES", "Negative zones (detachment)"),
-    "POSITIVE_ZONES": ("cluster_zones", "POSITIVE_ZONES", "Positive zones (bulge, deposit)"),
-    "NEGATIVE_AREA": ("cluster_zones", "NEGATIVE_AREA", "Total area of the negative zones (m²)"),
-    "POSITIVE_AREA": ("cluster_zones", "POSITIVE_AREA", "Total area of the positive zones (m²)"),
+    "LOD": ("level_of_detection", "LOD", translatable("Level of detection (m)")),
+    "ZONE_COUNT": ("cluster_zones", "ZONE_COUNT", translatable("Zones")),
+    "NEGATIVE_ZONES": (
+        "cluster_zones",
+        "NEGATIVE_ZONES",
+        translatable("Negative zones (detachment)"),
+    ),
+    "POSITIVE_ZONES": (
+        "cluster_zones",
+        "POSITIVE_ZONES",
+        translatable("Positive zones (bulge, deposit)"),
+    ),
+    "NEGATIVE_AREA": (
+        "cluster_zones",
+        "NEGATIVE_AREA",
+        translatable("Total area of the negative zones (m²)"),
+    ),
+    "POSITIVE_AREA": (
+        "cluster_zones",
+        "POSITIVE_AREA",
+        translatable("Total area of the positive zones (m²)"),
+    ),
 }
 
 
@@ -100,11 +128,7 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         """Declare :data:`NUMBER_RESULTS` as outputs (a model declares only its files)."""
         for name, (_, _, description) in NUMBER_RESULTS.items():
             if self.outputDefinition(name) is None:
-                self.addOutput(
-                    QgsProcessingOutputNumber(
-                        name, QCoreApplication.translate("WorkflowModel", description)
-                    )
-                )
+                self.addOutput(QgsProcessingOutputNumber(name, _tr(description)))
 
     def processAlgorithm(self, parameters, context, feedback):
         """Run the steps; the results add the level of detection, the zone counts and the
@@ -141,7 +165,7 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         return True, ""
 
     def displayName(self):
-        return QCoreApplication.translate("WorkflowModel", "Slope change workflow (model)")
+        return _tr("Slope change workflow (model)")
 
     def createInstance(self):
         return WorkflowModel.from_file(self.sourceFilePath())

@@ -1,0 +1,724 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="it">
+  <context>
+    <name>SlopeChange</name>
+    <message>
+      <source>Two outputs have the same file name: give each output its own file.</source>
+      <translation>Due output hanno lo stesso nome di file: date a ciascun output un file proprio.</translation>
+    </message>
+    <message>
+      <source>Cancelled: no output was written.</source>
+      <translation>Annullato: nessun output è stato scritto.</translation>
+    </message>
+    <message>
+      <source>Not enough memory for this cloud. Close other programs, or split the cloud into tiles and run the tiles one by one.</source>
+      <translation>Memoria insufficiente per questa nuvola. Chiudete altri programmi, oppure dividete la nuvola in tasselli ed elaborateli uno alla volta.</translation>
+    </message>
+    <message>
+      <source>greater than 0</source>
+      <translation>maggiore di 0</translation>
+    </message>
+    <message>
+      <source>a finite number</source>
+      <translation>un numero finito</translation>
+    </message>
+    <message>
+      <source>is out of range</source>
+      <translation>è fuori dall'intervallo ammesso</translation>
+    </message>
+    <message>
+      <source>is not a finite number</source>
+      <translation>non è un numero finito</translation>
+    </message>
+    <message>
+      <source>Incorrect parameter value for {}: {}</source>
+      <translation>Valore del parametro non corretto per {}: {}</translation>
+    </message>
+    <message>
+      <source>Unexpected error in {} ({}: {}). Check the inputs and parameters; if they look right, please report it with the log of a run with --verbose (in QGIS: the Log Messages panel).</source>
+      <translation>Errore inatteso in {} ({}: {}). Controllate i dati e i parametri; se sono corretti, segnalate l'errore allegando il log di un'esecuzione con --verbose (in QGIS: il pannello Messaggi di log).</translation>
+    </message>
+    <message>
+      <source>Coordinate reference system (overrides the one in the file)</source>
+      <translation>Sistema di riferimento delle coordinate (sostituisce quello del file)</translation>
+    </message>
+    <message>
+      <source>Report</source>
+      <translation>Rapporto</translation>
+    </message>
+    <message>
+      <source>{}: {}. Check that the file or folder exists and that you may write there.</source>
+      <translation>{}: {}. Controllate che il file o la cartella esista e che abbiate i permessi di scrittura.</translation>
+    </message>
+    <message>
+      <source>{} is required: give it a value.</source>
+      <translation>{} è obbligatorio: indicate un valore.</translation>
+    </message>
+    <message>
+      <source> and </source>
+      <translation> e </translation>
+    </message>
+    <message>
+      <source>{}: {} {}; it must be {}.</source>
+      <translation>{}: {} {}; deve essere {}.</translation>
+    </message>
+    <message>
+      <source>HTML files (*.html)</source>
+      <translation>File HTML (*.html)</translation>
+    </message>
+    <message>
+      <source>{} is a folder; give a point cloud file (for an EPT, its ept.json).</source>
+      <translation>{} è una cartella; indicate un file di nuvola di punti (per un EPT, il suo ept.json).</translation>
+    </message>
+    <message>
+      <source>The point cloud file {} does not exist. Check the path and the name.</source>
+      <translation>Il file di nuvola di punti {} non esiste. Controllate il percorso e il nome.</translation>
+    </message>
+    <message>
+      <source>{} is neither a point cloud file nor a layer of the project. Check the name.</source>
+      <translation>{} non è né un file di nuvola di punti né un layer del progetto. Controllate il nome.</translation>
+    </message>
+    <message>
+      <source>Could not write {}: the disk is full or the file may not grow larger ({}). Free some space or choose another folder; no output was written.</source>
+      <translation>Impossibile scrivere {}: il disco è pieno o il file non può crescere oltre ({}). Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
+    </message>
+    <message>
+      <source>Could not write {}: the disk may be full, or the file not allowed to grow. Free some space or choose another folder; no output was written.</source>
+      <translation>Impossibile scrivere {}: il disco potrebbe essere pieno, o il file non può crescere. Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
+    </message>
+    <message>
+      <source>The output {} would write over the input {}. Choose another file name for {}.</source>
+      <translation>L'output {} sovrascriverebbe il dato in ingresso {}. Scegliete un altro nome di file per {}.</translation>
+    </message>
+    <message>
+      <source>The output {} ({}) is a folder: give a file name in that folder.</source>
+      <translation>L'output {} ({}) è una cartella: indicate un nome di file in quella cartella.</translation>
+    </message>
+    <message>
+      <source>The output folder {} does not exist. Create it first.</source>
+      <translation>La cartella di output {} non esiste. Createla prima.</translation>
+    </message>
+    <message>
+      <source>The output folder {} is read-only: choose another one.</source>
+      <translation>La cartella di output {} è di sola lettura: sceglietene un'altra.</translation>
+    </message>
+    <message>
+      <source>at least {}</source>
+      <translation>almeno {}</translation>
+    </message>
+    <message>
+      <source>at most {}</source>
+      <translation>al massimo {}</translation>
+    </message>
+    <message>
+      <source>{}: '{}' is not a number.</source>
+      <translation>{}: '{}' non è un numero.</translation>
+    </message>
+    <message>
+      <source>The report {} must be an .html file.</source>
+      <translation>Il rapporto {} deve essere un file .html.</translation>
+    </message>
+    <message>
+      <source>a whole number {}</source>
+      <translation>un numero intero {}</translation>
+    </message>
+    <message>
+      <source>{}: '{}' is not a coordinate reference system QGIS knows. Give it as EPSG:code (e.g. EPSG:32633) or as WKT.</source>
+      <translation>{}: '{}' non è un sistema di riferimento noto a QGIS. Indicatelo come EPSG:codice (ad es. EPSG:32633) o come WKT.</translation>
+    </message>
+    <message>
+      <source>Change Series</source>
+      <translation>Serie di variazioni</translation>
+    </message>
+    <message>
+      <source>epochs,series,monitoring,rate,velocity,early warning,alert,time,zones,landslide</source>
+      <translation>epoche,serie,monitoraggio,velocità,tasso,preallerta,allerta,tempo,zone,frana</translation>
+    </message>
+    <message>
+      <source>Reference cloud (first survey)</source>
+      <translation>Nuvola di riferimento (primo rilievo)</translation>
+    </message>
+    <message>
+      <source>Later surveys (point cloud layers or files)</source>
+      <translation>Rilievi successivi (layer o file di nuvole di punti)</translation>
+    </message>
+    <message>
+      <source>Survey dates YYYY-MM-DD, reference first, then the later surveys in the order given (empty: read from the files' headers)</source>
+      <translation>Date dei rilievi AAAA-MM-GG, prima il riferimento, poi i rilievi successivi nell'ordine dato (vuoto: lette dalle intestazioni dei file)</translation>
+    </message>
+    <message>
+      <source>Folder for the period clouds</source>
+      <translation>Cartella per le nuvole dei periodi</translation>
+    </message>
+    <message>
+      <source>Zones of every period</source>
+      <translation>Zone di ogni periodo</translation>
+    </message>
+    <message>
+      <source>Zone evolution table</source>
+      <translation>Tabella dell'evoluzione delle zone</translation>
+    </message>
+    <message>
+      <source>Periods</source>
+      <translation>Periodi</translation>
+    </message>
+    <message>
+      <source>Zones followed</source>
+      <translation>Zone seguite</translation>
+    </message>
+    <message>
+      <source>Give at least one later survey (EPOCHS) to compare with the reference.</source>
+      <translation>Indicate almeno un rilievo successivo (EPOCHS) da confrontare con il riferimento.</translation>
+    </message>
+    <message>
+      <source>The folder for the period clouds {} cannot be made: {} is a file. Choose a folder.</source>
+      <translation>Impossibile creare la cartella per le nuvole dei periodi {}: {} è un file. Scegliete una cartella.</translation>
+    </message>
+    <message>
+      <source>The survey file {} does not exist. Check the path.</source>
+      <translation>Il file del rilievo {} non esiste. Controllate il percorso.</translation>
+    </message>
+    <message>
+      <source>Cluster Zones</source>
+      <translation>Zone per raggruppamento</translation>
+    </message>
+    <message>
+      <source>cluster,zones,hazard map,detachment,deformation,area,volume,rockfall,landslide</source>
+      <translation>raggruppamento,zone,carta della pericolosità,distacco,nicchia,deformazione,area,volume,crollo,frana</translation>
+    </message>
+    <message>
+      <source>Normal Distance output</source>
+      <translation>Output di Distanza Normale</translation>
+    </message>
+    <message>
+      <source>Level of detection (m)</source>
+      <translation>Livello di rilevabilità (m)</translation>
+    </message>
+    <message>
+      <source>Cloud with zone_id</source>
+      <translation>Nuvola con zone_id</translation>
+    </message>
+    <message>
+      <source>Zones</source>
+      <translation>Zone</translation>
+    </message>
+    <message>
+      <source>Negative zones (detachment / depletion)</source>
+      <translation>Zone negative (distacco / svuotamento)</translation>
+    </message>
+    <message>
+      <source>Positive zones (deformation / accumulation)</source>
+      <translation>Zone positive (deformazione / accumulo)</translation>
+    </message>
+    <message>
+      <source>Total area of the negative zones (m²)</source>
+      <translation>Area totale delle zone negative (m²)</translation>
+    </message>
+    <message>
+      <source>Total area of the positive zones (m²)</source>
+      <translation>Area totale delle zone positive (m²)</translation>
+    </message>
+    <message>
+      <source>Total volume of the negative zones (m³)</source>
+      <translation>Volume totale delle zone negative (m³)</translation>
+    </message>
+    <message>
+      <source>Total volume of the positive zones (m³)</source>
+      <translation>Volume totale delle zone positive (m³)</translation>
+    </message>
+    <message>
+      <source>Level of Detection</source>
+      <translation>Livello di rilevabilità</translation>
+    </message>
+    <message>
+      <source>lod,level of detection,threshold,noise,stable areas,uncertainty,registration</source>
+      <translation>lod,livello di rilevabilità,soglia,rumore,aree stabili,incertezza,registrazione</translation>
+    </message>
+    <message>
+      <source>Cloud with stable and significant flags</source>
+      <translation>Nuvola con gli indicatori stabile e significativo</translation>
+    </message>
+    <message>
+      <source>Stable points used</source>
+      <translation>Punti stabili usati</translation>
+    </message>
+    <message>
+      <source>Mean stable distance (m)</source>
+      <translation>Distanza media sulle aree stabili (m)</translation>
+    </message>
+    <message>
+      <source>Standard deviation of the stable distances (m)</source>
+      <translation>Deviazione standard delle distanze stabili (m)</translation>
+    </message>
+    <message>
+      <source>RMSE of the stable distances (m)</source>
+      <translation>RMSE delle distanze stabili (m)</translation>
+    </message>
+    <message>
+      <source>Morphometry</source>
+      <translation>Morfometria</translation>
+    </message>
+    <message>
+      <source>point cloud,lidar,normals,azimuth,dip direction,slope,roughness,density,svd,cliff</source>
+      <translation>nuvola di punti,lidar,normali,azimut,direzione di immersione,pendenza,rugosità,densità,svd,parete</translation>
+    </message>
+    <message>
+      <source>Point cloud (reference survey)</source>
+      <translation>Nuvola di punti (rilievo di riferimento)</translation>
+    </message>
+    <message>
+      <source>Points</source>
+      <translation>Punti</translation>
+    </message>
+    <message>
+      <source>Points with too few neighbours</source>
+      <translation>Punti con troppo pochi vicini</translation>
+    </message>
+    <message>
+      <source>Reading {}</source>
+      <translation>Lettura di {}</translation>
+    </message>
+    <message>
+      <source>{:,} points</source>
+      <translation>{:,} punti</translation>
+    </message>
+    <message>
+      <source>Writing {}</source>
+      <translation>Scrittura di {}</translation>
+    </message>
+    <message>
+      <source>Normal Distance</source>
+      <translation>Distanza normale</translation>
+    </message>
+    <message>
+      <source>point cloud,change detection,m3c2,distance,normal,prism,lidar,landslide,rockfall</source>
+      <translation>nuvola di punti,rilevamento delle variazioni,m3c2,distanza,normale,prisma,lidar,frana,crollo</translation>
+    </message>
+    <message>
+      <source>Reference cloud (e.g. first survey)</source>
+      <translation>Nuvola di riferimento (ad es. primo rilievo)</translation>
+    </message>
+    <message>
+      <source>Compared cloud (e.g. later survey)</source>
+      <translation>Nuvola confrontata (ad es. rilievo successivo)</translation>
+    </message>
+    <message>
+      <source>Normal distances</source>
+      <translation>Distanze normali</translation>
+    </message>
+    <message>
+      <source>Reference points</source>
+      <translation>Punti di riferimento</translation>
+    </message>
+    <message>
+      <source>Points with an empty prism</source>
+      <translation>Punti con prisma vuoto</translation>
+    </message>
+    <message>
+      <source>Points with |d| &gt; lod95</source>
+      <translation>Punti con |d| &gt; lod95</translation>
+    </message>
+    <message>
+      <source>Points with |d| &gt; lod95_m3c2 (M3C2)</source>
+      <translation>Punti con |d| &gt; lod95_m3c2 (M3C2)</translation>
+    </message>
+    <message>
+      <source>Median distance</source>
+      <translation>Distanza mediana</translation>
+    </message>
+    <message>
+      <source>Reference: {:,} points; compared: {:,} points</source>
+      <translation>Riferimento: {:,} punti; confrontata: {:,} punti</translation>
+    </message>
+    <message>
+      <source>Median distance {:.3f} m; {:,} points significant (|distance| &gt; lod95, its 95 % uncertainty: {:.1%}; on unchanged ground under white noise 4.8–5.0 %) and {:,} beyond M3C2's mean-to-mean lod95_m3c2 ({:.1%}; for comparisons only: on the same unchanged ground it flags 61.7–89.1 %)</source>
+      <translation>Distanza mediana {:.3f} m; {:,} punti significativi (|distanza| &gt; lod95, la sua incertezza al 95 %: {:.1%}; su terreno invariato con rumore bianco 4,8–5,0 %) e {:,} oltre lod95_m3c2, la soglia media-media di M3C2 ({:.1%}; solo per confronto: sullo stesso terreno invariato ne segnala il 61,7–89,1 %)</translation>
+    </message>
+    <message>
+      <source>{:,} of {:,} reference points found no compared point in their prism: their distance is no-data (a gap, an occlusion, or change beyond ±Za/2).</source>
+      <translation>{:,} di {:,} punti di riferimento non hanno trovato punti confrontati nel loro prisma: la loro distanza è nulla (no-data: una lacuna, un'occlusione o una variazione oltre ±Za/2).</translation>
+    </message>
+    <message>
+      <source>Distance attribute</source>
+      <translation>Attributo della distanza</translation>
+    </message>
+    <message>
+      <source>Neighbourhood cube half-side R (m)</source>
+      <translation>Semilato R del cubo di vicinato (m)</translation>
+    </message>
+    <message>
+      <source>Minimum number of neighbours N_min</source>
+      <translation>Numero minimo di vicini N_min</translation>
+    </message>
+    <message>
+      <source>Orientation of the normals</source>
+      <translation>Orientazione delle normali</translation>
+    </message>
+    <message>
+      <source>Prism base half-side r (m)</source>
+      <translation>Semilato r della base del prisma (m)</translation>
+    </message>
+    <message>
+      <source>Prism length Za (m; change up to ±Za/2 is found)</source>
+      <translation>Lunghezza Za del prisma (m; si rilevano variazioni fino a ±Za/2)</translation>
+    </message>
+    <message>
+      <source>Averaging cube half-side Ra (m; 0 = no averaging)</source>
+      <translation>Semilato Ra del cubo di media (m; 0 = nessuna media)</translation>
+    </message>
+    <message>
+      <source>Direction of measurement</source>
+      <translation>Direzione di misura</translation>
+    </message>
+    <message>
+      <source>Registration error (m)</source>
+      <translation>Errore di registrazione (m)</translation>
+    </message>
+    <message>
+      <source>Level of detection</source>
+      <translation>Livello di rilevabilità</translation>
+    </message>
+    <message>
+      <source>User level of detection (m)</source>
+      <translation>Livello di rilevabilità dell'utente (m)</translation>
+    </message>
+    <message>
+      <source>Clustering</source>
+      <translation>Raggruppamento</translation>
+    </message>
+    <message>
+      <source>Multiplication factor F</source>
+      <translation>Fattore moltiplicativo F</translation>
+    </message>
+    <message>
+      <source>DBSCAN: minimum neighbours of a core point</source>
+      <translation>DBSCAN: numero minimo di vicini di un punto centrale</translation>
+    </message>
+    <message>
+      <source>Minimum points per zone</source>
+      <translation>Numero minimo di punti per zona</translation>
+    </message>
+    <message>
+      <source>Zone outline</source>
+      <translation>Contorno della zona</translation>
+    </message>
+    <message>
+      <source>Concave hull ratio (0 = tightest, 1 = convex)</source>
+      <translation>Rapporto dell'inviluppo concavo (0 = più aderente, 1 = convesso)</translation>
+    </message>
+    <message>
+      <source>Upward</source>
+      <translation>Verso l'alto</translation>
+    </message>
+    <message>
+      <source>Towards the sensor position</source>
+      <translation>Verso la posizione del sensore</translation>
+    </message>
+    <message>
+      <source>Sensor position x, y, z (in the cloud's CRS; for 'towards the sensor')</source>
+      <translation>Posizione del sensore x, y, z (nel SR della nuvola; per 'verso il sensore')</translation>
+    </message>
+    <message>
+      <source>Local normal (thesis)</source>
+      <translation>Normale locale (tesi)</translation>
+    </message>
+    <message>
+      <source>Vertical (DEM of difference)</source>
+      <translation>Verticale (DEM di differenza)</translation>
+    </message>
+    <message>
+      <source>Stable areas (polygons)</source>
+      <translation>Aree stabili (poligoni)</translation>
+    </message>
+    <message>
+      <source>Standard deviation σ of the stable distances (thesis)</source>
+      <translation>Deviazione standard σ delle distanze stabili (tesi)</translation>
+    </message>
+    <message>
+      <source>1.96 σ (95 % confidence)</source>
+      <translation>1,96 σ (confidenza 95 %)</translation>
+    </message>
+    <message>
+      <source>95th percentile of |distance| on the stable areas</source>
+      <translation>95° percentile di |distanza| sulle aree stabili</translation>
+    </message>
+    <message>
+      <source>User value</source>
+      <translation>Valore dell'utente</translation>
+    </message>
+    <message>
+      <source>Subtract the mean stable distance (registration offset)</source>
+      <translation>Sottrai la distanza media stabile (scostamento di registrazione)</translation>
+    </message>
+    <message>
+      <source>Linkage: F × mean nearest-neighbour distance (thesis)</source>
+      <translation>Concatenamento: F × distanza media dal vicino più prossimo (tesi)</translation>
+    </message>
+    <message>
+      <source>DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)</source>
+      <translation>DBSCAN: concatenamento più un numero minimo di vicini (versanti rumorosi)</translation>
+    </message>
+    <message>
+      <source>Convex hull (thesis)</source>
+      <translation>Inviluppo convesso (tesi)</translation>
+    </message>
+    <message>
+      <source>Concave hull</source>
+      <translation>Inviluppo concavo</translation>
+    </message>
+    <message>
+      <source>Each survey against the reference (thesis periods A, B, C…)</source>
+      <translation>Ogni rilievo rispetto al riferimento (periodi A, B, C… della tesi)</translation>
+    </message>
+    <message>
+      <source>Each survey against the one before</source>
+      <translation>Ogni rilievo rispetto al precedente</translation>
+    </message>
+    <message>
+      <source>One per period (from that period's stable distances)</source>
+      <translation>Uno per periodo (dalle distanze stabili di quel periodo)</translation>
+    </message>
+    <message>
+      <source>One for the whole series (all periods' stable distances pooled)</source>
+      <translation>Uno per tutta la serie (distanze stabili di tutti i periodi riunite)</translation>
+    </message>
+    <message>
+      <source>Pre-alarm rate (mm/h; empty: no alert levels)</source>
+      <translation>Velocità di preallarme (mm/h; vuoto: nessun livello di allerta)</translation>
+    </message>
+    <message>
+      <source>Alarm rate (mm/h)</source>
+      <translation>Velocità di allarme (mm/h)</translation>
+    </message>
+    <message>
+      <source>Installing the Python packages of Slope Change</source>
+      <translation>Installazione dei pacchetti Python di Slope Change</translation>
+    </message>
+    <message>
+      <source>Slope Change</source>
+      <translation>Slope Change</translation>
+    </message>
+    <message>
+      <source>Install</source>
+      <translation>Installa</translation>
+    </message>
+    <message>
+      <source>The packages are installed: the algorithms run now.</source>
+      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
+    </message>
+    <message>
+      <source>needs the Python packages {}, which this QGIS cannot import.</source>
+      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
+    </message>
+    <message>
+      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
+      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
+    </message>
+    <message>
+      <source>Slope change</source>
+      <translation>Variazioni dei versanti</translation>
+    </message>
+    <message>
+      <source>Negative zones (detachment)</source>
+      <translation>Zone negative (distacco)</translation>
+    </message>
+    <message>
+      <source>Positive zones (bulge, deposit)</source>
+      <translation>Zone positive (rigonfiamento, deposito)</translation>
+    </message>
+    <message>
+      <source>Slope change workflow (model)</source>
+      <translation>Flusso di lavoro Slope Change (modello)</translation>
+    </message>
+    <message>
+      <source>Slope change {}</source>
+      <translation>Variazioni dei versanti {}</translation>
+    </message>
+    <message>
+      <source>&lt;p&gt;Runs the thesis' framework on a &lt;b&gt;series of surveys&lt;/b&gt; (San Leo had five scans, each
+compared with the first: periods A–D): for every period the normal distances (as Normal
+Distance) and the zones (as Cluster Zones), under a level of detection from the stable areas
+(per period, or one pooled over the whole series) or given by the user; then it follows each
+zone across the periods and computes its &lt;b&gt;rate&lt;/b&gt;.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Surveys&lt;/b&gt;: the reference (the first survey) and the later surveys, as files. Their
+dates come from the files' headers (LAS creation date) or from &lt;b&gt;DATES&lt;/b&gt;
+(YYYY-MM-DD, the reference first, then the later surveys in the order given). Later surveys
+out of date order are taken in date order; a survey older than the reference is refused.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Periods&lt;/b&gt;: each survey against the reference (cumulative change, the thesis), or each
+against the one before (incremental change; the cumulative displacement is then the sum).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Zone evolution table&lt;/b&gt; (one row per zone and period): track_id (the same zone across
+periods, matched by overlap of their points), period, dates, days, area_m2, mean_dist,
+volume_m3, &lt;b&gt;rate_m_per_day&lt;/b&gt; = mean_dist ÷ days, &lt;b&gt;rate_mm_per_h&lt;/b&gt;, cumulative_dist,
+and the change since the zone's previous survey: interval_days, interval_change and
+&lt;b&gt;interval_rate_mm_per_h&lt;/b&gt;. Against the reference the period's rate averages everything
+since the first survey, so an acceleration shows in the interval rate first; the &lt;b&gt;alert&lt;/b&gt;
+level follows it: with rate thresholds (mm/h) each zone and period is "ordinary",
+"pre-alarm" (|interval rate| above the pre-alarm rate) or "alarm" (above the alarm rate) — the
+Calatabiano early-warning levels (pre-alarm 0.5–1.0 mm/h, alarm above 1.0 mm/h).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: a folder with each period's Normal Distance cloud (distances_A.copc.laz…),
+the zones of every period in one layer (fields period and track_id added), the evolution
+table and a report with a line chart of each zone's cumulative displacement over time.&lt;/p&gt;
+&lt;p&gt;A survey that does not overlap the reference is named in the error.&lt;/p&gt;
+</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>&lt;p&gt;Groups the points whose change exceeds the &lt;b&gt;level of detection&lt;/b&gt; into zones and
+writes each zone as a polygon with its area and attributes (thesis 4.3, Routine 2).&lt;/p&gt;
+&lt;p&gt;Points with |field| &amp;gt; LoD are split into a &lt;b&gt;negative&lt;/b&gt; and a &lt;b&gt;positive&lt;/b&gt; set
+and each set is clustered. &lt;b&gt;Linkage&lt;/b&gt; (the thesis' method, made independent of the point
+order): two points belong to one zone when a chain of significant points joins them with no
+gap longer than F × the mean nearest-neighbour distance of the significant points (single
+linkage). &lt;b&gt;DBSCAN&lt;/b&gt; also asks each core point to have a minimum number of neighbours
+within that distance, so isolated noisy points (vegetation, Ricasoli) do not bridge zones.
+Zones with fewer points than the minimum are dropped and counted in the report.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Choosing F&lt;/b&gt;: the thesis found F = 12.8–13 best at San Leo — the reference value. Do
+not go below &lt;b&gt;4.3&lt;/b&gt;: on randomly sampled surfaces a smaller F breaks a zone into
+fragments (and loses their area), because the gaps between random points are often several
+times their mean spacing. Measured on uniformly sampled discs (200, 1,000, 5,000 and 20,000
+points): the disc is one cluster with probability ≥ 95 % from F = 3.99, 4.14, 4.28 and 4.30;
+99 % of its points are in one cluster from F = 3.44, 3.25, 3.04 and 2.91. (The percolation
+threshold of an unbounded random sample, about 2.4, is not enough for a whole zone.) The log
+warns when F is below 4.3. DBSCAN needs at least as large an F. Too large an F joins zones
+that are that far apart: on the mountain sample F = 2 to 13 give the same two zones.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Area&lt;/b&gt; (thesis 4.3.2): the zone's points are rotated into their own best-fit plane
+(SVD), outlined by a hull in that plane and triangulated (Delaunay, Heron's formula):
+&lt;b&gt;area_m2&lt;/b&gt; is the true surface area, which on a cliff is far larger than the planimetric
+&lt;b&gt;map_area_m2&lt;/b&gt;. The convex hull is the thesis'; the concave hull (ratio 0–1, 1 = convex)
+follows irregular zones more closely. The outline is written as a 3D polygon (PolygonZ) lying
+on the zone's plane, so it drapes on the cliff in QGIS 3D.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Attributes&lt;/b&gt;: zone_id, sign (+1/−1), kind (with the first survey as reference,
+negative = "detachment / depletion", positive = "deformation / accumulation"; if the reference
+is the later survey the reverse holds), n_points, area_m2, map_area_m2, mean/min/max_dist,
+mean_dx/dy/dz, volume_m3 (area × mean distance, signed: a first estimate), azimuth and slope
+of the zone's plane, mean roughness and density (when the input has them), centroid, and the
+LoD and F used.&lt;/p&gt;
+&lt;p&gt;A LoD above every distance gives an empty zones layer and a log line, not an error.
+Zones whose points are collinear are reported, not drawn.&lt;/p&gt;
+&lt;p&gt;The zones load styled: negative in blues, positive in reds, graded by area.&lt;/p&gt;
+</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>&lt;p&gt;Computes the &lt;b&gt;level of detection&lt;/b&gt; (LoD): the smallest change that is real and not
+noise, from areas that you know did not move between the surveys, drawn as polygons
+(thesis 4.2; at San Leo the thesis took the standard deviation of the averaged distances on
+the stable areas: 0.13 m).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Input&lt;/b&gt;: a Normal Distance output. &lt;b&gt;Field&lt;/b&gt;: the distance attribute to use
+(avg_distance by default; distance or any numeric attribute).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Methods&lt;/b&gt;: σ of the stable distances (the thesis); 1.96 σ (95 % confidence); the 95th
+percentile of |distance| on the stable areas (robust to a few outliers); or a user value,
+for sites without stable ground (Ricasoli, 0.2 m chosen by hand).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Stable areas&lt;/b&gt;: a polygon layer in any CRS (reprojected to the cloud's); use
+"Selected features only" to try a subset. Points are selected by the polygons in &lt;i&gt;map
+view&lt;/i&gt; (x, y) and count once where polygons overlap. &lt;b&gt;On a vertical cliff&lt;/b&gt; a polygon
+drawn in map view selects every point of the face above and below it: draw stable polygons on
+gently sloping ground, or as thin polygons along the foot or the top of a face that did not
+move, and look at the per-polygon table of the report — a polygon whose mean or σ stands out
+is not stable.&lt;/p&gt;
+&lt;p&gt;With fewer than 30 stable points the algorithm still runs but warns that the LoD is
+unreliable.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Bias&lt;/b&gt;: the mean of the stable distances is reported; a mean far from 0 reveals a
+registration offset. With "Subtract the mean" the LoD is computed on the corrected distances,
+and the optional output cloud holds the corrected field.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: LOD (a number a model can pass to Cluster Zones), STABLE_POINTS, MEAN, STD,
+RMSE; the report (histogram of the stable distances with mean and ±σ lines, statistics per
+polygon and overall); optionally a cloud with &lt;i&gt;stable&lt;/i&gt; (1 inside a stable polygon) and
+&lt;i&gt;significant&lt;/i&gt; (|field| &amp;gt; LoD: it then qualifies the chosen field, replacing Normal Distance's flag, which qualifies distance against lod95) so that you can
+look at what passes the threshold before clustering.&lt;/p&gt;
+</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>&lt;p&gt;For every point of the cloud, fits a plane by least squares (SVD, thesis eqs. 7–13) to its
+neighbours inside an axis-aligned &lt;b&gt;cube of half-side R&lt;/b&gt; centred on it, and writes a point
+cloud with the input's dimensions plus:&lt;/p&gt;
+&lt;ul&gt;
+&lt;li&gt;&lt;b&gt;normal_x, normal_y, normal_z&lt;/b&gt;: unit normal of the plane, oriented upward (or towards
+the sensor position when asked — use that for overhangs seen from a terrestrial scanner);&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;azimuth&lt;/b&gt;: &lt;i&gt;dip direction&lt;/i&gt; of the plane, degrees clockwise from grid north (0–360):
+the direction of the horizontal component of the upward normal, i.e. the direction the slope
+faces and falls towards. A plane dipping 40° towards the north-east has azimuth 45; a vertical
+face looking west has azimuth 270; a horizontal plane has azimuth 0;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;slope&lt;/b&gt;: dip angle, degrees from horizontal (0–90): 0 horizontal, 90 vertical;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;roughness&lt;/b&gt;: standard deviation of the neighbours' distances to the plane (m);&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;density&lt;/b&gt;: neighbours per cubic metre of the cube, neighbours / (2R)³;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;neighbours&lt;/b&gt;: the number of points in the cube, the point itself included.&lt;/li&gt;
+&lt;/ul&gt;
+&lt;p&gt;Points with fewer than &lt;b&gt;N_min&lt;/b&gt; neighbours get no-data (NaN) attributes.&lt;/p&gt;
+&lt;p&gt;The thesis' equations 14–15 leave open which vector the angles are taken from; this
+plugin follows the geological convention above (dip direction and dip of the plane).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Cliffs&lt;/b&gt;: on faces within 1° of vertical the azimuth is the direction the face looks
+towards, taken from the oriented normal. With upward normals, a face that is vertical up to
+noise may then look either way (90 or 270 for a north–south face), and a slightly overhanging
+face has the dip direction of its plane, opposite to where it looks. For the facing direction of
+a rock face (the thesis' NE/SW faces at San Leo), orient the normals &lt;i&gt;towards the sensor
+position&lt;/i&gt; (the scanner's x, y, z).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Choosing R&lt;/b&gt;: large enough that the plane is not disturbed by small-scale roughness
+(about 10–20 points in the cube at least), small enough to follow the slope's shape. The
+thesis used R = 1 m on a TLS rock cliff (San Leo) and 0.5 m on a UAV earth slope (Ricasoli).
+For airborne lidar at about 1 point/m² use R ≈ 3 m.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Input&lt;/b&gt;: a point cloud layer, or a LAS/LAZ (1.2–1.4), COPC or ASCII text file
+(x y z [more columns], with or without a header) — also in QGIS builds without PDAL.
+Coordinates must be in a projected CRS in metres; heights in feet (compound CRS) are converted.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Output&lt;/b&gt;: chosen by extension: &lt;i&gt;.copc.laz&lt;/i&gt; (default; loads in every QGIS), .las,
+.laz, or .txt for CloudCompare. The report shows histograms of each attribute and their
+statistics.&lt;/p&gt;
+</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>&lt;p&gt;Measures the change between a &lt;b&gt;reference&lt;/b&gt; and a &lt;b&gt;compared&lt;/b&gt; survey along the
+reference's local normals, for every reference point (thesis 4.1.2.2).&lt;/p&gt;
+&lt;p&gt;The normal of each reference point is the best-fit plane of its neighbourhood cube of
+half-side &lt;b&gt;R&lt;/b&gt; (as in Morphometry; when the reference is a Morphometry output made with the
+same R, N_min and orientation, its normals are reused). The compared points inside a
+&lt;b&gt;square prism&lt;/b&gt; — base 2r × 2r perpendicular to the normal (sides along the plane's strike
+and dip), axis along the normal through the reference point, full length &lt;b&gt;Za&lt;/b&gt; centred on
+it, so change up to ±Za/2 is found — are averaged to their barycentre.&lt;/p&gt;
+&lt;ul&gt;
+&lt;li&gt;&lt;b&gt;distance&lt;/b&gt;: signed distance from the reference point to that barycentre along the
+normal (m); positive in the normal's direction (upward, or towards the sensor);&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;distance_x, distance_y, distance_z&lt;/b&gt;: its components along the map axes;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;avg_distance&lt;/b&gt;: the mean distance of the reference points in a cube of half-side
+&lt;b&gt;Ra&lt;/b&gt; (the thesis' noise-reducing average; Ra = 0 switches it off);&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;compared_points&lt;/b&gt;, &lt;b&gt;reference_points&lt;/b&gt;: points of each cloud in the prism;
+&lt;b&gt;spread_compared&lt;/b&gt;, &lt;b&gt;spread_reference&lt;/b&gt;: their standard deviation along the normal;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;lod95&lt;/b&gt; = 1.96·(√(σ₁² + σ₂²/n₂) + registration error), the 95 % uncertainty of
+&lt;b&gt;distance&lt;/b&gt;, and &lt;b&gt;significant&lt;/b&gt; (|distance| &amp;gt; lod95): σ₁, σ₂ are the spreads of the
+reference and compared points in the prism, n₂ the compared count. The distance starts at one
+reference point, so that point's own scatter σ₁ counts whole. On two white-noise surveys of
+unchanged ground (planes of three orientations, 30–400 points per prism, noise 2 mm–5 cm)
+significant flags 4.8–5.0 % of the points, as a 95 % test should; on the unchanged ground of
+the mountain sample 2.2 % (its reference has no added noise, its spread includes roughness).
+&lt;i&gt;significant qualifies distance only.&lt;/i&gt;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;lod95_m3c2&lt;/b&gt; = 1.96·(√(σ₁²/n₁ + σ₂²/n₂) + registration error) and
+&lt;b&gt;significant_m3c2&lt;/b&gt; (|distance| &amp;gt; lod95_m3c2): M3C2's threshold (Lague et al. 2013), the
+uncertainty of a distance between two means, kept to compare with CloudCompare, PDAL and
+py4dgeo. Applied to this distance it raises false alarms: on the same unchanged ground it
+flags 61.7–89.1 % of the white-noise points and 38.9 % on the mountain sample. Do not use it to
+decide what changed.&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;avg_distance&lt;/b&gt; has no flag here: its uncertainty is that of an average of correlated
+distances (neighbouring prisms share compared points), smaller than lod95 but not given by
+either formula. Take it from stable areas with &lt;b&gt;Level of Detection&lt;/b&gt;, which writes a
+&lt;i&gt;significant&lt;/i&gt; flag for the field you choose (distance or avg_distance).&lt;/li&gt;
+&lt;/ul&gt;
+&lt;p&gt;An empty prism gives no-data (NaN), never 0 — the thesis' grey points.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Sign&lt;/b&gt;: with the first survey as reference, a detachment scar or loss of material is
+negative and a bulge, deformation or deposit is positive; with the later survey as reference
+the signs are reversed.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Difference from M3C2&lt;/b&gt;: M3C2 measures between the means of the reference and the
+compared points in a cylinder; here (as in the thesis) the distance starts at the original
+reference point, and the search volume is a square prism, not a cylinder.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Vertical mode&lt;/b&gt; measures along the vertical instead of the local normal (a DEM of
+difference without gridding, thesis 6.2): distance = change of height.&lt;/p&gt;
+&lt;p&gt;Both clouds must be in the same projected CRS (in metres; heights in feet are converted).
+Clouds in different CRSs are refused: reproject one of them first.&lt;/p&gt;
+&lt;p&gt;Thesis parameters: San Leo (TLS cliff) R = 1, r = 0.5, Za = 5, Ra = 1 m; Ricasoli (UAV)
+R = 0.5, r = 0.5, Za = 5, Ra = 1 m.&lt;/p&gt;
+</source>
+      <translation type="unfinished" />
+    </message>
+  </context>
+</TS>
