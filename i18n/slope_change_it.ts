@@ -541,7 +541,8 @@ compared with the first: periods A–D): for every period the normal distances (
 Distance) and the zones (as Cluster Zones), under a level of detection from the stable areas
 (per period, or one pooled over the whole series) or given by the user; then it follows each
 zone across the periods and computes its &lt;b&gt;rate&lt;/b&gt;.&lt;/p&gt;
-&lt;p&gt;&lt;b&gt;Surveys&lt;/b&gt;: the reference (the first survey) and the later surveys, as files. Their
+&lt;p&gt;&lt;b&gt;Surveys&lt;/b&gt;: the reference (the first survey) and the later surveys, as point cloud
+layers of the project or files (LAS/LAZ also without PDAL). Their
 dates come from the files' headers (LAS creation date) or from &lt;b&gt;DATES&lt;/b&gt;
 (YYYY-MM-DD, the reference first, then the later surveys in the order given). Later surveys
 out of date order are taken in date order; a survey older than the reference is refused.&lt;/p&gt;
@@ -561,7 +562,36 @@ the zones of every period in one layer (fields period and track_id added), the e
 table and a report with a line chart of each zone's cumulative displacement over time.&lt;/p&gt;
 &lt;p&gt;A survey that does not overlap the reference is named in the error.&lt;/p&gt;
 </source>
-      <translation type="unfinished" />
+      <translation>&lt;p&gt;Applica il metodo della tesi a una &lt;b&gt;serie di rilievi&lt;/b&gt; (a San Leo cinque scansioni,
+ciascuna confrontata con la prima: periodi A–D): per ogni periodo le distanze normali (come
+Distanza normale) e le zone (come Zone per raggruppamento), con un livello di rilevabilità
+ricavato dalle aree stabili (per periodo, o uno unico per tutta la serie) o dato dall'utente;
+poi segue ogni zona nei periodi successivi e ne calcola la &lt;b&gt;velocità&lt;/b&gt;.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Rilievi&lt;/b&gt;: il riferimento (il primo rilievo) e i rilievi successivi, come layer di
+nuvole di punti del progetto o come file (LAS/LAZ anche senza PDAL). Le date si leggono
+nelle intestazioni dei file (data di creazione LAS) o in &lt;b&gt;DATES&lt;/b&gt; (AAAA-MM-GG, prima il
+riferimento, poi i rilievi successivi nell'ordine dato). I rilievi successivi fuori ordine
+vengono presi in ordine di data; un rilievo più vecchio del riferimento è rifiutato.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Periodi&lt;/b&gt;: ogni rilievo rispetto al riferimento (variazione cumulata, come nella tesi),
+oppure ciascuno rispetto al precedente (variazione incrementale; lo spostamento cumulato è
+allora la somma).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Tabella dell'evoluzione delle zone&lt;/b&gt; (una riga per zona e periodo): track_id (la stessa
+zona nei diversi periodi, riconosciuta dalla sovrapposizione dei suoi punti), period, date,
+days, area_m2, mean_dist, volume_m3, &lt;b&gt;rate_m_per_day&lt;/b&gt; = mean_dist ÷ giorni,
+&lt;b&gt;rate_mm_per_h&lt;/b&gt;, cumulative_dist, e la variazione dal rilievo precedente della zona:
+interval_days, interval_change e &lt;b&gt;interval_rate_mm_per_h&lt;/b&gt;. Rispetto al riferimento la
+velocità del periodo è una media su tutto il tempo dal primo rilievo, quindi
+un'accelerazione si vede prima nella velocità dell'intervallo; il livello di &lt;b&gt;allerta&lt;/b&gt; la
+segue: con soglie di velocità (mm/h) ogni zona e periodo è "ordinario", "preallarme"
+(|velocità dell'intervallo| oltre la soglia di preallarme) o "allarme" (oltre la soglia di
+allarme) — i livelli di preallerta di Calatabiano (preallarme 0,5–1,0 mm/h, allarme oltre
+1,0 mm/h).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Output&lt;/b&gt;: una cartella con la nuvola di Distanza normale di ogni periodo
+(distances_A.copc.laz…), le zone di tutti i periodi in un solo layer (con i campi period e
+track_id), la tabella dell'evoluzione e un rapporto con il grafico dello spostamento cumulato
+di ogni zona nel tempo.&lt;/p&gt;
+&lt;p&gt;Un rilievo che non si sovrappone al riferimento viene indicato nell'errore.&lt;/p&gt;
+</translation>
     </message>
     <message>
       <source>&lt;p&gt;Groups the points whose change exceeds the &lt;b&gt;level of detection&lt;/b&gt; into zones and
@@ -598,7 +628,44 @@ LoD and F used.&lt;/p&gt;
 Zones whose points are collinear are reported, not drawn.&lt;/p&gt;
 &lt;p&gt;The zones load styled: negative in blues, positive in reds, graded by area.&lt;/p&gt;
 </source>
-      <translation type="unfinished" />
+      <translation>&lt;p&gt;Raggruppa in zone i punti la cui variazione supera il &lt;b&gt;livello di rilevabilità&lt;/b&gt; e
+scrive ogni zona come poligono con la sua area e i suoi attributi (tesi 4.3, Routine 2).&lt;/p&gt;
+&lt;p&gt;I punti con |campo| &amp;gt; LoD sono divisi in un insieme &lt;b&gt;negativo&lt;/b&gt; e uno
+&lt;b&gt;positivo&lt;/b&gt;, e ciascun insieme è raggruppato. &lt;b&gt;Concatenamento&lt;/b&gt; (il metodo della tesi,
+reso indipendente dall'ordine dei punti): due punti appartengono a una zona quando una catena
+di punti significativi li unisce senza salti più lunghi di F × la distanza media dal vicino più
+prossimo dei punti significativi (legame singolo). &lt;b&gt;DBSCAN&lt;/b&gt; chiede inoltre a ogni punto
+centrale un numero minimo di vicini entro quella distanza, così che punti isolati e rumorosi
+(vegetazione, Ricasoli) non colleghino zone diverse. Le zone con meno punti del minimo vengono
+scartate e contate nel rapporto.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Scelta di F&lt;/b&gt;: la tesi ha trovato a San Leo che F = 12,8–13 è il migliore — il valore
+di riferimento. Non scendete sotto &lt;b&gt;4,3&lt;/b&gt;: su superfici campionate a caso un F più piccolo
+spezza una zona in frammenti (e ne perde l'area), perché i vuoti tra punti casuali sono spesso
+alcune volte la loro spaziatura media. Misurato su dischi campionati uniformemente (200, 1.000,
+5.000 e 20.000 punti): il disco è un solo gruppo con probabilità ≥ 95 % da F = 3,99, 4,14, 4,28
+e 4,30; il 99 % dei suoi punti è in un solo gruppo da F = 3,44, 3,25, 3,04 e 2,91. (La soglia di
+percolazione di un campione casuale illimitato, circa 2,4, non basta per una zona intera.) Il
+log avverte quando F è sotto 4,3. DBSCAN richiede un F almeno altrettanto grande. Un F troppo
+grande unisce zone che distano fino a tanto: sul campione della montagna F da 2 a 13 dà le
+stesse due zone.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Area&lt;/b&gt; (tesi 4.3.2): i punti della zona sono ruotati nel loro piano di miglior
+adattamento (SVD), contornati da un inviluppo in quel piano e triangolati (Delaunay, formula
+di Erone): &lt;b&gt;area_m2&lt;/b&gt; è l'area reale della superficie, che su una parete è molto maggiore
+dell'area planimetrica &lt;b&gt;map_area_m2&lt;/b&gt;. L'inviluppo convesso è quello della tesi;
+l'inviluppo concavo (rapporto 0–1, 1 = convesso) segue meglio le zone irregolari. Il contorno è
+scritto come poligono 3D (PolygonZ) giacente sul piano della zona, così che si adagia sulla
+parete in QGIS 3D.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Attributi&lt;/b&gt;: zone_id, sign (+1/−1), kind (con il primo rilievo come riferimento,
+negativo = "distacco / svuotamento", positivo = "deformazione / accumulo"; se il riferimento è
+il rilievo successivo vale il contrario), n_points, area_m2, map_area_m2, mean/min/max_dist,
+mean_dx/dy/dz, volume_m3 (area × distanza media, con segno: una prima stima), azimut e
+inclinazione del piano della zona, rugosità e densità medie (se l'ingresso le ha), centroide,
+e il LoD e l'F usati.&lt;/p&gt;
+&lt;p&gt;Un LoD superiore a ogni distanza dà un layer di zone vuoto e una riga nel log, non un
+errore. Le zone i cui punti sono allineati vengono segnalate, non disegnate.&lt;/p&gt;
+&lt;p&gt;Le zone si aprono già con lo stile: negative in blu, positive in rosso, graduate per
+area.&lt;/p&gt;
+</translation>
     </message>
     <message>
       <source>&lt;p&gt;Computes the &lt;b&gt;level of detection&lt;/b&gt; (LoD): the smallest change that is real and not
@@ -628,7 +695,36 @@ polygon and overall); optionally a cloud with &lt;i&gt;stable&lt;/i&gt; (1 insid
 &lt;i&gt;significant&lt;/i&gt; (|field| &amp;gt; LoD: it then qualifies the chosen field, replacing Normal Distance's flag, which qualifies distance against lod95) so that you can
 look at what passes the threshold before clustering.&lt;/p&gt;
 </source>
-      <translation type="unfinished" />
+      <translation>&lt;p&gt;Calcola il &lt;b&gt;livello di rilevabilità&lt;/b&gt; (LoD): la variazione più piccola che è reale e
+non rumore, da aree che sapete non essersi mosse tra i rilievi, disegnate come poligoni
+(tesi 4.2; a San Leo la tesi ha preso la deviazione standard delle distanze mediate sulle
+aree stabili: 0,13 m).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Dato in ingresso&lt;/b&gt;: un output di Distanza normale. &lt;b&gt;Campo&lt;/b&gt;: l'attributo di
+distanza da usare (avg_distance per default; distance o qualsiasi attributo numerico).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Metodi&lt;/b&gt;: σ delle distanze stabili (la tesi); 1,96 σ (confidenza 95 %); il 95°
+percentile di |distanza| sulle aree stabili (robusto a pochi valori anomali); oppure un valore
+dell'utente, per siti senza terreno stabile (Ricasoli, 0,2 m scelti a mano).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Aree stabili&lt;/b&gt;: un layer di poligoni in qualsiasi SR (riproiettato in quello della
+nuvola); usate "Solo elementi selezionati" per provarne un sottoinsieme. I punti sono
+selezionati dai poligoni &lt;i&gt;in pianta&lt;/i&gt; (x, y) e contano una volta sola dove i poligoni si
+sovrappongono. &lt;b&gt;Su una parete verticale&lt;/b&gt; un poligono disegnato in pianta seleziona tutti i
+punti della parete sopra e sotto di esso: disegnate i poligoni stabili su terreno poco
+inclinato, o come poligoni sottili lungo il piede o il ciglio di una parete che non si è mossa,
+e guardate la tabella per poligono del rapporto — un poligono la cui media o σ spicca non è
+stabile.&lt;/p&gt;
+&lt;p&gt;Con meno di 30 punti stabili l'algoritmo funziona ma avverte che il LoD è poco
+affidabile.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Scostamento&lt;/b&gt;: viene riportata la media delle distanze stabili; una media lontana da 0
+rivela uno scostamento di registrazione. Con "Sottrai la distanza media stabile" il LoD è
+calcolato sulle distanze corrette, e la nuvola facoltativa in uscita contiene il campo
+corretto.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Output&lt;/b&gt;: LOD (un numero che un modello può passare a Zone per raggruppamento),
+STABLE_POINTS, MEAN, STD, RMSE; il rapporto (istogramma delle distanze stabili con le linee
+della media e di ±σ, statistiche per poligono e complessive); facoltativamente una nuvola con
+&lt;i&gt;stable&lt;/i&gt; (1 dentro un poligono stabile) e &lt;i&gt;significant&lt;/i&gt; (|campo| &amp;gt; LoD: qualifica
+allora il campo scelto, al posto dell'indicatore di Distanza normale, che qualifica distance
+rispetto a lod95) per vedere cosa supera la soglia prima del raggruppamento.&lt;/p&gt;
+</translation>
     </message>
     <message>
       <source>&lt;p&gt;For every point of the cloud, fits a plane by least squares (SVD, thesis eqs. 7–13) to its
@@ -666,7 +762,47 @@ Coordinates must be in a projected CRS in metres; heights in feet (compound CRS)
 .laz, or .txt for CloudCompare. The report shows histograms of each attribute and their
 statistics.&lt;/p&gt;
 </source>
-      <translation type="unfinished" />
+      <translation>&lt;p&gt;Per ogni punto della nuvola adatta un piano ai minimi quadrati (SVD, eq. 7–13 della tesi)
+ai punti vicini dentro un &lt;b&gt;cubo di semilato R&lt;/b&gt; allineato agli assi e centrato sul punto, e
+scrive una nuvola di punti con le dimensioni di quella in ingresso più:&lt;/p&gt;
+&lt;ul&gt;
+&lt;li&gt;&lt;b&gt;normal_x, normal_y, normal_z&lt;/b&gt;: normale unitaria del piano, orientata verso l'alto (o
+verso la posizione del sensore se richiesto — da usare per gli strapiombi visti da uno scanner
+terrestre);&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;azimuth&lt;/b&gt;: &lt;i&gt;direzione di immersione&lt;/i&gt; del piano, in gradi in senso orario dal nord
+della griglia (0–360): la direzione della componente orizzontale della normale verso l'alto,
+cioè la direzione verso cui il versante è esposto e scende. Un piano che immerge di 40° verso
+nord-est ha azimut 45; una parete verticale esposta a ovest ha azimut 270; un piano orizzontale
+ha azimut 0;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;slope&lt;/b&gt;: inclinazione, in gradi dall'orizzontale (0–90): 0 orizzontale, 90
+verticale;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;roughness&lt;/b&gt;: deviazione standard delle distanze dei vicini dal piano (m);&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;density&lt;/b&gt;: vicini per metro cubo del cubo, vicini / (2R)³;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;neighbours&lt;/b&gt;: il numero di punti nel cubo, compreso il punto stesso.&lt;/li&gt;
+&lt;/ul&gt;
+&lt;p&gt;I punti con meno di &lt;b&gt;N_min&lt;/b&gt; vicini hanno attributi nulli (NaN).&lt;/p&gt;
+&lt;p&gt;Le equazioni 14–15 della tesi non dicono da quale vettore si prendono gli angoli; questo
+plugin segue la convenzione geologica qui sopra (direzione di immersione e inclinazione del
+piano).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Pareti&lt;/b&gt;: sulle facce entro 1° dalla verticale l'azimut è la direzione verso cui la
+faccia guarda, presa dalla normale orientata. Con normali verso l'alto, una faccia verticale a
+meno del rumore può guardare in un verso o nell'altro (90 o 270 per una faccia nord–sud), e una
+faccia leggermente strapiombante ha la direzione di immersione del suo piano, opposta a quella
+verso cui guarda. Per l'esposizione di una parete rocciosa (le facce NE/SO di San Leo nella
+tesi) orientate le normali &lt;i&gt;verso la posizione del sensore&lt;/i&gt; (x, y, z dello scanner).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Scelta di R&lt;/b&gt;: abbastanza grande perché il piano non sia disturbato dalla rugosità a
+piccola scala (almeno 10–20 punti nel cubo), abbastanza piccolo da seguire la forma del
+versante. La tesi ha usato R = 1 m su una parete rocciosa rilevata con TLS (San Leo) e 0,5 m su
+un versante in terra rilevato da UAV (Ricasoli). Per un lidar aereo a circa 1 punto/m² usate
+R ≈ 3 m.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Dato in ingresso&lt;/b&gt;: un layer di nuvola di punti, o un file LAS/LAZ (1.2–1.4), COPC o
+testo ASCII (x y z [altre colonne], con o senza intestazione) — anche nelle versioni di QGIS
+senza PDAL. Le coordinate devono essere in un SR proiettato in metri; le quote in piedi (SR
+composto) vengono convertite.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Output&lt;/b&gt;: scelto dall'estensione: &lt;i&gt;.copc.laz&lt;/i&gt; (default; si apre in ogni QGIS),
+.las, .laz, o .txt per CloudCompare. Il rapporto mostra gli istogrammi di ogni attributo e le
+loro statistiche.&lt;/p&gt;
+</translation>
     </message>
     <message>
       <source>&lt;p&gt;Measures the change between a &lt;b&gt;reference&lt;/b&gt; and a &lt;b&gt;compared&lt;/b&gt; survey along the
@@ -718,7 +854,60 @@ Clouds in different CRSs are refused: reproject one of them first.&lt;/p&gt;
 &lt;p&gt;Thesis parameters: San Leo (TLS cliff) R = 1, r = 0.5, Za = 5, Ra = 1 m; Ricasoli (UAV)
 R = 0.5, r = 0.5, Za = 5, Ra = 1 m.&lt;/p&gt;
 </source>
-      <translation type="unfinished" />
+      <translation>&lt;p&gt;Misura la variazione tra un rilievo di &lt;b&gt;riferimento&lt;/b&gt; e uno &lt;b&gt;confrontato&lt;/b&gt; lungo le
+normali locali del riferimento, per ogni punto di riferimento (tesi 4.1.2.2).&lt;/p&gt;
+&lt;p&gt;La normale di ogni punto di riferimento è il piano che meglio approssima il suo cubo di
+vicinato di semilato &lt;b&gt;R&lt;/b&gt; (come in Morfometria; se il riferimento è un output di
+Morfometria fatto con gli stessi R, N_min e orientazione, le sue normali vengono riusate). I
+punti confrontati dentro un &lt;b&gt;prisma a base quadrata&lt;/b&gt; — base 2r × 2r perpendicolare alla
+normale (lati lungo la direzione e l'immersione del piano), asse lungo la normale passante per
+il punto di riferimento, lunghezza totale &lt;b&gt;Za&lt;/b&gt; centrata su di esso, così che si rilevano
+variazioni fino a ±Za/2 — sono mediati nel loro baricentro.&lt;/p&gt;
+&lt;ul&gt;
+&lt;li&gt;&lt;b&gt;distance&lt;/b&gt;: distanza con segno dal punto di riferimento a quel baricentro lungo la
+normale (m); positiva nel verso della normale (verso l'alto, o verso il sensore);&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;distance_x, distance_y, distance_z&lt;/b&gt;: le sue componenti lungo gli assi della
+carta;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;avg_distance&lt;/b&gt;: la distanza media dei punti di riferimento in un cubo di semilato
+&lt;b&gt;Ra&lt;/b&gt; (la media della tesi che riduce il rumore; Ra = 0 la disattiva);&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;compared_points&lt;/b&gt;, &lt;b&gt;reference_points&lt;/b&gt;: i punti di ciascuna nuvola nel prisma;
+&lt;b&gt;spread_compared&lt;/b&gt;, &lt;b&gt;spread_reference&lt;/b&gt;: la loro deviazione standard lungo la
+normale;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;lod95&lt;/b&gt; = 1,96·(√(σ₁² + σ₂²/n₂) + errore di registrazione), l'incertezza al 95 % di
+&lt;b&gt;distance&lt;/b&gt;, e &lt;b&gt;significant&lt;/b&gt; (|distance| &amp;gt; lod95): σ₁, σ₂ sono le dispersioni dei
+punti di riferimento e confrontati nel prisma, n₂ il numero dei confrontati. La distanza parte
+da un solo punto di riferimento, quindi la dispersione σ₁ di quel punto conta per intero. Su
+due rilievi con rumore bianco di terreno invariato (piani di tre orientazioni, 30–400 punti per
+prisma, rumore da 2 mm a 5 cm) significant segnala il 4,8–5,0 % dei punti, come deve un test al
+95 %; sul terreno invariato del campione della montagna il 2,2 % (il suo riferimento non ha
+rumore aggiunto, la sua dispersione comprende la rugosità). &lt;i&gt;significant qualifica solo
+distance.&lt;/i&gt;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;lod95_m3c2&lt;/b&gt; = 1,96·(√(σ₁²/n₁ + σ₂²/n₂) + errore di registrazione) e
+&lt;b&gt;significant_m3c2&lt;/b&gt; (|distance| &amp;gt; lod95_m3c2): la soglia di M3C2 (Lague et al. 2013),
+l'incertezza di una distanza tra due medie, tenuta per il confronto con CloudCompare, PDAL e
+py4dgeo. Applicata a questa distanza dà falsi allarmi: sullo stesso terreno invariato segnala
+il 61,7–89,1 % dei punti con rumore bianco e il 38,9 % sul campione della montagna. Non usatela
+per decidere che cosa è cambiato.&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;avg_distance&lt;/b&gt; qui non ha indicatore: la sua incertezza è quella di una media di
+distanze correlate (prismi vicini condividono punti confrontati), minore di lod95 ma non data
+da nessuna delle due formule. Ricavatela dalle aree stabili con &lt;b&gt;Livello di
+rilevabilità&lt;/b&gt;, che scrive un indicatore &lt;i&gt;significant&lt;/i&gt; per il campo scelto (distance o
+avg_distance).&lt;/li&gt;
+&lt;/ul&gt;
+&lt;p&gt;Un prisma vuoto dà un valore nullo (NaN), mai 0 — i punti grigi della tesi.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Segno&lt;/b&gt;: con il primo rilievo come riferimento, una nicchia di distacco o una perdita
+di materiale è negativa e un rigonfiamento, una deformazione o un deposito è positivo; con il
+rilievo successivo come riferimento i segni si invertono.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Differenza da M3C2&lt;/b&gt;: M3C2 misura tra le medie dei punti di riferimento e confrontati
+in un cilindro; qui (come nella tesi) la distanza parte dal punto di riferimento originale, e
+il volume di ricerca è un prisma a base quadrata, non un cilindro.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Modo verticale&lt;/b&gt;: misura lungo la verticale invece che lungo la normale locale (un DEM
+di differenza senza griglia, tesi 6.2): distanza = variazione di quota.&lt;/p&gt;
+&lt;p&gt;Le due nuvole devono essere nello stesso SR proiettato (in metri; le quote in piedi vengono
+convertite). Nuvole in SR diversi sono rifiutate: riproiettatene prima una.&lt;/p&gt;
+&lt;p&gt;Parametri della tesi: San Leo (parete TLS) R = 1, r = 0,5, Za = 5, Ra = 1 m; Ricasoli (UAV)
+R = 0,5, r = 0,5, Za = 5, Ra = 1 m.&lt;/p&gt;
+</translation>
     </message>
   </context>
 </TS>

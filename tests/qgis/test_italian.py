@@ -68,13 +68,14 @@ def test_qgis_in_italian_shows_italian_labels_and_messages(tmp_path):
         assert text in labels, labels
     assert "Multiplication factor" not in labels
     assert report["name"] == "Zone per raggruppamento"
+    assert report["help"].startswith("<p>Raggruppa in zone i punti la cui variazione supera")
     # the message under processing.run's own heading (QGIS's, untranslated in this test)
     assert report["error"].splitlines()[-1] == (
         f"Il file di nuvola di punti {missing} non esiste. Controllate il percorso e il nome."
     )
 
 
-def test_every_text_has_an_italian_translation():
+def test_every_text_has_an_italian_translation(qgis_app):
     """The catalogue is up to date with the sources and every text is translated (run
     scripts/update_translations.py after changing a text, then translate the new ones)."""
     sys.path.insert(0, os.path.join(REPO, "scripts"))
@@ -86,4 +87,18 @@ def test_every_text_has_an_italian_translation():
         text[:80] for text in update_translations.source_texts() if text not in translations
     ]
     assert untranslated == []
-    assert os.path.getmtime(path[:-3] + ".qm") >= os.path.getmtime(path) - 1
+    # the compiled catalogue is the .ts's: every text translates as the .ts says
+    from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+
+    translator = QTranslator()
+    assert translator.load(path[:-3] + ".qm")
+    QCoreApplication.installTranslator(translator)
+    try:
+        stale = [
+            source[:80]
+            for source, translation in translations.items()
+            if QCoreApplication.translate("SlopeChange", source) != translation
+        ]
+    finally:
+        QCoreApplication.removeTranslator(translator)
+    assert stale == []
