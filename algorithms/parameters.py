@@ -186,26 +186,37 @@ def add_field_parameter(algorithm, cloud=None):
     """``FIELD``: the distance attribute (m) the level of detection and the zones use,
     picked among the attributes of the point cloud input ``cloud`` (typed when the input is
     a file QGIS cannot open, or when there is no such input: then it is advanced)."""
-    description = algorithm.tr("Distance attribute")
     if cloud is None:
         algorithm.addParameter(
-            QgsProcessingParameterString(FIELD, description, defaultValue="avg_distance")
+            QgsProcessingParameterString(
+                FIELD, algorithm.tr("Distance attribute"), defaultValue="avg_distance"
+            )
         )
         algorithm.mark_advanced(FIELD)
         return
+    # optional: with a file input the dialog's list is empty and the value left empty
     algorithm.addParameter(
         QgsProcessingParameterPointCloudAttribute(
-            FIELD, description, defaultValue="avg_distance", parentLayerParameterName=cloud
+            FIELD,
+            algorithm.tr("Distance attribute (empty: avg_distance)"),
+            defaultValue="avg_distance",
+            parentLayerParameterName=cloud,
+            optional=True,
         )
     )
 
 
 def read_field(algorithm, parameters, context) -> str:
-    """The value of :func:`add_field_parameter` (a one-item list from a picked attribute)."""
+    """The value of :func:`add_field_parameter` (a one-item list from a picked attribute);
+    its default when empty, as the dialog leaves it when the input is a file QGIS cannot
+    open (its attribute list is then empty)."""
     value = parameters.get(FIELD)
     if isinstance(value, (list, tuple)):
-        return str(value[0]).strip() if value else ""
-    return algorithm.parameterAsString(parameters, FIELD, context).strip()
+        value = value[0] if value else ""
+    elif value not in (None, ""):
+        value = algorithm.parameterAsString(parameters, FIELD, context)
+    text = str(value or "").strip()
+    return text or algorithm.parameterDefinition(FIELD).defaultValue()
 
 
 def read_lod_parameters(algorithm, parameters, context, method_name=METHOD) -> LodSettings:

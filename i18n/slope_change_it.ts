@@ -340,10 +340,6 @@
       <translation>{:,} di {:,} punti di riferimento non hanno trovato punti confrontati nel loro prisma: la loro distanza è nulla (no-data: una lacuna, un'occlusione o una variazione oltre ±Za/2).</translation>
     </message>
     <message>
-      <source>Distance attribute</source>
-      <translation>Attributo della distanza</translation>
-    </message>
-    <message>
       <source>Neighbourhood cube half-side R (m)</source>
       <translation>Semilato R del cubo di vicinato (m)</translation>
     </message>
@@ -452,6 +448,10 @@
       <translation>Sottrai la distanza media stabile (scostamento di registrazione)</translation>
     </message>
     <message>
+      <source>Distance attribute (empty: avg_distance)</source>
+      <translation>Attributo della distanza (vuoto: avg_distance)</translation>
+    </message>
+    <message>
       <source>Linkage: F × mean nearest-neighbour distance (thesis)</source>
       <translation>Concatenamento: F × distanza media dal vicino più prossimo (tesi)</translation>
     </message>
@@ -490,6 +490,10 @@
     <message>
       <source>Alarm rate (mm/h)</source>
       <translation>Velocità di allarme (mm/h)</translation>
+    </message>
+    <message>
+      <source>Distance attribute</source>
+      <translation>Attributo della distanza</translation>
     </message>
     <message>
       <source>Installing the Python packages of Slope Change</source>

@@ -187,3 +187,44 @@ def test_whole_numbers_in_the_evolution_table_are_not_quoted(qgis_process, tmp_p
     first = next(csv.DictReader(lines))
     assert first["days"] == "365" and int(first["n_points"]) > 0
     assert '"' not in "".join(lines)
+
+
+def test_the_dialog_with_a_las_file_input_takes_the_default_distance_attribute(qgis_app, tmp_path):
+    """In the dialog, FIELD lists the input layer's attributes; a LAS file is no layer here,
+    so the list is empty and the value left empty: the run takes avg_distance, the default."""
+    import processing
+    from processing.gui.AlgorithmDialog import AlgorithmDialog
+
+    distances = str(tmp_path / "d.laz")
+    processing.run(
+        "slopechange:normaldistance",
+        {
+            "CUBE_HALF_SIDE": 3,
+            "BASE_HALF_SIDE": 2,
+            "MAX_LENGTH": 8,
+            "REFERENCE": EPOCH_2021,
+            "COMPARED": EPOCH_2022,
+            "OUTPUT": distances,
+        },
+    )
+    from qgis.core import QgsApplication
+
+    # a new instance, as the toolbox opens: the registry's own goes with the provider
+    algorithm = QgsApplication.processingRegistry().createAlgorithmById("slopechange:clusterzones")
+    dialog = AlgorithmDialog(algorithm)
+    left_empty = dialog.mainWidget().wrappers["FIELD"].parameterValue()
+    assert not left_empty
+    zones = {}
+    for field in (left_empty, "avg_distance"):
+        result = processing.run(
+            "slopechange:clusterzones",
+            {
+                "INPUT": distances,
+                "FIELD": field,
+                "LOD": 0.3,
+                "FACTOR": 2,
+                "ZONES": str(tmp_path / f"z_{bool(field)}.gpkg"),
+            },
+        )
+        zones[bool(field)] = result["ZONE_COUNT"]
+    assert zones[False] == zones[True] > 0

@@ -63,7 +63,7 @@ def test_qgis_in_italian_shows_italian_labels_and_messages(tmp_path):
     for text in (
         "Livello di rilevabilità (m)",
         "Fattore moltiplicativo F",
-        "Attributo della distanza",
+        "Attributo della distanza (vuoto: avg_distance)",
     ):
         assert text in labels, labels
     assert "Multiplication factor" not in labels
