@@ -11,6 +11,7 @@ from qgis.core import (
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
+    QgsProcessingParameterPointCloudAttribute,
     QgsProcessingParameterString,
 )
 
@@ -33,6 +34,7 @@ from ..slope_change_provider.workflow import (
     ZoneSettings,
     parse_sensor_position,
 )
+from .base import LONGEST_LENGTH
 from .compat import ADVANCED, DOUBLE, INTEGER, POLYGON_LAYER
 
 # inputs and outputs
@@ -106,6 +108,9 @@ DASK_SCHEDULER = "DASK_SCHEDULER"
 #: DASK_SCHEDULER its default
 DASK_SCHEDULER_SETTING = "SLOPECHANGE_DASK_SCHEDULER"
 
+#: the largest alert rate (mm/h) a parameter takes: 10 m/h is a collapse, not a rate to watch
+LARGEST_RATE = 10000.0
+
 
 def add_normal_parameters(algorithm):
     """R, N_min and the normals' orientation (:class:`NormalSettings`)."""
@@ -126,6 +131,7 @@ def add_normal_parameters(algorithm):
             optional=True,
         )
     )
+    algorithm.mark_advanced(MIN_POINTS, NORMAL_ORIENTATION, SENSOR_POSITION)
 
 
 def read_normal_parameters(algorithm, parameters, context) -> NormalSettings:
@@ -160,6 +166,7 @@ def add_distance_parameters(algorithm):
         [tr("Local normal (thesis)"), tr("Vertical (DEM of difference)")],
     )
     algorithm.add_length(REGISTRATION_ERROR, tr("Registration error (m)"), 0.0)
+    algorithm.mark_advanced(AVERAGE_HALF_SIDE, NORMAL_MODE, REGISTRATION_ERROR)
 
 
 def read_distance_parameters(algorithm, parameters, context) -> DistanceSettings:
@@ -175,12 +182,13 @@ def read_distance_parameters(algorithm, parameters, context) -> DistanceSettings
     )
 
 
-def add_lod_parameters(algorithm, method_name=METHOD):
-    """Stable areas, distance field, method (parameter ``method_name``), user value and
-    bias correction (:class:`LodSettings`; the polygons are read by the algorithm)."""
+def add_lod_parameters(algorithm, method_name=METHOD, cloud=None):
+    """Stable areas, distance field (an attribute of the input ``cloud``, or a name when the
+    field is computed), method (parameter ``method_name``), user value and bias correction
+    (:class:`LodSettings`; the polygons are read by the algorithm)."""
     tr = algorithm.tr
     add_polygons_parameter(algorithm, STABLE_AREAS, tr("Stable areas (polygons)"))
-    add_field_parameter(algorithm)
+    add_field_parameter(algorithm, cloud)
     algorithm.add_choice(
         method_name,
         tr("Level of detection"),
@@ -191,11 +199,7 @@ def add_lod_parameters(algorithm, method_name=METHOD):
             tr("User value"),
         ],
     )
-    algorithm.addParameter(
-        QgsProcessingParameterNumber(
-            LOD_VALUE, tr("User level of detection (m)"), DOUBLE, optional=True, minValue=0.0
-        )
-    )
+    algorithm.add_length(LOD_VALUE, tr("User level of detection (m)"), None, optional=True)
     algorithm.addParameter(
         QgsProcessingParameterBoolean(
             CORRECT_BIAS,
@@ -203,6 +207,7 @@ def add_lod_parameters(algorithm, method_name=METHOD):
             defaultValue=False,
         )
     )
+    algorithm.mark_advanced(CORRECT_BIAS)
 
 
 def add_polygons_parameter(algorithm, name, description):
@@ -212,18 +217,41 @@ def add_polygons_parameter(algorithm, name, description):
     )
 
 
-def add_field_parameter(algorithm):
-    """``FIELD``: the distance attribute (m) the level of detection and the zones use."""
+def add_field_parameter(algorithm, cloud=None):
+    """``FIELD``: the distance attribute (m) the level of detection and the zones use,
+    picked among the attributes of the point cloud input ``cloud`` (typed when the input is
+    a file QGIS cannot open, or when there is no such input: then it is advanced)."""
+    if cloud is None:
+        algorithm.addParameter(
+            QgsProcessingParameterString(
+                FIELD, algorithm.tr("Distance attribute"), defaultValue="avg_distance"
+            )
+        )
+        algorithm.mark_advanced(FIELD)
+        return
+    # optional: with a file input the dialog's list is empty and the value left empty
     algorithm.addParameter(
-        QgsProcessingParameterString(
-            FIELD, algorithm.tr("Distance attribute"), defaultValue="avg_distance"
+        QgsProcessingParameterPointCloudAttribute(
+            FIELD,
+            algorithm.tr("Distance attribute (empty: avg_distance)"),
+            defaultValue="avg_distance",
+            parentLayerParameterName=cloud,
+            optional=True,
         )
     )
 
 
 def read_field(algorithm, parameters, context) -> str:
-    """The value of :func:`add_field_parameter`."""
-    return algorithm.parameterAsString(parameters, FIELD, context).strip()
+    """The value of :func:`add_field_parameter` (a one-item list from a picked attribute);
+    its default when empty, as the dialog leaves it when the input is a file QGIS cannot
+    open (its attribute list is then empty)."""
+    value = parameters.get(FIELD)
+    if isinstance(value, (list, tuple)):
+        value = value[0] if value else ""
+    elif value not in (None, ""):
+        value = algorithm.parameterAsString(parameters, FIELD, context)
+    text = str(value or "").strip()
+    return text or algorithm.parameterDefinition(FIELD).defaultValue()
 
 
 def read_lod_parameters(algorithm, parameters, context, method_name=METHOD) -> LodSettings:
@@ -252,20 +280,14 @@ def add_clustering_parameters(algorithm, method_name=METHOD):
             tr("DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)"),
         ],
     )
-    algorithm.add_length(FACTOR, tr("Multiplication factor F"), 10.0, minimum=0.0)
+    algorithm.add_decimal(FACTOR, tr("Multiplication factor F"), 10.0, 0.0, LONGEST_LENGTH, 1)
     algorithm.add_count(MIN_NEIGHBOURS, tr("DBSCAN: minimum neighbours of a core point"), 5, 1)
     algorithm.add_count(MIN_ZONE_POINTS, tr("Minimum points per zone"), 10, 3)
     algorithm.add_choice(HULL, tr("Zone outline"), [tr("Convex hull (thesis)"), tr("Concave hull")])
-    algorithm.addParameter(
-        QgsProcessingParameterNumber(
-            CONCAVE_RATIO,
-            tr("Concave hull ratio (0 = tightest, 1 = convex)"),
-            DOUBLE,
-            defaultValue=0.3,
-            minValue=0.0,
-            maxValue=1.0,
-        )
+    algorithm.add_decimal(
+        CONCAVE_RATIO, tr("Concave hull ratio (0 = tightest, 1 = convex)"), 0.3, 0.0, 1.0, 2
     )
+    algorithm.mark_advanced(MIN_NEIGHBOURS, HULL, CONCAVE_RATIO)
 
 
 def read_clustering_parameters(algorithm, parameters, context, method_name=METHOD):
@@ -319,9 +341,7 @@ def add_series_parameters(algorithm):
         (PRE_ALARM_RATE, tr("Pre-alarm rate (mm/h; empty: no alert levels)")),
         (ALARM_RATE, tr("Alarm rate (mm/h)")),
     ):
-        algorithm.addParameter(
-            QgsProcessingParameterNumber(name, description, DOUBLE, optional=True, minValue=0.0)
-        )
+        algorithm.add_decimal(name, description, None, 0.0, LARGEST_RATE, 2, optional=True)
 
 
 def read_series_parameters(algorithm, parameters, context) -> SeriesSettings:
