@@ -48,6 +48,10 @@
       <translation>Rapporto</translation>
     </message>
     <message>
+      <source>this computer</source>
+      <translation>questo computer</translation>
+    </message>
+    <message>
       <source>{}: {}. Check that the file or folder exists and that you may write there.</source>
       <translation>{}: {}. Controllate che il file o la cartella esista e che abbiate i permessi di scrittura.</translation>
     </message>
@@ -80,6 +84,10 @@
       <translation>{} non è né un file di nuvola di punti né un layer del progetto. Controllate il nome.</translation>
     </message>
     <message>
+      <source>{} tiles with points; peak memory of this process {:.2f} GB</source>
+      <translation>{} tasselli con punti; memoria di picco di questo processo {:.2f} GB</translation>
+    </message>
+    <message>
       <source>Could not write {}: the disk is full or the file may not grow larger ({}). Free some space or choose another folder; no output was written.</source>
       <translation>Impossibile scrivere {}: il disco è pieno o il file non può crescere oltre ({}). Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
     </message>
@@ -110,6 +118,14 @@
     <message>
       <source>at most {}</source>
       <translation>al massimo {}</translation>
+    </message>
+    <message>
+      <source>{:,} points do not fit the memory limit of {:g} GB, so they are processed tile by tile, and a cloud written tile by tile must be a .copc.laz or a .vpc (virtual point cloud). Choose one of these for {}, or raise MEMORY_LIMIT.</source>
+      <translation>{:,} punti non stanno nel limite di memoria di {:g} GB, quindi sono elaborati a tasselli, e una nuvola scritta a tasselli deve essere un .copc.laz o un .vpc (nuvola di punti virtuale). Scegliete uno di questi formati per {}, oppure aumentate MEMORY_LIMIT.</translation>
+    </message>
+    <message>
+      <source>{:,} points: processed tile by tile on {} (memory limit {:g} GB)</source>
+      <translation>{:,} punti: elaborati a tasselli su {} (limite di memoria {:g} GB)</translation>
     </message>
     <message>
       <source>{}: '{}' is not a number.</source>
@@ -178,6 +194,26 @@
     <message>
       <source>The survey file {} does not exist. Check the path.</source>
       <translation>Il file del rilievo {} non esiste. Controllate il percorso.</translation>
+    </message>
+    <message>
+      <source>Clean Cloud</source>
+      <translation>Pulizia della nuvola</translation>
+    </message>
+    <message>
+      <source>cleaning,filter,outlier,noise,sor,vegetation,classification,returns,point cloud</source>
+      <translation>cleaning,filter,outlier,noise,sor,vegetation,classification,returns,point cloud,pulizia,filtro,punti anomali,rumore,vegetazione,classificazione,ritorni,nuvola di punti</translation>
+    </message>
+    <message>
+      <source>Survey to clean</source>
+      <translation>Rilievo da pulire</translation>
+    </message>
+    <message>
+      <source>Cleaned cloud</source>
+      <translation>Nuvola pulita</translation>
+    </message>
+    <message>
+      <source>Removed points (with their reason)</source>
+      <translation>Punti rimossi (con il motivo)</translation>
     </message>
     <message>
       <source>Cluster Zones</source>
@@ -336,6 +372,10 @@
       <translation>Distanza mediana {:.3f} m; {:,} punti significativi (|distanza| &gt; lod95, la sua incertezza al 95 %: {:.1%}; su terreno invariato con rumore bianco 4,8–5,0 %) e {:,} oltre lod95_m3c2, la soglia media-media di M3C2 ({:.1%}; solo per confronto: sullo stesso terreno invariato ne segnala il 61,7–89,1 %)</translation>
     </message>
     <message>
+      <source>No reference point found any compared point in its prism: the clouds {} and {} do not overlap. Check that both clouds are in the same CRS and cover the same area, or lengthen the prism (Za).</source>
+      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {} e {} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area, oppure allungate il prisma (Za).</translation>
+    </message>
+    <message>
       <source>{:,} of {:,} reference points found no compared point in their prism: their distance is no-data (a gap, an occlusion, or change beyond ±Za/2).</source>
       <translation>{:,} di {:,} punti di riferimento non hanno trovato punti confrontati nel loro prisma: la loro distanza è nulla (no-data: una lacuna, un'occlusione o una variazione oltre ±Za/2).</translation>
     </message>
@@ -372,6 +412,10 @@
       <translation>Errore di registrazione (m)</translation>
     </message>
     <message>
+      <source>Stable areas (polygons)</source>
+      <translation>Aree stabili (poligoni)</translation>
+    </message>
+    <message>
       <source>Level of detection</source>
       <translation>Livello di rilevabilità</translation>
     </message>
@@ -404,6 +448,46 @@
       <translation>Rapporto dell'inviluppo concavo (0 = più aderente, 1 = convesso)</translation>
     </message>
     <message>
+      <source>Memory limit (GB; larger surveys are processed tile by tile)</source>
+      <translation>Limite di memoria (GB; i rilievi più grandi sono elaborati a tasselli)</translation>
+    </message>
+    <message>
+      <source>Dask scheduler (e.g. tcp://10.0.0.5:8786; empty: this computer)</source>
+      <translation>Scheduler Dask (es. tcp://10.0.0.5:8786; vuoto: questo computer)</translation>
+    </message>
+    <message>
+      <source>Motion</source>
+      <translation>Movimento</translation>
+    </message>
+    <message>
+      <source>Registration method</source>
+      <translation>Metodo di registrazione</translation>
+    </message>
+    <message>
+      <source>Largest correspondence distance (m)</source>
+      <translation>Distanza massima di corrispondenza (m)</translation>
+    </message>
+    <message>
+      <source>Largest number of iterations</source>
+      <translation>Numero massimo di iterazioni</translation>
+    </message>
+    <message>
+      <source>Convergence: stop when the last step moved no point more than (m)</source>
+      <translation>Convergenza: fermarsi quando l'ultimo passo non ha spostato alcun punto più di (m)</translation>
+    </message>
+    <message>
+      <source>Returns kept</source>
+      <translation>Ritorni conservati</translation>
+    </message>
+    <message>
+      <source>Isolated points: radius (m)</source>
+      <translation>Punti isolati: raggio (m)</translation>
+    </message>
+    <message>
+      <source>Exclusion areas (polygons, e.g. vegetation drawn by hand)</source>
+      <translation>Aree di esclusione (poligoni, es. vegetazione disegnata a mano)</translation>
+    </message>
+    <message>
       <source>Upward</source>
       <translation>Verso l'alto</translation>
     </message>
@@ -422,10 +506,6 @@
     <message>
       <source>Vertical (DEM of difference)</source>
       <translation>Verticale (DEM di differenza)</translation>
-    </message>
-    <message>
-      <source>Stable areas (polygons)</source>
-      <translation>Aree stabili (poligoni)</translation>
     </message>
     <message>
       <source>Standard deviation σ of the stable distances (thesis)</source>
@@ -484,6 +564,10 @@
       <translation>Uno per tutta la serie (distanze stabili di tutti i periodi riunite)</translation>
     </message>
     <message>
+      <source>Register each later survey to the reference on the stable areas first (its registration error then replaces REGISTRATION_ERROR)</source>
+      <translation>Registrare prima ogni rilievo successivo sul riferimento nelle aree stabili (il suo errore di registrazione sostituisce allora REGISTRATION_ERROR)</translation>
+    </message>
+    <message>
       <source>Pre-alarm rate (mm/h; empty: no alert levels)</source>
       <translation>Velocità di preallarme (mm/h; vuoto: nessun livello di allerta)</translation>
     </message>
@@ -492,8 +576,120 @@
       <translation>Velocità di allarme (mm/h)</translation>
     </message>
     <message>
+      <source>Rigid (rotation and translation, 6 DOF)</source>
+      <translation>Rigido (rotazione e traslazione, 6 gradi di libertà)</translation>
+    </message>
+    <message>
+      <source>Translation only</source>
+      <translation>Solo traslazione</translation>
+    </message>
+    <message>
+      <source>Point-to-plane ICP (default)</source>
+      <translation>ICP punto-piano (predefinito)</translation>
+    </message>
+    <message>
+      <source>Point-to-point ICP</source>
+      <translation>ICP punto-punto</translation>
+    </message>
+    <message>
+      <source>Cube half-side R of the reference's normals (m)</source>
+      <translation>Semilato R del cubo per le normali del riferimento (m)</translation>
+    </message>
+    <message>
+      <source>Initial transformation (4×4 text file, e.g. from CloudCompare)</source>
+      <translation>Trasformazione iniziale (file di testo 4×4, es. da CloudCompare)</translation>
+    </message>
+    <message>
+      <source>LAS classes kept, e.g. 2 or 2, 3 (empty: every class)</source>
+      <translation>Classi LAS conservate, es. 2 oppure 2, 3 (vuoto: tutte le classi)</translation>
+    </message>
+    <message>
+      <source>All</source>
+      <translation>Tutti</translation>
+    </message>
+    <message>
+      <source>First (return number 1)</source>
+      <translation>Primo (numero di ritorno 1)</translation>
+    </message>
+    <message>
+      <source>Last (return number = number of returns)</source>
+      <translation>Ultimo (numero di ritorno = numero di ritorni)</translation>
+    </message>
+    <message>
+      <source>Single (one return)</source>
+      <translation>Unico (un solo ritorno)</translation>
+    </message>
+    <message>
+      <source>Statistical outlier removal: neighbours k (empty: off)</source>
+      <translation>Rimozione statistica dei punti anomali: vicini k (vuoto: disattivata)</translation>
+    </message>
+    <message>
+      <source>Isolated points: fewer neighbours than N within the radius (empty: off)</source>
+      <translation>Punti isolati: meno di N vicini entro il raggio (vuoto: disattivato)</translation>
+    </message>
+    <message>
+      <source>Statistical outlier removal: limit mean + n·σ, n</source>
+      <translation>Rimozione statistica dei punti anomali: soglia media + n·σ, n</translation>
+    </message>
+    <message>
       <source>Distance attribute</source>
       <translation>Attributo della distanza</translation>
+    </message>
+    <message>
+      <source>Text files (*.txt *.mat *.csv);;All files (*)</source>
+      <translation>File di testo (*.txt *.mat *.csv);;Tutti i file (*)</translation>
+    </message>
+    <message>
+      <source>Co-registration on Stable Areas</source>
+      <translation>Coregistrazione sulle aree stabili</translation>
+    </message>
+    <message>
+      <source>registration,icp,alignment,co-registration,stable areas,point cloud,lidar,transform</source>
+      <translation>registration,icp,alignment,co-registration,stable areas,point cloud,lidar,transform,registrazione,allineamento,coregistrazione,aree stabili,nuvola di punti,trasformazione</translation>
+    </message>
+    <message>
+      <source>Reference cloud (stays in place)</source>
+      <translation>Nuvola di riferimento (resta ferma)</translation>
+    </message>
+    <message>
+      <source>Compared cloud (the survey to move)</source>
+      <translation>Nuvola confrontata (il rilievo da spostare)</translation>
+    </message>
+    <message>
+      <source>Stable areas (polygons; empty: the whole overlap, robustly)</source>
+      <translation>Aree stabili (poligoni; vuoto: tutta la sovrapposizione, in modo robusto)</translation>
+    </message>
+    <message>
+      <source>Registered (moved) compared cloud</source>
+      <translation>Nuvola confrontata registrata (spostata)</translation>
+    </message>
+    <message>
+      <source>Transformation (4×4 text, CloudCompare's layout)</source>
+      <translation>Trasformazione (testo 4×4, nel formato di CloudCompare)</translation>
+    </message>
+    <message>
+      <source>RMS of the stable residuals before (m)</source>
+      <translation>RMS dei residui stabili prima (m)</translation>
+    </message>
+    <message>
+      <source>RMS of the stable residuals after (m)</source>
+      <translation>RMS dei residui stabili dopo (m)</translation>
+    </message>
+    <message>
+      <source>Registration error (m), for Normal Distance's REGISTRATION_ERROR</source>
+      <translation>Errore di registrazione (m), per REGISTRATION_ERROR di Normal Distance</translation>
+    </message>
+    <message>
+      <source>Iterations</source>
+      <translation>Iterazioni</translation>
+    </message>
+    <message>
+      <source>Points that drove the fit</source>
+      <translation>Punti che hanno guidato l'adattamento</translation>
+    </message>
+    <message>
+      <source>Text files (*.txt)</source>
+      <translation>File di testo (*.txt)</translation>
     </message>
     <message>
       <source>Installing the Python packages of Slope Change</source>
@@ -538,6 +734,10 @@
     <message>
       <source>Slope change {}</source>
       <translation>Variazioni dei versanti {}</translation>
+    </message>
+    <message>
+      <source>Dask scheduler address for large surveys (empty: this computer)</source>
+      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
     </message>
     <message>
       <source>&lt;p&gt;Runs the thesis' framework on a &lt;b&gt;series of surveys&lt;/b&gt; (San Leo had five scans, each
@@ -595,6 +795,50 @@ allarme) — i livelli di preallerta di Calatabiano (preallarme 0,5–1,0 mm/h, 
 track_id), la tabella dell'evoluzione e un rapporto con il grafico dello spostamento cumulato
 di ogni zona nel tempo.&lt;/p&gt;
 &lt;p&gt;Un rilievo che non si sovrappone al riferimento viene indicato nell'errore.&lt;/p&gt;
+</translation>
+    </message>
+    <message>
+      <source>&lt;p&gt;Cleans a survey before comparison: keeps chosen LAS classes and returns, removes points
+inside hand-drawn exclusion polygons (vegetation, as the thesis cleaned San Leo and
+Ricasoli by hand), statistical outliers and isolated points (thesis 2, 5.1.2). The filters
+run in this order, each on the points the previous ones kept; a removed point carries the
+reason of the first filter that removed it.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Classes&lt;/b&gt;: LAS classification numbers kept, separated by commas (e.g. 2 for ground);
+empty keeps every class. &lt;b&gt;Returns&lt;/b&gt;: all, first (return number 1), last (return number =
+number of returns) or single (one return).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Exclusion areas&lt;/b&gt;: a polygon layer in any CRS; points inside (in map view, x, y) are
+removed.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Statistical outlier removal&lt;/b&gt;: the mean distance of each point to its k nearest
+neighbours (SOR_NEIGHBOURS); points whose mean lies beyond mean + n·σ of all these means
+(SOR_STD_RATIO) are removed. Empty k switches it off.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Isolated points&lt;/b&gt;: points with fewer than N other points (MIN_NEIGHBOURS) within the
+radius (m) are removed. Empty N switches it off. k and N must be at least 1.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: the cleaned cloud (every dimension kept); optionally the removed points as
+their own cloud with a &lt;i&gt;reason&lt;/i&gt; attribute (1 classification, 2 return, 3 exclusion area,
+4 statistical outlier, 5 isolated point); the counts per reason (KEPT_POINTS,
+CLASSIFICATION_POINTS, RETURN_POINTS, EXCLUDED_AREA_POINTS, STATISTICAL_OUTLIER_POINTS,
+ISOLATED_POINTS) in the log, the results and the report.&lt;/p&gt;
+</source>
+      <translation>&lt;p&gt;Pulisce un rilievo prima del confronto: conserva le classi LAS e i ritorni scelti, rimuove i punti
+dentro poligoni di esclusione disegnati a mano (vegetazione, come la tesi pulì a mano San Leo e
+Ricasoli), i punti anomali statistici e i punti isolati (tesi 2, 5.1.2). I filtri
+si applicano in questo ordine, ciascuno sui punti conservati dai precedenti; un punto rimosso porta il
+motivo del primo filtro che lo ha rimosso.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Classi&lt;/b&gt;: numeri di classificazione LAS conservati, separati da virgole (es. 2 per il terreno);
+vuoto conserva tutte le classi. &lt;b&gt;Ritorni&lt;/b&gt;: tutti, primo (numero di ritorno 1), ultimo (numero di ritorno =
+numero di ritorni) o unico (un solo ritorno).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Aree di esclusione&lt;/b&gt;: uno strato di poligoni in qualsiasi SR; i punti all'interno (in pianta, x, y) sono
+rimossi.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Rimozione statistica dei punti anomali&lt;/b&gt;: la distanza media di ogni punto dai suoi k vicini più prossimi
+(SOR_NEIGHBOURS); i punti la cui media supera media + n·σ di tutte queste medie
+(SOR_STD_RATIO) sono rimossi. k vuoto la disattiva.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Punti isolati&lt;/b&gt;: i punti con meno di N altri punti (MIN_NEIGHBOURS) entro il
+raggio (m) sono rimossi. N vuoto lo disattiva. k e N devono essere almeno 1.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Risultati&lt;/b&gt;: la nuvola pulita (ogni dimensione conservata); a scelta i punti rimossi come
+nuvola a sé con un attributo &lt;i&gt;reason&lt;/i&gt; (1 classificazione, 2 ritorno, 3 area di esclusione,
+4 punto anomalo statistico, 5 punto isolato); i conteggi per motivo (KEPT_POINTS,
+CLASSIFICATION_POINTS, RETURN_POINTS, EXCLUDED_AREA_POINTS, STATISTICAL_OUTLIER_POINTS,
+ISOLATED_POINTS) nel registro, nei risultati e nel rapporto.&lt;/p&gt;
 </translation>
     </message>
     <message>
@@ -911,6 +1155,78 @@ di differenza senza griglia, tesi 6.2): distanza = variazione di quota.&lt;/p&gt
 convertite). Nuvole in SR diversi sono rifiutate: riproiettatene prima una.&lt;/p&gt;
 &lt;p&gt;Parametri della tesi: San Leo (parete TLS) R = 1, r = 0,5, Za = 5, Ra = 1 m; Ricasoli (UAV)
 R = 0,5, r = 0,5, Za = 5, Ra = 1 m.&lt;/p&gt;
+</translation>
+    </message>
+    <message>
+      <source>&lt;p&gt;Moves the &lt;b&gt;compared&lt;/b&gt; survey onto the &lt;b&gt;reference&lt;/b&gt; by ICP (Iterative Closest
+Point) fitted on areas known not to have moved, so that the comparison measures the slope's
+change and not a misalignment (thesis 2 and 5.1.2: San Leo's scans were aligned by ICP before
+any comparison). Run it before Normal Distance.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Stable areas&lt;/b&gt;: a polygon layer in any CRS; only the compared points inside the
+polygons (in map view, x, y) drive the fit, so a scar or a bulge outside them does not bias
+it. Without polygons every compared point drives it and, at each step, the 10 % with the
+largest residuals are left out (robust to moderate change in the overlap). Fewer than 10
+points per unknown (60 for a rigid motion, 30 for a translation) are refused, with the count
+per polygon.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Motion&lt;/b&gt;: rigid (rotation and translation, 6 degrees of freedom) or translation only.
+&lt;b&gt;Method&lt;/b&gt;: point-to-plane ICP (default: distance of each point to the reference's local
+plane, from the reference's normals of cube half-side R; a Morphometry output made with the
+same R is reused) or point-to-point ICP (distance to the nearest reference point).
+&lt;b&gt;Largest correspondence distance&lt;/b&gt; (m): a compared point farther than this from every
+reference point is not paired; it must exceed the misalignment. &lt;b&gt;Convergence&lt;/b&gt; (m): the
+fit stops when the last step moved no point more than this; a fit that does not converge in
+the largest number of iterations stops with its last RMS, and nothing is written.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Initial transformation&lt;/b&gt;: an optional text file of 4 lines of 4 numbers separated by
+spaces (e.g. a coarse alignment saved by CloudCompare), in the compared cloud's coordinates;
+it is applied before the fit and is part of the result.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: the moved compared cloud, every input dimension kept; TRANSFORM, the 4×4
+matrix (moved point = matrix × (x, y, z, 1), in the compared file's units) as 4 lines of 4
+numbers separated by spaces, the layout CloudCompare reads with &lt;i&gt;-APPLY_TRANS&lt;/i&gt; and
+writes; RMS_BEFORE and RMS_AFTER (m), the RMS of the residuals of the fitted stable points
+(distance to the reference's local plane, or to the nearest point) before and after;
+&lt;b&gt;REGISTRATION_ERROR&lt;/b&gt; (m), the uncertainty the alignment leaves in a distance measured
+along a normal, to give to Normal Distance's REGISTRATION_ERROR: sqrt(b² + s²/n), with b the
+length of the mean residual vector after the fit (an offset the motion could not remove),
+s = RMS_AFTER and n the number of cubes, of side the largest correspondence distance, that
+hold fitted points (residuals closer together count as one independent measure). The report
+gives the matrix, the rotation angles and translation, histograms of the residuals before and
+after, a table of the residuals per stable polygon (a polygon whose mean or σ after the fit
+stands out has probably moved: leave it out) and the convergence curve.&lt;/p&gt;
+</source>
+      <translation>&lt;p&gt;Sposta il rilievo &lt;b&gt;confrontato&lt;/b&gt; sul &lt;b&gt;riferimento&lt;/b&gt; con ICP (Iterative Closest
+Point) adattato su aree che si sa non essersi mosse, così che il confronto misuri il cambiamento del versante
+e non un disallineamento (tesi 2 e 5.1.2: le scansioni di San Leo furono allineate con ICP prima
+di ogni confronto). Eseguitelo prima di Normal Distance.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Aree stabili&lt;/b&gt;: uno strato di poligoni in qualsiasi SR; solo i punti confrontati dentro i
+poligoni (in pianta, x, y) guidano l'adattamento, così che una nicchia di distacco o un rigonfiamento fuori da essi non lo
+falsi. Senza poligoni ogni punto confrontato lo guida e, a ogni passo, il 10 % con i
+residui più grandi è escluso (robusto a un cambiamento moderato nella sovrapposizione). Meno di 10
+punti per incognita (60 per un moto rigido, 30 per una traslazione) sono rifiutati, con il conteggio
+per poligono.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Movimento&lt;/b&gt;: rigido (rotazione e traslazione, 6 gradi di libertà) o solo traslazione.
+&lt;b&gt;Metodo&lt;/b&gt;: ICP punto-piano (predefinito: distanza di ogni punto dal piano locale del riferimento,
+dalle normali del riferimento con semilato del cubo R; un risultato di Morphometry fatto con lo
+stesso R viene riusato) o ICP punto-punto (distanza dal punto di riferimento più vicino).
+&lt;b&gt;Distanza massima di corrispondenza&lt;/b&gt; (m): un punto confrontato più lontano di così da ogni
+punto di riferimento non viene accoppiato; deve superare il disallineamento. &lt;b&gt;Convergenza&lt;/b&gt; (m): l'adattamento
+si ferma quando l'ultimo passo non ha spostato alcun punto più di questo valore; un adattamento che non converge entro
+il numero massimo di iterazioni si ferma con il suo ultimo RMS, e non si scrive nulla.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Trasformazione iniziale&lt;/b&gt;: un file di testo facoltativo di 4 righe di 4 numeri separati da
+spazi (es. un allineamento grossolano salvato da CloudCompare), nelle coordinate della nuvola confrontata;
+è applicata prima dell'adattamento e fa parte del risultato.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Risultati&lt;/b&gt;: la nuvola confrontata spostata, con ogni dimensione conservata; TRANSFORM, la matrice 4×4
+(punto spostato = matrice × (x, y, z, 1), nelle unità del file confrontato) come 4 righe di 4
+numeri separati da spazi, il formato che CloudCompare legge con &lt;i&gt;-APPLY_TRANS&lt;/i&gt; e
+scrive; RMS_BEFORE e RMS_AFTER (m), l'RMS dei residui dei punti stabili adattati
+(distanza dal piano locale del riferimento, o dal punto più vicino) prima e dopo;
+&lt;b&gt;REGISTRATION_ERROR&lt;/b&gt; (m), l'incertezza che l'allineamento lascia in una distanza misurata
+lungo una normale, da dare a REGISTRATION_ERROR di Normal Distance: sqrt(b² + s²/n), con b la
+lunghezza del vettore medio dei residui dopo l'adattamento (uno scostamento che il moto non ha potuto togliere),
+s = RMS_AFTER e n il numero di cubi, di lato la distanza massima di corrispondenza, che
+contengono punti adattati (residui più vicini contano come una sola misura indipendente). Il rapporto
+riporta la matrice, gli angoli di rotazione e la traslazione, gli istogrammi dei residui prima e
+dopo, una tabella dei residui per poligono stabile (un poligono la cui media o σ dopo l'adattamento
+si distingue si è probabilmente mosso: escludetelo) e la curva di convergenza.&lt;/p&gt;
 </translation>
     </message>
   </context>
