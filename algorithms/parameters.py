@@ -9,7 +9,9 @@ the engine.
 from qgis.core import (
     QgsProcessingParameterBoolean,
     QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
+    QgsProcessingParameterPointCloudAttribute,
     QgsProcessingParameterString,
 )
 
@@ -17,9 +19,14 @@ from ..slope_change_provider.workflow import (
     CLUSTER_METHODS,
     HULLS,
     LOD_METHODS,
+    MOTIONS,
     NORMAL_MODES,
     ORIENTATIONS,
+    REGISTRATION_METHODS,
+    RETURN_CHOICES,
     SERIES_MODES,
+    CleaningSettings,
+    CoregistrationSettings,
     DistanceSettings,
     LodSettings,
     NormalSettings,
@@ -27,7 +34,8 @@ from ..slope_change_provider.workflow import (
     ZoneSettings,
     parse_sensor_position,
 )
-from .compat import DOUBLE, POLYGON_LAYER
+from .base import LONGEST_LENGTH
+from .compat import ADVANCED, DOUBLE, INTEGER, POLYGON_LAYER
 
 # inputs and outputs
 INPUT = "INPUT"
@@ -72,8 +80,36 @@ DATES = "DATES"
 MODE = "MODE"
 PRE_ALARM_RATE = "PRE_ALARM_RATE"
 ALARM_RATE = "ALARM_RATE"
+REGISTER = "REGISTER"  # Change Series: register each later survey first
+# the co-registration (CoregistrationSettings)
+MOTION = "MOTION"
+REGISTRATION_METHOD = "REGISTRATION_METHOD"  # METHOD's name in Change Series
+MAX_DISTANCE = "MAX_DISTANCE"
+MAX_ITERATIONS = "MAX_ITERATIONS"
+CONVERGENCE = "CONVERGENCE"
+INITIAL_TRANSFORM = "INITIAL_TRANSFORM"
+TRANSFORM = "TRANSFORM"
+RMS_BEFORE = "RMS_BEFORE"
+RMS_AFTER = "RMS_AFTER"
+# the cleaning (CleaningSettings)
+CLASSES = "CLASSES"
+RETURNS = "RETURNS"
+SOR_NEIGHBOURS = "SOR_NEIGHBOURS"
+SOR_STD_RATIO = "SOR_STD_RATIO"
+RADIUS = "RADIUS"
+EXCLUDE_AREAS = "EXCLUDE_AREAS"
+REMOVED = "REMOVED"
 
 LOD_SCOPES = ("period", "shared")
+# the size of a run (TiledSettings)
+MEMORY_LIMIT = "MEMORY_LIMIT"
+DASK_SCHEDULER = "DASK_SCHEDULER"
+#: the provider setting (Options → Processing → Providers → Slope change) that gives
+#: DASK_SCHEDULER its default
+DASK_SCHEDULER_SETTING = "SLOPECHANGE_DASK_SCHEDULER"
+
+#: the largest alert rate (mm/h) a parameter takes: 10 m/h is a collapse, not a rate to watch
+LARGEST_RATE = 10000.0
 
 
 def add_normal_parameters(algorithm):
@@ -95,6 +131,7 @@ def add_normal_parameters(algorithm):
             optional=True,
         )
     )
+    algorithm.mark_advanced(MIN_POINTS, NORMAL_ORIENTATION, SENSOR_POSITION)
 
 
 def read_normal_parameters(algorithm, parameters, context) -> NormalSettings:
@@ -129,6 +166,7 @@ def add_distance_parameters(algorithm):
         [tr("Local normal (thesis)"), tr("Vertical (DEM of difference)")],
     )
     algorithm.add_length(REGISTRATION_ERROR, tr("Registration error (m)"), 0.0)
+    algorithm.mark_advanced(AVERAGE_HALF_SIDE, NORMAL_MODE, REGISTRATION_ERROR)
 
 
 def read_distance_parameters(algorithm, parameters, context) -> DistanceSettings:
@@ -144,16 +182,13 @@ def read_distance_parameters(algorithm, parameters, context) -> DistanceSettings
     )
 
 
-def add_lod_parameters(algorithm, method_name=METHOD):
-    """Stable areas, distance field, method (parameter ``method_name``), user value and
-    bias correction (:class:`LodSettings`; the polygons are read by the algorithm)."""
+def add_lod_parameters(algorithm, method_name=METHOD, cloud=None):
+    """Stable areas, distance field (an attribute of the input ``cloud``, or a name when the
+    field is computed), method (parameter ``method_name``), user value and bias correction
+    (:class:`LodSettings`; the polygons are read by the algorithm)."""
     tr = algorithm.tr
-    algorithm.addParameter(
-        QgsProcessingParameterFeatureSource(
-            STABLE_AREAS, tr("Stable areas (polygons)"), [POLYGON_LAYER], optional=True
-        )
-    )
-    add_field_parameter(algorithm)
+    add_polygons_parameter(algorithm, STABLE_AREAS, tr("Stable areas (polygons)"))
+    add_field_parameter(algorithm, cloud)
     algorithm.add_choice(
         method_name,
         tr("Level of detection"),
@@ -164,11 +199,7 @@ def add_lod_parameters(algorithm, method_name=METHOD):
             tr("User value"),
         ],
     )
-    algorithm.addParameter(
-        QgsProcessingParameterNumber(
-            LOD_VALUE, tr("User level of detection (m)"), DOUBLE, optional=True, minValue=0.0
-        )
-    )
+    algorithm.add_length(LOD_VALUE, tr("User level of detection (m)"), None, optional=True)
     algorithm.addParameter(
         QgsProcessingParameterBoolean(
             CORRECT_BIAS,
@@ -176,20 +207,51 @@ def add_lod_parameters(algorithm, method_name=METHOD):
             defaultValue=False,
         )
     )
+    algorithm.mark_advanced(CORRECT_BIAS)
 
 
-def add_field_parameter(algorithm):
-    """``FIELD``: the distance attribute (m) the level of detection and the zones use."""
+def add_polygons_parameter(algorithm, name, description):
+    """An optional polygon layer (stable areas, exclusion areas), in any CRS."""
     algorithm.addParameter(
-        QgsProcessingParameterString(
-            FIELD, algorithm.tr("Distance attribute"), defaultValue="avg_distance"
+        QgsProcessingParameterFeatureSource(name, description, [POLYGON_LAYER], optional=True)
+    )
+
+
+def add_field_parameter(algorithm, cloud=None):
+    """``FIELD``: the distance attribute (m) the level of detection and the zones use,
+    picked among the attributes of the point cloud input ``cloud`` (typed when the input is
+    a file QGIS cannot open, or when there is no such input: then it is advanced)."""
+    if cloud is None:
+        algorithm.addParameter(
+            QgsProcessingParameterString(
+                FIELD, algorithm.tr("Distance attribute"), defaultValue="avg_distance"
+            )
+        )
+        algorithm.mark_advanced(FIELD)
+        return
+    # optional: with a file input the dialog's list is empty and the value left empty
+    algorithm.addParameter(
+        QgsProcessingParameterPointCloudAttribute(
+            FIELD,
+            algorithm.tr("Distance attribute (empty: avg_distance)"),
+            defaultValue="avg_distance",
+            parentLayerParameterName=cloud,
+            optional=True,
         )
     )
 
 
 def read_field(algorithm, parameters, context) -> str:
-    """The value of :func:`add_field_parameter`."""
-    return algorithm.parameterAsString(parameters, FIELD, context).strip()
+    """The value of :func:`add_field_parameter` (a one-item list from a picked attribute);
+    its default when empty, as the dialog leaves it when the input is a file QGIS cannot
+    open (its attribute list is then empty)."""
+    value = parameters.get(FIELD)
+    if isinstance(value, (list, tuple)):
+        value = value[0] if value else ""
+    elif value not in (None, ""):
+        value = algorithm.parameterAsString(parameters, FIELD, context)
+    text = str(value or "").strip()
+    return text or algorithm.parameterDefinition(FIELD).defaultValue()
 
 
 def read_lod_parameters(algorithm, parameters, context, method_name=METHOD) -> LodSettings:
@@ -218,20 +280,14 @@ def add_clustering_parameters(algorithm, method_name=METHOD):
             tr("DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)"),
         ],
     )
-    algorithm.add_length(FACTOR, tr("Multiplication factor F"), 10.0, minimum=0.0)
+    algorithm.add_decimal(FACTOR, tr("Multiplication factor F"), 10.0, 0.0, LONGEST_LENGTH, 1)
     algorithm.add_count(MIN_NEIGHBOURS, tr("DBSCAN: minimum neighbours of a core point"), 5, 1)
     algorithm.add_count(MIN_ZONE_POINTS, tr("Minimum points per zone"), 10, 3)
     algorithm.add_choice(HULL, tr("Zone outline"), [tr("Convex hull (thesis)"), tr("Concave hull")])
-    algorithm.addParameter(
-        QgsProcessingParameterNumber(
-            CONCAVE_RATIO,
-            tr("Concave hull ratio (0 = tightest, 1 = convex)"),
-            DOUBLE,
-            defaultValue=0.3,
-            minValue=0.0,
-            maxValue=1.0,
-        )
+    algorithm.add_decimal(
+        CONCAVE_RATIO, tr("Concave hull ratio (0 = tightest, 1 = convex)"), 0.3, 0.0, 1.0, 2
     )
+    algorithm.mark_advanced(MIN_NEIGHBOURS, HULL, CONCAVE_RATIO)
 
 
 def read_clustering_parameters(algorithm, parameters, context, method_name=METHOD):
@@ -270,20 +326,36 @@ def add_series_parameters(algorithm):
         ],
     )
     add_clustering_parameters(algorithm, CLUSTER_METHOD)
+    algorithm.addParameter(
+        QgsProcessingParameterBoolean(
+            REGISTER,
+            tr(
+                "Register each later survey to the reference on the stable areas first (its "
+                "registration error then replaces REGISTRATION_ERROR)"
+            ),
+            defaultValue=False,
+        )
+    )
+    add_registration_parameters(algorithm, REGISTRATION_METHOD, with_normals=False)
     for name, description in (
         (PRE_ALARM_RATE, tr("Pre-alarm rate (mm/h; empty: no alert levels)")),
         (ALARM_RATE, tr("Alarm rate (mm/h)")),
     ):
-        algorithm.addParameter(
-            QgsProcessingParameterNumber(name, description, DOUBLE, optional=True, minValue=0.0)
-        )
+        algorithm.add_decimal(name, description, None, 0.0, LARGEST_RATE, 2, optional=True)
 
 
 def read_series_parameters(algorithm, parameters, context) -> SeriesSettings:
     """The values of :func:`add_series_parameters`."""
     scope = LOD_SCOPES[algorithm.parameterAsEnum(parameters, LOD_SCOPE, context)]
+    distance = read_distance_parameters(algorithm, parameters, context)
+    registration = None
+    if algorithm.parameterAsBool(parameters, REGISTER, context):
+        registration = read_registration_parameters(
+            algorithm, parameters, context, REGISTRATION_METHOD, distance.normal
+        )
     return SeriesSettings(
-        distance=read_distance_parameters(algorithm, parameters, context),
+        distance=distance,
+        registration=registration,
         lod=read_lod_parameters(algorithm, parameters, context, LOD_METHOD),
         zones=read_clustering_parameters(algorithm, parameters, context, CLUSTER_METHOD),
         mode=SERIES_MODES[algorithm.parameterAsEnum(parameters, MODE, context)],
@@ -298,3 +370,210 @@ def optional_number(algorithm, parameters, name, context):
     if parameters.get(name) in (None, ""):
         return None
     return algorithm.parameterAsDouble(parameters, name, context)
+
+
+def add_scaling_parameters(algorithm):
+    """MEMORY_LIMIT (GB) and DASK_SCHEDULER, advanced: how a survey too large for memory is
+    cut into tiles, and where the tiles are computed (:class:`TiledSettings`)."""
+    tr = algorithm.tr
+    memory = QgsProcessingParameterNumber(
+        MEMORY_LIMIT,
+        tr("Memory limit (GB; larger surveys are processed tile by tile)"),
+        DOUBLE,
+        defaultValue=2.0,
+        minValue=0.001,
+        maxValue=4096.0,
+    )
+    scheduler = QgsProcessingParameterString(
+        DASK_SCHEDULER,
+        tr("Dask scheduler (e.g. tcp://10.0.0.5:8786; empty: this computer)"),
+        optional=True,
+    )
+    for parameter in (memory, scheduler):
+        parameter.setFlags(parameter.flags() | ADVANCED)
+        algorithm.addParameter(parameter)
+
+
+def read_scaling_parameters(algorithm, parameters, context):
+    """The values of :func:`add_scaling_parameters`; an empty scheduler takes the provider
+    setting's address."""
+    from ..slope_change_provider.execution import ExecutionSettings
+    from ..slope_change_provider.workflow.tiled import TiledSettings
+
+    address = algorithm.parameterAsString(parameters, DASK_SCHEDULER, context).strip()
+    if not address:
+        address = provider_setting(DASK_SCHEDULER_SETTING)
+    return TiledSettings(
+        memory_limit_gb=algorithm.parameterAsDouble(parameters, MEMORY_LIMIT, context),
+        execution=ExecutionSettings(scheduler_address=address),
+    )
+
+
+def provider_setting(name) -> str:
+    """A Processing setting of the provider as text ('' when Processing has none)."""
+    try:
+        from processing.core.ProcessingConfig import ProcessingConfig
+    except ImportError:
+        return ""
+    return str(ProcessingConfig.getSetting(name) or "").strip()
+
+
+def add_registration_parameters(algorithm, method_name=METHOD, with_normals=True):
+    """Motion, ICP method (parameter ``method_name``), R of the reference's normals (unless
+    the algorithm adds it already), largest correspondence distance, iterations,
+    convergence (:class:`CoregistrationSettings`; INITIAL_TRANSFORM is added apart)."""
+    tr = algorithm.tr
+    algorithm.add_choice(
+        MOTION,
+        tr("Motion"),
+        [tr("Rigid (rotation and translation, 6 DOF)"), tr("Translation only")],
+    )
+    algorithm.add_choice(
+        method_name,
+        tr("Registration method"),
+        [tr("Point-to-plane ICP (default)"), tr("Point-to-point ICP")],
+    )
+    if with_normals:
+        algorithm.add_length(
+            CUBE_HALF_SIDE,
+            tr("Cube half-side R of the reference's normals (m)"),
+            1.0,
+            minimum=1e-6,
+        )
+    algorithm.add_length(MAX_DISTANCE, tr("Largest correspondence distance (m)"), 1.0, minimum=1e-6)
+    algorithm.add_count(MAX_ITERATIONS, tr("Largest number of iterations"), 50, 1)
+    parameter = QgsProcessingParameterNumber(
+        CONVERGENCE,
+        tr("Convergence: stop when the last step moved no point more than (m)"),
+        DOUBLE,
+        defaultValue=1e-4,
+        minValue=1e-9,
+        maxValue=1.0,
+    )
+    parameter.setMetadata({"widget_wrapper": {"decimals": 6}})
+    algorithm.addParameter(parameter)
+
+
+def add_initial_transform_parameter(algorithm):
+    """``INITIAL_TRANSFORM``: an optional 4×4 text file (e.g. from a coarse alignment)."""
+    algorithm.addParameter(
+        QgsProcessingParameterFile(
+            INITIAL_TRANSFORM,
+            algorithm.tr("Initial transformation (4×4 text file, e.g. from CloudCompare)"),
+            optional=True,
+            fileFilter=algorithm.tr("Text files (*.txt *.mat *.csv);;All files (*)"),
+        )
+    )
+
+
+def read_registration_parameters(
+    algorithm, parameters, context, method_name=METHOD, normal=None
+) -> CoregistrationSettings:
+    """The values of :func:`add_registration_parameters` and INITIAL_TRANSFORM; ``normal``
+    the planes' settings when the algorithm has its own (else R only)."""
+    from ..slope_change_provider.errors import InputError
+    from ..slope_change_provider.workflow import read_transform
+
+    number = algorithm.parameterAsDouble
+    initial = None
+    path = ""
+    if algorithm.parameterDefinition(INITIAL_TRANSFORM) is not None:
+        path = algorithm.parameterAsFile(parameters, INITIAL_TRANSFORM, context)
+    if path:
+        try:
+            with open(path, encoding="utf-8") as handle:
+                text = handle.read()
+        except (OSError, UnicodeDecodeError) as error:
+            raise InputError(
+                f"The transformation file {path} cannot be read ({error}): give a text file "
+                "of 4 lines of 4 numbers."
+            ) from None
+        initial = read_transform(text, path)
+    if normal is None:
+        normal = NormalSettings(cube_half_side=number(parameters, CUBE_HALF_SIDE, context))
+    return CoregistrationSettings(
+        normal=normal,
+        motion=MOTIONS[algorithm.parameterAsEnum(parameters, MOTION, context)],
+        method=REGISTRATION_METHODS[algorithm.parameterAsEnum(parameters, method_name, context)],
+        max_distance=number(parameters, MAX_DISTANCE, context),
+        max_iterations=algorithm.parameterAsInt(parameters, MAX_ITERATIONS, context),
+        convergence=number(parameters, CONVERGENCE, context),
+        initial_transform=initial,
+    )
+
+
+def add_cleaning_parameters(algorithm):
+    """Classes, returns, statistical outlier removal (k, n), isolated points (N, radius) and
+    exclusion polygons (:class:`CleaningSettings`; the polygons are read by the algorithm)."""
+    tr = algorithm.tr
+    algorithm.addParameter(
+        QgsProcessingParameterString(
+            CLASSES,
+            tr("LAS classes kept, e.g. 2 or 2, 3 (empty: every class)"),
+            optional=True,
+        )
+    )
+    algorithm.add_choice(
+        RETURNS,
+        tr("Returns kept"),
+        [
+            tr("All"),
+            tr("First (return number 1)"),
+            tr("Last (return number = number of returns)"),
+            tr("Single (one return)"),
+        ],
+    )
+    for name, description in (
+        (SOR_NEIGHBOURS, tr("Statistical outlier removal: neighbours k (empty: off)")),
+        (
+            MIN_NEIGHBOURS,
+            tr("Isolated points: fewer neighbours than N within the radius (empty: off)"),
+        ),
+    ):
+        algorithm.addParameter(
+            QgsProcessingParameterNumber(name, description, INTEGER, optional=True)
+        )
+    algorithm.addParameter(
+        QgsProcessingParameterNumber(
+            SOR_STD_RATIO,
+            tr("Statistical outlier removal: limit mean + n·σ, n"),
+            DOUBLE,
+            defaultValue=2.0,
+            minValue=0.0,
+        )
+    )
+    algorithm.add_length(RADIUS, tr("Isolated points: radius (m)"), 1.0, minimum=1e-6)
+    add_polygons_parameter(
+        algorithm, EXCLUDE_AREAS, tr("Exclusion areas (polygons, e.g. vegetation drawn by hand)")
+    )
+
+
+def read_cleaning_parameters(algorithm, parameters, context) -> CleaningSettings:
+    """The values of :func:`add_cleaning_parameters` but the polygons."""
+    from ..slope_change_provider.errors import ParameterError
+
+    text = algorithm.parameterAsString(parameters, CLASSES, context) or ""
+    parts = text.replace(";", " ").replace(",", " ").split()
+    try:
+        classes = tuple(int(part) for part in parts) or None
+    except ValueError:
+        raise ParameterError(
+            f"CLASSES must be LAS class numbers separated by commas, e.g. 2 or 2, 3 (got '{text}')."
+        ) from None
+    if classes is not None and not all(0 <= value <= 255 for value in classes):
+        raise ParameterError(f"LAS classes are numbers from 0 to 255 (got '{text}').")
+    return CleaningSettings(
+        classes=classes,
+        returns=RETURN_CHOICES[algorithm.parameterAsEnum(parameters, RETURNS, context)],
+        sor_neighbours=optional_count(algorithm, parameters, SOR_NEIGHBOURS, context),
+        sor_std_ratio=algorithm.parameterAsDouble(parameters, SOR_STD_RATIO, context),
+        min_neighbours=optional_count(algorithm, parameters, MIN_NEIGHBOURS, context),
+        radius=algorithm.parameterAsDouble(parameters, RADIUS, context),
+    )
+
+
+def optional_count(algorithm, parameters, name, context):
+    """A whole-number parameter's value, None when left empty."""
+    if parameters.get(name) in (None, ""):
+        return None
+    return algorithm.parameterAsInt(parameters, name, context)

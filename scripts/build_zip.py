@@ -18,6 +18,7 @@ INCLUDED = [
     "LICENSE",
     "README.md",
     "requirements.txt",
+    "constraints.txt",
     "slope_change_provider",
     "algorithms",
     "resources/icon.svg",
@@ -25,6 +26,7 @@ INCLUDED = [
     "resources/styles",
     "resources/help",
     "resources/models",
+    "i18n",
 ]
 
 

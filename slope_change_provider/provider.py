@@ -3,11 +3,25 @@
 import configparser
 import os
 
-from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingProvider
+from qgis.core import (
+    QgsProcessingModelAlgorithm,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterPointCloudLayer,
+    QgsProcessingProvider,
+)
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
 from .resources import ICON_PATH, PLUGIN_DIR, WORKFLOW_MODEL
+
+
+def _tr(text):
+    return QCoreApplication.translate("SlopeChange", text)
+
+
+def translatable(text):
+    """``text`` unchanged, marked for scripts/update_translations.py (translated when used)."""
+    return text
 
 
 def plugin_version():
@@ -22,6 +36,9 @@ class SlopeChangeProvider(QgsProcessingProvider):
 
     def id(self):
         return "slopechange"
+
+    def tr(self, text):
+        return _tr(text)
 
     def name(self):
         return self.tr("Slope change")
@@ -38,6 +55,33 @@ class SlopeChangeProvider(QgsProcessingProvider):
     def svgIconPath(self):
         return ICON_PATH
 
+    def load(self):
+        """Register the provider's settings (the default Dask scheduler), then its
+        algorithms."""
+        from processing.core.ProcessingConfig import ProcessingConfig, Setting
+
+        from ..algorithms.parameters import DASK_SCHEDULER_SETTING
+
+        ProcessingConfig.settingIcons[self.name()] = self.icon()
+        ProcessingConfig.addSetting(
+            Setting(
+                self.name(),
+                DASK_SCHEDULER_SETTING,
+                self.tr("Dask scheduler address for large surveys (empty: this computer)"),
+                "",
+            )
+        )
+        ProcessingConfig.readSettings()
+        self.refreshAlgorithms()
+        return True
+
+    def unload(self):
+        from processing.core.ProcessingConfig import ProcessingConfig
+
+        from ..algorithms.parameters import DASK_SCHEDULER_SETTING
+
+        ProcessingConfig.removeSetting(DASK_SCHEDULER_SETTING)
+
     def loadAlgorithms(self):
         from ..algorithms import algorithm_classes
 
@@ -53,6 +97,7 @@ class SlopeChangeProvider(QgsProcessingProvider):
         if workflow is not None:
             workflow.fromFile(WORKFLOW_MODEL)
             workflow.updateDestinationParameters()
+            workflow.add_number_results()
 
     def defaultPointCloudFileExtension(self):
         # COPC loads as a point cloud layer in every QGIS build, with or without PDAL.
@@ -65,8 +110,36 @@ class SlopeChangeProvider(QgsProcessingProvider):
         return "gpkg"
 
 
+#: the workflow's number results: name -> (step, the step's output, description)
+NUMBER_RESULTS = {
+    "LOD": ("level_of_detection", "LOD", translatable("Level of detection (m)")),
+    "ZONE_COUNT": ("cluster_zones", "ZONE_COUNT", translatable("Zones")),
+    "NEGATIVE_ZONES": (
+        "cluster_zones",
+        "NEGATIVE_ZONES",
+        translatable("Negative zones (detachment)"),
+    ),
+    "POSITIVE_ZONES": (
+        "cluster_zones",
+        "POSITIVE_ZONES",
+        translatable("Positive zones (bulge, deposit)"),
+    ),
+    "NEGATIVE_AREA": (
+        "cluster_zones",
+        "NEGATIVE_AREA",
+        translatable("Total area of the negative zones (m²)"),
+    ),
+    "POSITIVE_AREA": (
+        "cluster_zones",
+        "POSITIVE_AREA",
+        translatable("Total area of the positive zones (m²)"),
+    ),
+}
+
+
 class WorkflowModel(QgsProcessingModelAlgorithm):
-    """The shipped workflow model under a stable id, ``slopechange:workflow``."""
+    """The shipped workflow model under a stable id, ``slopechange:workflow``; its results
+    also give the steps' numbers (:data:`NUMBER_RESULTS`)."""
 
     @classmethod
     def from_file(cls, path):
@@ -75,7 +148,24 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         model.fromFile(path)
         model.setSourceFilePath(path)
         model.updateDestinationParameters()  # the model's outputs, for help and qgis_process
+        model.add_number_results()
         return model
+
+    def add_number_results(self):
+        """Declare :data:`NUMBER_RESULTS` as outputs (a model declares only its files)."""
+        for name, (_, _, description) in NUMBER_RESULTS.items():
+            if self.outputDefinition(name) is None:
+                self.addOutput(QgsProcessingOutputNumber(name, _tr(description)))
+
+    def processAlgorithm(self, parameters, context, feedback):
+        """Run the steps; the results add the level of detection, the zone counts and the
+        total areas of the zones of each sign."""
+        results = super().processAlgorithm(parameters, context, feedback)
+        steps = context.modelResult().childResults()
+        for name, (step, output, _) in NUMBER_RESULTS.items():
+            if step in steps:
+                results[name] = steps[step].outputs().get(output)
+        return results
 
     def name(self):
         return "workflow"
@@ -84,7 +174,7 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         """Refuse, before step 1, a number out of range and any output that could not be
         written (a report that is not HTML, a folder, a missing or read-only folder), so
         that no step runs for nothing and no step's output is left by a later refusal."""
-        from ..algorithms.base import destinations_problem, numbers_problem
+        from ..algorithms.base import destinations_problem, numbers_problem, rejection
 
         names = [definition.name() for definition in self.destinationParameterDefinitions()]
         problem = numbers_problem(self, parameters) or destinations_problem(
@@ -92,10 +182,17 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         )
         if problem:
             return False, problem
-        return super().checkParameterValues(parameters, context)
+        for definition in self.parameterDefinitions():
+            value = parameters.get(definition.name())
+            if isinstance(definition, QgsProcessingParameterPointCloudLayer):
+                if isinstance(value, str) and os.path.isfile(value):
+                    continue  # a LAS/LAZ file, which QGIS without PDAL cannot open: the steps can
+            if not definition.checkValueIsAcceptable(value, context):
+                return False, rejection(definition, value)
+        return True, ""
 
     def displayName(self):
-        return QCoreApplication.translate("WorkflowModel", "Slope change workflow (model)")
+        return _tr("Slope change workflow (model)")
 
     def createInstance(self):
         return WorkflowModel.from_file(self.sourceFilePath())
