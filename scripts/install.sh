@@ -12,7 +12,10 @@ with_test=0
 
 need_apt=()
 command -v qgis_process >/dev/null 2>&1 || need_apt+=(qgis python3-qgis)
-for pkg in python3-qgis python3-scipy python3-matplotlib python3-venv xvfb xauth; do
+packages=(python3-qgis python3-scipy python3-matplotlib python3-venv xvfb xauth)
+# the tests print reports on A4 with headless Chromium and read the PDF with poppler
+[ "$with_test" = 1 ] && packages+=(chromium poppler-utils)
+for pkg in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || need_apt+=("$pkg")
 done
 

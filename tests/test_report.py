@@ -316,8 +316,8 @@ def test_wide_tables_print_in_parts_that_keep_every_column():
 
 
 @pytest.mark.skipif(
-    not (shutil.which("chromium") and shutil.which("pdftotext")),
-    reason="needs headless Chromium and poppler's pdftotext",
+    not (shutil.which("chromium") and shutil.which("pdftotext")) and not os.environ.get("CI"),
+    reason="needs headless Chromium and poppler's pdftotext (installed by install.sh --test)",
 )
 def test_a_printed_wide_table_shows_every_column_on_a4(tmp_path):
     headers = ["zone"] + [f"column{i:02d}" for i in range(20)]

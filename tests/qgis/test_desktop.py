@@ -192,7 +192,10 @@ def test_the_3d_view_of_the_sample_outputs_is_not_empty(screenshots, qgis_app):
     assert not image.isNull() and image.width() > 300
 
 
-@pytest.mark.skipif(not shutil.which("chromium"), reason="needs headless Chromium")
+@pytest.mark.skipif(
+    not shutil.which("chromium") and not os.environ.get("CI"),
+    reason="needs headless Chromium (installed by install.sh --test)",
+)
 def test_a_report_prints_on_a4_pages(screenshots, qgis_app):
     from qgis.PyQt.QtGui import QImage
 
