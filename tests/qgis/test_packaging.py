@@ -287,6 +287,10 @@ print("REPORT" + json.dumps(report))
 """
 
 
+#: packages that come with QGIS (Debian: python3-numpy, python3-scipy), not from PyPI
+QGIS_HAS = ("numpy", "scipy")
+
+
 @pytest.fixture(scope="module")
 def local_wheels(tmp_path_factory):
     """The wheels the installer needs, downloaded once into a folder of this session."""
@@ -297,9 +301,8 @@ def local_wheels(tmp_path_factory):
     numpy = subprocess.run(
         [python, "-c", "import numpy; print(numpy.__version__)"], capture_output=True, text=True
     ).stdout.strip()
-    wanted = dependencies.install_requirements(
-        [dependencies.REQUIRED[name] for name in ("laspy", "lazrs", "numba")], numpy
-    )
+    from_pypi = [req for name, req in dependencies.REQUIRED.items() if name not in QGIS_HAS]
+    wanted = dependencies.install_requirements(from_pypi, numpy)
     downloaded = subprocess.run(
         [python, "-m", "pip", "download", "-q", "--dest", str(folder), *wanted],
         capture_output=True,
