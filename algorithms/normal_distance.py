@@ -86,15 +86,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
             source = f"{reference_path} → {compared_path}"
             distance_report(source, settings, attributes).write(report_path)
         feedback.setProgress(100)
-        return {
-            p.OUTPUT: output_path,
-            p.REPORT: report_path,
-            "POINTS": summary["points"],
-            "NO_DATA_POINTS": summary["no_data"],
-            "SIGNIFICANT_POINTS": summary["significant"],
-            "SIGNIFICANT_M3C2_POINTS": summary["significant_m3c2"],
-            "MEDIAN_DISTANCE": summary["median"],
-        }
+        return self.results(output_path, report_path, summary)
 
     def run_in_tiles(self, parameters, context, feedback, paths, output_path, settings, tiled):
         """Normal Distance of surveys too large for memory, tile by tile (workflow.tiled)."""
@@ -134,6 +126,10 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
             source = f"{paths[0]} → {paths[1]}"
             distance_report(source, settings, result.sample).write(report_path)
         feedback.setProgress(100)
+        return self.results(output_path, report_path, summary)
+
+    def results(self, output_path, report_path, summary):
+        """The algorithm's outputs from a run's summary (see workflow.change_summary)."""
         return {
             p.OUTPUT: output_path,
             p.REPORT: report_path,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import datetime
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -41,3 +42,19 @@ class PointCloud:
 def survey_date(cloud: PointCloud) -> datetime.date | None:
     """The creation date in the LAS header (the survey date), None if not set or text."""
     return cloud._header.creation_date if cloud._header is not None else None
+
+
+@contextlib.contextmanager
+def plain_write_errors(path: str):
+    """Turn a failure to write ``path`` (a full disk, a file-size limit, a compressor error)
+    into a :class:`PointCloudError` a user understands."""
+    import laspy  # here only: the plugin loads without laspy
+
+    try:
+        yield
+    except (OSError, RuntimeError, laspy.LaspyException) as error:  # LazrsError: RuntimeError
+        reason = error.strerror if isinstance(error, OSError) and error.strerror else error
+        raise PointCloudError(
+            f"Could not write {path} ({reason}): the disk is probably full, or the "
+            "file is larger than this folder allows. Free some space or choose another folder."
+        ) from error

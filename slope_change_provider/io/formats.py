@@ -22,7 +22,7 @@ import numpy as np
 
 from ..engine.progress import Progress
 from .atomic import atomic_destination
-from .cloud import PointCloud, PointCloudError
+from .cloud import PointCloud, PointCloudError, plain_write_errors
 from .crs import stored_wkt
 
 
@@ -156,7 +156,6 @@ def write_point_cloud(
     same name. ``metadata`` (default: the cloud's) is stored as JSON and ``crs_wkt``
     (default: the cloud's CRS) as WKT. The file appears only when complete.
     """
-    import laspy  # only here: the plugin loads without laspy (see the module's docstring)
 
     kind = _output(path)
     _check_output(path, kind, cloud, new_attributes)
@@ -164,18 +163,12 @@ def write_point_cloud(
     crs_wkt = stored_wkt(crs_wkt, cloud.crs_wkt)
     progress = progress or Progress()
     write = kind.write()
-    try:
+    with plain_write_errors(path):
         if kind.atomic:
             write(path, kind.name, cloud, new_attributes, metadata, crs_wkt, progress)
             return
         with atomic_destination(path) as temporary:
             write(temporary, kind.name, cloud, new_attributes, metadata, crs_wkt, progress)
-    except (OSError, RuntimeError, laspy.LaspyException) as error:  # LazrsError: RuntimeError
-        reason = error.strerror if isinstance(error, OSError) and error.strerror else error
-        raise PointCloudError(
-            f"Could not write {path} ({reason}): the disk is probably full, or the "
-            "file is larger than this folder allows. Free some space or choose another folder."
-        ) from error
 
 
 def _check_output(

@@ -36,7 +36,7 @@ import numpy as np
 
 from . import copc
 from .atomic import atomic_destination, current_transaction, output_extension, replace_path
-from .cloud import PointCloud, PointCloudError
+from .cloud import PointCloud, PointCloudError, plain_write_errors
 from .crs import stored_wkt
 from .formats import output_format
 from .las import _ExtraBytesRanges, _las_layout, _point_records
@@ -85,14 +85,14 @@ def open_tiled_writer(
             f"The output '{path}' is the input point cloud. Choose another output file; "
             "the input is never overwritten."
         )
-    with _plain_write_errors(path):
+    with plain_write_errors(path):
         layout = _Layout(template, attribute_dtypes, total_bounds, crs_wkt, metadata)
     with atomic_destination(path) as temporary:
         if kind == "vpc":
             with _vpc_writer(path, temporary, layout, tile_depth) as writer:
                 yield writer
         else:
-            with _plain_write_errors(path):
+            with plain_write_errors(path):
                 writer = _CopcStreamWriter(path, temporary, layout, tile_depth)
             with contextlib.closing(writer):
                 yield writer
@@ -118,19 +118,6 @@ def write_vpc(path, kind, cloud, new_attributes, metadata, crs_wkt, progress) ->
                 tile, {name: values[members] for name, values in new_attributes.items()}
             )
             progress.step((number + 1) / len(starts))
-
-
-@contextlib.contextmanager
-def _plain_write_errors(path: str):
-    """Turn a failure to write ``path`` into a :class:`PointCloudError` a user understands."""
-    try:
-        yield
-    except (OSError, RuntimeError, laspy.LaspyException) as error:  # LazrsError: RuntimeError
-        reason = error.strerror if isinstance(error, OSError) and error.strerror else error
-        raise PointCloudError(
-            f"Could not write {path} ({reason}): the disk is probably full, or the "
-            "file is larger than this folder allows. Free some space or choose another folder."
-        ) from error
 
 
 class _Layout:
@@ -210,7 +197,7 @@ class TiledWriter:
         if tile.n == 0:
             return
         columns = self.layout.columns(tile, new_attributes)
-        with _plain_write_errors(self.path):
+        with plain_write_errors(self.path):
             self._write_tile(tile, columns)
 
     def _write_tile(self, tile: PointCloud, columns: dict[str, np.ndarray]) -> None:
@@ -230,12 +217,12 @@ def _vpc_writer(path: str, temporary: str, layout: _Layout, depth: int):
     """The VPC writer into ``temporary``; its tiles go to the folder of ``temporary`` (a
     companion that the transaction renames with it) and their links to the final folder."""
     folder = vpc_tile_folder(temporary)
-    with _plain_write_errors(path):
+    with plain_write_errors(path):
         os.mkdir(folder)
     try:
         writer = _VpcWriter(path, layout, depth, folder)
         yield writer
-        with _plain_write_errors(path):
+        with plain_write_errors(path):
             writer.write_collection(temporary)
             if current_transaction() is None:  # alone, the folder goes in place before the file
                 replace_path(folder, vpc_tile_folder(path))
@@ -421,7 +408,7 @@ class _CopcStreamWriter(TiledWriter):
 
     def finish(self) -> None:
         """Write the coarse nodes, the chunk table and the hierarchy; complete the header."""
-        with _plain_write_errors(self.path):
+        with plain_write_errors(self.path):
             self._finish()
 
     def _finish(self) -> None:
