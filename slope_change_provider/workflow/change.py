@@ -91,9 +91,7 @@ def check_planes(n: int, counts: dict, settings: NormalSettings, log: Log) -> No
 def fit_planes(survey: Survey, settings: NormalSettings, progress: Progress) -> dict:
     """The engine's Morphometry of ``survey`` in metres (the sensor position converted
     like the coordinates)."""
-    sensor = None
-    if settings.sensor_position is not None:
-        sensor = survey.to_metres(np.asarray([settings.sensor_position], dtype=float))[0]
+    sensor = survey.position_in_metres(settings.sensor_position)
     with engine_refusals():
         return morphometry(
             survey.xyz_metres,

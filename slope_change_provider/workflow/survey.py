@@ -63,6 +63,13 @@ class Survey:
         """``xyz`` (n, 3) in file units as metres (the same array when already metric)."""
         return xyz if self.is_metric else xyz * self.factors
 
+    def position_in_metres(self, position) -> np.ndarray | None:
+        """A position (x, y, z) in the file's units, such as a sensor's, as metres like the
+        coordinates; None stays None."""
+        if position is None:
+            return None
+        return self.to_metres(np.asarray([position], dtype=float))[0]
+
     def to_file_units(self, xyz_metres: np.ndarray) -> np.ndarray:
         """The inverse of :meth:`to_metres`."""
         return xyz_metres if self.is_metric else xyz_metres / self.factors

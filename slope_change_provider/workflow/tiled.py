@@ -289,6 +289,14 @@ class MorphometryStep:
     orientation: str = "up"
     sensor_position_m: tuple | None = None
 
+    @classmethod
+    def of(cls, settings: NormalSettings, survey) -> MorphometryStep:
+        """The step for ``settings`` on ``survey`` (the sensor position converted to metres
+        like the survey's coordinates)."""
+        sensor = survey.position_in_metres(settings.sensor_position)
+        sensor = None if sensor is None else tuple(sensor)
+        return cls(settings.cube_half_side, settings.min_points, settings.orientation, sensor)
+
     @property
     def halo_m(self) -> float:
         return self.cube_half_side
@@ -401,12 +409,7 @@ def morphometry_tiled(survey, output_path, settings, tiled, metadata, progress=N
     """Morphometry (thesis 4.1.2.1) of the survey's file tile by tile into ``output_path``
     (.copc.laz or .vpc); ``survey`` gives the file, its CRS and units (its cloud may be
     empty: only the headers are read here)."""
-    step = MorphometryStep(
-        settings.cube_half_side,
-        settings.min_points,
-        settings.orientation,
-        _sensor_in_metres(survey, settings.sensor_position),
-    )
+    step = MorphometryStep.of(settings, survey)
     inputs = [TileInput(survey.cloud.source, survey.factors, step.halo_m)]
     results = run_to_output(
         step,
@@ -429,13 +432,7 @@ def normal_distance_tiled(
     normals = None
     dtypes = dict(DISTANCE_DTYPES)
     if settings.normal_mode != "vertical":
-        planes = settings.normal
-        normals = MorphometryStep(
-            planes.cube_half_side,
-            planes.min_points,
-            planes.orientation,
-            _sensor_in_metres(reference, planes.sensor_position),
-        )
+        normals = MorphometryStep.of(settings.normal, reference)
         dtypes.update(MORPHOMETRY_DTYPES)
     step = NormalDistanceStep(
         normals,
@@ -460,12 +457,6 @@ def normal_distance_tiled(
         progress,
     )
     return summarise(results)
-
-
-def _sensor_in_metres(survey, position):
-    if position is None:
-        return None
-    return tuple(survey.to_metres(np.asarray([position], dtype=float))[0])
 
 
 #: the attributes the steps add, with their types in the output (as write_point_cloud stores
