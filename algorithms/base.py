@@ -99,14 +99,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         return list(dict.fromkeys(self.TAGS.split(",") + self.tr(self.TAGS).split(",")))
 
     def shortHelpString(self):
-        """resources/help/<id>.html on one line (the dialog makes a paragraph of every line);
-        in ``qgis_process``, which prints it as it is, plain text instead."""
-        path = os.path.join(HELP_DIR, f"{self.ALGORITHM_ID}.html")
-        with open(path, encoding="utf-8") as help_file:
-            text = " ".join(self.tr(help_file.read()).split())
-        from qgis.core import QgsApplication
-
-        return plain_text(text) if QgsApplication.platform() == "qgis_process" else text
+        return help_text(self.ALGORITHM_ID)
 
     def createInstance(self):
         return type(self)()
@@ -563,6 +556,17 @@ def quote_only_text(path):
         rows = list(csv.reader(table))
     with open(path, "w", newline="", encoding="utf-8") as table:
         csv.writer(table, lineterminator=os.linesep).writerows(rows)
+
+
+def help_text(algorithm_id):
+    """resources/help/<id>.html in the language of QGIS, on one line (the dialog makes a
+    paragraph of every line); in ``qgis_process``, which prints it as it is, plain text."""
+    from qgis.core import QgsApplication
+
+    path = os.path.join(HELP_DIR, f"{algorithm_id}.html")
+    with open(path, encoding="utf-8") as help_file:
+        text = " ".join(_tr(help_file.read()).split())
+    return plain_text(text) if QgsApplication.platform() == "qgis_process" else text
 
 
 def plain_text(html_text):

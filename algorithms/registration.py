@@ -1,7 +1,7 @@
 """Processing algorithm ``slopechange:registration`` (thesis 2, 5.1.2): co-registration of a
 survey onto the reference by ICP on stable areas."""
 
-from qgis.core import QgsProcessingParameterFileDestination
+from qgis.core import QgsProcessingOutputString, QgsProcessingParameterFileDestination
 
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm
@@ -47,6 +47,13 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
                 "ITERATIONS": self.tr("Iterations"),
                 "FITTED_POINTS": self.tr("Points that drove the fit"),
             }
+        )
+        # a model's expressions see text and number outputs, not point cloud ones (QGIS 3.40):
+        # the workflow model's Normal Distance reads the registered survey from this
+        self.addOutput(
+            QgsProcessingOutputString(
+                p.REGISTERED_PATH, self.tr("File of the registered cloud (for models)")
+            )
         )
 
     def run_algorithm(self, parameters, context, feedback):
@@ -103,6 +110,7 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
         feedback.setProgress(100)
         return {
             p.OUTPUT: output_path,
+            p.REGISTERED_PATH: output_path,
             p.TRANSFORM: transform_path,
             p.REPORT: report_path,
             p.RMS_BEFORE: fit.rms_before,

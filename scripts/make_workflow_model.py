@@ -1,8 +1,20 @@
 """Build resources/models/slope_change_workflow.model3: the thesis' whole framework as a model.
 
-Morphometry → Normal Distance → Level of Detection → Cluster Zones, with the reference and
-compared clouds, the stable-area polygons, R, r, Za, Ra and F as inputs. Run it again after
-changing an algorithm's parameters; the Model Designer opens the result.
+Morphometry → (optional Co-registration) → Normal Distance → Level of Detection → Cluster
+Zones, with the reference and compared clouds, the stable-area polygons, R, r, Za, Ra and F
+as inputs. The help is resources/help/workflow.html. Run it again after changing an
+algorithm's parameters; the Model Designer opens the result.
+
+The registration step is optional through a "Conditional branch" (native:condition), the
+only branching a QGIS 3.40 model has: its branch ``register`` is true when the model input
+``register`` is; Co-registration depends on that branch, so it is skipped when the box is
+off. Normal Distance takes its compared survey and its REGISTRATION_ERROR from expressions
+(:data:`COMPARED_SURVEY`, :data:`REGISTRATION_ERROR`): a step whose parameters come from a
+skipped step's outputs is skipped too, but one that only reads them in an expression runs
+after it, with NULL for its outputs when it was skipped. So one chain of steps serves both
+cases, and with the box off the model runs exactly the steps it ran without the option.
+(Expressions see a step's text and number outputs, not its point clouds: Co-registration
+gives its output's file also as the text REGISTERED_PATH.)
 Usage: python3 scripts/make_workflow_model.py  (with QGIS's Python)
 """
 
@@ -17,9 +29,11 @@ from qgis.core import (  # noqa: E402 (QT_QPA_PLATFORM must be set first)
     QgsProcessing,
     QgsProcessingModelAlgorithm,
     QgsProcessingModelChildAlgorithm,
+    QgsProcessingModelChildDependency,
     QgsProcessingModelChildParameterSource,
     QgsProcessingModelOutput,
     QgsProcessingModelParameter,
+    QgsProcessingParameterBoolean,
     QgsProcessingParameterEnum,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudLayer,
@@ -27,6 +41,12 @@ from qgis.core import (  # noqa: E402 (QT_QPA_PLATFORM must be set first)
 )
 from qgis.PyQt.QtCore import QPointF  # noqa: E402
 from qgis.testing import start_app  # noqa: E402
+
+HELP = os.path.join(REPO, "resources", "help", "workflow.html")
+#: Normal Distance's compared survey: the registered one, or the model's input when the
+#: registration was skipped; its REGISTRATION_ERROR: the registration's, or 0
+COMPARED_SURVEY = "coalesce(@Registration_REGISTERED_PATH, parameter('compared'))"
+REGISTRATION_ERROR = "coalesce(@Registration_REGISTRATION_ERROR, 0)"
 
 #: model input name -> (description, default)
 LENGTHS = {
@@ -46,12 +66,22 @@ def _child_output(child, output):
     return [QgsProcessingModelChildParameterSource.fromChildOutput(child, output)]
 
 
-def _child(model, algorithm_id, child_id, x, sources, outputs):
-    """Add a child algorithm with its parameter sources and model outputs."""
+def _expression(text):
+    return [QgsProcessingModelChildParameterSource.fromExpression(text)]
+
+
+def _child(model, algorithm_id, child_id, position, sources, outputs, **options):
+    """Add a child algorithm with its parameter sources and model outputs; ``options``:
+    ``configuration`` (e.g. a conditional branch's conditions), ``branch`` (the
+    (child id, branch) it depends on)."""
     child = QgsProcessingModelChildAlgorithm(algorithm_id)
     child.setChildId(child_id)
     child.setDescription(child_id.replace("_", " ").capitalize())
-    child.setPosition(QPointF(x, 300))
+    child.setPosition(QPointF(*position))
+    if "configuration" in options:
+        child.setConfiguration(options["configuration"])
+    if "branch" in options:
+        child.setDependencies([QgsProcessingModelChildDependency(*options["branch"])])
     for parameter, source in sources.items():
         child.addParameterSources(parameter, source)
     model_outputs = {}
@@ -68,16 +98,8 @@ def _child(model, algorithm_id, child_id, x, sources, outputs):
 def build_model():
     """The workflow model, validated."""
     model = QgsProcessingModelAlgorithm("Slope change workflow", "", "slopechange")
-    model.setHelpContent(
-        {
-            "ALG_DESC": (
-                "The thesis' whole framework on two surveys: Morphometry of the reference, "
-                "Normal Distance to the compared survey, the Level of Detection from stable "
-                "areas (σ of the averaged distances), and Cluster Zones of the significant "
-                "change, written as hazard-map polygons with their areas."
-            )
-        }
-    )
+    with open(HELP, encoding="utf-8") as page:
+        model.setHelpContent({"ALG_DESC": " ".join(page.read().split())})
     inputs = [
         QgsProcessingParameterPointCloudLayer("reference", "Reference cloud (first survey)"),
         QgsProcessingParameterPointCloudLayer("compared", "Compared cloud (later survey)"),
@@ -125,6 +147,20 @@ def build_model():
             minValue=3,
         )
     )
+    inputs.append(
+        QgsProcessingParameterBoolean(
+            "register", "Co-register the compared survey on the stable areas first", False
+        )
+    )
+    inputs.append(
+        QgsProcessingParameterNumber(
+            "registration_max_distance",
+            "Co-registration: largest correspondence distance (m)",
+            QgsProcessingParameterNumber.Double,
+            1.0,
+            minValue=1e-6,
+        )
+    )
     for index, parameter in enumerate(inputs):
         if isinstance(parameter, QgsProcessingParameterNumber):
             parameter.setMetadata({"widget_wrapper": {"decimals": 3}})
@@ -137,7 +173,7 @@ def build_model():
         model,
         "slopechange:morphometry",
         "morphometry",
-        120,
+        (120, 300),
         {"INPUT": _source("reference"), "CUBE_HALF_SIDE": _source("cube_half_side")},
         {
             "morphometry": ("OUTPUT", "Morphometry cloud"),
@@ -146,16 +182,44 @@ def build_model():
     )
     _child(
         model,
-        "slopechange:normaldistance",
-        "normal_distance",
-        340,
+        "native:condition",
+        "register_first",
+        (120, 440),
+        {},
+        {},
+        configuration={"conditions": [{"name": "register", "expression": "@register"}]},
+    )
+    _child(
+        model,
+        "slopechange:registration",
+        "registration",
+        (340, 440),
         {
             "REFERENCE": _child_output("morphometry", "OUTPUT"),
             "COMPARED": _source("compared"),
+            "STABLE_AREAS": _source("stable_areas"),
+            "CUBE_HALF_SIDE": _source("cube_half_side"),
+            "MAX_DISTANCE": _source("registration_max_distance"),
+        },
+        {
+            "registration_transform": ("TRANSFORM", "Co-registration transformation"),
+            "registration_report": ("REPORT", "Co-registration report"),
+        },
+        branch=("register_first", "register"),
+    )
+    _child(
+        model,
+        "slopechange:normaldistance",
+        "normal_distance",
+        (560, 300),
+        {
+            "REFERENCE": _child_output("morphometry", "OUTPUT"),
+            "COMPARED": _expression(COMPARED_SURVEY),
             "CUBE_HALF_SIDE": _source("cube_half_side"),
             "BASE_HALF_SIDE": _source("base_half_side"),
             "MAX_LENGTH": _source("max_length"),
             "AVERAGE_HALF_SIDE": _source("average_half_side"),
+            "REGISTRATION_ERROR": _expression(REGISTRATION_ERROR),
         },
         {
             "distances": ("OUTPUT", "Normal distances cloud"),
@@ -166,7 +230,7 @@ def build_model():
         model,
         "slopechange:levelofdetection",
         "level_of_detection",
-        560,
+        (780, 300),
         {
             "INPUT": _child_output("normal_distance", "OUTPUT"),
             "STABLE_AREAS": _source("stable_areas"),
@@ -179,7 +243,7 @@ def build_model():
         model,
         "slopechange:clusterzones",
         "cluster_zones",
-        780,
+        (1000, 300),
         {
             "INPUT": _child_output("normal_distance", "OUTPUT"),
             "LOD": _child_output("level_of_detection", "LOD"),
@@ -201,6 +265,10 @@ def build_model():
 if __name__ == "__main__":
     app = start_app()
     sys.path.insert(0, os.path.join(REPO, "build"))
+    sys.path.append("/usr/share/qgis/python/plugins")
+    from processing.core.Processing import Processing
+
+    Processing.initialize()  # the native algorithms (the conditional branch)
     import slope_change
 
     plugin = slope_change.classFactory(None)

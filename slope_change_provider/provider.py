@@ -134,7 +134,14 @@ NUMBER_RESULTS = {
         "POSITIVE_AREA",
         translatable("Total area of the positive zones (m²)"),
     ),
+    "REGISTRATION_ERROR": (
+        "registration",
+        "REGISTRATION_ERROR",
+        translatable("Registration error given to Normal Distance (m; 0 without registration)"),
+    ),
 }
+#: the results of the optional steps when they were skipped: what the model used instead
+SKIPPED_STEP_RESULTS = {"REGISTRATION_ERROR": 0.0}
 
 
 class WorkflowModel(QgsProcessingModelAlgorithm):
@@ -158,14 +165,22 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
                 self.addOutput(QgsProcessingOutputNumber(name, _tr(description)))
 
     def processAlgorithm(self, parameters, context, feedback):
-        """Run the steps; the results add the level of detection, the zone counts and the
-        total areas of the zones of each sign."""
+        """Run the steps; the results add the level of detection, the zone counts, the
+        total areas of the zones of each sign and the registration error used."""
         results = super().processAlgorithm(parameters, context, feedback)
         steps = context.modelResult().childResults()
         for name, (step, output, _) in NUMBER_RESULTS.items():
             if step in steps:
                 results[name] = steps[step].outputs().get(output)
+            elif name in SKIPPED_STEP_RESULTS:
+                results[name] = SKIPPED_STEP_RESULTS[name]
         return results
+
+    def shortHelpString(self):
+        """resources/help/workflow.html, translated (the model's own help is its English)."""
+        from ..algorithms.base import help_text
+
+        return help_text(self.name())
 
     def name(self):
         return "workflow"
