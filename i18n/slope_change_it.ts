@@ -688,6 +688,10 @@
       <translation>Punti che hanno guidato l'adattamento</translation>
     </message>
     <message>
+      <source>File of the registered cloud (for models)</source>
+      <translation>File della nuvola registrata (per i modelli)</translation>
+    </message>
+    <message>
       <source>Text files (*.txt)</source>
       <translation>File di testo (*.txt)</translation>
     </message>
@@ -726,6 +730,10 @@
     <message>
       <source>Positive zones (bulge, deposit)</source>
       <translation>Zone positive (rigonfiamento, deposito)</translation>
+    </message>
+    <message>
+      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
+      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
     </message>
     <message>
       <source>Slope change workflow (model)</source>
@@ -1227,6 +1235,60 @@ contengono punti adattati (residui più vicini contano come una sola misura indi
 riporta la matrice, gli angoli di rotazione e la traslazione, gli istogrammi dei residui prima e
 dopo, una tabella dei residui per poligono stabile (un poligono la cui media o σ dopo l'adattamento
 si distingue si è probabilmente mosso: escludetelo) e la curva di convergenza.&lt;/p&gt;
+</translation>
+    </message>
+    <message>
+      <source>&lt;p&gt;The thesis' whole framework on two surveys: Morphometry of the reference, Normal Distance
+to the compared survey, the Level of Detection from stable areas (σ of the averaged distances,
+or another method, or a user value), and Cluster Zones of the significant change, written as
+hazard-map polygons with their areas. The results also give the level of detection, the
+number of zones of each sign, their total areas and the registration error used.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Co-register the compared survey on the stable areas first&lt;/b&gt; (off by default): before
+measuring, the compared survey is moved onto the reference by Co-registration on Stable
+Areas (point-to-plane ICP, rigid motion, fitted only on the points inside the stable-area
+polygons, or on the whole overlap without polygons; the reference's normals are the
+Morphometry's), and Normal Distance measures the moved survey with the registration's
+REGISTRATION_ERROR added to its uncertainty (lod95). The &lt;b&gt;largest correspondence
+distance&lt;/b&gt; (m) must exceed the misalignment. The transformation and the Co-registration
+report are outputs; the registration error is also among the results (0 without
+registration). Off, the model measures the compared survey as it is, with no registration
+error. For the other registration settings run Co-registration on Stable Areas first and
+give its output as the compared survey.&lt;/p&gt;
+&lt;p&gt;In the Model Designer the step hangs on a &lt;i&gt;Conditional branch&lt;/i&gt;, the only branching a
+QGIS model has: its branch "register" follows the box, and Co-registration depends on it.
+Normal Distance reads the registered survey and the registration error through expressions,
+coalesce(@Registration_REGISTERED_PATH, parameter('compared')) and
+coalesce(@Registration_REGISTRATION_ERROR, 0), which fall back on the compared survey and 0
+when the step was skipped (a step fed directly by a skipped step's outputs would be skipped
+too). So one chain of steps serves both cases, from the dialog, the Model Designer and
+qgis_process (register=true).&lt;/p&gt;
+</source>
+      <translation>&lt;p&gt;L'intero metodo della tesi su due rilievi: Morfometria del riferimento, Distanza normale
+dal rilievo confrontato, il Livello di rilevabilità dalle aree stabili (σ delle distanze
+mediate, o un altro metodo, o un valore dell'utente) e Zone per raggruppamento della
+variazione significativa, scritte come poligoni della carta di pericolosità con le loro aree. I
+risultati danno anche il livello di rilevabilità, il numero di zone di ogni segno, le loro aree
+totali e l'errore di registrazione usato.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Coregistrare prima il rilievo confrontato sulle aree stabili&lt;/b&gt; (disattivato in
+partenza): prima della misura, il rilievo confrontato viene spostato sul riferimento con
+Coregistrazione sulle aree stabili (ICP punto-piano, moto rigido, adattato soltanto sui punti
+interni ai poligoni delle aree stabili, o sull'intera sovrapposizione senza poligoni; le
+normali del riferimento sono quelle della Morfometria), e Distanza normale misura il rilievo
+spostato aggiungendo alla sua incertezza (lod95) il REGISTRATION_ERROR della registrazione. La
+&lt;b&gt;massima distanza di corrispondenza&lt;/b&gt; (m) deve superare il disallineamento. La
+trasformazione e il report della Coregistrazione sono output; l'errore di registrazione è anche
+tra i risultati (0 senza registrazione). Disattivata, il modello misura il rilievo confrontato
+così com'è, senza errore di registrazione. Per le altre impostazioni della registrazione
+eseguite prima Coregistrazione sulle aree stabili e date il suo output come rilievo
+confrontato.&lt;/p&gt;
+&lt;p&gt;Nel Model Designer il passo dipende da un &lt;i&gt;Ramo condizionale&lt;/i&gt;, l'unica diramazione che
+un modello QGIS possiede: il suo ramo "register" segue la casella, e la Coregistrazione
+dipende da esso. Distanza normale legge il rilievo registrato e l'errore di registrazione con
+le espressioni coalesce(@Registration_REGISTERED_PATH, parameter('compared')) e
+coalesce(@Registration_REGISTRATION_ERROR, 0), che ripiegano sul rilievo confrontato e su 0
+quando il passo è stato saltato (un passo alimentato direttamente dagli output di un passo
+saltato sarebbe saltato anch'esso). Così un'unica catena di passi serve entrambi i casi, dalla
+finestra di dialogo, dal Model Designer e da qgis_process (register=true).&lt;/p&gt;
 </translation>
     </message>
   </context>
