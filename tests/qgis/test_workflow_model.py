@@ -214,3 +214,26 @@ def test_the_registration_hangs_on_a_conditional_branch_of_the_box(qgis_app):
     assert "registration" in model.dependsOnChildAlgorithms("normal_distance")
     assert not model.parameterDefinition("register").defaultValue()
     assert "Co-register the compared survey" in model.shortHelpString()
+
+
+def test_the_model_file_runs_as_the_model_designer_runs_it(qgis_app, moved_pair, tmp_path):
+    """The .model3 loaded as a plain model (the Model Designer's Run), registration on; its
+    surveys as COPC, which a QGIS without PDAL opens as layers (a plain model refuses LAS)."""
+    import processing
+    from qgis.core import QgsApplication, QgsProcessingModelAlgorithm
+    from slope_change.slope_change_provider.io import read_point_cloud, write_point_cloud
+
+    model = QgsProcessingModelAlgorithm()
+    registered = QgsApplication.processingRegistry().algorithmById("slopechange:workflow")
+    assert model.fromFile(registered.sourceFilePath())
+    parameters = model_parameters(moved_pair, tmp_path, True)
+    for name in ("reference", "compared"):
+        parameters[name] = str(tmp_path / f"{name}.copc.laz")
+        write_point_cloud(parameters[name], read_point_cloud(moved_pair[name]), {})
+    results = processing.run(model, parameters)
+    error = results["CHILD_RESULTS"]["registration"]["REGISTRATION_ERROR"]
+    assert 0 < error < 0.001
+    assert results["CHILD_INPUTS"]["normal_distance"]["REGISTRATION_ERROR"] == error
+    registered_path = results["CHILD_RESULTS"]["registration"]["OUTPUT"]
+    assert results["CHILD_INPUTS"]["normal_distance"]["COMPARED"] == registered_path
+    assert (tmp_path / "transform.txt").exists()
