@@ -392,7 +392,10 @@ class _CopcStreamWriter(TiledWriter):
 
     def _write_nodes(self, record, nodes: np.ndarray) -> None:
         """Compress the points of ``record`` node by node, one LAZ chunk per node; ``nodes``
-        holds the depth, x, y, z and voxel of each point (see :func:`assign_nodes`)."""
+        holds the depth, x, y, z and voxel of each point (see :func:`assign_nodes`); none
+        when every point of the tile belongs to a coarser node."""
+        if not len(nodes):
+            return
         code = _node_code(nodes[:, 0], nodes[:, 1:4])
         order = np.lexsort((nodes[:, 4].astype(np.uint64), code))
         code = code[order]
