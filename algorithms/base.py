@@ -427,8 +427,9 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         from ..slope_change_provider.workflow.tiled import needs_tiles
 
         points = max(cloud_extent(path).point_count for path in paths)
+        output_path = output_path or ""  # an optional cloud output not asked for
         tiles = needs_tiles(points, bytes_per_point, tiled) or output_path.lower().endswith(".vpc")
-        if tiles and output_format(output_path) not in ("copc", "vpc"):
+        if tiles and output_path and output_format(output_path) not in ("copc", "vpc"):
             raise QgsProcessingException(
                 self.tr(
                     "{:,} points do not fit the memory limit of {:g} GB, so they are processed "
@@ -447,15 +448,33 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         return tiles
 
     def log_tiles(self, summary, feedback):
-        """The tile count and this process's peak memory, after a tiled run."""
+        """The tile count and size (``summary.tiles``, ``summary.tile_side_m``) and this
+        process's peak memory, after a tiled run."""
         import resource
 
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
         feedback.pushInfo(
-            self.tr("{} tiles with points; peak memory of this process {:.2f} GB").format(
-                summary.tiles, peak
-            )
+            self.tr(
+                "{} tiles with points, {:.1f} m a side; peak memory of this process {:.2f} GB"
+            ).format(summary.tiles, summary.tile_side_m, peak)
         )
+
+    @contextlib.contextmanager
+    def scratch_folder(self, near):
+        """A hidden folder for a tiled run's temporary tiles beside the first file of
+        ``near`` (output paths; the system's temporary folder when none is a file), removed
+        at the end, on error and on cancel."""
+        import tempfile
+
+        from ..slope_change_provider.io.atomic import temporary_folder
+
+        files = [path for path in near if path and _is_file_destination(path)]
+        if files:
+            with temporary_folder(files[0].split("|")[0]) as folder:
+                yield folder
+        else:
+            with tempfile.TemporaryDirectory(prefix="slope_change-") as folder:
+                yield folder
 
     def progress(self, feedback):
         """An engine :class:`Progress` that drives ``feedback``."""

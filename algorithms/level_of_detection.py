@@ -16,6 +16,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         self.add_point_cloud_input(p.INPUT, self.tr("Normal Distance output"))
         p.add_lod_parameters(self, cloud=p.INPUT)
         self.add_crs_override()
+        p.add_scaling_parameters(self)
         self.add_point_cloud_output(
             p.OUTPUT, self.tr("Cloud with stable and significant flags"), optional=True
         )
@@ -32,6 +33,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
 
     def run_algorithm(self, parameters, context, feedback):
         from ..slope_change_provider.workflow import level_of_detection, lod_report
+        from ..slope_change_provider.workflow.tiled_zones import ZONES_BYTES_PER_POINT
 
         settings = p.read_lod_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context, required=False)
@@ -40,6 +42,11 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         stable_path = self.layer_path(parameters, p.STABLE_AREAS, context)
         self.check_outputs(parameters, context, [input_path, stable_path], [p.OUTPUT])
         progress = self.progress(feedback)
+        tiled = p.read_scaling_parameters(self, parameters, context)
+        if self.runs_in_tiles([input_path], ZONES_BYTES_PER_POINT, tiled, output_path, feedback):
+            return self.run_in_tiles(
+                parameters, context, feedback, input_path, output_path, settings, tiled
+            )
 
         survey = self.survey(
             input_path, "input", parameters, context, feedback, progress.sub(0, 0.3)
@@ -50,10 +57,59 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
             survey, areas, settings, FeedbackLog(feedback), progress.sub(0.3, 0.6)
         )
         if output_path:
-            self.write_flags(output_path, survey, settings, values, stable, result, progress)
-        style_on_load(context, output_path, "distance.qml", lod=result.lod)
+            from ..slope_change_provider.io import write_point_cloud
+
+            write_point_cloud(
+                output_path,
+                survey.cloud,
+                result.flags(settings.field, values, stable.inside),
+                metadata=self.flags_metadata(survey, settings, result),
+                crs_wkt=survey.crs_wkt,
+                progress=progress.sub(0.6, 0.95),
+            )
         if report_path:
             lod_report(input_path, settings, result, values[stable.inside]).write(report_path)
+        return self.results(context, feedback, output_path, report_path, result)
+
+    def run_in_tiles(self, parameters, context, feedback, input_path, output_path, settings, tiled):
+        """Level of Detection of a cloud too large for memory, tile by tile (see
+        workflow.tiled_zones): the same numbers, flagged cloud and report."""
+        from ..slope_change_provider.workflow import lod_report
+        from ..slope_change_provider.workflow.tiled_zones import (
+            level_of_detection_tiled,
+            write_flags_tiled,
+        )
+
+        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
+        progress = self.progress(feedback)
+        survey = self.header_survey(input_path, "input", parameters, context, feedback)
+        source = self.parameterAsSource(parameters, p.STABLE_AREAS, context)
+        areas = read_stable_areas(source, survey, context, feedback)
+        with self.scratch_folder([output_path, report_path]) as folder:
+            result, stable_values, summary = level_of_detection_tiled(
+                survey, areas, settings, tiled, FeedbackLog(feedback), folder, progress.sub(0, 0.5)
+            )
+        if output_path:
+            metadata = self.flags_metadata(survey, settings, result)
+            summary = write_flags_tiled(
+                survey, areas, settings, result, output_path, tiled, metadata, progress.sub(0.5, 1)
+            )
+        self.log_tiles(summary, feedback)
+        if report_path:
+            lod_report(input_path, settings, result, stable_values).write(report_path)
+        return self.results(context, feedback, output_path, report_path, result)
+
+    def flags_metadata(self, survey, settings, result):
+        """The flagged cloud's metadata: the input's, with the level of detection."""
+        return {
+            **survey.cloud.metadata,
+            "level_of_detection": result.lod,
+            "lod_field": settings.field,
+        }
+
+    def results(self, context, feedback, output_path, report_path, result):
+        """The outputs of a run (the flagged cloud styled with the LoD band)."""
+        style_on_load(context, output_path, "distance.qml", lod=result.lod)
         feedback.setProgress(100)
         return {
             p.OUTPUT: output_path,
@@ -64,27 +120,3 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
             "STD": result.std,
             "RMSE": result.rmse,
         }
-
-    def write_flags(self, path, survey, settings, values, stable, result, progress):
-        """The cloud with the (bias-corrected) distances and its stable and significant flags."""
-        import numpy as np
-
-        from ..slope_change_provider.io import write_point_cloud
-
-        corrected = result.corrected(values)
-        write_point_cloud(
-            path,
-            survey.cloud,
-            {
-                settings.field: corrected.astype(np.float32),
-                "stable": stable.inside.astype(np.uint8),
-                "significant": (np.abs(np.nan_to_num(corrected)) > result.lod).astype(np.uint8),
-            },
-            metadata={
-                **survey.cloud.metadata,
-                "level_of_detection": result.lod,
-                "lod_field": settings.field,
-            },
-            crs_wkt=survey.crs_wkt,
-            progress=progress.sub(0.6, 0.95),
-        )

@@ -75,16 +75,16 @@ def run_one(task: str, folder: str, method: str) -> None:
     from slope_change_provider.execution import ExecutionSettings
     from slope_change_provider.io import read_point_cloud
     from slope_change_provider.io.regions import cloud_extent
+    from slope_change_provider.workflow.settings import ZoneSettings
     from slope_change_provider.workflow.tiled import TiledSettings
     from slope_change_provider.workflow.tiled_zones import (
         DistanceInput,
         TiledZones,
-        ZoneOptions,
         plan_zone_tiles,
     )
 
     path = os.path.join(folder, "distances.copc.laz" if "copc" in task else "distances.las")
-    options = ZoneOptions(LOD, method, FACTOR)
+    zone_settings = ZoneSettings(method, FACTOR)
     start = time.perf_counter()
     detail = ""
     if task.startswith("memory"):
@@ -104,7 +104,7 @@ def run_one(task: str, folder: str, method: str) -> None:
         source = DistanceInput(path, "distance")
         tiles = plan_zone_tiles(source, settings, bytes_per_point=200.0)
         ids = np.zeros(cloud_extent(path).point_count, dtype=np.int32)
-        with TiledZones(source, options, tiles, settings, folder) as run:
+        with TiledZones(source, zone_settings, LOD, tiles, settings, folder) as run:
             result = run.run()
             for number in range(len(tiles)):
                 positions, zone_ids = run.zone_ids_of_tile(number)

@@ -80,8 +80,8 @@
       <translation>{} non è né un file di nuvola di punti né un layer del progetto. Controllate il nome.</translation>
     </message>
     <message>
-      <source>{} tiles with points; peak memory of this process {:.2f} GB</source>
-      <translation>{} tasselli con punti; memoria di picco di questo processo {:.2f} GB</translation>
+      <source>{} tiles with points, {:.1f} m a side; peak memory of this process {:.2f} GB</source>
+      <translation>{} tasselli con punti, di {:.1f} m di lato; memoria di picco di questo processo {:.2f} GB</translation>
     </message>
     <message>
       <source>Could not write {}: the disk is full or the file may not grow larger ({}). Free some space or choose another folder; no output was written.</source>

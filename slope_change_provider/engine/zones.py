@@ -318,6 +318,26 @@ def describe_zones(
     return zones, degenerate
 
 
+def check_zone_settings(lod, factor, method, hull) -> None:
+    """Raise ValueError for a LoD (m) or factor that is not positive, an unknown method
+    or hull (the refusals of :func:`cluster_zones`, also of its tiled run)."""
+    if not np.isfinite(lod) or lod <= 0:
+        raise ValueError(
+            f"The Level of Detection must be a positive distance in metres (got {lod})."
+        )
+    if not np.isfinite(factor) or factor <= 0:
+        raise ValueError(
+            f"The multiplication factor F of the mean point spacing must be "
+            f"positive (got {factor})."
+        )
+    if method not in CLUSTER_METHODS:
+        raise ValueError(
+            f"Unknown clustering method {method!r}; use one of {', '.join(CLUSTER_METHODS)}."
+        )
+    if hull not in HULLS:
+        raise ValueError(f"Unknown hull {hull!r}; use one of {', '.join(HULLS)}.")
+
+
 def cluster_zones(
     xyz,
     values,
@@ -339,21 +359,7 @@ def cluster_zones(
     described as zones numbered 1..k, negative zones first. ``point_zone_id`` is 0 outside
     every zone. Raises ValueError for a LoD or factor that is not positive; a LoD above
     every |d| gives no zone."""
-    if not np.isfinite(lod) or lod <= 0:
-        raise ValueError(
-            f"The Level of Detection must be a positive distance in metres (got {lod})."
-        )
-    if not np.isfinite(factor) or factor <= 0:
-        raise ValueError(
-            f"The multiplication factor F of the mean point spacing must be "
-            f"positive (got {factor})."
-        )
-    if method not in CLUSTER_METHODS:
-        raise ValueError(
-            f"Unknown clustering method {method!r}; use one of {', '.join(CLUSTER_METHODS)}."
-        )
-    if hull not in HULLS:
-        raise ValueError(f"Unknown hull {hull!r}; use one of {', '.join(HULLS)}.")
+    check_zone_settings(lod, factor, method, hull)
     progress = Progress.optional(progress)
     xyz = np.asarray(xyz, dtype=np.float64)
     values = np.asarray(values, dtype=np.float64)

@@ -60,6 +60,17 @@ class LodResult:
         """``values`` (m) with the bias removed."""
         return values - self.bias
 
+    def flags(self, field: str, values: np.ndarray, stable: np.ndarray) -> dict:
+        """The attributes of Level of Detection's flagged cloud: the distances ``values``
+        (m, the attribute ``field``) corrected, and ``stable`` (a mask) and ``significant``
+        (|corrected| > LoD) as 0/1."""
+        corrected = self.corrected(values)
+        return {
+            field: corrected.astype(np.float32),
+            "stable": stable.astype(np.uint8),
+            "significant": (np.abs(np.nan_to_num(corrected)) > self.lod).astype(np.uint8),
+        }
+
 
 def distance_values(survey: Survey, name: str) -> np.ndarray:
     """The numeric single-valued attribute ``name`` of the survey's cloud as float64."""
@@ -101,14 +112,20 @@ def stable_points(
     inside = part_index >= 0
     polygon_index[inside] = np.asarray(areas.part_owner, dtype=np.int32)[part_index[inside]]
     if not inside.any():
-        crs = survey.crs.name if survey.crs is not None else "unknown"
-        raise InputError(
-            f"None of the {len(areas.names)} stable-area polygons contains a point of the "
-            f"cloud {survey.cloud.source}. The cloud's extent is x {xyz[:, 0].min():.1f}–"
-            f"{xyz[:, 0].max():.1f}, y {xyz[:, 1].min():.1f}–{xyz[:, 1].max():.1f} (in its CRS "
-            f"{crs}): draw the polygons over that area, or check the layers' CRSs."
-        )
+        raise outside_the_cloud(areas, survey, xyz.min(axis=0), xyz.max(axis=0))
     return StablePoints(polygon_index, list(areas.names))
+
+
+def outside_the_cloud(areas: StableAreas, survey: Survey, mins, maxs) -> InputError:
+    """The error of stable areas holding no point of ``survey`` (extent ``mins``, ``maxs``
+    in file units)."""
+    crs = survey.crs.name if survey.crs is not None else "unknown"
+    return InputError(
+        f"None of the {len(areas.names)} stable-area polygons contains a point of the "
+        f"cloud {survey.cloud.source}. The cloud's extent is x {mins[0]:.1f}–"
+        f"{maxs[0]:.1f}, y {mins[1]:.1f}–{maxs[1]:.1f} (in its CRS "
+        f"{crs}): draw the polygons over that area, or check the layers' CRSs."
+    )
 
 
 def compute_lod(
@@ -181,6 +198,19 @@ def pooled_lod(
     return compute_lod(np.concatenate(values), pooled, settings, log)
 
 
+def lod_values(survey: Survey, settings: LodSettings, log: Log) -> np.ndarray:
+    """The distances ``settings.field`` of the survey's cloud (refused when it has no such
+    numeric attribute); warns when the field is not one of Normal Distance's distances."""
+    values = distance_values(survey, settings.field)
+    if settings.field not in DISTANCE_FIELDS:
+        log.warning(
+            f"'{settings.field}' is not one of Normal Distance's distances "
+            f"({', '.join(DISTANCE_FIELDS)}): the level of detection is in the units of "
+            f"'{settings.field}'."
+        )
+    return values
+
+
 def level_of_detection(
     survey: Survey,
     areas: StableAreas | None,
@@ -190,12 +220,6 @@ def level_of_detection(
 ) -> tuple[np.ndarray, StablePoints, LodResult]:
     """Level of Detection of a Normal Distance output: its distances (``settings.field``),
     the stable points and the level of detection."""
-    values = distance_values(survey, settings.field)
-    if settings.field not in DISTANCE_FIELDS:
-        log.warning(
-            f"'{settings.field}' is not one of Normal Distance's distances "
-            f"({', '.join(DISTANCE_FIELDS)}): the level of detection is in the units of "
-            f"'{settings.field}'."
-        )
+    values = lod_values(survey, settings, log)
     stable = stable_points(survey, areas, settings, progress)
     return values, stable, compute_lod(values, stable, settings, log)

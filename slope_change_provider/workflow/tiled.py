@@ -11,6 +11,7 @@ tiles are then assembled into the output the user asked for.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import os
@@ -32,7 +33,9 @@ from ..io.tiled_output import column_index, open_tiled_writer
 from .change import plane_counts
 from .settings import NormalSettings
 
-#: ``step(clouds, xyz_in_metres, progress) -> attributes`` of every point of ``clouds[0]``
+#: ``step(clouds, xyz_in_metres, progress) -> attributes`` of every point of ``clouds[0]``;
+#: a step whose ``uses_positions`` is true also gets ``positions=``, the position in the
+#: file of every point of ``clouds[0]``
 Step = Callable[[list, list, Progress], dict]
 
 
@@ -100,6 +103,7 @@ def run_tiled(
             open_region_reader(
                 item.path,
                 _input_tiles(tiles, item),
+                _uses_positions(step) and k == 0,
                 temp_folder=folder,
                 progress=progress.sub(0.0, 0.1).sub(k / len(inputs), (k + 1) / len(inputs)),
             )
@@ -122,17 +126,23 @@ def run_tiled(
 def run_tile(step, inputs, readers, tile, path, write_settings, grid, progress=None) -> TileResult:
     """One task: read every input around ``tile``, run ``step``, write the core points."""
     progress = progress or Progress()
-    clouds = [
+    read = [
         _read(
-            reader, dataclasses.replace(tile, halo=tile.core.grown(item.halo_m / item.factors[0]))
+            reader,
+            dataclasses.replace(tile, halo=tile.core.grown(item.halo_m / item.factors[0])),
+            _uses_positions(step) and k == 0,
         )
-        for item, reader in zip(inputs, readers)
+        for k, (item, reader) in enumerate(zip(inputs, readers))
     ]
+    clouds = [cloud for cloud, _ in read]
     core = tile.in_core(clouds[0].xyz) if grid is None else grid.holds(tile, clouds[0].xyz)
     if not core.any():
         return TileResult(None, 0, {})
     xyz_m = [cloud.xyz * np.asarray(item.factors) for cloud, item in zip(clouds, inputs)]
-    attributes = step(clouds, xyz_m, progress)
+    if _uses_positions(step):
+        attributes = step(clouds, xyz_m, progress, positions=read[0][1])
+    else:
+        attributes = step(clouds, xyz_m, progress)
     kept = {name: values[core] for name, values in attributes.items()}
     write_point_cloud(path, subset(clouds[0], core), kept, **write_settings)
     every = max(1, int(core.sum()) // REPORT_SAMPLE_PER_TILE)
@@ -149,11 +159,18 @@ def subset(cloud: PointCloud, keep: np.ndarray) -> PointCloud:
     )
 
 
-def _read(reader, tile: Tile) -> PointCloud:
+def _read(reader, tile: Tile, positions: bool = False) -> tuple[PointCloud, np.ndarray | None]:
+    """The points of ``tile``'s halo, and their positions in the file when asked."""
     if isinstance(reader, str):  # a cluster worker opens the file itself
         with open_region_reader(reader) as own:
-            return own.read(tile.halo)
-    return reader.read(tile)
+            return _read(own, tile, positions)
+    if positions:
+        return reader.read_with_index(tile)
+    return reader.read(tile), None
+
+
+def _uses_positions(step) -> bool:
+    return getattr(step, "uses_positions", False)
 
 
 def _input_tiles(tiles: list[Tile], item: TileInput) -> list[Tile]:
@@ -231,7 +248,7 @@ def run_to_output(
     settings: TiledSettings,
     bytes_per_point: float,
     progress: Progress | None = None,
-) -> list[TileResult]:
+) -> TiledSummary:
     """Run ``step`` tile by tile and write the output ``path`` (``.copc.laz`` or ``.vpc``)
     as the tiles finish, never holding more than the tasks' tiles in memory.
 
@@ -241,17 +258,8 @@ def run_to_output(
     progress = progress or Progress()
     extent = cloud_extent(inputs[0].path)
     halo = max(item.halo_m / item.factors[0] for item in inputs)
-    try:
+    with budget_refusal(settings, halo):
         depth = grid_depth(extent, halo, settings.task_budget_bytes(), bytes_per_point)
-    except MemoryBudgetError as error:
-        share = settings.memory_limit_gb * 1e9 / settings.task_budget_bytes()
-        needed = math.ceil(error.needed_gb * share * 100) / 100
-        raise ParameterError(
-            f"The memory limit of {settings.memory_limit_gb:g} GB is too small for "
-            f"neighbourhoods reaching {halo:g} units: one tile with its halo needs "
-            f"{error.needed_gb:.2f} GB, and {share:g} tiles are computed at a time. Set the "
-            f"memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB."
-        ) from None
     bounds = (np.asarray(extent.mins), np.asarray(extent.maxs))
     template = empty_cloud(inputs[0].path)
     with open_tiled_writer(
@@ -270,7 +278,24 @@ def run_to_output(
                     writer.add_tile(tile, new)
                     os.remove(result.path)
                 progress.sub(0.9, 1.0).step((number + 1) / len(results))
-    return results
+    return summarise(results, grid.side / (1 << grid.depth) * inputs[0].factors[0])
+
+
+@contextlib.contextmanager
+def budget_refusal(settings: TiledSettings, halo: float):
+    """Inside this block, a plan's :class:`MemoryBudgetError` (tiles with halos of ``halo``
+    file units) becomes a :class:`ParameterError` naming the smallest MEMORY_LIMIT."""
+    try:
+        yield
+    except MemoryBudgetError as error:
+        share = settings.memory_limit_gb * 1e9 / settings.task_budget_bytes()
+        needed = math.ceil(error.needed_gb * share * 100) / 100
+        raise ParameterError(
+            f"The memory limit of {settings.memory_limit_gb:g} GB is too small for "
+            f"neighbourhoods reaching {halo:g} units: one tile with its halo needs "
+            f"{error.needed_gb:.2f} GB, and {share:g} tiles are computed at a time. Set the "
+            f"memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB."
+        ) from None
 
 
 def prism_reach_m(base_half_side: float, full_length: float) -> float:
@@ -384,17 +409,18 @@ def needs_tiles(point_count: int, bytes_per_point: float, settings: TiledSetting
 @dataclass
 class TiledSummary:
     """What a tiled run reports: points written, the step's counts summed over the tiles,
-    tiles with points, and a regular sample of every attribute (at most
-    :data:`REPORT_SAMPLE_PER_TILE` a tile)."""
+    tiles with points, a regular sample of every attribute (at most
+    :data:`REPORT_SAMPLE_PER_TILE` a tile) and the side of a tile (m)."""
 
     points: int
     counts: dict
     tiles: int
     sample: dict
+    tile_side_m: float = 0.0
 
 
-def summarise(results: list[TileResult]) -> TiledSummary:
-    """The run's summary from its tiles' results."""
+def summarise(results: list[TileResult], tile_side_m: float = 0.0) -> TiledSummary:
+    """The run's summary from its tiles' results (tiles of ``tile_side_m`` metres)."""
     written = [result for result in results if result.points]
     counts = {}
     for result in written:
@@ -402,7 +428,8 @@ def summarise(results: list[TileResult]) -> TiledSummary:
             counts[name] = counts.get(name, 0) + value
     names = written[0].sample if written else {}
     sample = {name: np.concatenate([result.sample[name] for result in written]) for name in names}
-    return TiledSummary(sum(result.points for result in written), counts, len(written), sample)
+    points = sum(result.points for result in written)
+    return TiledSummary(points, counts, len(written), sample, tile_side_m)
 
 
 def morphometry_tiled(survey, output_path, settings, tiled, metadata, progress=None):
@@ -411,7 +438,7 @@ def morphometry_tiled(survey, output_path, settings, tiled, metadata, progress=N
     empty: only the headers are read here)."""
     step = MorphometryStep.of(settings, survey)
     inputs = [TileInput(survey.cloud.source, survey.factors, step.halo_m)]
-    results = run_to_output(
+    return run_to_output(
         step,
         inputs,
         output_path,
@@ -421,7 +448,6 @@ def morphometry_tiled(survey, output_path, settings, tiled, metadata, progress=N
         MORPHOMETRY_BYTES_PER_POINT,
         progress,
     )
-    return summarise(results)
 
 
 def normal_distance_tiled(
@@ -446,7 +472,7 @@ def normal_distance_tiled(
         TileInput(reference.cloud.source, reference.factors, reference_halo),
         TileInput(compared.cloud.source, compared.factors, compared_halo),
     ]
-    results = run_to_output(
+    return run_to_output(
         step,
         inputs,
         output_path,
@@ -456,7 +482,6 @@ def normal_distance_tiled(
         DISTANCE_BYTES_PER_POINT,
         progress,
     )
-    return summarise(results)
 
 
 #: the attributes the steps add, with their types in the output (as write_point_cloud stores

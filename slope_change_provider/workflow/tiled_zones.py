@@ -23,17 +23,23 @@ the tiles' partial sums are added exactly). With DBSCAN, a border point exactly 
 from core points of two zones may join the other zone than in memory (ties are broken by
 an internal grid order). Memory: one tile's halo box, read with every dimension, plus the
 significant points of one tile; the union–find holds the significant points of the halo
-rings only; pass 3 holds one zone at a time. Zones' member positions are kept only when
-asked (``keep_members``); a tile's zone ids are read back by
-:meth:`TiledZones.zone_ids_of_tile`. A significant point whose nearest neighbour of its
-sign lies beyond the spacing halo makes its tile read a wider box (for LAS/LAZ/text, one
-more streaming pass of the file).
+rings only; pass 3 holds one zone at a time. Zones' members are kept only when asked
+(``keep_members``: their distances, 8 bytes per zone point, for the report); a tile's
+zone ids are read back by :meth:`TiledZones.zone_ids_of_tile` and written into an output
+cloud tile by tile by :meth:`TiledZones.write_zone_ids`. A significant point whose nearest
+neighbour of its sign lies beyond the spacing halo makes its tile read a wider box (for
+LAS/LAZ/text, one more streaming pass of the file).
 
 Level of Detection (thesis 4.2) keeps, tile by tile, the values of the core points inside
 the stable polygons, in file order, and computes the statistics and the LoD once from them
-(the same array as in memory, so the same numbers bit for bit). The 95th percentile needs
-the values themselves, so they are kept (12 bytes per stable point) rather than streaming
-moments; a run whose stable points alone exceed the budget stops with a clear message.
+(the same array as in memory, so the same numbers bit for bit: :func:`.lod.compute_lod`
+takes them). The 95th percentile needs the values themselves, so they are kept (12 bytes
+per stable point) rather than streaming moments; a run whose stable points alone exceed
+the budget stops with a clear message. The flagged cloud is then written tile by tile.
+
+:func:`level_of_detection_tiled` and :func:`zones_in_tiles` are the steps the algorithms
+call for a cloud larger than the memory limit, with the checks, logs and results of
+:func:`.lod.level_of_detection` and :func:`.zones.find_zones`.
 """
 
 from __future__ import annotations
@@ -51,7 +57,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..engine.progress import Progress
-from ..engine.stable_areas import lod_from_stable_values, points_in_polygons, stable_statistics
+from ..engine.stable_areas import points_in_polygons
 from ..engine.tiled_clustering import (
     box_margin_m,
     core_points,
@@ -61,15 +67,34 @@ from ..engine.tiled_clustering import (
     tile_labels,
 )
 from ..engine.tiles import Box, Tile, plan_tiles
-from ..engine.zones import CLUSTER_METHODS, HULLS, SIGNS, describe_zones
+from ..engine.zones import SIGNS, check_zone_settings, describe_zones
+from ..errors import InputError, ParameterError
 from ..execution import run_tasks
 from ..io.regions import cloud_extent, open_region_reader
-from .tiled import TiledSettings
+from .guard import engine_refusals
+from .lod import (
+    LodResult,
+    StableAreas,
+    StablePoints,
+    compute_lod,
+    distance_values,
+    lod_values,
+    outside_the_cloud,
+    stable_points,
+)
+from .log import Log
+from .settings import LodSettings, ZoneSettings
+from .tiled import TiledSettings, TiledSummary, TileInput, budget_refusal, run_to_output
+from .zones import check_lod, log_zones
 
 #: the spacing pass reads this many mean point spacings around each tile
 SPACING_HALO = 8.0
 #: bytes per stable point kept for the Level of Detection (value, position, polygon)
 STABLE_POINT_BYTES = 20
+#: what a task holds per point of its box (every dimension read, the fields in float64),
+#: the figure bench/bench_tiled_zones.py plans with; also what an in-memory run of Level
+#: of Detection or Cluster Zones is taken to need per point
+ZONES_BYTES_PER_POINT = 200.0
 #: one significant point in a tile's temporary file
 _RECORD = np.dtype(
     [
@@ -99,57 +124,34 @@ class DistanceInput:
         return float(min(self.factors[:2]))
 
 
-@dataclass(frozen=True)
-class ZoneOptions:
-    """The settings of :func:`..engine.zones.cluster_zones`: LoD (m), method, F, DBSCAN
-    neighbours, smallest zone (points), hull and concave ratio."""
-
-    lod: float
-    method: str = "linkage"
-    factor: float = 10.0
-    min_neighbours: int = 5
-    min_zone_points: int = 10
-    hull: str = "convex"
-    concave_ratio: float = 0.3
-
-    def check(self) -> None:
-        """The errors :func:`..engine.zones.cluster_zones` raises for the same settings."""
-        if not np.isfinite(self.lod) or self.lod <= 0:
-            raise ValueError(
-                f"The Level of Detection must be a positive distance in metres (got {self.lod})."
-            )
-        if not np.isfinite(self.factor) or self.factor <= 0:
-            raise ValueError(
-                "The multiplication factor F of the mean point spacing must be positive "
-                f"(got {self.factor})."
-            )
-        if self.method not in CLUSTER_METHODS:
-            raise ValueError(
-                f"Unknown clustering method {self.method!r}; use one of "
-                f"{', '.join(CLUSTER_METHODS)}."
-            )
-        if self.hull not in HULLS:
-            raise ValueError(f"Unknown hull {self.hull!r}; use one of {', '.join(HULLS)}.")
-
-
 @dataclass
 class TiledZonesResult:
     """What :class:`TiledZones` found; the fields of :class:`..engine.zones.ClusterResult`
-    but the whole-cloud ``point_zone_id`` (see :meth:`TiledZones.zone_ids_of_tile`)."""
+    but the whole-cloud ``point_zone_id`` (see :meth:`TiledZones.zone_ids_of_tile`); with
+    ``keep_members``, ``zone_values`` holds the distances of every zone's points (zone
+    after zone, in file order) and each zone's ``member_index`` indexes it (as the
+    in-memory ``member_index`` indexes the whole cloud's distances). ``tiles`` and
+    ``tile_side_m`` (m) describe the plan."""
 
     zones: list = field(default_factory=list)
     dropped_small: dict = field(default_factory=dict)
     degenerate: list = field(default_factory=list)
     link_distance: dict = field(default_factory=dict)
     n_significant: dict = field(default_factory=dict)
-    tile_count: int = 0
+    tiles: int = 0
+    tile_side_m: float = 0.0
+    zone_values: np.ndarray = field(default_factory=lambda: np.empty(0))
 
 
-def plan_zone_tiles(source: DistanceInput, settings: TiledSettings, bytes_per_point: float):
+def plan_zone_tiles(
+    source: DistanceInput, settings: TiledSettings, bytes_per_point: float = ZONES_BYTES_PER_POINT
+):
     """Tiles over the cloud's extent sized for the spacing halo (the clustering halo is
     known only after the spacing pass; it is usually a few spacings too)."""
     extent = cloud_extent(source.path)
-    return plan_tiles(extent, spacing_halo(extent), settings.task_budget_bytes(), bytes_per_point)
+    halo = spacing_halo(extent)
+    with budget_refusal(settings, halo):
+        return plan_tiles(extent, halo, settings.task_budget_bytes(), bytes_per_point)
 
 
 def spacing_halo(extent) -> float:
@@ -159,27 +161,31 @@ def spacing_halo(extent) -> float:
 
 
 class TiledZones:
-    """Cluster Zones of ``source`` over ``tiles``; a context manager that keeps the tiles'
-    temporary files (in a new folder of ``temp_folder``) until it is closed, so that
-    :meth:`zone_ids_of_tile` can give each tile's zone ids. :meth:`run` does the work. On a
-    Dask cluster, ``temp_folder`` must be a folder the workers share with this process."""
+    """Cluster Zones of ``source`` beyond ``lod`` (m) with ``settings`` over ``tiles``; a
+    context manager that keeps the tiles' temporary files (in a new folder of
+    ``temp_folder``) until it is closed, so that :meth:`zone_ids_of_tile` can give each
+    tile's zone ids. :meth:`run` does the work. On a Dask cluster, ``temp_folder`` must be
+    a folder the workers share with this process. Settings the engine refuses raise its
+    ValueError."""
 
     def __init__(
         self,
         source: DistanceInput,
-        options: ZoneOptions,
+        settings: ZoneSettings,
+        lod: float,
         tiles: list[Tile],
-        settings: TiledSettings | None = None,
+        tiled: TiledSettings | None = None,
         temp_folder: str | None = None,
     ):
-        options.check()
-        self.source, self.options, self.tiles = source, options, tiles
-        self.settings = settings or TiledSettings()
+        check_zone_settings(lod, settings.factor, settings.method, settings.hull)
+        self.source, self.zones, self.lod, self.tiles = source, settings, lod, tiles
+        self.tiled = tiled or TiledSettings()
         parent = temp_folder or tempfile.gettempdir()
         self.folder = os.path.join(parent, f".sc-zones-{uuid.uuid4().hex[:8]}")
         os.mkdir(self.folder)
         self.zone_of_node: dict = {}
         self.tables: list = []
+        self.result: TiledZonesResult | None = None
 
     def __enter__(self) -> TiledZones:
         return self
@@ -192,16 +198,22 @@ class TiledZones:
         shutil.rmtree(self.folder, ignore_errors=True)
 
     def run(self, keep_members: bool = False, progress: Progress | None = None):
-        """The zones, numbered as the in-memory run numbers them."""
+        """The zones, numbered as the in-memory run numbers them (also kept as
+        ``self.result``)."""
         progress = progress or Progress()
         extent = cloud_extent(self.source.path)
-        result = TiledZonesResult(tile_count=len(self.tiles))
+        side = self.tiles[0].core.xmax - self.tiles[0].core.xmin if self.tiles else 0.0
+        result = TiledZonesResult(
+            tiles=len(self.tiles), tile_side_m=side * self.source.metres_per_unit
+        )
+        if keep_members:
+            result.zone_values = []
         links = {}
         for sign, (total, count) in self._spacing(extent, progress.sub(0.0, 0.35)).items():
-            links[sign] = self.options.factor * total / count if count > 1 else np.nan
+            links[sign] = self.zones.factor * total / count if count > 1 else np.nan
             result.n_significant[sign] = int(count)
             result.link_distance[sign] = float(links[sign])
-        reach = 2.0 if self.options.method == "dbscan" else 1.0
+        reach = 2.0 if self.zones.method == "dbscan" else 1.0
         halo_m = max([reach * v for v in links.values() if v > 0] or [0.0])
         clusters = self._clusters(links, halo_m, progress.sub(0.35, 0.7))
         describe = progress.sub(0.7, 1.0)
@@ -209,13 +221,16 @@ class TiledZones:
             tables = [c[sign][0] for c in clusters]
             pairs = self._shared_pairs(sign, tables, [c[sign][1] for c in clusters])
             zone, dropped = merge_clusters(
-                tables, pairs, not links[sign] > 0, self.options.min_zone_points
+                tables, pairs, not links[sign] > 0, self.zones.min_zone_points
             )
             result.dropped_small[sign] = dropped
             self.tables.append((sign, tables))
             self.zone_of_node[sign] = self._describe(
                 sign, tables, zone, result, keep_members, describe.sub(part / 2, (part + 1) / 2)
             )
+        if keep_members:
+            result.zone_values = np.concatenate(result.zone_values or [np.empty(0)])
+        self.result = result
         return result
 
     def zone_ids_of_tile(self, number: int) -> tuple[np.ndarray, np.ndarray]:
@@ -231,12 +246,39 @@ class TiledZones:
             ids.append(zone_id[zone_id > 0])
         return np.concatenate(positions), np.concatenate(ids).astype(np.int32)
 
+    def write_zone_ids(
+        self, output_path: str, write_settings: dict, progress: Progress | None = None
+    ) -> TiledSummary:
+        """Write the cloud with every point's ``zone_id`` (0: none) into ``output_path``
+        (.copc.laz or .vpc) tile by tile (after :meth:`run`); ``write_settings``:
+        ``metadata`` and ``crs_wkt``."""
+        for number in range(len(self.tiles)):
+            positions, ids = self.zone_ids_of_tile(number)
+            order = np.argsort(positions)
+            np.save(self._ids_file(number, "positions"), positions[order])
+            np.save(self._ids_file(number, "ids"), ids[order])
+        step = ZoneIdStep(self.folder, tuple(tile.core for tile in self.tiles))
+        inputs = [TileInput(self.source.path, self.source.factors, 0.0)]
+        return run_to_output(
+            step,
+            inputs,
+            output_path,
+            {"zone_id": np.dtype(np.int32)},
+            write_settings,
+            self.tiled,
+            ZONES_BYTES_PER_POINT,
+            progress,
+        )
+
+    def _ids_file(self, number: int, what: str) -> str:
+        return zone_ids_file(self.folder, number, what)
+
     # -- passes
 
     @property
     def execution(self):
         """Where the tasks run (:class:`..execution.ExecutionSettings`)."""
-        return self.settings.execution
+        return self.tiled.execution
 
     @contextlib.contextmanager
     def _reading(self, grow: float, progress: Progress):
@@ -260,7 +302,7 @@ class TiledZones:
             tiles,
         ):
             work = [
-                (reader, tile, self.source, self.options, links, grid, self._file(k))
+                (reader, tile, self.source, self.lod, self.zones, links, grid, self._file(k))
                 for k, tile in enumerate(tiles)
             ]
             return run_tasks(_cluster_task, work, self.execution, progress.sub(0.3, 1.0))
@@ -271,14 +313,14 @@ class TiledZones:
         beyond their tile's halo are looked up in the cores of every tile near enough."""
         whole = Box(extent.mins[0], extent.mins[1], extent.maxs[0], extent.maxs[1])
         with self._reading(spacing_halo(extent), progress.sub(0.0, 0.3)) as (reader, tiles):
-            work = [(reader, tile, self.source, self.options.lod, whole) for tile in tiles]
+            work = [(reader, tile, self.source, self.lod, whole) for tile in tiles]
             parts = run_tasks(_spacing_task, work, self.execution, progress.sub(0.3, 0.8))
             unsure = {
                 sign: [np.concatenate([p[sign][k] for p in parts]) for k in range(2, 6)]
                 for sign in SIGNS
             }
             near = [tile for tile in tiles if _any_near(tile.core, unsure, self.source)]
-            work = [(reader, tile, self.source, self.options.lod, unsure) for tile in near]
+            work = [(reader, tile, self.source, self.lod, unsure) for tile in near]
             farther = run_tasks(_nearest_task, work, self.execution, progress.sub(0.8, 1.0))
         sums = {}
         for sign in SIGNS:
@@ -322,7 +364,8 @@ class TiledZones:
         return np.concatenate(pairs or [np.empty((0, 2), np.int64)])
 
     def _describe(self, sign, tables, zone, result, keep_members, progress) -> np.ndarray:
-        """Describe the zones of ``sign`` one at a time; the zone id of every cluster."""
+        """Describe the zones of ``sign`` one at a time; the zone id of every cluster
+        (``result.zone_values`` is a list of each zone's distances here)."""
         first = np.cumsum([0] + [t.counts.size for t in tables])
         starts = [np.cumsum(np.r_[0, t.counts]) for t in tables]
         tile_of = np.repeat(np.arange(len(tables)), np.diff(first))
@@ -346,11 +389,15 @@ class TiledZones:
                 sign,
                 points["value"],
                 *(_column(points, name) for name in ("components", "roughness", "density")),
-                self.options.hull,
-                self.options.concave_ratio,
+                self.zones.hull,
+                self.zones.concave_ratio,
                 first_zone_id=len(result.zones) + 1,
             )
-            members = points["position"] if keep_members else np.empty(0, np.int64)
+            members = np.empty(0, np.int64)
+            if keep_members:
+                first_member = sum(len(values) for values in result.zone_values)
+                members = first_member + np.arange(len(points))
+                result.zone_values.append(points["value"])
             for item in zones:
                 item.member_index = members
                 zone_id[nodes] = item.zone_id
@@ -398,11 +445,7 @@ def _distances(cloud, source: DistanceInput) -> dict:
     """The cloud's points in metres and the fields Cluster Zones uses, as the adapter
     passes them to the engine."""
     attributes = cloud.attributes
-    if source.field not in attributes:
-        raise ValueError(
-            f"'{source.path}' has no field '{source.field}': choose the distance field of a "
-            "Normal Distance output."
-        )
+    _check_field(cloud, source)
     n = len(cloud.xyz)
     data = {
         "xyz": cloud.xyz * np.asarray(source.factors),
@@ -419,6 +462,15 @@ def _distances(cloud, source: DistanceInput) -> dict:
         if name in attributes:
             data[name] = attributes[name].astype(float)
     return data
+
+
+def _check_field(cloud, source: DistanceInput) -> None:
+    """Refuse a cloud without the distance field."""
+    if source.field not in cloud.attributes:
+        raise InputError(
+            f"'{source.path}' has no field '{source.field}': choose the distance field of a "
+            "Normal Distance output."
+        )
 
 
 def _signed(values: np.ndarray, lod: float, sign: int) -> np.ndarray:
@@ -491,7 +543,7 @@ def _nearest_task(reader, tile, source, lod, unsure, progress=None) -> dict:
     return nearest
 
 
-def _cluster_task(reader, tile, source, options, links, grid, path, progress=None) -> dict:
+def _cluster_task(reader, tile, source, lod, settings, links, grid, path, progress=None) -> dict:
     """Pass 2: per sign, the tile's clusters (:class:`LocalClusters`) and the points of its
     halo other tiles own (positions, cluster labels, owner tiles); the core's clustered
     points go to ``path_<sign>.bin`` sorted by cluster label, then by file position."""
@@ -500,14 +552,14 @@ def _cluster_task(reader, tile, source, options, links, grid, path, progress=Non
     core = tile.in_core(cloud.xyz)
     out = {}
     for sign in SIGNS:
-        index = _signed(values["value"], options.lod, sign)
+        index = _signed(values["value"], lod, sign)
         xyz = values["xyz"][index]
-        labels = tile_labels(xyz, options.method, links[sign], options.min_neighbours)
+        labels = tile_labels(xyz, settings.method, links[sign], settings.min_neighbours)
         owned = core[index]
         table = local_clusters(labels, xyz, positions[index], owned)
         shared = np.flatnonzero(~owned & (labels >= 0))
-        if options.method == "dbscan" and links[sign] > 0:
-            shared = shared[core_points(xyz, shared, links[sign], options.min_neighbours)]
+        if settings.method == "dbscan" and links[sign] > 0:
+            shared = shared[core_points(xyz, shared, links[sign], settings.min_neighbours)]
         owner = grid.owner(cloud.xyz[index[shared]])
         out[sign] = (table, (positions[index[shared]], labels[shared], owner))
         kept = np.flatnonzero(owned & (labels >= 0))
@@ -522,23 +574,18 @@ def _cluster_task(reader, tile, source, options, links, grid, path, progress=Non
     return out
 
 
-def tiled_level_of_detection(
+def stable_values_in_tiles(
     source: DistanceInput,
-    polygons: list,
-    method: str,
+    areas: StableAreas,
     tiles: list[Tile],
     settings: TiledSettings | None = None,
-    user_value: float | None = None,
-    correct_bias: bool = False,
-    owners: list[int] | None = None,
     temp_folder: str | None = None,
     progress: Progress | None = None,
-):
-    """Level of Detection (thesis 4.2) and statistics per polygon (as
-    :func:`..engine.stable_areas.lod_from_stable_values` and ``stable_statistics``) of the
-    distances of the points inside ``polygons`` (each ``[exterior, holes...]`` in the
-    cloud's file units; ``owners``: the polygon number of each, default its own), read
-    tile by tile; also the number of stable points."""
+) -> tuple[np.ndarray, np.ndarray]:
+    """The distances (float64) of the points inside the stable ``areas`` (rings in the
+    cloud's file units) and the polygon each lies in, in file order (the values and
+    :attr:`StablePoints.polygon_index` of the in-memory run restricted to its stable
+    points), read tile by tile."""
     settings = settings or TiledSettings()
     progress = progress or Progress()
     cores = [dataclasses.replace(t, halo=t.core) for t in tiles]
@@ -546,14 +593,14 @@ def tiled_level_of_detection(
     if len(cores) > 1 and settings.execution.in_process:
         reader = open_region_reader(source.path, cores, True, temp_folder, progress.sub(0, 0.3))
     try:
-        arguments = [(reader, tile, source, polygons) for tile in cores]
+        arguments = [(reader, tile, source, areas.parts) for tile in cores]
         parts = run_tasks(_stable_task, arguments, settings.execution, progress.sub(0.3, 1.0))
     finally:
         if not isinstance(reader, str):
             reader.close()
     count = sum(len(p[0]) for p in parts)
     if count * STABLE_POINT_BYTES > settings.memory_limit_gb * 1e9:
-        raise ValueError(
+        raise ParameterError(
             f"The stable areas hold {count:,} points, more than the memory limit of "
             f"{settings.memory_limit_gb:g} GB can keep for the Level of Detection. Draw "
             "smaller stable areas, or raise the memory limit."
@@ -561,24 +608,157 @@ def tiled_level_of_detection(
     positions = np.concatenate([p[0] for p in parts] or [np.empty(0, np.int64)])
     order = np.argsort(positions, kind="stable")
     values = np.concatenate([p[1] for p in parts] or [np.empty(0)])[order]
-    polygon = np.concatenate([p[2] for p in parts] or [np.empty(0, np.int32)])[order]
-    owners = np.arange(len(polygons)) if owners is None else np.asarray(owners)
-    polygon = owners[polygon].astype(np.int32)
-    lod = lod_from_stable_values(values, method, user_value, correct_bias)
-    count_polygons = int(owners.max(initial=-1)) + 1
-    return lod, stable_statistics(values, polygon, count_polygons), count
+    part = np.concatenate([p[2] for p in parts] or [np.empty(0, np.int32)])[order]
+    owners = np.asarray(areas.part_owner, dtype=np.int32)
+    return values, owners[part]
 
 
 def _stable_task(reader, tile, source, polygons, progress=None):
-    """The positions, distances and polygon of the tile's core points in a polygon."""
+    """The positions, distances and polygon part of the tile's core points in a polygon."""
     cloud, positions = _read(reader, tile)
-    if source.field not in cloud.attributes:
-        raise ValueError(
-            f"'{source.path}' has no field '{source.field}': choose the distance field of a "
-            "Normal Distance output."
-        )
+    _check_field(cloud, source)
     core = np.flatnonzero(tile.in_core(cloud.xyz))
     polygon = points_in_polygons(cloud.xyz[core, :2], polygons, progress)
     inside = polygon >= 0
     values = cloud.attributes[source.field][core[inside]].astype(np.float64)
     return positions[core[inside]], values, polygon[inside]
+
+
+def level_of_detection_tiled(
+    survey,
+    areas: StableAreas | None,
+    settings: LodSettings,
+    tiled: TiledSettings,
+    log: Log,
+    temp_folder: str | None = None,
+    progress: Progress | None = None,
+) -> tuple[LodResult, np.ndarray, TiledSummary]:
+    """Level of Detection (thesis 4.2) of the survey's file (``survey``: its headers, see
+    :func:`..io.regions.empty_cloud`) read tile by tile: the result of
+    :func:`.lod.level_of_detection`, the stable distances in file order, and the stable
+    points and tiles read."""
+    lod_values(survey, settings, log)  # the header's dimensions: refused as in memory
+    if areas is None:  # the user's value (refused for the other methods, as in memory)
+        stable = stable_points(survey, None, settings, None)
+        result = compute_lod(np.empty(0), stable, settings, log)
+        return result, np.empty(0), TiledSummary(0, {}, 0, {})
+    source = DistanceInput(survey.cloud.source, settings.field, survey.factors)
+    extent = cloud_extent(source.path)
+    tiles = plan_tiles(extent, 0.0, tiled.task_budget_bytes(), ZONES_BYTES_PER_POINT)
+    values, polygon = stable_values_in_tiles(source, areas, tiles, tiled, temp_folder, progress)
+    if values.size == 0:
+        raise outside_the_cloud(areas, survey, extent.mins, extent.maxs)
+    result = compute_lod(values, StablePoints(polygon, list(areas.names)), settings, log)
+    side_m = (tiles[0].core.xmax - tiles[0].core.xmin) * source.metres_per_unit
+    return result, values, TiledSummary(values.size, {}, len(tiles), {}, side_m)
+
+
+@dataclass(frozen=True)
+class FlagStep:
+    """The flagged cloud of Level of Detection for a tile (:meth:`.lod.LodResult.flags`):
+    the distances ``field`` corrected by ``result``, inside the stable ``parts`` or not,
+    significant or not."""
+
+    field: str
+    parts: list
+    result: LodResult
+    halo_m: float = 0.0
+
+    def counts(self, attributes: dict) -> dict:
+        """Stable and significant points (summed over the tiles)."""
+        return {name: int(attributes[name].sum()) for name in ("stable", "significant")}
+
+    def __call__(self, clouds, xyz_m, progress):
+        cloud = clouds[0]
+        values = cloud.attributes[self.field].astype(np.float64)
+        inside = points_in_polygons(cloud.xyz[:, :2], self.parts, progress) >= 0
+        return self.result.flags(self.field, values, inside)
+
+
+def write_flags_tiled(
+    survey,
+    areas: StableAreas | None,
+    settings: LodSettings,
+    result: LodResult,
+    path: str,
+    tiled: TiledSettings,
+    metadata: dict,
+    progress: Progress | None = None,
+) -> TiledSummary:
+    """Level of Detection's flagged cloud of the survey's file into ``path`` (.copc.laz or
+    .vpc), tile by tile."""
+    step = FlagStep(settings.field, areas.parts if areas is not None else [], result)
+    dtypes = {
+        name: values.dtype
+        for name, values in result.flags(settings.field, np.empty(0), np.empty(0, bool)).items()
+    }
+    inputs = [TileInput(survey.cloud.source, survey.factors, 0.0)]
+    write_settings = {"metadata": metadata, "crs_wkt": survey.crs_wkt}
+    return run_to_output(
+        step, inputs, path, dtypes, write_settings, tiled, ZONES_BYTES_PER_POINT, progress
+    )
+
+
+def zone_ids_file(folder: str, number: int, what: str) -> str:
+    """The file of tile ``number``'s zone-point ``what`` ("positions" or "ids")."""
+    return os.path.join(folder, f"zone_{what}_{number}.npy")
+
+
+@dataclass(frozen=True)
+class ZoneIdStep:
+    """The ``zone_id`` of a tile's points, from the files :meth:`TiledZones.write_zone_ids`
+    saved in ``folder`` for the zones' tiles of ``cores``."""
+
+    folder: str
+    cores: tuple
+    halo_m: float = 0.0
+    uses_positions: bool = True
+
+    def counts(self, attributes: dict) -> dict:
+        """Points in a zone (summed over the tiles)."""
+        return {"in_zones": int((attributes["zone_id"] > 0).sum())}
+
+    def __call__(self, clouds, xyz_m, progress, positions):
+        xyz = clouds[0].xyz
+        zone_id = np.zeros(len(xyz), dtype=np.int32)
+        box = Box(*xyz[:, :2].min(axis=0), *xyz[:, :2].max(axis=0)) if len(xyz) else None
+        for number, core in enumerate(self.cores):
+            if box is None or not core.overlaps(box):
+                continue
+            known = np.load(zone_ids_file(self.folder, number, "positions"))
+            if not known.size:
+                continue
+            ids = np.load(zone_ids_file(self.folder, number, "ids"))
+            found = np.minimum(np.searchsorted(known, positions), known.size - 1)
+            hit = known[found] == positions
+            zone_id[hit] = ids[found[hit]]
+        return {"zone_id": zone_id}
+
+
+@contextlib.contextmanager
+def zones_in_tiles(
+    survey,
+    lod: float,
+    field: str,
+    settings: ZoneSettings,
+    tiled: TiledSettings,
+    log: Log,
+    temp_folder: str | None = None,
+    keep_members: bool = False,
+    progress: Progress | None = None,
+):
+    """Cluster Zones (thesis 4.3) of the survey's file (``survey``: its headers) tile by
+    tile, with the checks and logs of :func:`.zones.find_zones`: yields the
+    :class:`TiledZones` after its run (``.result``; its temporary files are removed at the
+    end of the block)."""
+    distance_values(survey, field)  # the header's dimensions: refused as in memory
+    check_lod(lod)
+    source = DistanceInput(survey.cloud.source, field, survey.factors)
+    tiles = plan_zone_tiles(source, tiled)
+    with engine_refusals():
+        run = TiledZones(source, settings, lod, tiles, tiled, temp_folder)
+    with run:
+        with engine_refusals():
+            run.run(keep_members, progress)
+        log_zones(run.result, settings, lod, field, log)
+        yield run

@@ -63,11 +63,7 @@ def find_zones(
     """The zones of ``values`` (m; the attribute ``field``) beyond ``lod`` (m) on
     ``survey``; logs what was found, dropped and not drawable, and warns of an F too small
     to keep zones whole."""
-    if lod <= 0:
-        raise ParameterError(
-            f"The level of detection must be greater than 0 m (got {lod}): compute it with "
-            "Level of Detection, or give the noise level of your surveys."
-        )
+    check_lod(lod)
     attributes = survey.cloud.attributes
     components = None
     if all(f"distance_{axis}" in attributes for axis in "xyz"):
@@ -84,11 +80,20 @@ def find_zones(
             density=_optional(attributes, "density"),
             progress=progress,
         )
-    _log_zones(result, settings, lod, field, log)
+    log_zones(result, settings, lod, field, log)
     return result
 
 
-def _log_zones(result: ClusterResult, settings: ZoneSettings, lod: float, field: str, log: Log):
+def check_lod(lod: float) -> None:
+    """Refuse a level of detection (m) that is not positive."""
+    if not lod > 0:
+        raise ParameterError(
+            f"The level of detection must be greater than 0 m (got {lod}): compute it with "
+            "Level of Detection, or give the noise level of your surveys."
+        )
+
+
+def log_zones(result: ClusterResult, settings: ZoneSettings, lod: float, field: str, log: Log):
     """Tell the user what was found, dropped and not drawable."""
     if settings.factor < WHOLE_ZONE_FACTOR:
         log.warning(

@@ -9,8 +9,7 @@ import time
 import numpy as np
 import pytest
 from clouds import write_las
-
-from slope_change_provider.io import read_point_cloud
+from point_checks import assert_same_points
 
 DENSITY = 62.5  # points per m²: about 250 points in a cube of half-side 1 m
 
@@ -31,19 +30,6 @@ def _run(algorithm, parameters):
     return processing.run(f"slopechange:{algorithm}", parameters)
 
 
-def _by_point(path, names):
-    cloud = read_point_cloud(path)
-    order = np.lexsort(cloud.xyz.T[::-1])
-    return cloud.xyz[order], {name: cloud.attributes[name][order] for name in names}
-
-
-def _assert_same_points(tiled, whole, names):
-    (xyz_a, a), (xyz_b, b) = _by_point(tiled, names), _by_point(whole, names)
-    np.testing.assert_array_equal(xyz_a, xyz_b)
-    for name in names:
-        np.testing.assert_array_equal(a[name], b[name], err_msg=name)
-
-
 @pytest.mark.parametrize("extension", [".copc.laz", ".vpc"])
 def test_morphometry_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path, extension):
     from qgis.core import QgsPointCloudLayer
@@ -55,7 +41,7 @@ def test_morphometry_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path, exten
     result = _run("morphometry", {"INPUT": source, "OUTPUT": tiled, "MEMORY_LIMIT": 0.01})
     assert result["POINTS"] == 40_000
     names = ["normal_x", "azimuth", "slope", "roughness", "neighbours"]
-    _assert_same_points(tiled, whole, names)
+    assert_same_points(tiled, whole, names)
     layer = QgsPointCloudLayer(tiled, "tiled", "vpc" if extension == ".vpc" else "copc")
     assert layer.isValid() and layer.pointCount() == 40_000
     assert layer.crs().authid() == "EPSG:32633"
@@ -72,7 +58,7 @@ def test_normal_distance_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path):
     expected = _run("normaldistance", {**common, "OUTPUT": whole})
     result = _run("normaldistance", {**common, "OUTPUT": tiled, "MEMORY_LIMIT": 0.04})
     names = ["distance", "avg_distance", "lod95", "significant", "normal_z"]
-    _assert_same_points(tiled, whole, names)
+    assert_same_points(tiled, whole, names)
     for key in ("POINTS", "NO_DATA_POINTS", "SIGNIFICANT_POINTS"):
         assert result[key] == expected[key]
     assert result["MEDIAN_DISTANCE"] == pytest.approx(expected["MEDIAN_DISTANCE"], abs=0.01)

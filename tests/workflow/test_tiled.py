@@ -151,10 +151,10 @@ def test_a_tiled_run_writes_one_output_equal_to_the_whole_cloud_run(tmp_path, ex
         "density": np.float32,
         "neighbours": np.int32,
     }
-    results = run_to_output(
+    summary = run_to_output(
         step, inputs, output, dtypes, {"metadata": {"run": "tiled"}}, SMALL, bytes_per_point=300
     )
-    assert sum(1 for result in results if result.path) >= 4
+    assert summary.tiles >= 4 and summary.points == 60_000
     xyz = _stored(source)
     expected = morphometry(xyz, 1.0, 10)
     names = ["normal_x", "azimuth", "slope", "roughness", "neighbours"]

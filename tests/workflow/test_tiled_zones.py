@@ -9,23 +9,27 @@ import numpy as np
 import pytest
 from clouds import write_las
 
-from slope_change_provider.engine.stable_areas import (
-    LOD_METHODS,
-    lod_from_stable_values,
-    points_in_polygons,
-    stable_statistics,
-)
+from slope_change_provider.engine.stable_areas import LOD_METHODS
 from slope_change_provider.engine.tiles import plan_tiles
 from slope_change_provider.engine.zones import cluster_zones
+from slope_change_provider.errors import InputError
 from slope_change_provider.execution import ExecutionSettings
 from slope_change_provider.io import read_point_cloud, write_point_cloud
 from slope_change_provider.io.regions import cloud_extent
+from slope_change_provider.workflow import (
+    SilentLog,
+    StableAreas,
+    StablePoints,
+    compute_lod,
+    stable_points,
+)
+from slope_change_provider.workflow.settings import LodSettings, ZoneSettings
+from slope_change_provider.workflow.survey import Survey
 from slope_change_provider.workflow.tiled import TiledSettings
 from slope_change_provider.workflow.tiled_zones import (
     DistanceInput,
     TiledZones,
-    ZoneOptions,
-    tiled_level_of_detection,
+    stable_values_in_tiles,
 )
 
 SETTINGS = TiledSettings(execution=ExecutionSettings(threads=2))
@@ -64,20 +68,15 @@ def _as_copc(tmp_path, source):
     return path
 
 
-def _in_memory(path, options: ZoneOptions):
+def _in_memory(path, settings: ZoneSettings, lod: float):
     """The engine on the whole cloud, with the arguments the Cluster Zones adapter gives."""
     cloud = read_point_cloud(path)
     attributes = cloud.attributes
     return cluster_zones(
         cloud.xyz,
         attributes["distance"].astype(np.float64),
-        options.lod,
-        method=options.method,
-        factor=options.factor,
-        min_neighbours=options.min_neighbours,
-        min_zone_points=options.min_zone_points,
-        hull=options.hull,
-        concave_ratio=options.concave_ratio,
+        lod,
+        **settings.metadata(),
         components=np.column_stack([attributes[f"distance_{a}"] for a in "xyz"]).astype(float),
         roughness=attributes["roughness"].astype(float),
         density=attributes["density"].astype(float),
@@ -90,10 +89,10 @@ def _tiles(path, target):
     return plan_tiles(extent, 0.0, 2.1 * extent.point_count / target, 1.0)
 
 
-def _tiled(path, options, tiles, tmp_path):
+def _tiled(path, settings, lod, tiles, tmp_path):
     """The tiled zones and the zone id of every point (from each tile's core)."""
     source = DistanceInput(path, "distance")
-    with TiledZones(source, options, tiles, SETTINGS, str(tmp_path)) as run:
+    with TiledZones(source, settings, lod, tiles, SETTINGS, str(tmp_path)) as run:
         result = run.run(keep_members=True)
         point_zone_id = np.zeros(cloud_extent(path).point_count, dtype=np.int32)
         for number in range(len(tiles)):
@@ -103,11 +102,13 @@ def _tiled(path, options, tiles, tmp_path):
     return result, point_zone_id
 
 
-def _assert_same_zones(tiled, point_zone_id, expected):
+def _assert_same_zones(tiled, point_zone_id, expected, path):
     assert [z.zone_id for z in tiled.zones] == [z.zone_id for z in expected.zones]
     np.testing.assert_array_equal(point_zone_id, expected.point_zone_id)
+    values = read_point_cloud(path).attributes["distance"].astype(np.float64)
     for got, want in zip(tiled.zones, expected.zones):
-        np.testing.assert_array_equal(got.member_index, want.member_index)
+        got_values = tiled.zone_values[got.member_index]
+        np.testing.assert_array_equal(got_values, values[want.member_index])
         assert (got.sign, got.n_points) == (want.sign, want.n_points)
         assert got.area_m2 == pytest.approx(want.area_m2, rel=1e-3)
         assert got.volume_m3 == pytest.approx(want.volume_m3, rel=1e-3)
@@ -127,9 +128,9 @@ def test_a_zone_straddling_four_tiles_is_one_zone(tmp_path):
     path = _distance_cloud(tmp_path / "d.las", 20_000, 40.0, [(20.0, 20.0, 6.0, -0.3)])
     tiles = _tiles(path, 4)
     assert len(tiles) == 4 and tiles[0].core.xmax == pytest.approx(ORIGIN[0] + 20.0, abs=0.05)
-    options = ZoneOptions(lod=0.05, factor=5.0)
-    expected = _in_memory(path, options)
-    tiled, point_zone_id = _tiled(path, options, tiles, tmp_path)
+    settings = ZoneSettings(factor=5.0)
+    expected = _in_memory(path, settings, 0.05)
+    tiled, point_zone_id = _tiled(path, settings, 0.05, tiles, tmp_path)
     negative = [z for z in tiled.zones if z.sign < 0 and z.n_points > 100]
     assert len(negative) == 1 and negative[0].zone_id == 1
     disc = np.pi * 6.0**2 * np.hypot(0.2, 1.0)  # the disc on the sloping surface, roughly
@@ -140,7 +141,7 @@ def test_a_zone_straddling_four_tiles_is_one_zone(tmp_path):
         if t.in_core(read_point_cloud(path).xyz[point_zone_id == 1]).any()
     }
     assert owners == {0, 1, 2, 3}
-    _assert_same_zones(tiled, point_zone_id, expected)
+    _assert_same_zones(tiled, point_zone_id, expected, path)
 
 
 def _scattered_zones(seed, side, count):
@@ -167,16 +168,16 @@ def test_many_small_tiles_give_the_zones_of_the_whole_cloud(tmp_path, extension,
     tiles = _tiles(path, 36)
     assert len(tiles) >= 25
     factor = 4.5 if method == "linkage" else 2.2  # DBSCAN: many border and noise points
-    options = ZoneOptions(0.03, method, factor, min_neighbours=8, min_zone_points=8, hull=hull)
-    expected = _in_memory(path, options)
+    settings = ZoneSettings(method, factor, min_neighbours=8, min_zone_points=8, hull=hull)
+    expected = _in_memory(path, settings, 0.03)
     assert len(expected.zones) >= 20
     if method == "linkage":
         assert expected.dropped_small[-1] > 0  # noise clusters to drop
     else:
         assert sum(expected.n_significant.values()) > (expected.point_zone_id > 0).sum() + 200
-    tiled, point_zone_id = _tiled(path, options, tiles, tmp_path)
-    assert tiled.tile_count == len(tiles)
-    _assert_same_zones(tiled, point_zone_id, expected)
+    tiled, point_zone_id = _tiled(path, settings, 0.03, tiles, tmp_path)
+    assert tiled.tiles == len(tiles)
+    _assert_same_zones(tiled, point_zone_id, expected, path)
     assert not list(tmp_path.glob(".sc-*")), "temporary tiles are removed"
 
 
@@ -196,30 +197,32 @@ def test_empty_tiles_and_far_apart_points(tmp_path):
         lone=[(50.0, 10.0, -0.3), (5.0, 55.0, 0.3)],
     )
     tiles = _tiles(path, 36)
-    options = ZoneOptions(lod=0.05, factor=5.0, min_zone_points=1)
-    expected = _in_memory(path, options)
+    settings = ZoneSettings(factor=5.0, min_zone_points=1)
+    expected = _in_memory(path, settings, 0.05)
     assert [z.sign for z in expected.zones] == [-1, 1]
     assert [(d["sign"], d["n_points"]) for d in expected.degenerate] == [(-1, 1), (1, 1)]
-    tiled, point_zone_id = _tiled(path, options, tiles, tmp_path)
-    _assert_same_zones(tiled, point_zone_id, expected)
+    tiled, point_zone_id = _tiled(path, settings, 0.05, tiles, tmp_path)
+    _assert_same_zones(tiled, point_zone_id, expected, path)
 
 
 def test_all_points_insignificant(tmp_path):
     path = _distance_cloud(tmp_path / "d.las", 5_000, 20.0, [], 4)
-    options = ZoneOptions(lod=1.0)
-    expected = _in_memory(path, options)
-    tiled, point_zone_id = _tiled(path, options, _tiles(path, 9), tmp_path)
+    expected = _in_memory(path, ZoneSettings(), 1.0)
+    tiled, point_zone_id = _tiled(path, ZoneSettings(), 1.0, _tiles(path, 9), tmp_path)
     assert tiled.zones == [] and not point_zone_id.any()
     assert tiled.n_significant == {-1: 0, 1: 0}
-    _assert_same_zones(tiled, point_zone_id, expected)
+    _assert_same_zones(tiled, point_zone_id, expected, path)
 
 
 def test_bad_settings_are_refused_as_in_memory(tmp_path):
     path = _distance_cloud(tmp_path / "d.las", 1_000, 10.0, [], 5)
     with pytest.raises(ValueError, match="Level of Detection must be a positive"):
-        TiledZones(DistanceInput(path, "distance"), ZoneOptions(lod=0.0), [], SETTINGS)
-    with TiledZones(DistanceInput(path, "nothing"), ZoneOptions(lod=0.1), _tiles(path, 4)) as run:
-        with pytest.raises(ValueError, match="no field 'nothing'"):
+        TiledZones(DistanceInput(path, "distance"), ZoneSettings(), 0.0, [], SETTINGS)
+    with pytest.raises(ValueError, match="Unknown hull 'round'"):
+        TiledZones(DistanceInput(path, "distance"), ZoneSettings(hull="round"), 0.1, [])
+    source = DistanceInput(path, "nothing")
+    with TiledZones(source, ZoneSettings(), 0.1, _tiles(path, 4)) as run:
+        with pytest.raises(InputError, match="no field 'nothing'"):
             run.run()
 
 
@@ -233,25 +236,22 @@ def test_level_of_detection_in_tiles_equals_the_whole_cloud(tmp_path, extension,
     square = np.array([[2, 2], [18, 2], [18, 18], [2, 18]], float) + [x0, y0]
     hole = np.array([[8, 8], [12, 8], [12, 12], [8, 12]], float) + [x0, y0]
     strip = np.array([[25, 1], [39, 1], [39, 6], [25, 6]], float) + [x0, y0]
-    polygons = [[square, hole], [strip]]
+    two_parts = np.array([[25, 20], [30, 20], [30, 24], [25, 24]], float) + [x0, y0]
+    areas = StableAreas([[square, hole], [strip], [two_parts]], [0, 1, 1], ["a", "b"])
     cloud = read_point_cloud(path)
+    survey = Survey(cloud, None)
     values = cloud.attributes["distance"].astype(np.float64)
-    index = points_in_polygons(cloud.xyz[:, :2], polygons)
     user = 0.05 if method == "user" else None
     tiles = _tiles(path, 25)
+    got_values, polygon = stable_values_in_tiles(
+        DistanceInput(path, "distance"), areas, tiles, SETTINGS, str(tmp_path)
+    )
     for correct_bias in (False, True):
-        want = lod_from_stable_values(values[index >= 0], method, user, correct_bias)
-        got, statistics, count = tiled_level_of_detection(
-            DistanceInput(path, "distance"),
-            polygons,
-            method,
-            tiles,
-            SETTINGS,
-            user,
-            correct_bias,
-            temp_folder=str(tmp_path),
-        )
+        settings = LodSettings("distance", method, user, correct_bias)
+        stable = stable_points(survey, areas, settings, None)
+        want = compute_lod(values, stable, settings, SilentLog())
+        got = compute_lod(got_values, StablePoints(polygon, areas.names), settings, SilentLog())
         assert got == want  # the same values in the same order: bit for bit
-        assert count == int((index >= 0).sum()) > 1000
-        assert statistics == stable_statistics(values, index, 2)
+        assert got.stable_points > 1000
+        np.testing.assert_array_equal(got_values, values[stable.inside])
     assert not list(tmp_path.glob(".sc-*"))
