@@ -239,3 +239,14 @@ def test_on_a_dask_cluster_on_the_loopback(qgis_app, distances, tmp_path, monkey
     for key in ("LOD", "MEAN", "STD", "RMSE", "STABLE_POINTS"):
         assert lod[key] == expected_lod[key], key
     assert _hidden(tmp_path) == []
+
+
+def test_a_user_value_without_stable_areas_in_tiles(qgis_app, distances, tmp_path):
+    common = {"INPUT": distances, "METHOD": 3, "LOD_VALUE": 0.15, "FIELD": "distance"}
+    whole, tiled = str(tmp_path / "whole.copc.laz"), str(tmp_path / "tiled.copc.laz")
+    expected = _run("levelofdetection", {**common, "OUTPUT": whole})
+    result = _run("levelofdetection", {**common, "OUTPUT": tiled, "MEMORY_LIMIT": SMALL})
+    assert result["LOD"] == expected["LOD"] == 0.15
+    assert result["STABLE_POINTS"] == expected["STABLE_POINTS"] == 0
+    assert_same_points(tiled, whole, ["distance", "stable", "significant"])
+    assert read_point_cloud(tiled).attributes["significant"].sum() > 1000
