@@ -1,8 +1,9 @@
 """Update i18n/slope_change_<language>.ts from the sources and compile the .qm files.
 
 Every text the plugin shows goes through ``tr`` / ``_tr`` / ``QCoreApplication.translate``
-in the one context ``SlopeChange`` (see algorithms/base.py); the help pages
-(resources/help/*.html) are messages too. New texts are added unfinished, translations of
+in the one context ``SlopeChange`` (see algorithms/base.py); the core's texts (errors, log
+lines, reports) through ``slope_change_provider.i18n.tr``, which the adapter points at the
+same context; the help pages (resources/help/*.html) are messages too. New texts are added unfinished, translations of
 texts that still exist are kept, texts that are gone are dropped. Then ``lrelease`` (Debian:
 qttools5-dev-tools) compiles each .ts into the .qm the plugin loads.
 Usage: python3 scripts/update_translations.py [language...]   (default: every .ts in i18n/)
@@ -42,20 +43,47 @@ def _is_translated_attribute(node):
     )
 
 
+def _python_files():
+    """Every Python source of the plugin, in a stable order."""
+    for folder in SOURCES:
+        yield from sorted(glob.glob(os.path.join(REPO, folder, "**", "*.py"), recursive=True))
+
+
+def _text_argument(node):
+    """The text argument of ``node`` when it is a translate call, else None."""
+    if isinstance(node, ast.Call) and _is_translate_call(node) and node.args:
+        return node.args[-1] if len(node.args) == 2 else node.args[0]
+    return None
+
+
+def built_texts():
+    """``path:line`` of every translate call of the core whose text is built (an f-string,
+    a concatenation, a ``.format`` inside the call): the extractor cannot see such a text,
+    so it would stay English. Write ``tr("… {name} …").format(name=…)`` instead."""
+    found = []
+    for path in _python_files():
+        if not path.startswith(os.path.join(REPO, "slope_change_provider", "")):
+            continue
+        with open(path, encoding="utf-8") as source:
+            tree = ast.parse(source.read())
+        for node in ast.walk(tree):
+            if isinstance(_text_argument(node), (ast.JoinedStr, ast.BinOp, ast.Call)):
+                found.append(f"{os.path.relpath(path, REPO)}:{node.lineno}")
+    return found
+
+
 def source_texts():
     """Every literal text given to a translate call, then the help pages, in file order."""
     texts = []
-    for folder in SOURCES:
-        for path in sorted(glob.glob(os.path.join(REPO, folder, "**", "*.py"), recursive=True)):
-            with open(path, encoding="utf-8") as source:
-                tree = ast.parse(source.read())
-            for node in ast.walk(tree):
-                if _is_translated_attribute(node):
-                    texts.append(node.value.value)
-                if isinstance(node, ast.Call) and _is_translate_call(node) and node.args:
-                    argument = node.args[-1] if len(node.args) == 2 else node.args[0]
-                    if isinstance(argument, ast.Constant) and isinstance(argument.value, str):
-                        texts.append(argument.value)
+    for path in _python_files():
+        with open(path, encoding="utf-8") as source:
+            tree = ast.parse(source.read())
+        for node in ast.walk(tree):
+            if _is_translated_attribute(node):
+                texts.append(node.value.value)
+            argument = _text_argument(node)
+            if isinstance(argument, ast.Constant) and isinstance(argument.value, str):
+                texts.append(argument.value)
     for path in sorted(glob.glob(os.path.join(REPO, "resources", "help", "*.html"))):
         with open(path, encoding="utf-8") as page:
             texts.append(page.read())

@@ -1,52 +1,22 @@
 """The QGIS plugin object: registers the Slope Change Processing provider, loads the
 translation of the QGIS locale and, at desktop start-up, offers to install missing packages."""
 
-import os
 import subprocess
 
-from qgis.core import Qgis, QgsApplication, QgsMessageLog, QgsSettings, QgsTask
-from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+from qgis.core import Qgis, QgsApplication, QgsMessageLog, QgsTask
+from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtWidgets import QPushButton
 
 from . import dependencies
-from .provider import SlopeChangeProvider
-from .resources import PLUGIN_DIR
+from .provider import SlopeChangeProvider, install_translation
 
 #: the registered providers, kept alive here: QGIS holds only the C++ side, so a script that
 #: drops the plugin object must not take the Python algorithms down with it
 _REGISTERED = []
 
-#: the translators installed, kept alive (Qt does not own them)
-_TRANSLATORS = []
-
 
 def _tr(text):
     return QCoreApplication.translate("SlopeChange", text)
-
-
-def qgis_locale():
-    """The language QGIS runs in: the user's override (Settings > Options > General), else
-    the system's, as QGIS itself decides (e.g. "it")."""
-    settings = QgsSettings()
-    if settings.value("locale/overrideFlag", False, type=bool):
-        locale = settings.value("locale/userLocale", "", type=str)
-    else:
-        locale = QgsApplication.locale()
-    return (locale or "en")[:2]
-
-
-def install_translation():
-    """Load i18n/slope_change_<language>.qm for the QGIS locale, once per process; False
-    when there is none (English, the source language)."""
-    if _TRANSLATORS:
-        return True
-    path = os.path.join(PLUGIN_DIR, "i18n", f"slope_change_{qgis_locale()}.qm")
-    translator = QTranslator()
-    if not os.path.isfile(path) or not translator.load(path):
-        return False
-    QCoreApplication.installTranslator(translator)
-    _TRANSLATORS.append(translator)
-    return True
 
 
 class InstallTask(QgsTask):

@@ -4,19 +4,53 @@ import configparser
 import os
 
 from qgis.core import (
+    QgsApplication,
     QgsProcessingModelAlgorithm,
     QgsProcessingOutputNumber,
     QgsProcessingParameterPointCloudLayer,
     QgsProcessingProvider,
+    QgsSettings,
 )
-from qgis.PyQt.QtCore import QCoreApplication
+from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 from qgis.PyQt.QtGui import QIcon
 
+from . import i18n
 from .resources import ICON_PATH, PLUGIN_DIR, WORKFLOW_MODEL
+
+#: the translators installed, kept alive (Qt does not own them)
+_TRANSLATORS = []
 
 
 def _tr(text):
     return QCoreApplication.translate("SlopeChange", text)
+
+
+def qgis_locale():
+    """The language QGIS runs in: the user's override (Settings > Options > General), else
+    the system's, as QGIS itself decides (e.g. "it")."""
+    settings = QgsSettings()
+    if settings.value("locale/overrideFlag", False, type=bool):
+        locale = settings.value("locale/userLocale", "", type=str)
+    else:
+        locale = QgsApplication.locale()
+    return (locale or "en")[:2]
+
+
+def install_translation():
+    """Load i18n/slope_change_<language>.qm for the QGIS locale, once per process, and
+    translate the core's texts (errors, log, reports) with it too; False when there is none
+    (English, the source language). Called when the plugin and when the provider loads."""
+    if _TRANSLATORS:
+        return True
+    language = qgis_locale()
+    path = os.path.join(PLUGIN_DIR, "i18n", f"slope_change_{language}.qm")
+    translator = QTranslator()
+    if not os.path.isfile(path) or not translator.load(path):
+        return False
+    QCoreApplication.installTranslator(translator)
+    _TRANSLATORS.append(translator)
+    i18n.install_translator(_tr, language)
+    return True
 
 
 def translatable(text):
@@ -62,6 +96,7 @@ class SlopeChangeProvider(QgsProcessingProvider):
 
         from ..algorithms.parameters import DASK_SCHEDULER_SETTING
 
+        install_translation()
         ProcessingConfig.settingIcons[self.name()] = self.icon()
         ProcessingConfig.addSetting(
             Setting(
