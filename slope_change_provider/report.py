@@ -14,6 +14,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from .i18n import language, tr
 from .io.atomic import atomic_destination
 
 _BLUE = (33, 102, 172)
@@ -66,7 +67,7 @@ def format_number(value: object, unit: str = "") -> str:
     if value is None:
         return "—"
     if isinstance(value, (bool, np.bool_)):
-        return "yes" if value else "no"
+        return tr("yes") if value else tr("no")
     if isinstance(value, (int, np.integer)):
         text = f"{int(value):,}".replace(",", "\u2009")
     elif isinstance(value, (float, np.floating)):
@@ -245,6 +246,11 @@ def _table(headers: list[str], rows: list[list], caption: str, css_class: str = 
     return f"<table{attribute}>{cap}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
 
 
+def _ignored(count: int) -> str:
+    """The caption's note of ``count`` no-data values left out of a chart."""
+    return tr("; {count} no-data values ignored").format(count=format_number(int(count)))
+
+
 def _svg(width: int, height: int, body: Iterable[str], label: str) -> str:
     return (
         f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
@@ -296,7 +302,7 @@ class Report:
             elif isinstance(value, (float, np.floating, bool, np.bool_)) or value is None:
                 value = format_number(value)
             rows.append([str(name), value])
-        self.add_table(["Parameter", "Value"], rows, caption="Parameters used")
+        self.add_table([tr("Parameter"), tr("Value")], rows, caption=tr("Parameters used"))
 
     def add_summary_table(
         self, columns: dict[str, np.ndarray], units: dict[str, str] | None = None
@@ -306,8 +312,8 @@ class Report:
         Non-finite values (NaN, the no-data of float attributes) are counted, not used.
         """
         units = units or {}
-        headers = ["Attribute", "Unit", "Count", "No-data", "Mean", "Std", "Min"]
-        headers += ["P5", "P25", "Median", "P75", "P95", "Max"]
+        headers = [tr("Attribute"), tr("Unit"), tr("Count"), tr("No-data"), tr("Mean")]
+        headers += [tr("Std"), tr("Min"), "P5", "P25", tr("Median"), "P75", "P95", tr("Max")]
         rows = []
         for name, values in columns.items():
             arr = np.asarray(values, dtype=np.float64).ravel()
@@ -320,7 +326,7 @@ class Report:
             else:
                 row += [None] * 9
             rows.append(row)
-        self.add_table(headers, rows, caption="Summary statistics (no-data values excluded)")
+        self.add_table(headers, rows, caption=tr("Summary statistics (no-data values excluded)"))
 
     def add_histogram(
         self,
@@ -345,9 +351,9 @@ class Report:
         missing = arr.size - finite.size
         label = f"{name} ({unit})" if unit else name
         if finite.size == 0:
+            text = tr("No values of {name} to plot ({count} points, all no-data).")
             self._parts.append(
-                f"<p>No values of {_esc(label)} to plot ({_esc(format_number(arr.size))} "
-                "points, all no-data).</p>"
+                f"<p>{_esc(text.format(name=label, count=format_number(arr.size)))}</p>"
             )
             return
         counts, edges = np.histogram(finite, bins=bins)
@@ -382,7 +388,7 @@ class Report:
             lambda t: format_number(float(t)),
             y_text,
             label,
-            "Frequency (log scale)" if log_counts else "Frequency",
+            tr("Frequency (log scale)") if log_counts else tr("Frequency"),
         )
         for i, count in enumerate(counts):
             left, right = float(edges[i]), float(edges[i + 1])
@@ -391,7 +397,9 @@ class Report:
             if count == 0 and log_counts:
                 continue
             y = ax.y(height_of(count))
-            tip = f"{format_number(left)} to {format_number(right)}: {int(count)}"
+            tip = tr("{low} to {high}: {count}").format(
+                low=format_number(left), high=format_number(right), count=int(count)
+            )
             body.append(
                 f'<rect class="bar" data-count="{int(count)}" x="{x0:.2f}" y="{y:.2f}" '
                 f'width="{max(x1 - x0 - 0.5, 0.5):.2f}" height="{ax.y0 - y:.2f}" '
@@ -411,14 +419,16 @@ class Report:
                 f'text-anchor="{anchor}" style="fill:{colour}">'
                 f"{_esc(text)} = {_esc(format_number(value, unit))}</text>"
             )
-        caption = (
-            f"Histogram of {label}: {format_number(int(finite.size))} values in {len(counts)} "
-            f"bins of {format_number(float(edges[1] - edges[0]), unit)}"
+        caption = tr("Histogram of {name}: {count} values in {bins} bins of {width}").format(
+            name=label,
+            count=format_number(int(finite.size)),
+            bins=len(counts),
+            width=format_number(float(edges[1] - edges[0]), unit),
         )
         if missing:
-            caption += f"; {format_number(int(missing))} no-data values ignored"
+            caption += _ignored(missing)
         if log_counts:
-            caption += "; frequencies on a logarithmic axis"
+            caption += tr("; frequencies on a logarithmic axis")
         self._parts.append(_figure(_svg(ax.width, ax.height, body, caption), caption + "."))
 
     def add_rose(self, name: str, degrees: np.ndarray, bins: int = 36) -> None:
@@ -432,24 +442,29 @@ class Report:
         arr = np.asarray(degrees, dtype=np.float64).ravel()
         finite = np.mod(arr[np.isfinite(arr)], 360.0)
         if finite.size == 0:
-            self._parts.append(f"<p>No values of {_esc(name)} to plot (all no-data).</p>")
+            text = tr("No values of {name} to plot (all no-data).").format(name=name)
+            self._parts.append(f"<p>{_esc(text)}</p>")
             return
         counts, edges = np.histogram(finite, bins=bins, range=(0.0, 360.0))
         stats = circular_statistics(finite)
         size, radius = 420, 170.0
         rose = _Rose(size / 2, radius)
         body = [rose.circle(radius * math.sqrt(share)) for share in (0.25, 0.5, 0.75, 1.0)]
-        for azimuth, label in ((0, "N"), (90, "E"), (180, "S"), (270, "W")):
+        for azimuth, label in ((0, tr("N")), (90, tr("E")), (180, tr("S")), (270, tr("W"))):
             body.append(rose.spoke(azimuth, radius, 'stroke="#d0d0d0"'))
             x, y = rose.point(azimuth, radius + 16)
             body.append(
                 f'<text x="{x:.1f}" y="{y + 4:.1f}" text-anchor="middle" font-weight="bold">'
-                f"{label}</text>"
+                f"{_esc(label)}</text>"
             )
         peak = float(counts.max())
         for count, start, end in zip(counts, edges[:-1], edges[1:]):
             if count:
-                tip = f"{format_number(float(start))}° to {format_number(float(end))}°: {count}"
+                tip = tr("{low} to {high}: {count}").format(
+                    low=f"{format_number(float(start))}°",
+                    high=f"{format_number(float(end))}°",
+                    count=count,
+                )
                 body.append(rose.petal(start, end, radius * math.sqrt(count / peak), count, tip))
         if math.isfinite(stats["mean_direction"]):
             length = radius * stats["resultant_length"]
@@ -460,24 +475,31 @@ class Report:
                     'class="mean-direction" stroke="#c00000" stroke-width="2.5"',
                 )
             )
-        caption = (
-            f"Rose diagram of {name}: {format_number(int(finite.size))} directions in {bins} "
-            f"sectors of {format_number(360.0 / bins)}°, petal area ∝ count; the red line is "
-            "the mean direction, its length the mean resultant length"
+        caption = tr(
+            "Rose diagram of {name}: {count} directions in {bins} sectors of {width}°, petal "
+            "area ∝ count; the red line is the mean direction, its length the mean resultant "
+            "length"
+        ).format(
+            name=name,
+            count=format_number(int(finite.size)),
+            bins=bins,
+            width=format_number(360.0 / bins),
         )
         if arr.size > finite.size:
-            caption += f"; {format_number(int(arr.size - finite.size))} no-data values ignored"
+            caption += _ignored(arr.size - finite.size)
         self._parts.append(_figure(_svg(size, size, body, caption), caption + "."))
         self.add_table(
-            ["Statistic", "Value"],
+            [tr("Statistic"), tr("Value")],
             [
-                ["directions", int(finite.size)],
-                ["mean direction (°)", stats["mean_direction"]],
-                ["mean resultant length R̄", stats["resultant_length"]],
-                ["circular standard deviation (°)", stats["circular_std"]],
+                [tr("directions"), int(finite.size)],
+                [tr("mean direction (°)"), stats["mean_direction"]],
+                [tr("mean resultant length R̄"), stats["resultant_length"]],
+                [tr("circular standard deviation (°)"), stats["circular_std"]],
             ],
-            caption=f"Circular statistics of {name} (an arithmetic mean of directions means "
-            "nothing: 350° and 10° average to 0°, not 180°)",
+            caption=tr(
+                "Circular statistics of {name} (an arithmetic mean of directions means "
+                "nothing: 350° and 10° average to 0°, not 180°)"
+            ).format(name=name),
         )
 
     def add_zone_map(self, zones: Sequence[dict], crs_name: str = "", caption: str = "") -> None:
@@ -488,10 +510,12 @@ class Report:
         Each zone is a dict with ``ring`` ((n, 2+) map coordinates in metres), ``sign``
         (−1 or +1), ``area_m2`` and ``zone_id``.
         """
-        caption = caption or "Map of the zones"
+        caption = caption or tr("Map of the zones")
         rings = [np.asarray(zone["ring"], dtype=float)[:, :2] for zone in zones]
         if not rings:
-            self._parts.append(f"<p>{_esc(caption)}: no zone to map.</p>")
+            self._parts.append(
+                f"<p>{_esc(tr('{caption}: no zone to map.').format(caption=caption))}</p>"
+            )
             return
         every = np.vstack(rings)
         low, high = every.min(axis=0), every.max(axis=0)
@@ -512,7 +536,9 @@ class Report:
             tone = _BLUE if int(zone["sign"]) < 0 else _RED
             colour = "#{:02x}{:02x}{:02x}".format(*_mix((235, 235, 235), tone, 0.35 + 0.65 * share))
             points = " ".join(f"{x:.2f},{y:.2f}" for x, y in svg_points(ring))
-            tip = f"zone {zone['zone_id']}: {format_number(float(zone['area_m2']), 'm²')}"
+            tip = tr("zone {zone}: {area}").format(
+                zone=zone["zone_id"], area=format_number(float(zone["area_m2"]), "m²")
+            )
             body.append(
                 f'<polygon class="zone" data-zone="{_esc(zone["zone_id"])}" points="{points}" '
                 f'fill="{colour}" stroke="#333" stroke-width="0.8"><title>{_esc(tip)}</title>'
@@ -526,7 +552,8 @@ class Report:
         body += labels
         body.append(
             f'<path class="north-arrow" d="M{width - 30},18 l8,24 l-8,-6 l-8,6 Z" fill="#222"/>'
-            f'<text x="{width - 30}" y="56" text-anchor="middle" font-weight="bold">N</text>'
+            f'<text x="{width - 30}" y="56" text-anchor="middle" font-weight="bold">{_esc(tr("N"))}'
+            "</text>"
         )
         bar = _round_length((width - 2 * margin) / scale / 4)
         body.append(
@@ -540,9 +567,9 @@ class Report:
                 f'<text x="{width - 8}" y="{height - 10}" text-anchor="end" fill="#555">'
                 f"{_esc(crs_name)}</text>"
             )
-        text = f"{caption}: {len(rings)} zones in map view"
+        text = tr("{caption}: {count} zones in map view").format(caption=caption, count=len(rings))
         text += f" ({crs_name})" if crs_name else ""
-        text += "; blue: negative change, red: positive change, darker: larger area"
+        text += tr("; blue: negative change, red: positive change, darker: larger area")
         self._parts.append(_figure(_svg(width, height, body, text), text + "."))
 
     def add_table(self, headers: list[str], rows: list[list], caption: str = "") -> None:
@@ -555,7 +582,9 @@ class Report:
         step = PRINT_COLUMNS - 1
         for start in range(1, len(headers), step):
             columns = [0, *range(start, min(start + step, len(headers)))]
-            part = f"{caption} (columns {start + 1}–{columns[-1] + 1} of {len(headers)})"
+            part = caption + tr(" (columns {first}–{last} of {count})").format(
+                first=start + 1, last=columns[-1] + 1, count=len(headers)
+            )
             self._parts.append(
                 _table(
                     [headers[c] for c in columns],
@@ -577,7 +606,8 @@ class Report:
         vals = [float(v) for v in values]
         finite = [v for v in vals if math.isfinite(v)]
         if not finite:
-            self._parts.append(f"<p>{_esc(caption or 'Bar chart')}: no values to show.</p>")
+            text = tr("{caption}: no values to show.").format(caption=caption or tr("Bar chart"))
+            self._parts.append(f"<p>{_esc(text)}</p>")
             return
         lo, hi = min(0.0, min(finite)), max(0.0, max(finite))
         if hi == lo:
@@ -622,7 +652,8 @@ class Report:
             prepared.append((name, pts))
         good = [(x, y) for _, pts in prepared for x, y in pts if math.isfinite(y)]
         if not good:
-            self._parts.append(f"<p>{_esc(caption or y_label)}: no values to plot.</p>")
+            text = tr("{caption}: no values to plot.").format(caption=caption or y_label)
+            self._parts.append(f"<p>{_esc(text)}</p>")
             return
         xs = [p[0] for p in good]
         ys = [p[1] for p in good]
@@ -694,11 +725,12 @@ class Report:
         subtitle = f'<p class="subtitle">{_esc(self.subtitle)}</p>' if self.subtitle else ""
         stamp = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
         return (
-            '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+            f'<!DOCTYPE html>\n<html lang="{_esc(language())}"><head><meta charset="utf-8">'
             f"<title>{_esc(self.title)}</title><style>{_CSS}</style></head><body>"
             f"<h1>{_esc(self.title)}</h1>{subtitle}"
             + "\n".join(self._parts)
-            + f"<footer>Written by Slope Change on {stamp}.</footer></body></html>\n"
+            + f"<footer>{_esc(tr('Written by Slope Change on {date}.').format(date=stamp))}"
+            "</footer></body></html>\n"
         )
 
     def write(self, path: str) -> None:

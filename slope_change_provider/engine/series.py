@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..i18n import translatable, tr
+
 #: a zone joins a track when at least this fraction of one of them lies on the other
 MIN_OVERLAP = 0.2
 
@@ -115,10 +117,10 @@ def alert_level(rate_mm_per_hour: float, pre_alarm: float | None, alarm: float |
         return ""
     speed = abs(rate_mm_per_hour)
     if alarm is not None and speed > alarm:
-        return "alarm"
+        return translatable("alarm")
     if pre_alarm is not None and speed > pre_alarm:
-        return "pre-alarm"
-    return "ordinary"
+        return translatable("pre-alarm")
+    return translatable("ordinary")
 
 
 def evolution_rows(periods, zones_per_period, track_ids, lods, mode, pre_alarm=None, alarm=None):

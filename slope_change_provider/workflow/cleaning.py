@@ -12,6 +12,7 @@ from ..engine.cleaning import CleaningResult, Reason, clean
 from ..engine.cleaning import CleaningSettings as EngineSettings
 from ..engine.progress import Progress
 from ..errors import InputError
+from ..i18n import tr, translatable
 from ..io import PointCloud
 from .guard import engine_refusals
 from .lod import StableAreas, stable_points
@@ -20,14 +21,15 @@ from .settings import CleaningSettings, LodSettings
 from .survey import Survey
 from .tiled import subset
 
-#: the words of each removal reason (log, report, help); the ``reason`` attribute holds the code
+#: the words of each removal reason (log, report, help; translated where shown); the
+#: ``reason`` attribute holds the code
 REASON_NAMES = {
-    Reason.KEPT: "kept",
-    Reason.CLASSIFICATION: "classification not kept",
-    Reason.RETURN: "return not kept",
-    Reason.EXCLUDED_AREA: "inside an exclusion area",
-    Reason.STATISTICAL_OUTLIER: "statistical outlier",
-    Reason.ISOLATED: "isolated point",
+    Reason.KEPT: translatable("kept"),
+    Reason.CLASSIFICATION: translatable("classification not kept"),
+    Reason.RETURN: translatable("return not kept"),
+    Reason.EXCLUDED_AREA: translatable("inside an exclusion area"),
+    Reason.STATISTICAL_OUTLIER: translatable("statistical outlier"),
+    Reason.ISOLATED: translatable("isolated point"),
 }
 
 
@@ -52,11 +54,15 @@ def clean_survey(
     """The points of ``survey`` kept by the filters of ``settings`` (engine.cleaning.clean)
     and those removed, with their reason; logs the counts per reason."""
     cloud = survey.cloud
-    classification = _dimension(cloud, "classification", "keep chosen classes", settings.classes)
+    classification = _dimension(
+        cloud, "classification", tr("keep chosen classes"), settings.classes
+    )
     returns = None
     if settings.returns != "all":
         returns = tuple(
-            _dimension(cloud, name, f"keep the {settings.returns} returns", True)
+            _dimension(
+                cloud, name, tr("keep the {returns} returns").format(returns=settings.returns), True
+            )
             for name in ("return_number", "number_of_returns")
         )
     exclude = None
@@ -79,13 +85,17 @@ def clean_survey(
     kept = result.counts[Reason.KEPT]
     if kept == 0:
         raise InputError(
-            f"The filters remove all {cloud.n:,} points of {cloud.source}: keep more classes "
-            "or returns, or loosen the outlier filters."
+            tr(
+                "The filters remove all {count:,} points of {cloud}: keep more classes or "
+                "returns, or loosen the outlier filters."
+            ).format(count=cloud.n, cloud=cloud.source)
         )
+    removed_counts = ", ".join(
+        f"{result.counts[why]:,} {tr(REASON_NAMES[why])}" for why in Reason if why != Reason.KEPT
+    )
     log.info(
-        f"Kept {kept:,} of {cloud.n:,} points; removed: "
-        + ", ".join(
-            f"{result.counts[why]:,} {REASON_NAMES[why]}" for why in Reason if why != Reason.KEPT
+        tr("Kept {kept:,} of {count:,} points; removed: {removed}").format(
+            kept=kept, count=cloud.n, removed=removed_counts
         )
     )
     removed = ~result.keep
@@ -100,7 +110,9 @@ def _dimension(cloud: PointCloud, name: str, purpose: str, wanted) -> np.ndarray
         return None
     if name not in cloud.attributes:
         raise InputError(
-            f"The cloud {cloud.source} has no '{name}' dimension, needed to {purpose}: leave "
-            "that filter off for this cloud."
+            tr(
+                "The cloud {cloud} has no '{name}' dimension, needed to {purpose}: leave that "
+                "filter off for this cloud."
+            ).format(cloud=cloud.source, name=name, purpose=purpose)
         )
     return cloud.attributes[name]

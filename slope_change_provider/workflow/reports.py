@@ -10,6 +10,7 @@ import os
 import numpy as np
 
 from ..engine import ClusterResult
+from ..i18n import tr, translatable
 from ..report import Report
 from .change import DISTANCE_UNITS, MORPHOMETRY_UNITS
 from .cleaning import REASON_NAMES
@@ -22,8 +23,11 @@ from .zones import KIND, no_zone_reason, volume_error, zones_of_sign
 #: the attributes of a Normal Distance output that say whether a point's change is
 #: significant: the level of detection each compares |distance| with, and its rule
 SIGNIFICANCE_CRITERIA = {
-    "significant": ("lod95", "the point's own 95 % level of detection"),
-    "significant_m3c2": ("lod95_m3c2", "M3C2's 95 % level of detection (Lague et al. 2013)"),
+    "significant": ("lod95", translatable("the point's own 95 % level of detection")),
+    "significant_m3c2": (
+        "lod95_m3c2",
+        translatable("M3C2's 95 % level of detection (Lague et al. 2013)"),
+    ),
 }
 
 
@@ -40,11 +44,11 @@ def morphometry_report(source: str, settings: NormalSettings, attributes: dict) 
     """Morphometry: its attributes' statistics, the azimuth (dip direction) as a rose
     diagram with circular statistics, histograms of the others."""
     report = attributes_report(
-        "Morphometry", source, settings.metadata(), attributes, MORPHOMETRY_UNITS
+        tr("Morphometry"), source, settings.metadata(), attributes, MORPHOMETRY_UNITS
     )
-    report.add_heading("Dip direction")
+    report.add_heading(tr("Dip direction"))
     report.add_rose("azimuth", attributes["azimuth"])
-    report.add_heading("Slope, roughness and density")
+    report.add_heading(tr("Slope, roughness and density"))
     for name in ("slope", "roughness", "density"):
         report.add_histogram(name, attributes[name], MORPHOMETRY_UNITS[name])
     return report
@@ -57,24 +61,29 @@ def distance_report(source: str, settings: DistanceSettings, attributes: dict) -
     units = dict(DISTANCE_UNITS)
     if settings.normal_mode != "vertical":
         units.update(MORPHOMETRY_UNITS)
-    report = attributes_report("Normal Distance", source, settings.metadata(), attributes, units)
-    report.add_table(
-        ["criterion", "rule", "significant points", "valid points", "share (%)"],
-        significance_rows(attributes),
-        caption="Points whose change is significant, by each criterion (no-data points left out)",
+    report = attributes_report(
+        tr("Normal Distance"), source, settings.metadata(), attributes, units
     )
-    report.add_heading("Distances")
+    report.add_table(
+        [tr("criterion"), tr("rule"), tr("significant points"), tr("valid points")]
+        + [tr("share (%)")],
+        significance_rows(attributes),
+        caption=tr(
+            "Points whose change is significant, by each criterion (no-data points left out)"
+        ),
+    )
+    report.add_heading(tr("Distances"))
     lod95 = np.asarray(attributes["lod95"], dtype=float)
     median_lod = float(np.nanmedian(lod95)) if np.isfinite(lod95).any() else math.nan
     for name in ("distance", "avg_distance"):
         lines = spread_lines(attributes[name])
         if math.isfinite(median_lod):
-            lines.update({"−LoD95 (median)": -median_lod, "+LoD95 (median)": median_lod})
+            lines.update({tr("−LoD95 (median)"): -median_lod, tr("+LoD95 (median)"): median_lod})
         for log_counts in (False, True):
             report.add_histogram(
                 name, attributes[name], "m", lines=lines, diverging=True, log_counts=log_counts
             )
-    report.add_heading("Levels of detection")
+    report.add_heading(tr("Levels of detection"))
     for name in ("lod95", "lod95_m3c2"):
         report.add_histogram(name, attributes[name], "m")
     return report
@@ -93,7 +102,7 @@ def significance_rows(attributes: dict) -> list[list]:
         count = int(np.count_nonzero(np.asarray(attributes[name])[valid]))
         total = int(np.count_nonzero(valid))
         share = 100.0 * count / total if total else None
-        rows.append([name, f"|distance| > {lod_name}: {rule}", count, total, share])
+        rows.append([name, f"|distance| > {lod_name}: {tr(rule)}", count, total, share])
     return rows
 
 
@@ -104,20 +113,20 @@ def spread_lines(values) -> dict[str, float]:
     if finite.size == 0:
         return {}
     mean, std = float(finite.mean()), float(finite.std())
-    return {"mean": mean, "−σ": mean - std, "+σ": mean + std}
+    return {tr("mean"): mean, "−σ": mean - std, "+σ": mean + std}
 
 
 def lod_report(source: str, settings: LodSettings, result: LodResult, stable_values) -> Report:
     """Histogram of the stable distances with mean and ±σ, statistics per polygon."""
-    report = Report("Level of Detection", subtitle=source)
-    report.add_parameters({**settings.metadata(), "level of detection (m)": result.lod})
+    report = Report(tr("Level of Detection"), subtitle=source)
+    report.add_parameters({**settings.metadata(), tr("level of detection (m)"): result.lod})
     mean, std, lod = result.mean, result.std, result.lod
     for log_counts in (False, True):
         report.add_histogram(
             settings.field,
             stable_values,
             "m",
-            lines={"mean": mean, "−σ": mean - std, "+σ": mean + std, "−LoD": -lod, "+LoD": lod},
+            lines={tr("mean"): mean, "−σ": mean - std, "+σ": mean + std, "−LoD": -lod, "+LoD": lod},
             diverging=True,
             log_counts=log_counts,
         )
@@ -127,14 +136,14 @@ def lod_report(source: str, settings: LodSettings, result: LodResult, stable_val
         [name] + [part[c] for c in columns]
         for name, part in zip(result.names, statistics["polygons"])
     ]
-    rows.append(["all stable areas"] + [statistics["overall"][c] for c in columns])
+    rows.append([tr("all stable areas")] + [statistics["overall"][c] for c in columns])
     report.add_table(
-        ["area"] + columns,
+        [tr("area")] + columns,
         rows,
-        caption=(
-            f"Statistics of '{settings.field}' (m) per stable polygon and overall. A polygon "
-            "whose σ or mean stands out from the others is probably not stable."
-        ),
+        caption=tr(
+            "Statistics of '{field}' (m) per stable polygon and overall. A polygon whose σ or "
+            "mean stands out from the others is probably not stable."
+        ).format(field=settings.field),
     )
     return report
 
@@ -152,19 +161,19 @@ def zones_report(
     """The thesis' tables 3–4, a map of the zones, their volumes with uncertainty
     (± LoD × area) and totals per sign, and the distribution of ``values`` (m, the
     attribute ``field`` of ``survey``) in each zone."""
-    report = Report("Cluster Zones", subtitle=source)
+    report = Report(tr("Cluster Zones"), subtitle=source)
     report.add_parameters({**settings.metadata(), "field": field, "lod": lod})
     report.add_table(
         [
-            "sign",
-            "significant points",
-            "link distance (m)",
-            "zones",
-            "clusters dropped (too small)",
+            tr("sign"),
+            tr("significant points"),
+            tr("link distance (m)"),
+            tr("zones"),
+            tr("clusters dropped (too small)"),
         ],
         [
             [
-                KIND[sign],
+                tr(KIND[sign]),
                 result.n_significant[sign],
                 result.link_distance[sign],
                 zones_of_sign(result, sign),
@@ -172,16 +181,16 @@ def zones_report(
             ]
             for sign in (-1, 1)
         ],
-        caption=(
+        caption=tr(
             "Clustering: link distance = F × mean nearest-neighbour distance of the "
             "significant points of that sign"
         ),
     )
     report.add_table(
-        ["sign", "zones", "area (m²)", "volume (m³)", "± volume (m³)"],
+        [tr("sign"), tr("zones"), tr("area (m²)"), tr("volume (m³)"), tr("± volume (m³)")],
         [
             [
-                KIND[sign],
+                tr(KIND[sign]),
                 totals[f"{label}_ZONES"],
                 totals[f"{label}_AREA"],
                 totals[f"{label}_VOLUME"],
@@ -189,7 +198,7 @@ def zones_report(
             ]
             for sign, label in ((-1, "NEGATIVE"), (1, "POSITIVE"))
         ],
-        caption=(
+        caption=tr(
             "Zones per sign; ± volume = LoD × area summed over the zones (the error volume "
             "of a DEM of difference, as GCD reports it)"
         ),
@@ -197,8 +206,8 @@ def zones_report(
     if not result.zones:
         report.add_paragraph(no_zone_reason(result, settings, lod, field))
     else:
-        crs = survey.crs.name if survey.crs else "CRS unknown, coordinates taken as metres"
-        report.add_heading("Zone map")
+        crs = survey.crs.name if survey.crs else tr("CRS unknown, coordinates taken as metres")
+        report.add_heading(tr("Zone map"))
         report.add_zone_map(
             [
                 {
@@ -210,25 +219,25 @@ def zones_report(
                 for zone in result.zones
             ],
             crs_name=crs,
-            caption="Map of the zones (outline on each zone's plane, seen from above)",
+            caption=tr("Map of the zones (outline on each zone's plane, seen from above)"),
         )
-        report.add_heading("Zones")
+        report.add_heading(tr("Zones"))
         _zone_table(report, result)
         _volume_table(report, result, survey, lod)
-        report.add_heading("Change in each zone")
+        report.add_heading(tr("Change in each zone"))
         _distribution_table(report, result, values, field)
         report.add_bar_chart(
             [str(zone.zone_id) for zone in result.zones],
             [float(zone.area_m2) for zone in result.zones],
             unit="m²",
             colors=["#2166ac" if zone.sign < 0 else "#b2182b" for zone in result.zones],
-            caption="Area of each zone (blue: negative, red: positive)",
+            caption=tr("Area of each zone (blue: negative, red: positive)"),
         )
     if result.degenerate:
         report.add_table(
-            ["points", "why it was not drawn"],
+            [tr("points"), tr("why it was not drawn")],
             [[zone.get("n_points", ""), zone.get("reason", "")] for zone in result.degenerate],
-            caption="Degenerate zones",
+            caption=tr("Degenerate zones"),
         )
     return report
 
@@ -236,22 +245,22 @@ def zones_report(
 def _zone_table(report: Report, result: ClusterResult) -> None:
     """One row per zone, as the thesis' tables 3–4."""
     headers = [
-        "zone",
-        "kind",
-        "points",
-        "area (m²)",
-        "map area (m²)",
-        "volume (m³)",
-        "mean d (m)",
-        "min d (m)",
-        "max d (m)",
-        "azimuth (°)",
-        "slope (°)",
+        tr("zone"),
+        tr("kind"),
+        tr("points"),
+        tr("area (m²)"),
+        tr("map area (m²)"),
+        tr("volume (m³)"),
+        tr("mean d (m)"),
+        tr("min d (m)"),
+        tr("max d (m)"),
+        tr("azimuth (°)"),
+        tr("slope (°)"),
     ]
     rows = [
         [
             zone.zone_id,
-            KIND[zone.sign],
+            tr(KIND[zone.sign]),
             zone.n_points,
             zone.area_m2,
             zone.map_area_m2,
@@ -264,7 +273,7 @@ def _zone_table(report: Report, result: ClusterResult) -> None:
         ]
         for zone in result.zones
     ]
-    report.add_table(headers, rows, caption="Zones (as the thesis' tables 3–4)")
+    report.add_table(headers, rows, caption=tr("Zones (as the thesis' tables 3–4)"))
 
 
 def _volume_table(report: Report, result: ClusterResult, survey: Survey, lod: float) -> None:
@@ -285,20 +294,20 @@ def _volume_table(report: Report, result: ClusterResult, survey: Survey, lod: fl
     ]
     report.add_table(
         [
-            "zone",
-            "centroid x",
-            "centroid y",
-            "centroid z",
-            "area (m²)",
-            "map area (m²)",
-            "volume (m³)",
-            "± volume (m³)",
+            tr("zone"),
+            tr("centroid x"),
+            tr("centroid y"),
+            tr("centroid z"),
+            tr("area (m²)"),
+            tr("map area (m²)"),
+            tr("volume (m³)"),
+            tr("± volume (m³)"),
         ],
         rows,
-        caption=(
+        caption=tr(
             "Centroids (in the cloud's coordinates), true area (on the zone's plane) and map "
-            f"area (horizontal projection), volume and its uncertainty LoD × area (LoD = {lod:g} m)"
-        ),
+            "area (horizontal projection), volume and its uncertainty LoD × area (LoD = {lod:g} m)"
+        ).format(lod=lod),
     )
 
 
@@ -310,11 +319,14 @@ def _distribution_table(report: Report, result: ClusterResult, values, field: st
         inside = values[zone.member_index]
         inside = inside[np.isfinite(inside)]
         percentiles = np.percentile(inside, [5, 25, 50, 75, 95]) if inside.size else [None] * 5
-        rows.append([zone.zone_id, KIND[zone.sign], int(inside.size), *map(_number, percentiles)])
+        rows.append(
+            [zone.zone_id, tr(KIND[zone.sign]), int(inside.size), *map(_number, percentiles)]
+        )
     report.add_table(
-        ["zone", "kind", "points", "P5 (m)", "P25 (m)", "median (m)", "P75 (m)", "P95 (m)"],
+        [tr("zone"), tr("kind"), tr("points"), "P5 (m)", "P25 (m)", tr("median (m)")]
+        + ["P75 (m)", "P95 (m)"],
         rows,
-        caption=f"Distribution of '{field}' over the points of each zone",
+        caption=tr("Distribution of '{field}' over the points of each zone").format(field=field),
     )
 
 
@@ -326,67 +338,67 @@ def series_report(series: SeriesResult, settings: SeriesSettings) -> Report:
     """A first page with each zone's latest alert level, then the periods, the evolution
     sheet (rates and alert levels) and one chart per zone of its displacement over time."""
     paths, dates = series.paths, series.dates
-    report = Report("Change Series", subtitle=", ".join(os.path.basename(p) for p in paths))
-    report.add_heading("Latest alert levels")
+    report = Report(tr("Change Series"), subtitle=", ".join(os.path.basename(p) for p in paths))
+    report.add_heading(tr("Latest alert levels"))
     latest = latest_rows(series.rows)
     if latest:
         report.add_table(
-            ["zone", "kind", "last period", "to", "rate (mm/h)", "cumulative (m)", "alert"],
+            [tr("zone"), tr("kind"), tr("last period"), tr("to"), tr("rate (mm/h)")]
+            + [tr("cumulative (m)"), tr("alert")],
             [
                 [
                     row["track_id"],
-                    KIND[row["sign"]],
+                    tr(KIND[row["sign"]]),
                     row["period"],
                     row["end_date"],
                     row["interval_rate_mm_per_h"],
                     row["cumulative_dist"],
-                    row["alert"] or "no thresholds given",
+                    tr(row["alert"]) if row["alert"] else tr("no thresholds given"),
                 ]
                 for row in latest
             ],
-            caption=(
+            caption=tr(
                 "Each zone followed across the periods, at the last period it was found in: "
                 "its current rate (interval rate, mm/h) and the alert level of that rate "
-                f"(pre-alarm above {_threshold(settings.pre_alarm)}, alarm above "
-                f"{_threshold(settings.alarm)})"
-            ),
+                "(pre-alarm above {pre_alarm}, alarm above {alarm})"
+            ).format(pre_alarm=_threshold(settings.pre_alarm), alarm=_threshold(settings.alarm)),
         )
     else:
-        report.add_paragraph("No zone exceeds the level of detection in any period.")
-    report.add_heading("Surveys and periods")
+        report.add_paragraph(tr("No zone exceeds the level of detection in any period."))
+    report.add_heading(tr("Surveys and periods"))
     report.add_parameters(settings.metadata())
     report.add_table(
-        ["survey", "date"],
+        [tr("survey"), tr("date")],
         [[os.path.basename(p), d.isoformat()] for p, d in zip(paths, dates)],
-        caption="Surveys in date order",
+        caption=tr("Surveys in date order"),
     )
     report.add_table(
-        ["period", "from", "to", "days", "LoD (m)"],
+        [tr("period"), tr("from"), tr("to"), tr("days"), "LoD (m)"],
         [
             [p.label, p.start.isoformat(), p.end.isoformat(), p.days, lod]
             for p, lod in zip(series.periods, series.lods)
         ],
-        caption="Periods",
+        caption=tr("Periods"),
     )
     if series.registration_errors:
         report.add_table(
-            ["survey", "registration error (m)"],
+            [tr("survey"), tr("registration error (m)")],
             [[os.path.basename(p), e] for p, e in series.registration_errors.items()],
-            caption="Each later survey registered onto the reference on the stable areas first",
+            caption=tr("Each later survey registered onto the reference on the stable areas first"),
         )
-    report.add_heading("Zone evolution")
+    report.add_heading(tr("Zone evolution"))
     headers = list(EVOLUTION_FIELDS)
     report.add_table(
         headers,
         [[row[name] for name in headers] for row in series.rows],
-        caption=(
+        caption=tr(
             "Zone evolution: rate = mean distance ÷ days of the period; cumulative = "
             "displacement since the first survey; -1 = detachment / depletion, 1 = "
             "deformation / accumulation."
         ),
     )
     for track, rows in tracks(series.rows).items():
-        label = f"zone {track} ({KIND[rows[0]['sign']]})"
+        label = tr("zone {zone} ({kind})").format(zone=track, kind=tr(KIND[rows[0]["sign"]]))
         report.add_line_chart(
             {
                 label: (
@@ -394,9 +406,11 @@ def series_report(series: SeriesResult, settings: SeriesSettings) -> Report:
                     [0.0] + [r["cumulative_dist"] for r in rows],
                 )
             },
-            "survey date",
-            "cumulative mean displacement (m)",
-            caption=f"Cumulative displacement of {label} since the first survey",
+            tr("survey date"),
+            tr("cumulative mean displacement (m)"),
+            caption=tr("Cumulative displacement of {zone} since the first survey").format(
+                zone=label
+            ),
         )
     return report
 
@@ -417,7 +431,7 @@ def latest_rows(rows: list[dict]) -> list[dict]:
 
 
 def _threshold(rate) -> str:
-    return "— (not given)" if rate is None else f"{rate:g} mm/h"
+    return tr("— (not given)") if rate is None else f"{rate:g} mm/h"
 
 
 def registration_report(source: str, settings, result) -> Report:
@@ -425,34 +439,39 @@ def registration_report(source: str, settings, result) -> Report:
     histograms before and after, the residuals per stable polygon and the convergence curve
     (``result`` a :class:`~.registration.Coregistration`)."""
     fit = result.fit
-    report = Report("Co-registration", subtitle=source)
+    report = Report(tr("Co-registration"), subtitle=source)
     report.add_parameters(
         {
             **settings.metadata(),
-            "RMS before (m)": fit.rms_before,
-            "RMS after (m)": fit.rms_after,
-            "registration error (m)": fit.registration_error,
-            "iterations": fit.iterations,
-            "fitted points": fit.driving_points,
+            tr("RMS before (m)"): fit.rms_before,
+            tr("RMS after (m)"): fit.rms_after,
+            tr("registration error (m)"): fit.registration_error,
+            tr("iterations"): fit.iterations,
+            tr("fitted points"): fit.driving_points,
         }
     )
     report.add_table(
-        ["row", "1", "2", "3", "4"],
+        [tr("row"), "1", "2", "3", "4"],
         [[str(i + 1), *map(float, row)] for i, row in enumerate(result.matrix_file)],
-        caption="Transformation (TRANSFORM, in the compared cloud's file units): moved point "
-        "= matrix × (x, y, z, 1)",
+        caption=tr(
+            "Transformation (TRANSFORM, in the compared cloud's file units): moved point "
+            "= matrix × (x, y, z, 1)"
+        ),
     )
     report.add_table(
         ["", "x", "y", "z"],
         [
-            ["rotation about (°)", *map(float, fit.rotation_deg)],
-            ["translation of the origin (m)", *map(float, fit.translation)],
-            ["motion of the stable points' centroid (m)", *map(float, fit.centroid_shift)],
+            [tr("rotation about (°)"), *map(float, fit.rotation_deg)],
+            [tr("translation of the origin (m)"), *map(float, fit.translation)],
+            [tr("motion of the stable points' centroid (m)"), *map(float, fit.centroid_shift)],
         ],
-        caption="The motion in metres: R = Rz · Ry · Rx",
+        caption=tr("The motion in metres: R = Rz · Ry · Rx"),
     )
-    for label, values in (("before", fit.residuals_before), ("after", fit.residuals_after)):
-        report.add_histogram(f"residual {label}", values, "m", diverging=True)
+    for label, values in (
+        (tr("residual before"), fit.residuals_before),
+        (tr("residual after"), fit.residuals_after),
+    ):
+        report.add_histogram(label, values, "m", diverging=True)
     columns = ["mean", "std", "rmse"]
     rows = []
     for number, name in enumerate(result.names):
@@ -462,25 +481,27 @@ def registration_report(source: str, settings, result) -> Report:
         )
     report.add_table(
         [
-            "area",
-            "points",
-            "mean before",
-            "σ before",
-            "RMSE before",
-            "mean after",
-            "σ after",
-            "RMSE after",
+            tr("area"),
+            tr("points"),
+            tr("mean before"),
+            tr("σ before"),
+            tr("RMSE before"),
+            tr("mean after"),
+            tr("σ after"),
+            tr("RMSE after"),
         ],
         rows,
-        caption="Residuals (m) per stable polygon, before and after. A polygon whose mean or σ "
-        "after the fit stands out from the others has probably moved: leave it out.",
+        caption=tr(
+            "Residuals (m) per stable polygon, before and after. A polygon whose mean or σ "
+            "after the fit stands out from the others has probably moved: leave it out."
+        ),
     )
     curve = fit.rms_curve
     report.add_line_chart(
         {"RMS": (list(range(len(curve))), [float(v) for v in curve])},
-        "iteration",
-        "RMS of the residuals (m)",
-        caption="Convergence: RMS of the fitted residuals before each step and after the last",
+        tr("iteration"),
+        tr("RMS of the residuals (m)"),
+        caption=tr("Convergence: RMS of the fitted residuals before each step and after the last"),
     )
     return report
 
@@ -489,15 +510,15 @@ def cleaning_report(source: str, settings, result) -> Report:
     """Cleaning: the points removed per reason (``result`` an engine CleaningResult)."""
     from ..engine.cleaning import Reason
 
-    report = Report("Clean Cloud", subtitle=source)
-    report.add_parameters({**settings.metadata(), "outlier limit (m)": result.outlier_limit})
+    report = Report(tr("Clean Cloud"), subtitle=source)
+    report.add_parameters({**settings.metadata(), tr("outlier limit (m)"): result.outlier_limit})
     total = max(sum(result.counts.values()), 1)
     report.add_table(
-        ["reason", "points", "share"],
+        [tr("reason"), tr("points"), tr("share")],
         [
-            [REASON_NAMES[why], result.counts[why], f"{result.counts[why] / total:.2%}"]
+            [tr(REASON_NAMES[why]), result.counts[why], f"{result.counts[why] / total:.2%}"]
             for why in Reason
         ],
-        caption="Points kept and removed per reason (the first filter that removed a point)",
+        caption=tr("Points kept and removed per reason (the first filter that removed a point)"),
     )
     return report

@@ -8,12 +8,15 @@ import numpy as np
 
 from ..engine import WHOLE_ZONE_FACTOR, ClusterResult, Progress, Zone, cluster_zones
 from ..errors import ParameterError
+from ..i18n import translatable
 from .guard import engine_refusals
 from .log import Log
 from .settings import ZoneSettings
 from .survey import Survey
 
-KIND = {-1: "detachment / depletion", 1: "deformation / accumulation"}
+#: the kind of change of each sign: written into the zones' ``kind`` field (English, as
+#: data) and shown translated in the reports
+KIND = {-1: translatable("detachment / depletion"), 1: translatable("deformation / accumulation")}
 
 #: the zones layer's fields and their kinds ("int", "double", "string"), in order
 ZONE_FIELDS = {
