@@ -16,6 +16,7 @@ from typing import Any, Callable, Sequence
 
 from .engine.progress import Canceled, Progress
 from .errors import ParameterError
+from .i18n import tr
 
 #: how long a scheduler may take to answer, and to have a worker, before the run stops (s)
 CONNECT_TIMEOUT_S = 10.0
@@ -137,18 +138,21 @@ def connect(address: str):
         client = Client(address, timeout=CONNECT_TIMEOUT_S, set_as_default=False)
     except (OSError, TimeoutError, ValueError) as error:
         raise ClusterError(
-            f"The Dask scheduler at {address} does not answer ({error}). Start it with "
-            f"'dask scheduler' and its workers with 'dask worker {address}', check the "
-            "address and the firewall, or leave the Dask scheduler empty to compute in this "
-            "process."
+            tr(
+                "The Dask scheduler at {address} does not answer ({error}). Start it with 'dask "
+                "scheduler' and its workers with 'dask worker {address}', check the address and "
+                "the firewall, or leave the Dask scheduler empty to compute in this process."
+            ).format(address=address, error=error)
         ) from None
     try:
         client.wait_for_workers(1, timeout=CONNECT_TIMEOUT_S)
     except (OSError, TimeoutError) as error:
         client.close()
         raise ClusterError(
-            f"The Dask scheduler at {address} has no worker ({error}). Start one with "
-            f"'dask worker {address}' on a machine that can import Slope Change and read "
-            "the input files at the same paths."
+            tr(
+                "The Dask scheduler at {address} has no worker ({error}). Start one with 'dask "
+                "worker {address}' on a machine that can import Slope Change and read the input "
+                "files at the same paths."
+            ).format(address=address, error=error)
         ) from None
     return client

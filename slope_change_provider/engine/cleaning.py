@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..i18n import tr
 from .neighbours import nearest_neighbours, neighbour_grid
 from .progress import Progress
 
@@ -65,23 +66,27 @@ def _check(settings: CleaningSettings, count: int, classification, returns, excl
     if settings.returns not in RETURNS:
         raise ValueError(f"Unknown returns {settings.returns!r}; use one of {', '.join(RETURNS)}.")
     if settings.classes is not None and classification is None:
-        raise ValueError("Keeping chosen classes needs the classification of the points.")
+        raise ValueError(tr("Keeping chosen classes needs the classification of the points."))
     if settings.returns != "all" and returns is None:
-        raise ValueError("Keeping chosen returns needs the return numbers of the points.")
+        raise ValueError(tr("Keeping chosen returns needs the return numbers of the points."))
     for value, what in (
-        (settings.outlier_neighbours, "k of outlier removal"),
-        (settings.isolated_neighbours, "N of isolated points"),
+        (settings.outlier_neighbours, tr("k of outlier removal")),
+        (settings.isolated_neighbours, tr("N of isolated points")),
     ):
         if value is not None and (int(value) != value or value <= 0):
             raise ValueError(
-                f"The number of neighbours {what} must be a positive whole number (got {value})."
+                tr(
+                    "The number of neighbours {what} must be a positive whole number (got {value})."
+                ).format(what=what, value=value)
             )
     if settings.outlier_neighbours is not None:
         if not (np.isfinite(settings.outlier_std_ratio) and settings.outlier_std_ratio >= 0):
-            raise ValueError("The standard deviation multiplier n must be a number ≥ 0.")
+            raise ValueError(tr("The standard deviation multiplier n must be a number ≥ 0."))
     if settings.isolated_neighbours is not None:
         if not (np.isfinite(settings.isolated_radius) and settings.isolated_radius > 0):
-            raise ValueError("The radius of isolated points must be a positive number of metres.")
+            raise ValueError(
+                tr("The radius of isolated points must be a positive number of metres.")
+            )
     arrays = [classification, exclude_mask, *(returns or ())]
     if any(a is not None and np.shape(a) != (count,) for a in arrays):
         raise ValueError("There must be one classification, return and mask value per point.")
@@ -101,8 +106,10 @@ def statistical_outliers(xyz: np.ndarray, k: int, std_ratio: float, progress=Non
     ``k`` nearest other points, limit (m) = mean + ``std_ratio`` · σ (ddof 1) of those)."""
     if xyz.shape[0] <= k:
         raise ValueError(
-            f"Statistical outlier removal with k = {k} needs more than {k} points; "
-            f"{xyz.shape[0]} are left."
+            tr(
+                "Statistical outlier removal with k = {k} needs more than {k} points; {count} "
+                "are left."
+            ).format(k=k, count=xyz.shape[0])
         )
     progress = Progress.optional(progress)
     grid = neighbour_grid(xyz, k, progress=progress.sub(0.0, 0.2))

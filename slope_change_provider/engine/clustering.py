@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..i18n import tr
 from .jit import jit
 from .progress import Progress
 
@@ -36,7 +37,11 @@ def _check_xyz(xyz) -> np.ndarray:
 
 def _check_distance(value: float, name: str) -> float:
     if not np.isfinite(value) or value <= 0:
-        raise ValueError(f"The {name} must be a positive number of metres (got {value}).")
+        raise ValueError(
+            tr("The {name} must be a positive number of metres (got {value}).").format(
+                name=name, value=value
+            )
+        )
     return float(value)
 
 
@@ -65,7 +70,7 @@ class _CellGrid:
         ijk = self.cell_of(xyz)
         self.dims = ijk.max(axis=0) + 1
         if float(np.prod(self.dims.astype(np.float64))) >= 2.0**62:
-            raise ValueError("The link distance is too small for the extent of the points.")
+            raise ValueError(tr("The link distance is too small for the extent of the points."))
         key = (ijk[:, 0] * self.dims[1] + ijk[:, 1]) * self.dims[2] + ijk[:, 2]
         self.order = np.argsort(key, kind="stable")
         sorted_key = key[self.order]
@@ -264,7 +269,7 @@ def single_linkage(xyz, link_distance, progress=None) -> np.ndarray:
     """Zone label (int32, 0..k-1) of each point: points joined by a chain of points with
     gaps ≤ ``link_distance`` (m) share a zone (thesis 4.3.1, F × mean(minDist))."""
     xyz = _check_xyz(xyz)
-    link_distance = _check_distance(link_distance, "link distance")
+    link_distance = _check_distance(link_distance, tr("link distance"))
     if xyz.shape[0] == 0:
         return np.zeros(0, dtype=np.int32)
     canonical = _canonical_order(xyz)
@@ -284,9 +289,9 @@ def dbscan(xyz, eps, min_neighbours, progress=None) -> np.ndarray:
     joins the zone of its nearest core; the other points are noise.
     """
     xyz = _check_xyz(xyz)
-    eps = _check_distance(eps, "DBSCAN radius (eps)")
+    eps = _check_distance(eps, tr("DBSCAN radius (eps)"))
     if int(min_neighbours) < 1:
-        raise ValueError("DBSCAN needs at least 1 neighbour for a core point.")
+        raise ValueError(tr("DBSCAN needs at least 1 neighbour for a core point."))
     n = xyz.shape[0]
     if n == 0:
         return np.zeros(0, dtype=np.int32)

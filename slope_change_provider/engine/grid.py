@@ -20,6 +20,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import prange
 
+from ..i18n import tr
 from .jit import KERNEL_LOCK, inline_jit, jit, parallel_jit
 from .progress import Progress
 
@@ -167,10 +168,12 @@ def check_cube_size(xyz, half_side, what, samples=64, subset=200_000):
     neighbours = float(np.mean(inside)) * count / candidates.shape[0]
     if neighbours * count > MAX_CUBE_PAIRS:
         raise ValueError(
-            f"With a {what} of {half_side:g} m each point has about {neighbours:,.0f} neighbours: "
-            f"the search would visit about {neighbours * count:.1e} pairs of points and run for a "
-            f"very long time. Choose a smaller {what} (10 to a few hundred neighbours is usual; "
-            "the thesis used 0.5–1 m on TLS and UAV clouds)."
+            tr(
+                "With a {what} of {size:g} m each point has about {neighbours:,.0f} neighbours: "
+                "the search would visit about {pairs:.1e} pairs of points and run for a very "
+                "long time. Choose a smaller {what} (10 to a few hundred neighbours is usual; "
+                "the thesis used 0.5–1 m on TLS and UAV clouds)."
+            ).format(what=what, size=half_side, neighbours=neighbours, pairs=neighbours * count)
         )
 
 
@@ -472,10 +475,18 @@ def check_prism_size(grids, points, normals, half_base, half_length, queries=Non
         per_query = prism_search_work(grids, points, normals, half_base, half_length)
     if queries * per_query > MAX_CUBE_PAIRS:
         raise ValueError(
-            f"With a prism size of r = {half_base:g} m and Za = {2 * half_length:g} m the "
-            f"search of each of the {queries:,} points visits about {per_query:,.0f} points and "
-            f"cell columns: about {queries * per_query:.1e} in all, a very long run. Choose a "
-            "smaller prism base half-side r or length Za (r of a few point spacings, Za a "
-            "little more than twice the largest change; the thesis used r = 0.5 m and "
-            "Za = 5 m on TLS and UAV clouds)."
+            tr(
+                "With a prism size of r = {base:g} m and Za = {length:g} m the search of each "
+                "of the {count:,} points visits about {visits:,.0f} points and cell columns: "
+                "about {total:.1e} in all, a very long run. Choose a smaller prism base "
+                "half-side r or length Za (r of a few point spacings, Za a little more than "
+                "twice the largest change; the thesis used r = 0.5 m and Za = 5 m on TLS and "
+                "UAV clouds)."
+            ).format(
+                base=half_base,
+                length=2 * half_length,
+                count=queries,
+                visits=per_query,
+                total=queries * per_query,
+            )
         )

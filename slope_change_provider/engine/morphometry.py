@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numba import prange
 
+from ..i18n import tr
 from .grid import (
     CUBE_CELL_FRACTION,
     box_scratch_rows,
@@ -154,8 +155,8 @@ def morphometry(
     xyz = np.ascontiguousarray(xyz, dtype=np.float64)
     half_side = float(cube_half_side)
     if not half_side > 0:
-        raise ValueError("The cube half-side must be positive.")
-    check_cube_size(xyz, half_side, "neighbourhood cube half-side R")
+        raise ValueError(tr("The cube half-side must be positive."))
+    check_cube_size(xyz, half_side, tr("neighbourhood cube half-side R"))
     progress = Progress.optional(progress)
     count = xyz.shape[0]
     grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side, progress=progress.sub(0.0, 0.05))

@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numba import prange
 
+from ..i18n import tr
 from .grid import Grid, build_grid, chunk_count, chunk_queries, cube_runs, run_blocks
 from .jit import jit, parallel_jit
 from .progress import Progress
@@ -121,7 +122,7 @@ def nearest_neighbours(
     (``grid.order`` gives the input rows).
     """
     if int(k) < 1:
-        raise ValueError("The number of neighbours must be at least 1.")
+        raise ValueError(tr("The number of neighbours must be at least 1."))
     skip_self = queries is None
     queries = grid.xyz if skip_self else np.ascontiguousarray(queries, dtype=np.float64)
     count = queries.shape[0]

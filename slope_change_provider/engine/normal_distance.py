@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numba import prange
 
+from ..i18n import tr
 from .grid import (
     CUBE_CELL_FRACTION,
     bounds,
@@ -173,7 +174,7 @@ def cube_average(xyz, values, half_side, progress: Progress | None = None) -> np
         return values.copy()
     progress = Progress.optional(progress)
     half_side = float(half_side)
-    check_cube_size(xyz, half_side, "averaging cube half-side Ra")
+    check_cube_size(xyz, half_side, tr("averaging cube half-side Ra"))
     grid = build_grid(xyz, CUBE_CELL_FRACTION * half_side, progress=progress.sub(0.0, 0.1))
     sorted_mean = np.empty(values.shape[0])
     rows = box_scratch_rows(half_side, grid.cell_size)
@@ -265,9 +266,9 @@ def normal_distance(
     half_base = float(base_half_side)
     half_length = 0.5 * float(prism_full_length)
     if not (half_base > 0 and half_length > 0):
-        raise ValueError("The prism base half-side and length must be positive.")
+        raise ValueError(tr("The prism base half-side and length must be positive."))
     if normals.shape != reference_xyz.shape:
-        raise ValueError("There must be one normal (x, y, z) per reference point.")
+        raise ValueError(tr("There must be one normal (x, y, z) per reference point."))
     progress = Progress.optional(progress)
     result = _prism_search(
         reference_xyz, compared_xyz, normals, half_base, half_length, progress.sub(0.0, 0.8)

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..i18n import tr
 from .grid import build_grid
 from .neighbours import nearest_neighbours, neighbour_grid
 from .progress import Progress
@@ -228,26 +229,30 @@ def _check(settings: RegistrationSettings, reference_normals, compared_count, ma
     if settings.method not in METHODS:
         raise RegistrationError(f"Unknown method {settings.method!r}; use one of {METHODS}.")
     if not (np.isfinite(settings.max_correspondence_distance)):
-        raise RegistrationError("The largest correspondence distance must be a number.")
+        raise RegistrationError(tr("The largest correspondence distance must be a number."))
     if settings.max_correspondence_distance <= 0:
-        raise RegistrationError("The largest correspondence distance must be positive (m).")
+        raise RegistrationError(tr("The largest correspondence distance must be positive (m)."))
     if int(settings.max_iterations) < 1:
-        raise RegistrationError("At least one iteration is needed.")
+        raise RegistrationError(tr("At least one iteration is needed."))
     if not settings.convergence > 0:
-        raise RegistrationError("The convergence distance must be positive (m).")
+        raise RegistrationError(tr("The convergence distance must be positive (m)."))
     if not 0.0 <= settings.trim_fraction < 0.5:
-        raise RegistrationError("The trimmed fraction must be between 0 and 0.5.")
+        raise RegistrationError(tr("The trimmed fraction must be between 0 and 0.5."))
     if settings.method == "point_to_plane" and reference_normals is None:
-        raise RegistrationError("Point-to-plane ICP needs the normals of the reference.")
+        raise RegistrationError(tr("Point-to-plane ICP needs the normals of the reference."))
     if mask is not None and np.shape(mask) != (compared_count,):
         raise RegistrationError("The stable mask must hold one value per compared point.")
     initial = settings.initial_transform
     if initial is not None:
         initial = np.asarray(initial, dtype=np.float64)
         if initial.shape != (4, 4) or not np.all(np.isfinite(initial)):
-            raise RegistrationError("The initial transformation must be a 4×4 matrix of numbers.")
+            raise RegistrationError(
+                tr("The initial transformation must be a 4×4 matrix of numbers.")
+            )
         if not np.allclose(initial[3], (0.0, 0.0, 0.0, 1.0)):
-            raise RegistrationError("The last row of the initial transformation must be 0 0 0 1.")
+            raise RegistrationError(
+                tr("The last row of the initial transformation must be 0 0 0 1.")
+            )
     return np.eye(4) if initial is None else initial
 
 
@@ -272,8 +277,10 @@ def _driving_points(compared_xyz, stable_mask, needed, where, settings):
     )
     if driving.size < needed:
         raise TooFewPointsError(
-            f"Only {driving.size} compared points lie {where}; the registration needs at least "
-            f"{needed}. Draw larger or more stable areas.",
+            tr(
+                "Only {count} compared points lie {where}; the registration needs at least "
+                "{needed}. Draw larger or more stable areas."
+            ).format(count=driving.size, where=where, needed=needed),
             int(driving.size),
             needed,
         )
@@ -290,10 +297,17 @@ def _fitted(residual, needed, where, settings, trim, strict=True):
         return np.zeros_like(keep)
     if found < needed:
         raise TooFewPointsError(
-            f"Only {found} compared points {where} have a reference point within "
-            f"{settings.max_correspondence_distance:g} m; the registration needs at least "
-            f"{needed}. Check that the surveys overlap, give a coarse initial "
-            "transformation or a larger correspondence distance.",
+            tr(
+                "Only {count} compared points {where} have a reference point within "
+                "{distance:g} m; the registration needs at least {needed}. Check that the "
+                "surveys overlap, give a coarse initial transformation or a larger "
+                "correspondence distance."
+            ).format(
+                count=found,
+                where=where,
+                distance=settings.max_correspondence_distance,
+                needed=needed,
+            ),
             found,
             needed,
         )
@@ -333,10 +347,12 @@ def _iterate(pairs, points, matrix, surveyed, fitted, settings, progress):
         if largest < settings.convergence:
             return matrix, curve, iteration + 1
     raise NotConvergedError(
-        f"The registration did not converge in {steps} iterations: the last step still "
-        f"moved points by {largest:.2g} m (convergence {settings.convergence:g} m), with an "
-        f"RMS of {curve[-1]:.4g} m. Allow more iterations, a larger convergence distance, "
-        "or give a coarse initial transformation.",
+        tr(
+            "The registration did not converge in {steps} iterations: the last step still "
+            "moved points by {largest:.2g} m (convergence {convergence:g} m), with an RMS of "
+            "{rms:.4g} m. Allow more iterations, a larger convergence distance, or give a "
+            "coarse initial transformation."
+        ).format(steps=steps, largest=largest, convergence=settings.convergence, rms=curve[-1]),
         float(curve[-1]),
         steps,
     )
@@ -381,11 +397,13 @@ def register(
     if reference_normals is not None:
         reference_normals = np.asarray(reference_normals, dtype=np.float64)
         if reference_normals.shape != reference_xyz.shape:
-            raise RegistrationError("There must be one normal (x, y, z) per reference point.")
+            raise RegistrationError(tr("There must be one normal (x, y, z) per reference point."))
     matrix = _check(settings, reference_normals, compared_xyz.shape[0], stable_mask)
     rigid = settings.motion == "rigid"
     needed = POINTS_PER_UNKNOWN * (6 if rigid else 3)
-    where = "inside the stable areas" if stable_mask is not None else "in the compared survey"
+    where = (
+        tr("inside the stable areas") if stable_mask is not None else tr("in the compared survey")
+    )
     driving, points = _driving_points(compared_xyz, stable_mask, needed, where, settings)
     pairs = _Pairs(reference_xyz, reference_normals, settings, progress.sub(0.0, 0.1))
     fitted = functools.partial(

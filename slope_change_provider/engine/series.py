@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from ..i18n import translatable, tr
+from ..i18n import tr, translatable
 
 #: a zone joins a track when at least this fraction of one of them lies on the other
 MIN_OVERLAP = 0.2
@@ -43,8 +43,10 @@ def epoch_order(dates: list[datetime.date]) -> list[int]:
     for first, second in zip(order, order[1:]):
         if dates[first] == dates[second]:
             raise ValueError(
-                f"Two epochs have the same survey date ({dates[first].isoformat()}): a rate "
-                "needs time between them. Check the dates (DATES parameter or file headers)."
+                tr(
+                    "Two epochs have the same survey date ({date}): a rate needs time between "
+                    "them. Check the dates (DATES parameter or file headers)."
+                ).format(date=dates[first].isoformat())
             )
     return order
 

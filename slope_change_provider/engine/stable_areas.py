@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..i18n import tr
 from .jit import jit
 from .progress import Progress
 
@@ -195,14 +196,16 @@ def lod_from_stable_values(
     if method == "user":
         if user_value is None or not np.isfinite(user_value) or user_value <= 0:
             raise ValueError(
-                "The 'user' Level of Detection method needs a positive value (in metres)."
+                tr("The 'user' Level of Detection method needs a positive value (in metres).")
             )
         lod = float(user_value)
     else:
         if stats["valid"] == 0:
             raise ValueError(
-                "No valid distance on the stable areas: check that the polygons "
-                "cover compared points with a distance value."
+                tr(
+                    "No valid distance on the stable areas: check that the polygons cover "
+                    "compared points with a distance value."
+                )
             )
         if method == "p95abs":
             valid = values[np.isfinite(values)]
@@ -212,7 +215,10 @@ def lod_from_stable_values(
         else:
             if stats["valid"] < 2:
                 raise ValueError(
-                    "The standard deviation needs at least 2 valid distances on the stable areas."
+                    tr(
+                        "The standard deviation needs at least 2 valid distances on the stable "
+                        "areas."
+                    )
                 )
             lod = stats["std"] * (1.96 if method == "1.96std" else 1.0)
     return {

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..i18n import tr
+
 #: a tile's halo box is sized for this many times the mean XY density of the cloud, so
 #: that a tile twice as dense as the average (a denser scan, a steeper face) still fits
 DENSITY_SAFETY = 2.0
@@ -136,10 +138,17 @@ def plan_tiles(
     if halo_points(smallest, halo, density, safety) > budget_points:
         needed = halo_points(smallest, halo, density, safety) * bytes_per_point / 1e9
         raise MemoryBudgetError(
-            f"The memory limit of {memory_limit_bytes / 1e9:.3g} GB is too small: one tile "
-            f"with its halo of {halo:g} units holds about {needed * 1e9 / bytes_per_point:,.0f}"
-            f" points and needs at least {math.ceil(needed * 100) / 100:.2f} GB. Raise the "
-            "memory limit to at least that, or use a smaller neighbourhood.",
+            tr(
+                "The memory limit of {limit:.3g} GB is too small: one tile with its halo of "
+                "{halo:g} units holds about {points:,.0f} points and needs at least "
+                "{needed:.2f} GB. Raise the memory limit to at least that, or use a smaller "
+                "neighbourhood."
+            ).format(
+                limit=memory_limit_bytes / 1e9,
+                halo=halo,
+                points=needed * 1e9 / bytes_per_point,
+                needed=math.ceil(needed * 100) / 100,
+            ),
             needed,
         )
     side = math.sqrt(budget_points / (density * safety)) - 2.0 * halo

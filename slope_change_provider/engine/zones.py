@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import ConvexHull, Delaunay, QhullError
 
+from ..i18n import tr
 from .clustering import dbscan, mean_nearest_neighbour_distance, single_linkage
 from .orientation import azimuth_slope, face_towards
 from .progress import Progress
@@ -341,12 +342,16 @@ def cluster_zones(
     every |d| gives no zone."""
     if not np.isfinite(lod) or lod <= 0:
         raise ValueError(
-            f"The Level of Detection must be a positive distance in metres (got {lod})."
+            tr("The Level of Detection must be a positive distance in metres (got {lod}).").format(
+                lod=lod
+            )
         )
     if not np.isfinite(factor) or factor <= 0:
         raise ValueError(
-            f"The multiplication factor F of the mean point spacing must be "
-            f"positive (got {factor})."
+            tr(
+                "The multiplication factor F of the mean point spacing must be positive (got "
+                "{factor})."
+            ).format(factor=factor)
         )
     if method not in CLUSTER_METHODS:
         raise ValueError(

@@ -17,6 +17,8 @@ import shutil
 import threading
 import time
 
+from ..i18n import tr
+
 #: ``.sc<pid>-<n>`` followed by the output's extension(s)
 _TEMPORARY = re.compile(r"^\.sc(\d+)-\d+(\..*)?$")
 #: the temporary names of Slope Change 0.1 (``.<name>.partial-<8 hex>``), without a pid:
@@ -81,7 +83,11 @@ def _new_temporary(path):
     """A new temporary name for the output ``path``, in its folder (which must exist)."""
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
-        raise ValueError(f"The output folder '{folder}' does not exist. Create it first.")
+        raise ValueError(
+            tr("The output folder '{folder}' does not exist. Create it first.").format(
+                folder=folder
+            )
+        )
     remove_stale_temporaries(folder)
     name = f".sc{os.getpid()}-{next(_counter)}{output_extension(path)}"
     return os.path.join(folder, name)
@@ -187,7 +193,7 @@ class OutputTransaction:
         """Give every output its final name (the report, written last, appears last)."""
         for final in self._outputs:
             if os.path.isdir(final):
-                raise IsADirectoryError(21, "A folder has the output's name", final)
+                raise IsADirectoryError(21, tr("A folder has the output's name"), final)
         while self._outputs:
             final, temporary = next(iter(self._outputs.items()))
             stem = final[: len(final) - len(output_extension(final))]

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..errors import InputError
+from ..i18n import tr
 
 if TYPE_CHECKING:  # laspy is only needed once a file is read: the plugin loads without it
     import laspy
@@ -55,6 +56,8 @@ def plain_write_errors(path: str):
     except (OSError, RuntimeError, laspy.LaspyException) as error:  # LazrsError: RuntimeError
         reason = error.strerror if isinstance(error, OSError) and error.strerror else error
         raise PointCloudError(
-            f"Could not write {path} ({reason}): the disk is probably full, or the "
-            "file is larger than this folder allows. Free some space or choose another folder."
+            tr(
+                "Could not write {path} ({reason}): the disk is probably full, or the file is "
+                "larger than this folder allows. Free some space or choose another folder."
+            ).format(path=path, reason=reason)
         ) from error

@@ -10,6 +10,7 @@ import os
 import numpy as np
 
 from ..engine.progress import Progress
+from ..i18n import tr
 from .cloud import PointCloud, PointCloudError
 from .las import read_las
 
@@ -21,29 +22,39 @@ def collection_files(path: str) -> tuple[list[str], str | None]:
             description = json.load(stream)
     except (OSError, ValueError) as error:
         raise PointCloudError(
-            f"'{path}' is not a readable EPT or VPC description ({error})."
+            tr("'{path}' is not a readable EPT or VPC description ({error}).").format(
+                path=path, error=error
+            )
         ) from error
     if not isinstance(description, dict):
         raise PointCloudError(
-            f"'{path}' holds a JSON {type(description).__name__}, not the JSON object of an "
-            "EPT (ept.json) or a virtual point cloud (.vpc). Check that it is the right file."
+            tr(
+                "'{path}' holds a JSON {kind}, not the JSON object of an EPT (ept.json) or a "
+                "virtual point cloud (.vpc). Check that it is the right file."
+            ).format(path=path, kind=type(description).__name__)
         )
     folder = os.path.dirname(os.path.abspath(path))
     if "features" in description or path.lower().endswith(".vpc"):
         return _vpc_files(path, description, folder)
     if "dataType" not in description:
         raise PointCloudError(
-            f"'{path}' has no 'dataType': it is neither an Entwine Point Tile description "
-            "(ept.json) nor a virtual point cloud (.vpc). Check that it is the right file."
+            tr(
+                "'{path}' has no 'dataType': it is neither an Entwine Point Tile description "
+                "(ept.json) nor a virtual point cloud (.vpc). Check that it is the right file."
+            ).format(path=path)
         )
     if description["dataType"] != "laszip":
         raise PointCloudError(
-            f"'{path}' is an EPT with '{description['dataType']}' data; only LAZ data "
-            "(dataType laszip) can be read. Convert it to COPC (e.g. with untwine or PDAL)."
+            tr(
+                "'{path}' is an EPT with '{kind}' data; only LAZ data (dataType laszip) can be "
+                "read. Convert it to COPC (e.g. with untwine or PDAL)."
+            ).format(path=path, kind=description["dataType"])
         )
     srs = description.get("srs", {})
     if not isinstance(srs, dict):
-        raise PointCloudError(f"'{path}' has an 'srs' that is not a JSON object, as EPT needs.")
+        raise PointCloudError(
+            tr("'{path}' has an 'srs' that is not a JSON object, as EPT needs.").format(path=path)
+        )
     data = os.path.join(folder, "ept-data")
     files = (
         sorted(os.path.join(data, name) for name in os.listdir(data) if name.endswith(".laz"))
@@ -59,8 +70,10 @@ def _vpc_files(path: str, description: dict, folder: str) -> tuple[list[str], st
     features = description.get("features")
     if description.get("type") != "FeatureCollection" or not isinstance(features, list):
         raise PointCloudError(
-            f"'{path}' is not a virtual point cloud: it must be a GeoJSON FeatureCollection "
-            "with a list of features (as written by PDAL's build_vpc or QGIS)."
+            tr(
+                "'{path}' is not a virtual point cloud: it must be a GeoJSON FeatureCollection "
+                "with a list of features (as written by PDAL's build_vpc or QGIS)."
+            ).format(path=path)
         )
     files, wkt = [], None
     for number, feature in enumerate(features, start=1):
@@ -70,8 +83,10 @@ def _vpc_files(path: str, description: dict, folder: str) -> tuple[list[str], st
             for asset in assets.values()
         ):
             raise PointCloudError(
-                f"Feature {number} of '{path}' is not a STAC item whose assets each have an "
-                "'href' (the path of its point cloud file). Build the VPC again."
+                tr(
+                    "Feature {number} of '{path}' is not a STAC item whose assets each have an "
+                    "'href' (the path of its point cloud file). Build the VPC again."
+                ).format(number=number, path=path)
             )
         files += [os.path.join(folder, asset["href"]) for asset in assets.values()]
         properties = feature.get("properties")
@@ -83,7 +98,7 @@ def read_collection(path: str, progress: Progress | None) -> PointCloud:
     """All the points of an EPT or a VPC, as one cloud (dimensions common to all files)."""
     files, wkt = collection_files(path)
     if not files:
-        raise PointCloudError(f"'{path}' lists no point data file.")
+        raise PointCloudError(tr("'{path}' lists no point data file.").format(path=path))
     parts = []
     for number, name in enumerate(files):
         part_progress = None

@@ -21,6 +21,7 @@ from typing import Callable
 import numpy as np
 
 from ..engine.progress import Progress
+from ..i18n import tr
 from .atomic import atomic_destination
 from .cloud import PointCloud, PointCloudError, plain_write_errors
 from .crs import stored_wkt
@@ -113,8 +114,9 @@ def _unknown_extension(path: str) -> PointCloudError:
     """The error for a path whose ending no written format has: it names those endings."""
     writable = [kind.describe() for kind in FORMATS if kind.writer is not None]
     return PointCloudError(
-        f"'{os.path.basename(path)}' has an unknown point cloud extension. "
-        f"Use {', '.join(writable[:-1])} or {writable[-1]}."
+        tr("'{name}' has an unknown point cloud extension. Use {formats} or {last}.").format(
+            name=os.path.basename(path), formats=", ".join(writable[:-1]), last=writable[-1]
+        )
     )
 
 
@@ -123,13 +125,15 @@ def read_point_cloud(path: str, progress: Progress | None = None) -> PointCloud:
     Entwine Point Tile (``ept.json``, LAZ data) or a virtual point cloud (``.vpc``): the
     point cloud layers that QGIS opens without PDAL."""
     if not os.path.isfile(path):
-        raise PointCloudError(f"The point cloud file '{path}' does not exist. Check the path.")
+        raise PointCloudError(
+            tr("The point cloud file '{path}' does not exist. Check the path.").format(path=path)
+        )
     kind = file_format(path)
     if kind is None:
         raise _unknown_extension(path)
     cloud = kind.read()(path, progress)
     if cloud.n == 0:
-        raise PointCloudError(f"The point cloud '{path}' contains no points.")
+        raise PointCloudError(tr("The point cloud '{path}' contains no points.").format(path=path))
     return cloud
 
 
@@ -182,16 +186,22 @@ def _check_output(
         and os.path.samefile(path, cloud.source)
     ):
         raise PointCloudError(
-            f"The output '{path}' is the input point cloud. Choose another output file; "
-            "the input is never overwritten."
+            tr(
+                "The output '{path}' is the input point cloud. Choose another output file; the "
+                "input is never overwritten."
+            ).format(path=path)
         )
     for name, values in new_attributes.items():
         if values.shape != (cloud.n,):
             raise PointCloudError(
-                f"Attribute '{name}' has {values.shape} values for {cloud.n} points."
+                tr("Attribute '{name}' has {shape} values for {count} points.").format(
+                    name=name, shape=values.shape, count=cloud.n
+                )
             )
     if kind.compressed and importlib.util.find_spec("lazrs") is None:
         raise PointCloudError(
-            f"Writing '{os.path.basename(path)}' needs the LAZ compressor lazrs. "
-            "Install it with: pip install lazrs"
+            tr(
+                "Writing '{name}' needs the LAZ compressor lazrs. Install it with: pip install "
+                "lazrs"
+            ).format(name=os.path.basename(path))
         )

@@ -18,6 +18,7 @@ import laspy
 import numpy as np
 
 from ..engine.progress import Progress
+from ..i18n import tr
 from .cloud import CHUNK_POINTS, PointCloud, PointCloudError
 
 METADATA_USER_ID = "SlopeChange"
@@ -41,15 +42,19 @@ def read_las(path: str, progress: Progress | None) -> PointCloud:
         reader = laspy.open(path)
     except (laspy.LaspyException, OSError, ValueError) as error:
         raise PointCloudError(
-            f"'{path}' is not a readable LAS/LAZ file ({error}). The file may be damaged or "
-            "not a point cloud; try opening it in CloudCompare or re-exporting it."
+            tr(
+                "'{path}' is not a readable LAS/LAZ file ({error}). The file may be damaged or "
+                "not a point cloud; try opening it in CloudCompare or re-exporting it."
+            ).format(path=path, error=error)
         ) from error
     with reader:
         header = reader.header
         if header.are_points_compressed and not laspy.LazBackend.detect_available():
             raise PointCloudError(
-                f"'{path}' is compressed (LAZ), but no LAZ decompressor is installed. "
-                "Install one with: pip install lazrs"
+                tr(
+                    "'{path}' is compressed (LAZ), but no LAZ decompressor is installed. "
+                    "Install one with: pip install lazrs"
+                ).format(path=path)
             )
         n = header.point_count
         xyz = np.empty((n, 3), dtype=np.float64)
@@ -72,13 +77,17 @@ def read_las(path: str, progress: Progress | None) -> PointCloud:
                     progress.step(done / n)
         except (laspy.LaspyException, OSError, ValueError, RuntimeError) as error:
             raise PointCloudError(
-                f"'{path}' could not be read completely ({error}). The file is probably "
-                "truncated or damaged; copy or export it again."
+                tr(
+                    "'{path}' could not be read completely ({error}). The file is probably "
+                    "truncated or damaged; copy or export it again."
+                ).format(path=path, error=error)
             ) from error
     if done != n:
         raise PointCloudError(
-            f"'{path}' announces {n} points but holds {done}. The file is probably truncated; "
-            "copy or export it again."
+            tr(
+                "'{path}' announces {count} points but holds {found}. The file is probably "
+                "truncated; copy or export it again."
+            ).format(path=path, count=n, found=done)
         )
     metadata = header_metadata(header, path)
     return PointCloud(xyz, attributes, header_crs_wkt(header), metadata, path, header)
@@ -113,9 +122,11 @@ def header_metadata(header: laspy.LasHeader, path: str) -> dict:
                 metadata = None
             if not isinstance(metadata, dict):
                 raise PointCloudError(
-                    f"'{path}' has a Slope Change metadata record that is not a JSON object; "
-                    "another program changed it. Use the file as Slope Change wrote it, or "
-                    "write it again without that record (e.g. export it from CloudCompare)."
+                    tr(
+                        "'{path}' has a Slope Change metadata record that is not a JSON object; "
+                        "another program changed it. Use the file as Slope Change wrote it, or "
+                        "write it again without that record (e.g. export it from CloudCompare)."
+                    ).format(path=path)
                 )
             return metadata
     return {}
@@ -128,7 +139,9 @@ def header_survey_date(path: str) -> datetime.date | None:
         with laspy.open(path) as reader:
             return reader.header.creation_date
     except (laspy.LaspyException, OSError, ValueError) as error:
-        raise PointCloudError(f"'{path}' is not a readable LAS/LAZ file ({error}).") from error
+        raise PointCloudError(
+            tr("'{path}' is not a readable LAS/LAZ file ({error}).").format(path=path, error=error)
+        ) from error
 
 
 def write_las(path, kind, cloud, new_attributes, metadata, crs_wkt, progress):
@@ -191,7 +204,7 @@ def _las_layout(
     if metadata:
         payload = json.dumps(metadata).encode("utf-8")
         if len(payload) > 65535:
-            raise PointCloudError("The run metadata is larger than a LAS VLR can hold (64 KB).")
+            raise PointCloudError(tr("The run metadata is larger than a LAS VLR can hold (64 KB)."))
         header.vlrs.append(
             laspy.VLR(METADATA_USER_ID, METADATA_RECORD_ID, "Slope Change metadata", payload)
         )
@@ -304,9 +317,15 @@ def _extra_bytes(name: str, values: np.ndarray, description: str) -> laspy.Extra
     """Extra-bytes dimension for ``values`` in their dtype; floats get NaN as no-data."""
     dtype = np.dtype(np.uint8) if values.dtype == np.bool_ else values.dtype
     if dtype.kind not in "uif" or dtype.itemsize > 8 or values.ndim != 1:
-        raise PointCloudError(f"Attribute '{name}' of type {dtype} cannot be stored in LAS.")
+        raise PointCloudError(
+            tr("Attribute '{name}' of type {dtype} cannot be stored in LAS.").format(
+                name=name, dtype=dtype
+            )
+        )
     if len(name.encode("utf-8")) > 32:
-        raise PointCloudError(f"Attribute name '{name}' is longer than the 32 bytes LAS allows.")
+        raise PointCloudError(
+            tr("Attribute name '{name}' is longer than the 32 bytes LAS allows.").format(name=name)
+        )
     return laspy.ExtraBytesParams(name, dtype, description, no_data=_nan_no_data(dtype))
 
 
@@ -337,8 +356,10 @@ def _point_records(
     integers = np.round((coordinates - header.offsets) / header.scales)
     if len(integers) and (integers.min() < -(2**31) or integers.max() >= 2**31):
         raise PointCloudError(
-            "The coordinates do not fit the LAS scale and offset of the input. "
-            "Write the result as text (.txt) instead."
+            tr(
+                "The coordinates do not fit the LAS scale and offset of the input. Write the "
+                "result as text (.txt) instead."
+            )
         )
     for axis, name in enumerate("XYZ"):
         record[name] = integers[:, axis].astype(np.int32)

@@ -11,6 +11,7 @@ import re
 import numpy as np
 
 from ..engine.progress import Progress
+from ..i18n import tr
 from .cloud import CHUNK_POINTS, PointCloud, PointCloudError
 
 
@@ -36,8 +37,10 @@ def read_text(path: str, progress: Progress | None) -> PointCloud:
     columns = next((b.shape[1] for b in blocks), len(tokens))
     if columns < 3 or any(b.shape[1] != columns for b in blocks):
         raise PointCloudError(
-            f"'{path}' does not hold at least three numeric columns x y z on every line. "
-            "Save the points as text with one point per line: x y z [more columns]."
+            tr(
+                "'{path}' does not hold at least three numeric columns x y z on every line. "
+                "Save the points as text with one point per line: x y z [more columns]."
+            ).format(path=path)
         )
     table = np.concatenate(blocks) if blocks else np.empty((0, columns))
     names = tokens if has_header and len(tokens) == columns else []
@@ -49,8 +52,10 @@ def read_text(path: str, progress: Progress | None) -> PointCloud:
     if broken.any():
         first = int(np.argmax(broken)) + 1 + (1 if has_header else 0)
         raise PointCloudError(
-            f"'{path}' has {int(broken.sum()):,} points whose x, y or z is not a number (nan, "
-            f"inf or empty), the first on line {first}. Remove those lines and run again."
+            tr(
+                "'{path}' has {count:,} points whose x, y or z is not a number (nan, inf or "
+                "empty), the first on line {line}. Remove those lines and run again."
+            ).format(path=path, count=int(broken.sum()), line=first)
         )
     attributes = {
         name: np.ascontiguousarray(table[:, i])
@@ -75,8 +80,10 @@ def parse_rows(rows: list[str], separator: str | None, path: str) -> np.ndarray:
         return np.loadtxt(rows, delimiter=separator, ndmin=2, dtype=np.float64)
     except ValueError as error:
         raise PointCloudError(
-            f"'{path}' has a line that is not numeric x y z ({error}). Every line after the "
-            "optional header line must hold numbers only."
+            tr(
+                "'{path}' has a line that is not numeric x y z ({error}). Every line after the "
+                "optional header line must hold numbers only."
+            ).format(path=path, error=error)
         ) from error
 
 

@@ -6,6 +6,7 @@ import numpy as np
 
 from ..engine import Progress, morphometry, normal_distance, prism_scratch_rows
 from ..errors import InputError, ParameterError
+from ..i18n import tr
 from .guard import engine_refusals
 from .log import Log
 from .settings import DistanceSettings, NormalSettings
@@ -66,25 +67,33 @@ def check_planes(n: int, counts: dict, settings: NormalSettings, log: Log) -> No
     sparse, no_data, min_points = counts["sparse"], counts["no_data"], settings.min_points
     if sparse == n:
         raise InputError(
-            f"No point has {min_points} neighbours within {settings.cube_half_side} m: the "
-            "cloud is too sparse for this cube. Increase the cube half-side R or lower the "
-            "minimum number of points."
+            tr(
+                "No point has {min_points} neighbours within {size} m: the cloud is too sparse "
+                "for this cube. Increase the cube half-side R or lower the minimum number of "
+                "points."
+            ).format(min_points=min_points, size=settings.cube_half_side)
         )
     if no_data == n:
         raise InputError(
-            "No plane could be fitted: around every point the neighbours lie on one line or "
-            "at one spot (duplicated or gridded points?). Check the cloud, or increase the "
-            "cube half-side R."
+            tr(
+                "No plane could be fitted: around every point the neighbours lie on one line or "
+                "at one spot (duplicated or gridded points?). Check the cloud, or increase the "
+                "cube half-side R."
+            )
         )
     if sparse:
         log.warning(
-            f"{sparse:,} of {n:,} points have fewer than {min_points} neighbours in the cube: "
-            "their attributes are no-data."
+            tr(
+                "{sparse:,} of {count:,} points have fewer than {min_points} neighbours in the "
+                "cube: their attributes are no-data."
+            ).format(sparse=sparse, count=n, min_points=min_points)
         )
     if no_data > sparse:
         log.warning(
-            f"{no_data - sparse:,} points have neighbours on one line or at one spot only: "
-            "their attributes are no-data."
+            tr(
+                "{count:,} points have neighbours on one line or at one spot only: their "
+                "attributes are no-data."
+            ).format(count=no_data - sparse)
         )
 
 
@@ -116,13 +125,13 @@ def measure_change(
     else:
         attributes = reference_morphometry(reference, settings.normal, log)
         if attributes is None:
-            log.info("Fitting the reference's local planes")
+            log.info(tr("Fitting the reference's local planes"))
             attributes = fit_planes(reference, settings.normal, progress.sub(0.0, 0.4))
         normals = np.column_stack(
             [attributes["normal_x"], attributes["normal_y"], attributes["normal_z"]]
         ).astype(float)
     check_prism_shape(settings)
-    log.info("Measuring along the normals in the prisms")
+    log.info(tr("Measuring along the normals in the prisms"))
     with engine_refusals():
         distances = normal_distance(
             reference.xyz_metres,
@@ -136,10 +145,12 @@ def measure_change(
         )
     if not np.isfinite(distances["distance"]).any():
         raise InputError(
-            "No reference point found any compared point in its prism: the clouds {} and {} "
-            "do not overlap. Check that both clouds are in the same CRS and cover the same "
-            "area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, "
-            "y {:.1f}–{:.1f}), or lengthen the prism (Za).".format(
+            tr(
+                "No reference point found any compared point in its prism: the clouds {} and {} "
+                "do not overlap. Check that both clouds are in the same CRS and cover the same "
+                "area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, "
+                "y {:.1f}–{:.1f}), or lengthen the prism (Za)."
+            ).format(
                 reference.cloud.source,
                 compared.cloud.source,
                 *_extent(reference.cloud.xyz),
@@ -157,9 +168,11 @@ def check_prism_shape(settings: DistanceSettings) -> None:
     needed = 32 * prism_scratch_rows(half_base, 0.5 * length, half_base)
     if needed > PRISM_BUFFER_BYTES:
         raise ParameterError(
-            f"The prism is too long for its base: Za = {length:g} m on r = {half_base:g} m "
-            f"would need {needed / 1e9:.3g} GB of search buffers per thread. Shorten "
-            "MAX_LENGTH (Za) or widen BASE_HALF_SIDE (r); Za up to about 5000 × r works."
+            tr(
+                "The prism is too long for its base: Za = {length:g} m on r = {base:g} m would "
+                "need {size:.3g} GB of search buffers per thread. Shorten MAX_LENGTH (Za) or "
+                "widen BASE_HALF_SIDE (r); Za up to about 5000 × r works."
+            ).format(length=length, base=half_base, size=needed / 1e9)
         )
 
 
@@ -174,13 +187,15 @@ def reference_morphometry(reference: Survey, settings: NormalSettings, log: Log)
     wanted = settings.metadata()
     if any(metadata.get(key) != wanted[key] for key in NORMAL_SETTINGS):
         log.info(
-            "The reference is a Morphometry output made with other parameters: its planes "
-            f"are computed again with R = {settings.cube_half_side} m."
+            tr(
+                "The reference is a Morphometry output made with other parameters: its planes "
+                "are computed again with R = {size} m."
+            ).format(size=settings.cube_half_side)
         )
         return None
     if not all(name in cloud.attributes for name in names):
         return None
-    log.info("Reusing the reference's Morphometry normals")
+    log.info(tr("Reusing the reference's Morphometry normals"))
     return {name: cloud.attributes[name] for name in names}
 
 

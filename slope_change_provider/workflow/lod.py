@@ -9,6 +9,7 @@ import numpy as np
 
 from ..engine import Progress, lod_from_stable_values, points_in_polygons, stable_statistics
 from ..errors import InputError, ParameterError
+from ..i18n import tr
 from .guard import engine_refusals
 from .log import Log
 from .settings import DISTANCE_FIELDS, LodSettings
@@ -67,17 +68,23 @@ def distance_values(survey: Survey, name: str) -> np.ndarray:
     numeric = sorted(n for n, v in attributes.items() if np.issubdtype(v.dtype, np.number))
     if name not in attributes:
         raise InputError(
-            f"The cloud has no attribute '{name}'. Run Normal Distance first, or choose one "
-            f"of its numeric attributes: {', '.join(numeric) or 'none'}."
+            tr(
+                "The cloud has no attribute '{name}'. Run Normal Distance first, or choose one "
+                "of its numeric attributes: {names}."
+            ).format(name=name, names=", ".join(numeric) or tr("none"))
         )
     if name not in numeric:
         raise InputError(
-            f"The attribute '{name}' is not numeric; choose one of: {', '.join(numeric)}."
+            tr("The attribute '{name}' is not numeric; choose one of: {names}.").format(
+                name=name, names=", ".join(numeric)
+            )
         )
     if attributes[name].ndim != 1:
         raise InputError(
-            f"The attribute '{name}' holds {attributes[name].shape[1]} numbers per point, not "
-            "one distance: choose a single-valued attribute such as avg_distance or distance."
+            tr(
+                "The attribute '{name}' holds {count} numbers per point, not one distance: "
+                "choose a single-valued attribute such as avg_distance or distance."
+            ).format(name=name, count=attributes[name].shape[1])
         )
     return attributes[name].astype(np.float64)
 
@@ -91,8 +98,10 @@ def stable_points(
     if areas is None:
         if settings.method != "user":
             raise ParameterError(
-                "Draw the stable areas as polygons (areas known not to have moved) and give "
-                "them as STABLE_AREAS, or choose the method 'User value'."
+                tr(
+                    "Draw the stable areas as polygons (areas known not to have moved) and give "
+                    "them as STABLE_AREAS, or choose the method 'User value'."
+                )
             )
         return StablePoints(np.full(n, -1, dtype=np.int32))
     xyz = survey.cloud.xyz
@@ -101,12 +110,22 @@ def stable_points(
     inside = part_index >= 0
     polygon_index[inside] = np.asarray(areas.part_owner, dtype=np.int32)[part_index[inside]]
     if not inside.any():
-        crs = survey.crs.name if survey.crs is not None else "unknown"
+        crs = survey.crs.name if survey.crs is not None else tr("unknown")
         raise InputError(
-            f"None of the {len(areas.names)} stable-area polygons contains a point of the "
-            f"cloud {survey.cloud.source}. The cloud's extent is x {xyz[:, 0].min():.1f}–"
-            f"{xyz[:, 0].max():.1f}, y {xyz[:, 1].min():.1f}–{xyz[:, 1].max():.1f} (in its CRS "
-            f"{crs}): draw the polygons over that area, or check the layers' CRSs."
+            tr(
+                "None of the {count} stable-area polygons contains a point of the cloud "
+                "{cloud}. The cloud's extent is x {x_min:.1f}–{x_max:.1f}, y {y_min:.1f}–"
+                "{y_max:.1f} (in its CRS {crs}): draw the polygons over that area, or check the "
+                "layers' CRSs."
+            ).format(
+                count=len(areas.names),
+                cloud=survey.cloud.source,
+                x_min=xyz[:, 0].min(),
+                x_max=xyz[:, 0].max(),
+                y_min=xyz[:, 1].min(),
+                y_max=xyz[:, 1].max(),
+                crs=crs,
+            )
         )
     return StablePoints(polygon_index, list(areas.names))
 
@@ -122,14 +141,18 @@ def compute_lod(
     valid = int(np.isfinite(values[inside]).sum())
     if names and valid == 0:
         raise InputError(
-            f"The {int(inside.sum()):,} points inside the stable areas all have no-data in "
-            f"'{settings.field}' (no compared point in their prism). Draw the stable areas "
-            "where both surveys have points."
+            tr(
+                "The {count:,} points inside the stable areas all have no-data in '{field}' (no "
+                "compared point in their prism). Draw the stable areas where both surveys have "
+                "points."
+            ).format(count=int(inside.sum()), field=settings.field)
         )
     if names and valid < FEW_STABLE_POINTS:
         log.warning(
-            f"Only {valid} stable points have a distance: the level of detection is "
-            f"unreliable with fewer than {FEW_STABLE_POINTS}. Draw larger stable areas if you can."
+            tr(
+                "Only {count} stable points have a distance: the level of detection is "
+                "unreliable with fewer than {few}. Draw larger stable areas if you can."
+            ).format(count=valid, few=FEW_STABLE_POINTS)
         )
     with engine_refusals():
         found = lod_from_stable_values(
@@ -156,17 +179,32 @@ def compute_lod(
 def _log_lod(result: LodResult, settings: LodSettings, valid: int, log: Log) -> None:
     """What the level of detection came from, and a warning of a registration offset."""
     if not result.names:
-        log.info(f"Level of detection {result.lod:.4f} m (user value; no stable areas)")
+        log.info(
+            tr("Level of detection {lod:.4f} m (user value; no stable areas)").format(
+                lod=result.lod
+            )
+        )
         return
     log.info(
-        f"Stable points: {result.stable_points:,}; mean {result.mean:.4f} m, σ {result.std:.4f} "
-        f"m, RMSE {result.rmse:.4f} m → level of detection {result.lod:.4f} m ({settings.method})"
+        tr(
+            "Stable points: {count:,}; mean {mean:.4f} m, σ {std:.4f} m, RMSE {rmse:.4f} m → "
+            "level of detection {lod:.4f} m ({method})"
+        ).format(
+            count=result.stable_points,
+            mean=result.mean,
+            std=result.std,
+            rmse=result.rmse,
+            lod=result.lod,
+            method=settings.method,
+        )
     )
     offset = abs(result.mean) > 0.5 * result.std and valid >= FEW_STABLE_POINTS
     if offset and not settings.correct_bias:
         log.warning(
-            f"The stable areas moved by {result.mean:.3f} m on average: a registration offset. "
-            "Consider CORRECT_BIAS, or registering the clouds better."
+            tr(
+                "The stable areas moved by {mean:.3f} m on average: a registration offset. "
+                "Consider CORRECT_BIAS, or registering the clouds better."
+            ).format(mean=result.mean)
         )
 
 
@@ -193,9 +231,10 @@ def level_of_detection(
     values = distance_values(survey, settings.field)
     if settings.field not in DISTANCE_FIELDS:
         log.warning(
-            f"'{settings.field}' is not one of Normal Distance's distances "
-            f"({', '.join(DISTANCE_FIELDS)}): the level of detection is in the units of "
-            f"'{settings.field}'."
+            tr(
+                "'{field}' is not one of Normal Distance's distances ({distances}): the level "
+                "of detection is in the units of '{field}'."
+            ).format(field=settings.field, distances=", ".join(DISTANCE_FIELDS))
         )
     stable = stable_points(survey, areas, settings, progress)
     return values, stable, compute_lod(values, stable, settings, log)

@@ -26,6 +26,7 @@ from ..engine.registration import (
 from ..engine.registration import RegistrationSettings as EngineSettings
 from ..engine.stable_areas import stable_statistics
 from ..errors import InputError, ParameterError
+from ..i18n import tr
 from ..io import PointCloud
 from .change import fit_planes, reference_morphometry
 from .lod import StableAreas, StablePoints, stable_points
@@ -81,14 +82,18 @@ def read_transform(text: str, source: str) -> tuple[tuple[float, ...], ...]:
     shape_ok = len(rows) == 4 and all(len(row) == 4 for row in rows)
     if not shape_ok or matrix.shape != (4, 4) or not np.all(np.isfinite(matrix)):
         raise ParameterError(
-            f"The transformation file {source} is not a 4×4 matrix of numbers: it must hold 4 "
-            "lines of 4 numbers separated by spaces (the last line 0 0 0 1), as CloudCompare "
-            "writes them."
+            tr(
+                "The transformation file {file} is not a 4×4 matrix of numbers: it must hold 4 "
+                "lines of 4 numbers separated by spaces (the last line 0 0 0 1), as CloudCompare "
+                "writes them."
+            ).format(file=source)
         )
     if not np.allclose(matrix[3], (0.0, 0.0, 0.0, 1.0)):
         raise ParameterError(
-            f"The last line of the transformation file {source} must be 0 0 0 1 (a rigid "
-            f"motion); it is {' '.join(f'{v:g}' for v in matrix[3])}."
+            tr(
+                "The last line of the transformation file {file} must be 0 0 0 1 (a rigid "
+                "motion); it is {line}."
+            ).format(file=source, line=" ".join(f"{v:g}" for v in matrix[3]))
         )
     return tuple(tuple(float(v) for v in row) for row in matrix)
 
@@ -106,10 +111,12 @@ def check_overlap(reference: Survey, compared: Survey, margin: float) -> None:
     if np.all(low_c <= high_r + margin) and np.all(low_r <= high_c + margin):
         return
     raise InputError(
-        "The reference and the compared clouds do not overlap (reference x {:.1f}–{:.1f}, "
-        "y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}, in their CRS): check that "
-        "both are in the same CRS and cover the same slope, or give a coarse "
-        "INITIAL_TRANSFORM.".format(
+        tr(
+            "The reference and the compared clouds do not overlap (reference x {:.1f}–{:.1f}, "
+            "y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}, in their CRS): check "
+            "that both are in the same CRS and cover the same slope, or give a coarse "
+            "INITIAL_TRANSFORM."
+        ).format(
             *_extent(reference.cloud.xyz),
             *_extent(compared.cloud.xyz),
         )
@@ -127,7 +134,11 @@ def reference_normals(reference: Survey, settings: CoregistrationSettings, log: 
         return None
     attributes = reference_morphometry(reference, settings.normal, log)
     if attributes is None:
-        log.info(f"Fitting the reference's local planes (R = {settings.normal.cube_half_side} m)")
+        log.info(
+            tr("Fitting the reference's local planes (R = {size} m)").format(
+                size=settings.normal.cube_half_side
+            )
+        )
         attributes = fit_planes(reference, settings.normal, progress)
     return np.column_stack(
         [attributes["normal_x"], attributes["normal_y"], attributes["normal_z"]]
@@ -164,9 +175,9 @@ def coregister(
         initial_transform=initial,
     )
     log.info(
-        f"Registering on {int(stable.inside.sum()):,} stable points"
+        tr("Registering on {count:,} stable points").format(count=int(stable.inside.sum()))
         if stable.names
-        else "Registering on the whole overlap (the 10 % largest residuals left out)"
+        else tr("Registering on the whole overlap (the 10 % largest residuals left out)")
     )
     try:
         fit = register(
@@ -180,7 +191,7 @@ def coregister(
     except TooFewPointsError as error:
         raise InputError(f"{error}{_counts(stable)}") from None
     except NotConvergedError as error:
-        raise InputError(f"{error} Nothing was written.") from None
+        raise InputError(f"{error} {tr('Nothing was written.')}") from None
     except RegistrationError as error:
         raise ParameterError(str(error)) from None
     matrix_file = to_file_units(fit.matrix, compared)
@@ -206,12 +217,12 @@ def _counts(stable: StablePoints) -> str:
         return ""
     counts = np.bincount(stable.polygon_index[stable.inside], minlength=len(stable.names))
     listed = ", ".join(f"{name} {count:,}" for name, count in zip(stable.names, counts))
-    return f" Points per stable polygon: {listed}."
+    return " " + tr("Points per stable polygon: {counts}.").format(counts=listed)
 
 
 def _residual_statistics(fit: RegistrationResult, stable: StablePoints, n: int):
     """Residual statistics (m) per stable polygon (or of the whole overlap), before and after."""
-    names = stable.names or ["whole overlap"]
+    names = stable.names or [tr("whole overlap")]
     index = np.full(n, -1, dtype=np.int32)
     index[fit.driving_index] = stable.polygon_index[fit.driving_index] if stable.names else 0
     tables = []
@@ -226,10 +237,23 @@ def _log_fit(fit: RegistrationResult, log: Log) -> None:
     rx, ry, rz = fit.rotation_deg
     tx, ty, tz = fit.centroid_shift
     log.info(
-        f"Converged in {fit.iterations} iterations on {fit.driving_points:,} points: rotation "
-        f"{rx:.4f}°, {ry:.4f}°, {rz:.4f}° about x, y, z; stable points moved by {tx:.4f}, "
-        f"{ty:.4f}, {tz:.4f} m; RMS {fit.rms_before:.4f} m → {fit.rms_after:.4f} m; "
-        f"registration error {fit.registration_error:.4f} m"
+        tr(
+            "Converged in {iterations} iterations on {count:,} points: rotation {rx:.4f}°, "
+            "{ry:.4f}°, {rz:.4f}° about x, y, z; stable points moved by {tx:.4f}, {ty:.4f}, "
+            "{tz:.4f} m; RMS {before:.4f} m → {after:.4f} m; registration error {error:.4f} m"
+        ).format(
+            iterations=fit.iterations,
+            count=fit.driving_points,
+            rx=rx,
+            ry=ry,
+            rz=rz,
+            tx=tx,
+            ty=ty,
+            tz=tz,
+            before=fit.rms_before,
+            after=fit.rms_after,
+            error=fit.registration_error,
+        )
     )
 
 

@@ -28,6 +28,7 @@ from ..engine import (
     track_zones,
 )
 from ..errors import InputError, ParameterError
+from ..i18n import tr
 from ..io import file_survey_date
 from .change import measure_change
 from .guard import engine_refusals
@@ -117,21 +118,27 @@ def survey_dates(text: str, paths: list[str]) -> list[datetime.date]:
         parts = [part for part in text.replace(";", ",").replace(" ", ",").split(",") if part]
         if len(parts) != len(paths):
             raise ParameterError(
-                f"DATES has {len(parts)} dates but there are {len(paths)} surveys (the "
-                f"reference and {len(paths) - 1} later ones): give one date YYYY-MM-DD per "
-                "survey, the reference first."
+                tr(
+                    "DATES has {dates} dates but there are {surveys} surveys (the reference and "
+                    "{later} later ones): give one date YYYY-MM-DD per survey, the reference "
+                    "first."
+                ).format(dates=len(parts), surveys=len(paths), later=len(paths) - 1)
             )
         try:
             return [datetime.date.fromisoformat(part) for part in parts]
         except ValueError:
-            raise ParameterError(f"The dates must be written YYYY-MM-DD (got '{text}').") from None
+            raise ParameterError(
+                tr("The dates must be written YYYY-MM-DD (got '{text}').").format(text=text)
+            ) from None
     dates = []
     for path in paths:
         date = file_survey_date(path)
         if date is None:
             raise InputError(
-                f"The survey {path} has no date in its header: give every survey's date in "
-                "DATES (YYYY-MM-DD, the reference first)."
+                tr(
+                    "The survey {path} has no date in its header: give every survey's date in "
+                    "DATES (YYYY-MM-DD, the reference first)."
+                ).format(path=path)
             )
         dates.append(date)
     return dates
@@ -143,19 +150,29 @@ def series_periods(paths, dates, mode, log: Log) -> SeriesResult:
         order = epoch_order(dates)
     if order[0] != 0:
         raise InputError(
-            f"The survey {paths[order[0]]} ({dates[order[0]]}) is older than the reference "
-            f"{paths[0]} ({dates[0]}): the reference must be the first survey. Give the oldest "
-            "survey as REFERENCE, or correct DATES."
+            tr(
+                "The survey {path} ({date}) is older than the reference {reference} "
+                "({reference_date}): the reference must be the first survey. Give the oldest "
+                "survey as REFERENCE, or correct DATES."
+            ).format(
+                path=paths[order[0]],
+                date=dates[order[0]],
+                reference=paths[0],
+                reference_date=dates[0],
+            )
         )
     if order != sorted(order):
-        log.info("The later surveys were not in date order; they are taken in date order.")
+        log.info(tr("The later surveys were not in date order; they are taken in date order."))
     paths = [paths[index] for index in order]
     dates = [dates[index] for index in order]
     periods = make_periods(dates, mode)
-    log.info(
-        f"{len(periods)} periods: "
-        + "; ".join(f"{p.label} {p.start} → {p.end} ({p.days} days)" for p in periods)
+    listed = "; ".join(
+        tr("{period} {start} → {end} ({days} days)").format(
+            period=p.label, start=p.start, end=p.end, days=p.days
+        )
+        for p in periods
     )
+    log.info(tr("{count} periods: {periods}").format(count=len(periods), periods=listed))
     return SeriesResult(paths, dates, periods)
 
 
@@ -215,7 +232,7 @@ def _registering(io, first, settings, errors, log):
 
     def load(path, label, progress):
         survey = io.load(path, label, progress.sub(0.0, 0.3))
-        log.info(f"Registering {path} onto the reference")
+        log.info(tr("Registering {path} onto the reference").format(path=path))
         result = coregister(
             first, survey, io.stable_areas(survey), settings.registration, log, progress.sub(0.3, 1)
         )
@@ -244,7 +261,13 @@ def _measure_periods(series, first, settings, load, io, stable_of, log, progress
         step = progress.sub(
             0.05 + 0.6 * number / len(periods), 0.05 + 0.6 * (number + 1) / len(periods)
         )
-        log.info(f"Period {period.label}: {paths[period.reference]} → {paths[period.compared]}")
+        log.info(
+            tr("Period {period}: {reference} → {compared}").format(
+                period=period.label,
+                reference=paths[period.reference],
+                compared=paths[period.compared],
+            )
+        )
         reference = _cached(clouds, paths[period.reference], "reference", load, step.sub(0.0, 0.1))
         compared = _cached(clouds, paths[period.compared], "compared", load, step.sub(0.1, 0.2))
         distance = _period_distance_settings(
@@ -261,8 +284,9 @@ def _measure_periods(series, first, settings, load, io, stable_of, log, progress
         stable = stable_of(paths[period.reference], reference)
         if field_name not in attributes:
             raise ParameterError(
-                f"Normal Distance writes no attribute '{field_name}': choose avg_distance or "
-                "distance."
+                tr(
+                    "Normal Distance writes no attribute '{name}': choose avg_distance or distance."
+                ).format(name=field_name)
             )
         stable_values.append((attributes[field_name].astype(float), stable))
         # keep in memory only the cloud the next period reads again
@@ -287,7 +311,7 @@ def _period_lods(series, stable_values, settings, log) -> list[LodResult]:
         return [result] * len(series.periods)
     results = []
     for period, (values, stable) in zip(series.periods, stable_values):
-        log.info(f"Level of detection of period {period.label}")
+        log.info(tr("Level of detection of period {period}").format(period=period.label))
         results.append(compute_lod(values, stable, settings.lod, log))
     return results
 
@@ -305,7 +329,11 @@ def _zones_of_periods(series, handles, lod_results, settings, io, log, progress)
         result = find_zones(
             survey, values, lod.lod, settings.lod.field, settings.zones, log, step.sub(0.3, 1.0)
         )
-        log.info(f"Period {period.label}: LoD {lod.lod:.3f} m, {len(result.zones)} zones")
+        log.info(
+            tr("Period {period}: LoD {lod:.3f} m, {zones} zones").format(
+                period=period.label, lod=lod.lod, zones=len(result.zones)
+            )
+        )
         series.zones.append(result.zones)
         series.surveys.append(survey)
         points.append([(zone.sign, survey.xyz_metres[zone.member_index]) for zone in result.zones])

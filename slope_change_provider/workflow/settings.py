@@ -10,6 +10,7 @@ import math
 from dataclasses import asdict, dataclass, field
 
 from ..errors import ParameterError
+from ..i18n import tr
 
 ORIENTATIONS = ("up", "sensor")
 NORMAL_MODES = ("local", "vertical")
@@ -38,8 +39,10 @@ class NormalSettings:
     def __post_init__(self):
         if self.orientation == "sensor" and self.sensor_position is None:
             raise ParameterError(
-                "Orienting the normals towards the sensor needs the sensor position as three "
-                "finite numbers 'x, y, z' in the cloud's CRS."
+                tr(
+                    "Orienting the normals towards the sensor needs the sensor position as "
+                    "three finite numbers 'x, y, z' in the cloud's CRS."
+                )
             )
 
     def metadata(self) -> dict:
@@ -85,8 +88,10 @@ class LodSettings:
     def __post_init__(self):
         if self.method == "user" and self.user_value is None:
             raise ParameterError(
-                "The method 'User value' needs the level of detection in metres: set "
-                "LOD_VALUE (the thesis chose 0.2 m by hand at Ricasoli)."
+                tr(
+                    "The method 'User value' needs the level of detection in metres: set "
+                    "LOD_VALUE (the thesis chose 0.2 m by hand at Ricasoli)."
+                )
             )
 
     def metadata(self) -> dict:
@@ -109,8 +114,10 @@ class ZoneSettings:
     def __post_init__(self):
         if not self.factor > 0:
             raise ParameterError(
-                f"The multiplication factor F must be greater than 0 (got {self.factor}); the "
-                "thesis found 12.8–13 best at San Leo."
+                tr(
+                    "The multiplication factor F must be greater than 0 (got {factor}); the "
+                    "thesis found 12.8–13 best at San Leo."
+                ).format(factor=self.factor)
             )
 
     def metadata(self) -> dict:
@@ -168,8 +175,10 @@ class CleaningSettings:
         ):
             if value is not None and value <= 0:
                 raise ParameterError(
-                    f"{what} must be a whole number of at least 1 (got {value}); leave it "
-                    "empty to switch that filter off."
+                    tr(
+                        "{name} must be a whole number of at least 1 (got {value}); leave it "
+                        "empty to switch that filter off."
+                    ).format(name=what, value=value)
                 )
 
     def metadata(self) -> dict:
@@ -194,8 +203,10 @@ class SeriesSettings:
     def __post_init__(self):
         if self.pre_alarm is not None and self.alarm is not None and self.pre_alarm >= self.alarm:
             raise ParameterError(
-                f"The pre-alarm rate ({self.pre_alarm} mm/h) must be below the alarm rate "
-                f"({self.alarm} mm/h); Calatabiano used 0.5 and 1.0 mm/h."
+                tr(
+                    "The pre-alarm rate ({pre_alarm} mm/h) must be below the alarm rate "
+                    "({alarm} mm/h); Calatabiano used 0.5 and 1.0 mm/h."
+                ).format(pre_alarm=self.pre_alarm, alarm=self.alarm)
             )
 
     def metadata(self) -> dict:
@@ -220,7 +231,9 @@ def parse_sensor_position(text: str | None) -> tuple[float, float, float]:
         values = []
     if len(values) != 3 or not all(math.isfinite(value) for value in values):
         raise ParameterError(
-            "Orienting the normals towards the sensor needs the sensor position as three "
-            f"finite numbers 'x, y, z' in the cloud's CRS (got '{text or ''}')."
+            tr(
+                "Orienting the normals towards the sensor needs the sensor position as three "
+                "finite numbers 'x, y, z' in the cloud's CRS (got '{text}')."
+            ).format(text=text or "")
         )
     return tuple(values)

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
+from ..i18n import tr
 from ..io import PointCloud, read_point_cloud, vertical_unit_factor
 from .log import Log
 
@@ -80,23 +81,29 @@ def make_survey(cloud: PointCloud, crs: Crs | None, label: str, log: Log) -> Sur
     without CRS is taken in metres (with a warning)."""
     if crs is None:
         log.warning(
-            f"The {label} cloud has no coordinate reference system; its coordinates are "
-            "taken as metres. Set the CRS parameter to give it one."
+            tr(
+                "The {label} cloud has no coordinate reference system; its coordinates are "
+                "taken as metres. Set the CRS parameter to give it one."
+            ).format(label=label)
         )
         return Survey(cloud, None, label=label)
     if crs.geographic:
         raise InputError(
-            f"The {label} cloud is in a geographic CRS ({crs.name}), with coordinates in "
-            "degrees. The method measures distances in metres: reproject the cloud to a "
-            "projected CRS (e.g. UTM) first, or set the CRS parameter if the file's CRS is wrong."
+            tr(
+                "The {label} cloud is in a geographic CRS ({crs}), with coordinates in degrees. "
+                "The method measures distances in metres: reproject the cloud to a projected "
+                "CRS (e.g. UTM) first, or set the CRS parameter if the file's CRS is wrong."
+            ).format(label=label, crs=crs.name)
         )
     horizontal, vertical = vertical_unit_factor(crs.source_wkt)
     survey = Survey(cloud, crs, (horizontal, horizontal, vertical), label)
     if not survey.is_metric:
         log.info(
-            f"The {label} cloud's CRS ({crs.name}) has x/y in units of {horizontal:g} m and "
-            f"heights in units of {vertical:g} m: coordinates are converted to metres for the "
-            "computation; all lengths, distances and areas in the results are in metres."
+            tr(
+                "The {label} cloud's CRS ({crs}) has x/y in units of {horizontal:g} m and "
+                "heights in units of {vertical:g} m: coordinates are converted to metres for "
+                "the computation; all lengths, distances and areas in the results are in metres."
+            ).format(label=label, crs=crs.name, horizontal=horizontal, vertical=vertical)
         )
     return survey
 
@@ -114,7 +121,9 @@ def check_same_crs(reference: Survey, compared: Survey) -> None:
     if first is None or second is None or first.wkt == second.wkt or first.name == second.name:
         return  # one CRS unknown, or one CRS (the same authority code written twice)
     raise InputError(
-        f"The reference cloud is in {first.name} but the compared cloud is in {second.name}. "
-        "Reproject one of them so that both use the same CRS (e.g. with PDAL or CloudCompare), "
-        "or set the CRS parameter if a file's CRS is wrong."
+        tr(
+            "The reference cloud is in {first} but the compared cloud is in {second}. Reproject "
+            "one of them so that both use the same CRS (e.g. with PDAL or CloudCompare), or set "
+            "the CRS parameter if a file's CRS is wrong."
+        ).format(first=first.name, second=second.name)
     )

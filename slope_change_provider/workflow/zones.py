@@ -8,7 +8,7 @@ import numpy as np
 
 from ..engine import WHOLE_ZONE_FACTOR, ClusterResult, Progress, Zone, cluster_zones
 from ..errors import ParameterError
-from ..i18n import translatable
+from ..i18n import tr, translatable
 from .guard import engine_refusals
 from .log import Log
 from .settings import ZoneSettings
@@ -68,8 +68,10 @@ def find_zones(
     to keep zones whole."""
     if lod <= 0:
         raise ParameterError(
-            f"The level of detection must be greater than 0 m (got {lod}): compute it with "
-            "Level of Detection, or give the noise level of your surveys."
+            tr(
+                "The level of detection must be greater than 0 m (got {lod}): compute it with "
+                "Level of Detection, or give the noise level of your surveys."
+            ).format(lod=lod)
         )
     attributes = survey.cloud.attributes
     components = None
@@ -95,21 +97,32 @@ def _log_zones(result: ClusterResult, settings: ZoneSettings, lod: float, field:
     """Tell the user what was found, dropped and not drawable."""
     if settings.factor < WHOLE_ZONE_FACTOR:
         log.warning(
-            f"F = {settings.factor:g} is below {WHOLE_ZONE_FACTOR:g}, the factor from which a "
-            "randomly sampled zone of 200–20,000 points stays one zone (with probability 95 %): "
-            "zones may break into fragments and lose area. Use F ≥ "
-            f"{WHOLE_ZONE_FACTOR:g} (the thesis used 12.8–13)."
+            tr(
+                "F = {factor:g} is below {whole:g}, the factor from which a randomly sampled "
+                "zone of 200–20,000 points stays one zone (with probability 95 %): zones may "
+                "break into fragments and lose area. Use F ≥ {whole:g} (the thesis used "
+                "12.8–13)."
+            ).format(factor=settings.factor, whole=WHOLE_ZONE_FACTOR)
         )
-    for sign, label in ((-1, "negative"), (1, "positive")):
+    for sign, label in ((-1, tr("negative")), (1, tr("positive"))):
         log.info(
-            f"{label}: {result.n_significant[sign]:,} significant points, link distance "
-            f"{result.link_distance[sign]:.3f} m, {zones_of_sign(result, sign)} zones, "
-            f"{result.dropped_small[sign]} clusters smaller than {settings.min_zone_points} "
-            "points dropped"
+            tr(
+                "{sign}: {count:,} significant points, link distance {link:.3f} m, {zones} "
+                "zones, {dropped} clusters smaller than {min_points} points dropped"
+            ).format(
+                sign=label,
+                count=result.n_significant[sign],
+                link=result.link_distance[sign],
+                zones=zones_of_sign(result, sign),
+                dropped=result.dropped_small[sign],
+                min_points=settings.min_zone_points,
+            )
         )
     for zone in result.degenerate:
         log.warning(
-            f"A zone of {zone.get('n_points', '?')} points was not drawn: {zone.get('reason', '')}"
+            tr("A zone of {count} points was not drawn: {reason}").format(
+                count=zone.get("n_points", "?"), reason=zone.get("reason", "")
+            )
         )
     if not result.zones:
         log.info(no_zone_reason(result, settings, lod, field))
@@ -124,15 +137,15 @@ def no_zone_reason(result: ClusterResult, settings: ZoneSettings, lod: float, fi
     """Why a run found no zone, in words."""
     significant = sum(result.n_significant.values())
     if significant == 0:
-        return (
-            f"No zone: no change exceeds the level of detection of {lod} m in '{field}'. The "
+        return tr(
+            "No zone: no change exceeds the level of detection of {lod} m in '{field}'. The "
             "zones layer is empty."
-        )
-    return (
-        f"No zone: the {significant:,} significant points form only clusters smaller than "
-        f"{settings.min_zone_points} points, which were dropped. Lower the minimum points per "
-        "zone or raise F. The zones layer is empty."
-    )
+        ).format(lod=lod, field=field)
+    return tr(
+        "No zone: the {count:,} significant points form only clusters smaller than "
+        "{min_points} points, which were dropped. Lower the minimum points per zone or raise "
+        "F. The zones layer is empty."
+    ).format(count=significant, min_points=settings.min_zone_points)
 
 
 def zone_attributes(zone: Zone, survey: Survey, lod: float, factor: float) -> dict:
