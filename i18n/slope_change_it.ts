@@ -692,6 +692,310 @@
       <translation>File di testo (*.txt)</translation>
     </message>
     <message>
+      <source>Keeping chosen classes needs the classification of the points.</source>
+      <translation>Per conservare le classi scelte serve la classificazione dei punti.</translation>
+    </message>
+    <message>
+      <source>Keeping chosen returns needs the return numbers of the points.</source>
+      <translation>Per conservare i ritorni scelti servono i numeri di ritorno dei punti.</translation>
+    </message>
+    <message>
+      <source>k of outlier removal</source>
+      <translation>k della rimozione dei punti anomali</translation>
+    </message>
+    <message>
+      <source>N of isolated points</source>
+      <translation>N dei punti isolati</translation>
+    </message>
+    <message>
+      <source>The standard deviation multiplier n must be a number ≥ 0.</source>
+      <translation>Il moltiplicatore n della deviazione standard deve essere un numero ≥ 0.</translation>
+    </message>
+    <message>
+      <source>The radius of isolated points must be a positive number of metres.</source>
+      <translation>Il raggio dei punti isolati deve essere un numero positivo di metri.</translation>
+    </message>
+    <message>
+      <source>Statistical outlier removal with k = {k} needs more than {k} points; {count} are left.</source>
+      <translation>La rimozione statistica dei punti anomali con k = {k} richiede più di {k} punti; ne restano {count}.</translation>
+    </message>
+    <message>
+      <source>The number of neighbours {what} must be a positive whole number (got {value}).</source>
+      <translation>Il numero di vicini {what} deve essere un numero intero positivo (indicato: {value}).</translation>
+    </message>
+    <message>
+      <source>link distance</source>
+      <translation>distanza di collegamento</translation>
+    </message>
+    <message>
+      <source>DBSCAN radius (eps)</source>
+      <translation>raggio DBSCAN (eps)</translation>
+    </message>
+    <message>
+      <source>DBSCAN needs at least 1 neighbour for a core point.</source>
+      <translation>DBSCAN richiede almeno 1 vicino per un punto centrale.</translation>
+    </message>
+    <message>
+      <source>The link distance is too small for the extent of the points.</source>
+      <translation>La distanza di collegamento è troppo piccola per l'estensione dei punti.</translation>
+    </message>
+    <message>
+      <source>The {name} must be a positive number of metres (got {value}).</source>
+      <translation>Il valore «{name}» deve essere un numero positivo di metri (indicato: {value}).</translation>
+    </message>
+    <message>
+      <source>With a {what} of {size:g} m each point has about {neighbours:,.0f} neighbours: the search would visit about {pairs:.1e} pairs of points and run for a very long time. Choose a smaller {what} (10 to a few hundred neighbours is usual; the thesis used 0.5–1 m on TLS and UAV clouds).</source>
+      <translation>Con {what} di {size:g} m ogni punto ha circa {neighbours:,.0f} vicini: la ricerca visiterebbe circa {pairs:.1e} coppie di punti e durerebbe moltissimo. Scegliete un valore più piccolo per {what} (di solito da 10 a qualche centinaio di vicini; la tesi ha usato 0,5–1 m su nuvole TLS e da drone).</translation>
+    </message>
+    <message>
+      <source>With a prism size of r = {base:g} m and Za = {length:g} m the search of each of the {count:,} points visits about {visits:,.0f} points and cell columns: about {total:.1e} in all, a very long run. Choose a smaller prism base half-side r or length Za (r of a few point spacings, Za a little more than twice the largest change; the thesis used r = 0.5 m and Za = 5 m on TLS and UAV clouds).</source>
+      <translation>Con un prisma di r = {base:g} m e Za = {length:g} m la ricerca di ciascuno dei {count:,} punti visita circa {visits:,.0f} punti e colonne di celle: circa {total:.1e} in tutto, un'elaborazione lunghissima. Scegliete un semilato r della base o una lunghezza Za del prisma più piccoli (r di qualche spaziatura fra i punti, Za poco più del doppio della variazione massima; la tesi ha usato r = 0,5 m e Za = 5 m su nuvole TLS e da drone).</translation>
+    </message>
+    <message>
+      <source>neighbourhood cube half-side R</source>
+      <translation>il semilato R del cubo di vicinato</translation>
+    </message>
+    <message>
+      <source>The cube half-side must be positive.</source>
+      <translation>Il semilato del cubo deve essere positivo.</translation>
+    </message>
+    <message>
+      <source>The number of neighbours must be at least 1.</source>
+      <translation>Il numero di vicini deve essere almeno 1.</translation>
+    </message>
+    <message>
+      <source>averaging cube half-side Ra</source>
+      <translation>il semilato Ra del cubo di media</translation>
+    </message>
+    <message>
+      <source>The prism base half-side and length must be positive.</source>
+      <translation>Il semilato della base e la lunghezza del prisma devono essere positivi.</translation>
+    </message>
+    <message>
+      <source>There must be one normal (x, y, z) per reference point.</source>
+      <translation>Serve una normale (x, y, z) per ogni punto di riferimento.</translation>
+    </message>
+    <message>
+      <source>inside the stable areas</source>
+      <translation>nelle aree stabili</translation>
+    </message>
+    <message>
+      <source>in the compared survey</source>
+      <translation>nel rilievo confrontato</translation>
+    </message>
+    <message>
+      <source>The largest correspondence distance must be a number.</source>
+      <translation>La distanza massima di corrispondenza deve essere un numero.</translation>
+    </message>
+    <message>
+      <source>The largest correspondence distance must be positive (m).</source>
+      <translation>La distanza massima di corrispondenza deve essere positiva (m).</translation>
+    </message>
+    <message>
+      <source>At least one iteration is needed.</source>
+      <translation>Serve almeno un'iterazione.</translation>
+    </message>
+    <message>
+      <source>The convergence distance must be positive (m).</source>
+      <translation>La distanza di convergenza deve essere positiva (m).</translation>
+    </message>
+    <message>
+      <source>The trimmed fraction must be between 0 and 0.5.</source>
+      <translation>La frazione scartata deve essere compresa fra 0 e 0,5.</translation>
+    </message>
+    <message>
+      <source>Point-to-plane ICP needs the normals of the reference.</source>
+      <translation>L'ICP punto-piano richiede le normali del riferimento.</translation>
+    </message>
+    <message>
+      <source>The initial transformation must be a 4×4 matrix of numbers.</source>
+      <translation>La trasformazione iniziale deve essere una matrice 4×4 di numeri.</translation>
+    </message>
+    <message>
+      <source>The last row of the initial transformation must be 0 0 0 1.</source>
+      <translation>L'ultima riga della trasformazione iniziale deve essere 0 0 0 1.</translation>
+    </message>
+    <message>
+      <source>The registration did not converge in {steps} iterations: the last step still moved points by {largest:.2g} m (convergence {convergence:g} m), with an RMS of {rms:.4g} m. Allow more iterations, a larger convergence distance, or give a coarse initial transformation.</source>
+      <translation>La registrazione non è arrivata a convergenza in {steps} iterazioni: l'ultimo passo ha ancora spostato punti di {largest:.2g} m (convergenza {convergence:g} m), con un RMS di {rms:.4g} m. Consentite più iterazioni o una distanza di convergenza maggiore, oppure indicate una trasformazione iniziale approssimata.</translation>
+    </message>
+    <message>
+      <source>Only {count} compared points lie {where}; the registration needs at least {needed}. Draw larger or more stable areas.</source>
+      <translation>Solo {count} punti confrontati si trovano {where}; la registrazione ne richiede almeno {needed}. Disegnate aree stabili più grandi o più numerose.</translation>
+    </message>
+    <message>
+      <source>Only {count} compared points {where} have a reference point within {distance:g} m; the registration needs at least {needed}. Check that the surveys overlap, give a coarse initial transformation or a larger correspondence distance.</source>
+      <translation>Solo {count} punti confrontati {where} hanno un punto di riferimento entro {distance:g} m; la registrazione ne richiede almeno {needed}. Controllate che i rilievi si sovrappongano, indicate una trasformazione iniziale approssimata o una distanza di corrispondenza maggiore.</translation>
+    </message>
+    <message>
+      <source>ordinary</source>
+      <translation>ordinario</translation>
+    </message>
+    <message>
+      <source>alarm</source>
+      <translation>allarme</translation>
+    </message>
+    <message>
+      <source>pre-alarm</source>
+      <translation>preallarme</translation>
+    </message>
+    <message>
+      <source>Two epochs have the same survey date ({date}): a rate needs time between them. Check the dates (DATES parameter or file headers).</source>
+      <translation>Due epoche hanno la stessa data di rilievo ({date}): una velocità richiede del tempo fra l'una e l'altra. Controllate le date (parametro DATES o intestazioni dei file).</translation>
+    </message>
+    <message>
+      <source>The 'user' Level of Detection method needs a positive value (in metres).</source>
+      <translation>Il metodo 'user' del livello di rilevabilità richiede un valore positivo (in metri).</translation>
+    </message>
+    <message>
+      <source>No valid distance on the stable areas: check that the polygons cover compared points with a distance value.</source>
+      <translation>Nessuna distanza valida sulle aree stabili: controllate che i poligoni coprano punti confrontati con un valore di distanza.</translation>
+    </message>
+    <message>
+      <source>The standard deviation needs at least 2 valid distances on the stable areas.</source>
+      <translation>La deviazione standard richiede almeno 2 distanze valide sulle aree stabili.</translation>
+    </message>
+    <message>
+      <source>The memory limit of {limit:.3g} GB is too small: one tile with its halo of {halo:g} units holds about {points:,.0f} points and needs at least {needed:.2f} GB. Raise the memory limit to at least that, or use a smaller neighbourhood.</source>
+      <translation>Il limite di memoria di {limit:.3g} GB è troppo basso: un tassello con il suo bordo di {halo:g} unità contiene circa {points:,.0f} punti e richiede almeno {needed:.2f} GB. Portate il limite di memoria almeno a questo valore, oppure usate un vicinato più piccolo.</translation>
+    </message>
+    <message>
+      <source>The Level of Detection must be a positive distance in metres (got {lod}).</source>
+      <translation>Il livello di rilevabilità deve essere una distanza positiva in metri (indicato: {lod}).</translation>
+    </message>
+    <message>
+      <source>The multiplication factor F of the mean point spacing must be positive (got {factor}).</source>
+      <translation>Il fattore moltiplicativo F della spaziatura media fra i punti deve essere positivo (indicato: {factor}).</translation>
+    </message>
+    <message>
+      <source>The Dask scheduler at {address} does not answer ({error}). Start it with 'dask scheduler' and its workers with 'dask worker {address}', check the address and the firewall, or leave the Dask scheduler empty to compute in this process.</source>
+      <translation>Lo scheduler Dask all'indirizzo {address} non risponde ({error}). Avviatelo con 'dask scheduler' e i suoi worker con 'dask worker {address}', controllate l'indirizzo e il firewall, oppure lasciate vuoto lo scheduler Dask per calcolare in questo processo.</translation>
+    </message>
+    <message>
+      <source>The Dask scheduler at {address} has no worker ({error}). Start one with 'dask worker {address}' on a machine that can import Slope Change and read the input files at the same paths.</source>
+      <translation>Lo scheduler Dask all'indirizzo {address} non ha worker ({error}). Avviatene uno con 'dask worker {address}' su una macchina che possa importare Slope Change e leggere i file in ingresso agli stessi percorsi.</translation>
+    </message>
+    <message>
+      <source>The output folder '{folder}' does not exist. Create it first.</source>
+      <translation>La cartella di output '{folder}' non esiste. Createla prima.</translation>
+    </message>
+    <message>
+      <source>A folder has the output's name</source>
+      <translation>Una cartella ha il nome dell'output</translation>
+    </message>
+    <message>
+      <source>Could not write {path} ({reason}): the disk is probably full, or the file is larger than this folder allows. Free some space or choose another folder.</source>
+      <translation>Impossibile scrivere {path} ({reason}): probabilmente il disco è pieno, o il file è più grande di quanto questa cartella consenta. Liberate spazio o scegliete un'altra cartella.</translation>
+    </message>
+    <message>
+      <source>'{path}' holds a JSON {kind}, not the JSON object of an EPT (ept.json) or a virtual point cloud (.vpc). Check that it is the right file.</source>
+      <translation>'{path}' contiene un JSON {kind}, non l'oggetto JSON di un EPT (ept.json) o di una nuvola di punti virtuale (.vpc). Controllate che sia il file giusto.</translation>
+    </message>
+    <message>
+      <source>'{path}' has no 'dataType': it is neither an Entwine Point Tile description (ept.json) nor a virtual point cloud (.vpc). Check that it is the right file.</source>
+      <translation>'{path}' non ha 'dataType': non è né una descrizione Entwine Point Tile (ept.json) né una nuvola di punti virtuale (.vpc). Controllate che sia il file giusto.</translation>
+    </message>
+    <message>
+      <source>'{path}' is an EPT with '{kind}' data; only LAZ data (dataType laszip) can be read. Convert it to COPC (e.g. with untwine or PDAL).</source>
+      <translation>'{path}' è un EPT con dati '{kind}'; si possono leggere solo dati LAZ (dataType laszip). Convertitelo in COPC (ad es. con untwine o PDAL).</translation>
+    </message>
+    <message>
+      <source>'{path}' has an 'srs' that is not a JSON object, as EPT needs.</source>
+      <translation>'{path}' ha un 'srs' che non è un oggetto JSON, come richiede EPT.</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a virtual point cloud: it must be a GeoJSON FeatureCollection with a list of features (as written by PDAL's build_vpc or QGIS).</source>
+      <translation>'{path}' non è una nuvola di punti virtuale: deve essere una FeatureCollection GeoJSON con un elenco di feature (come la scrivono build_vpc di PDAL o QGIS).</translation>
+    </message>
+    <message>
+      <source>'{path}' lists no point data file.</source>
+      <translation>'{path}' non elenca alcun file di dati di punti.</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a readable EPT or VPC description ({error}).</source>
+      <translation>'{path}' non è una descrizione EPT o VPC leggibile ({error}).</translation>
+    </message>
+    <message>
+      <source>Feature {number} of '{path}' is not a STAC item whose assets each have an 'href' (the path of its point cloud file). Build the VPC again.</source>
+      <translation>La feature {number} di '{path}' non è un elemento STAC i cui asset abbiano ciascuno un 'href' (il percorso del suo file di nuvola di punti). Ricostruite il VPC.</translation>
+    </message>
+    <message>
+      <source>'{name}' has an unknown point cloud extension. Use {formats} or {last}.</source>
+      <translation>'{name}' ha un'estensione di nuvola di punti sconosciuta. Usate {formats} o {last}.</translation>
+    </message>
+    <message>
+      <source>The point cloud file '{path}' does not exist. Check the path.</source>
+      <translation>Il file di nuvola di punti '{path}' non esiste. Controllate il percorso.</translation>
+    </message>
+    <message>
+      <source>The point cloud '{path}' contains no points.</source>
+      <translation>La nuvola di punti '{path}' non contiene punti.</translation>
+    </message>
+    <message>
+      <source>The output '{path}' is the input point cloud. Choose another output file; the input is never overwritten.</source>
+      <translation>L'output '{path}' è la nuvola di punti in ingresso. Scegliete un altro file di output; il dato in ingresso non viene mai sovrascritto.</translation>
+    </message>
+    <message>
+      <source>Writing '{name}' needs the LAZ compressor lazrs. Install it with: pip install lazrs</source>
+      <translation>Per scrivere '{name}' serve il compressore LAZ lazrs. Installatelo con: pip install lazrs</translation>
+    </message>
+    <message>
+      <source>Attribute '{name}' has {shape} values for {count} points.</source>
+      <translation>L'attributo '{name}' ha {shape} valori per {count} punti.</translation>
+    </message>
+    <message>
+      <source>The coordinates do not fit the LAS scale and offset of the input. Write the result as text (.txt) instead.</source>
+      <translation>Le coordinate non rientrano nella scala e nell'offset LAS del dato in ingresso. Scrivete invece il risultato come testo (.txt).</translation>
+    </message>
+    <message>
+      <source>The run metadata is larger than a LAS VLR can hold (64 KB).</source>
+      <translation>I metadati dell'elaborazione superano la capacità di un VLR LAS (64 KB).</translation>
+    </message>
+    <message>
+      <source>'{path}' announces {count} points but holds {found}. The file is probably truncated; copy or export it again.</source>
+      <translation>'{path}' dichiara {count} punti ma ne contiene {found}. Probabilmente il file è troncato; copiatelo o esportatelo di nuovo.</translation>
+    </message>
+    <message>
+      <source>Attribute '{name}' of type {dtype} cannot be stored in LAS.</source>
+      <translation>L'attributo '{name}' di tipo {dtype} non può essere salvato in LAS.</translation>
+    </message>
+    <message>
+      <source>Attribute name '{name}' is longer than the 32 bytes LAS allows.</source>
+      <translation>Il nome dell'attributo '{name}' supera i 32 byte ammessi da LAS.</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a readable LAS/LAZ file ({error}). The file may be damaged or not a point cloud; try opening it in CloudCompare or re-exporting it.</source>
+      <translation>'{path}' non è un file LAS/LAZ leggibile ({error}). Il file potrebbe essere danneggiato o non essere una nuvola di punti; provate ad aprirlo in CloudCompare o a esportarlo di nuovo.</translation>
+    </message>
+    <message>
+      <source>'{path}' is compressed (LAZ), but no LAZ decompressor is installed. Install one with: pip install lazrs</source>
+      <translation>'{path}' è compresso (LAZ), ma non è installato alcun decompressore LAZ. Installatene uno con: pip install lazrs</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a readable LAS/LAZ file ({error}).</source>
+      <translation>'{path}' non è un file LAS/LAZ leggibile ({error}).</translation>
+    </message>
+    <message>
+      <source>'{path}' could not be read completely ({error}). The file is probably truncated or damaged; copy or export it again.</source>
+      <translation>Impossibile leggere completamente '{path}' ({error}). Probabilmente il file è troncato o danneggiato; copiatelo o esportatelo di nuovo.</translation>
+    </message>
+    <message>
+      <source>'{path}' has a Slope Change metadata record that is not a JSON object; another program changed it. Use the file as Slope Change wrote it, or write it again without that record (e.g. export it from CloudCompare).</source>
+      <translation>'{path}' ha un record di metadati Slope Change che non è un oggetto JSON; un altro programma l'ha modificato. Usate il file come l'ha scritto Slope Change, oppure riscrivetelo senza quel record (ad es. esportandolo da CloudCompare).</translation>
+    </message>
+    <message>
+      <source>'{path}' does not hold at least three numeric columns x y z on every line. Save the points as text with one point per line: x y z [more columns].</source>
+      <translation>'{path}' non contiene almeno tre colonne numeriche x y z su ogni riga. Salvate i punti come testo con un punto per riga: x y z [altre colonne].</translation>
+    </message>
+    <message>
+      <source>'{path}' has {count:,} points whose x, y or z is not a number (nan, inf or empty), the first on line {line}. Remove those lines and run again.</source>
+      <translation>'{path}' ha {count:,} punti la cui x, y o z non è un numero (nan, inf o vuoto), il primo alla riga {line}. Eliminate quelle righe ed eseguite di nuovo.</translation>
+    </message>
+    <message>
+      <source>'{path}' has a line that is not numeric x y z ({error}). Every line after the optional header line must hold numbers only.</source>
+      <translation>'{path}' ha una riga che non è x y z numerica ({error}). Ogni riga dopo l'eventuale riga di intestazione deve contenere solo numeri.</translation>
+    </message>
+    <message>
       <source>Installing the Python packages of Slope Change</source>
       <translation>Installazione dei pacchetti Python di Slope Change</translation>
     </message>
@@ -738,6 +1042,898 @@
     <message>
       <source>Dask scheduler address for large surveys (empty: this computer)</source>
       <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
+    </message>
+    <message>
+      <source>; blue: negative change, red: positive change, darker: larger area</source>
+      <translation>; blu: variazione negativa, rosso: variazione positiva, più scuro: area maggiore</translation>
+    </message>
+    <message>
+      <source>yes</source>
+      <translation>sì</translation>
+    </message>
+    <message>
+      <source>no</source>
+      <translation>no</translation>
+    </message>
+    <message>
+      <source>; {count} no-data values ignored</source>
+      <translation>; {count} valori nulli (no-data) ignorati</translation>
+    </message>
+    <message>
+      <source>Attribute</source>
+      <translation>Attributo</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>Unità</translation>
+    </message>
+    <message>
+      <source>Count</source>
+      <translation>Numero</translation>
+    </message>
+    <message>
+      <source>No-data</source>
+      <translation>Nulli</translation>
+    </message>
+    <message>
+      <source>Mean</source>
+      <translation>Media</translation>
+    </message>
+    <message>
+      <source>Std</source>
+      <translation>Dev. std</translation>
+    </message>
+    <message>
+      <source>Min</source>
+      <translation>Min</translation>
+    </message>
+    <message>
+      <source>Median</source>
+      <translation>Mediana</translation>
+    </message>
+    <message>
+      <source>Max</source>
+      <translation>Max</translation>
+    </message>
+    <message>
+      <source>No values of {name} to plot ({count} points, all no-data).</source>
+      <translation>Nessun valore di {name} da rappresentare ({count} punti, tutti nulli).</translation>
+    </message>
+    <message>
+      <source>; frequencies on a logarithmic axis</source>
+      <translation>; frequenze su asse logaritmico</translation>
+    </message>
+    <message>
+      <source>Map of the zones</source>
+      <translation>Carta delle zone</translation>
+    </message>
+    <message>
+      <source>Parameter</source>
+      <translation>Parametro</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>Valore</translation>
+    </message>
+    <message>
+      <source>Parameters used</source>
+      <translation>Parametri usati</translation>
+    </message>
+    <message>
+      <source>Summary statistics (no-data values excluded)</source>
+      <translation>Statistiche riassuntive (valori nulli esclusi)</translation>
+    </message>
+    <message>
+      <source>Frequency (log scale)</source>
+      <translation>Frequenza (scala logaritmica)</translation>
+    </message>
+    <message>
+      <source>Frequency</source>
+      <translation>Frequenza</translation>
+    </message>
+    <message>
+      <source>Histogram of {name}: {count} values in {bins} bins of {width}</source>
+      <translation>Istogramma di {name}: {count} valori in {bins} classi di {width}</translation>
+    </message>
+    <message>
+      <source>N</source>
+      <translation>N</translation>
+    </message>
+    <message>
+      <source>E</source>
+      <translation>E</translation>
+    </message>
+    <message>
+      <source>S</source>
+      <translation>S</translation>
+    </message>
+    <message>
+      <source>W</source>
+      <translation>O</translation>
+    </message>
+    <message>
+      <source>Rose diagram of {name}: {count} directions in {bins} sectors of {width}°, petal area ∝ count; the red line is the mean direction, its length the mean resultant length</source>
+      <translation>Diagramma a rosa di {name}: {count} direzioni in {bins} settori di {width}°, area dei petali ∝ numero; la linea rossa è la direzione media, la sua lunghezza la lunghezza media risultante</translation>
+    </message>
+    <message>
+      <source>Statistic</source>
+      <translation>Statistica</translation>
+    </message>
+    <message>
+      <source>{caption}: {count} zones in map view</source>
+      <translation>{caption}: {count} zone in pianta</translation>
+    </message>
+    <message>
+      <source>{low} to {high}: {count}</source>
+      <translation>da {low} a {high}: {count}</translation>
+    </message>
+    <message>
+      <source>No values of {name} to plot (all no-data).</source>
+      <translation>Nessun valore di {name} da rappresentare (tutti nulli).</translation>
+    </message>
+    <message>
+      <source>directions</source>
+      <translation>direzioni</translation>
+    </message>
+    <message>
+      <source>mean direction (°)</source>
+      <translation>direzione media (°)</translation>
+    </message>
+    <message>
+      <source>mean resultant length R̄</source>
+      <translation>lunghezza media risultante R̄</translation>
+    </message>
+    <message>
+      <source>circular standard deviation (°)</source>
+      <translation>deviazione standard circolare (°)</translation>
+    </message>
+    <message>
+      <source>zone {zone}: {area}</source>
+      <translation>zona {zone}: {area}</translation>
+    </message>
+    <message>
+      <source>{caption}: no values to show.</source>
+      <translation>{caption}: nessun valore da mostrare.</translation>
+    </message>
+    <message>
+      <source>{caption}: no values to plot.</source>
+      <translation>{caption}: nessun valore da rappresentare.</translation>
+    </message>
+    <message>
+      <source>Circular statistics of {name} (an arithmetic mean of directions means nothing: 350° and 10° average to 0°, not 180°)</source>
+      <translation>Statistiche circolari di {name} (la media aritmetica di direzioni non ha senso: la media di 350° e 10° è 0°, non 180°)</translation>
+    </message>
+    <message>
+      <source> (columns {first}–{last} of {count})</source>
+      <translation> (colonne {first}–{last} di {count})</translation>
+    </message>
+    <message>
+      <source>Bar chart</source>
+      <translation>Grafico a barre</translation>
+    </message>
+    <message>
+      <source>Written by Slope Change on {date}.</source>
+      <translation>Scritto da Slope Change il {date}.</translation>
+    </message>
+    <message>
+      <source>{caption}: no zone to map.</source>
+      <translation>{caption}: nessuna zona da rappresentare.</translation>
+    </message>
+    <message>
+      <source>Measuring along the normals in the prisms</source>
+      <translation>Misura lungo le normali nei prismi</translation>
+    </message>
+    <message>
+      <source>Reusing the reference's Morphometry normals</source>
+      <translation>Riuso delle normali della Morfometria del riferimento</translation>
+    </message>
+    <message>
+      <source>No plane could be fitted: around every point the neighbours lie on one line or at one spot (duplicated or gridded points?). Check the cloud, or increase the cube half-side R.</source>
+      <translation>Non è stato possibile adattare alcun piano: attorno a ogni punto i vicini giacciono su una retta o in un solo punto (punti duplicati o su griglia?). Controllate la nuvola, oppure aumentate il semilato R del cubo.</translation>
+    </message>
+    <message>
+      <source>Fitting the reference's local planes</source>
+      <translation>Adattamento dei piani locali del riferimento</translation>
+    </message>
+    <message>
+      <source>No point has {min_points} neighbours within {size} m: the cloud is too sparse for this cube. Increase the cube half-side R or lower the minimum number of points.</source>
+      <translation>Nessun punto ha {min_points} vicini entro {size} m: la nuvola è troppo rada per questo cubo. Aumentate il semilato R del cubo o riducete il numero minimo di punti.</translation>
+    </message>
+    <message>
+      <source>{sparse:,} of {count:,} points have fewer than {min_points} neighbours in the cube: their attributes are no-data.</source>
+      <translation>{sparse:,} di {count:,} punti hanno meno di {min_points} vicini nel cubo: i loro attributi sono nulli (no-data).</translation>
+    </message>
+    <message>
+      <source>{count:,} points have neighbours on one line or at one spot only: their attributes are no-data.</source>
+      <translation>{count:,} punti hanno vicini solo su una retta o in un solo punto: i loro attributi sono nulli (no-data).</translation>
+    </message>
+    <message>
+      <source>No reference point found any compared point in its prism: the clouds {} and {} do not overlap. Check that both clouds are in the same CRS and cover the same area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), or lengthen the prism (Za).</source>
+      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {} e {} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area (riferimento x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; confrontata x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), oppure allungate il prisma (Za).</translation>
+    </message>
+    <message>
+      <source>The prism is too long for its base: Za = {length:g} m on r = {base:g} m would need {size:.3g} GB of search buffers per thread. Shorten MAX_LENGTH (Za) or widen BASE_HALF_SIDE (r); Za up to about 5000 × r works.</source>
+      <translation>Il prisma è troppo lungo per la sua base: Za = {length:g} m su r = {base:g} m richiederebbe {size:.3g} GB di memoria di ricerca per thread. Accorciate MAX_LENGTH (Za) o allargate BASE_HALF_SIDE (r); Za fino a circa 5000 × r funziona.</translation>
+    </message>
+    <message>
+      <source>The reference is a Morphometry output made with other parameters: its planes are computed again with R = {size} m.</source>
+      <translation>Il riferimento è un output di Morfometria ottenuto con altri parametri: i suoi piani vengono ricalcolati con R = {size} m.</translation>
+    </message>
+    <message>
+      <source>kept</source>
+      <translation>conservato</translation>
+    </message>
+    <message>
+      <source>classification not kept</source>
+      <translation>classificazione non conservata</translation>
+    </message>
+    <message>
+      <source>return not kept</source>
+      <translation>ritorno non conservato</translation>
+    </message>
+    <message>
+      <source>inside an exclusion area</source>
+      <translation>in un'area di esclusione</translation>
+    </message>
+    <message>
+      <source>statistical outlier</source>
+      <translation>punto anomalo statistico</translation>
+    </message>
+    <message>
+      <source>isolated point</source>
+      <translation>punto isolato</translation>
+    </message>
+    <message>
+      <source>keep chosen classes</source>
+      <translation>conservare le classi scelte</translation>
+    </message>
+    <message>
+      <source>Kept {kept:,} of {count:,} points; removed: {removed}</source>
+      <translation>Conservati {kept:,} di {count:,} punti; rimossi: {removed}</translation>
+    </message>
+    <message>
+      <source>The filters remove all {count:,} points of {cloud}: keep more classes or returns, or loosen the outlier filters.</source>
+      <translation>I filtri rimuovono tutti i {count:,} punti di {cloud}: conservate più classi o ritorni, oppure allentate i filtri dei punti anomali.</translation>
+    </message>
+    <message>
+      <source>The cloud {cloud} has no '{name}' dimension, needed to {purpose}: leave that filter off for this cloud.</source>
+      <translation>La nuvola {cloud} non ha la dimensione '{name}', necessaria per {purpose}: disattivate quel filtro per questa nuvola.</translation>
+    </message>
+    <message>
+      <source>keep the {returns} returns</source>
+      <translation>conservare i ritorni {returns}</translation>
+    </message>
+    <message>
+      <source>unknown</source>
+      <translation>sconosciuto</translation>
+    </message>
+    <message>
+      <source>Draw the stable areas as polygons (areas known not to have moved) and give them as STABLE_AREAS, or choose the method 'User value'.</source>
+      <translation>Disegnate le aree stabili come poligoni (aree che sicuramente non si sono mosse) e indicatele come STABLE_AREAS, oppure scegliete il metodo 'Valore dell'utente'.</translation>
+    </message>
+    <message>
+      <source>Stable points: {count:,}; mean {mean:.4f} m, σ {std:.4f} m, RMSE {rmse:.4f} m → level of detection {lod:.4f} m ({method})</source>
+      <translation>Punti stabili: {count:,}; media {mean:.4f} m, σ {std:.4f} m, RMSE {rmse:.4f} m → livello di rilevabilità {lod:.4f} m ({method})</translation>
+    </message>
+    <message>
+      <source>The cloud has no attribute '{name}'. Run Normal Distance first, or choose one of its numeric attributes: {names}.</source>
+      <translation>La nuvola non ha l'attributo '{name}'. Eseguite prima Distanza normale, oppure scegliete uno dei suoi attributi numerici: {names}.</translation>
+    </message>
+    <message>
+      <source>The attribute '{name}' is not numeric; choose one of: {names}.</source>
+      <translation>L'attributo '{name}' non è numerico; sceglietene uno fra: {names}.</translation>
+    </message>
+    <message>
+      <source>The attribute '{name}' holds {count} numbers per point, not one distance: choose a single-valued attribute such as avg_distance or distance.</source>
+      <translation>L'attributo '{name}' contiene {count} numeri per punto, non una distanza: scegliete un attributo a valore singolo come avg_distance o distance.</translation>
+    </message>
+    <message>
+      <source>None of the {count} stable-area polygons contains a point of the cloud {cloud}. The cloud's extent is x {x_min:.1f}–{x_max:.1f}, y {y_min:.1f}–{y_max:.1f} (in its CRS {crs}): draw the polygons over that area, or check the layers' CRSs.</source>
+      <translation>Nessuno dei {count} poligoni delle aree stabili contiene punti della nuvola {cloud}. L'estensione della nuvola è x {x_min:.1f}–{x_max:.1f}, y {y_min:.1f}–{y_max:.1f} (nel suo SR {crs}): disegnate i poligoni su quell'area, oppure controllate gli SR dei layer.</translation>
+    </message>
+    <message>
+      <source>The {count:,} points inside the stable areas all have no-data in '{field}' (no compared point in their prism). Draw the stable areas where both surveys have points.</source>
+      <translation>I {count:,} punti nelle aree stabili hanno tutti '{field}' nullo (nessun punto confrontato nel loro prisma). Disegnate le aree stabili dove entrambi i rilievi hanno punti.</translation>
+    </message>
+    <message>
+      <source>Only {count} stable points have a distance: the level of detection is unreliable with fewer than {few}. Draw larger stable areas if you can.</source>
+      <translation>Solo {count} punti stabili hanno una distanza: con meno di {few} il livello di rilevabilità è inaffidabile. Se potete, disegnate aree stabili più grandi.</translation>
+    </message>
+    <message>
+      <source>Level of detection {lod:.4f} m (user value; no stable areas)</source>
+      <translation>Livello di rilevabilità {lod:.4f} m (valore dell'utente; nessuna area stabile)</translation>
+    </message>
+    <message>
+      <source>The stable areas moved by {mean:.3f} m on average: a registration offset. Consider CORRECT_BIAS, or registering the clouds better.</source>
+      <translation>Le aree stabili si sono spostate in media di {mean:.3f} m: uno scostamento di registrazione. Valutate CORRECT_BIAS, oppure registrate meglio le nuvole.</translation>
+    </message>
+    <message>
+      <source>'{field}' is not one of Normal Distance's distances ({distances}): the level of detection is in the units of '{field}'.</source>
+      <translation>'{field}' non è una delle distanze di Distanza normale ({distances}): il livello di rilevabilità è nelle unità di '{field}'.</translation>
+    </message>
+    <message>
+      <source>none</source>
+      <translation>nessuno</translation>
+    </message>
+    <message>
+      <source>Registering on the whole overlap (the 10 % largest residuals left out)</source>
+      <translation>Registrazione su tutta la sovrapposizione (escluso il 10 % dei residui più grandi)</translation>
+    </message>
+    <message>
+      <source>whole overlap</source>
+      <translation>intera sovrapposizione</translation>
+    </message>
+    <message>
+      <source>The reference and the compared clouds do not overlap (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}, in their CRS): check that both are in the same CRS and cover the same slope, or give a coarse INITIAL_TRANSFORM.</source>
+      <translation>La nuvola di riferimento e quella confrontata non si sovrappongono (riferimento x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; confrontata x {:.1f}–{:.1f}, y {:.1f}–{:.1f}, nel loro SR): controllate che siano nello stesso SR e coprano lo stesso versante, oppure indicate una INITIAL_TRANSFORM approssimata.</translation>
+    </message>
+    <message>
+      <source>Points per stable polygon: {counts}.</source>
+      <translation>Punti per poligono stabile: {counts}.</translation>
+    </message>
+    <message>
+      <source>Converged in {iterations} iterations on {count:,} points: rotation {rx:.4f}°, {ry:.4f}°, {rz:.4f}° about x, y, z; stable points moved by {tx:.4f}, {ty:.4f}, {tz:.4f} m; RMS {before:.4f} m → {after:.4f} m; registration error {error:.4f} m</source>
+      <translation>Convergenza in {iterations} iterazioni su {count:,} punti: rotazione {rx:.4f}°, {ry:.4f}°, {rz:.4f}° attorno a x, y, z; punti stabili spostati di {tx:.4f}, {ty:.4f}, {tz:.4f} m; RMS {before:.4f} m → {after:.4f} m; errore di registrazione {error:.4f} m</translation>
+    </message>
+    <message>
+      <source>The transformation file {file} is not a 4×4 matrix of numbers: it must hold 4 lines of 4 numbers separated by spaces (the last line 0 0 0 1), as CloudCompare writes them.</source>
+      <translation>Il file di trasformazione {file} non è una matrice 4×4 di numeri: deve contenere 4 righe di 4 numeri separati da spazi (l'ultima riga 0 0 0 1), come le scrive CloudCompare.</translation>
+    </message>
+    <message>
+      <source>The last line of the transformation file {file} must be 0 0 0 1 (a rigid motion); it is {line}.</source>
+      <translation>L'ultima riga del file di trasformazione {file} deve essere 0 0 0 1 (un movimento rigido); è {line}.</translation>
+    </message>
+    <message>
+      <source>Fitting the reference's local planes (R = {size} m)</source>
+      <translation>Adattamento dei piani locali del riferimento (R = {size} m)</translation>
+    </message>
+    <message>
+      <source>Registering on {count:,} stable points</source>
+      <translation>Registrazione su {count:,} punti stabili</translation>
+    </message>
+    <message>
+      <source>Nothing was written.</source>
+      <translation>Non è stato scritto nulla.</translation>
+    </message>
+    <message>
+      <source>the point's own 95 % level of detection</source>
+      <translation>il livello di rilevabilità al 95 % del punto stesso</translation>
+    </message>
+    <message>
+      <source>M3C2's 95 % level of detection (Lague et al. 2013)</source>
+      <translation>il livello di rilevabilità al 95 % di M3C2 (Lague et al. 2013)</translation>
+    </message>
+    <message>
+      <source>Dip direction</source>
+      <translation>Direzione di immersione</translation>
+    </message>
+    <message>
+      <source>Slope, roughness and density</source>
+      <translation>Pendenza, rugosità e densità</translation>
+    </message>
+    <message>
+      <source>Distances</source>
+      <translation>Distanze</translation>
+    </message>
+    <message>
+      <source>Levels of detection</source>
+      <translation>Livelli di rilevabilità</translation>
+    </message>
+    <message>
+      <source>mean</source>
+      <translation>media</translation>
+    </message>
+    <message>
+      <source>zone</source>
+      <translation>zona</translation>
+    </message>
+    <message>
+      <source>kind</source>
+      <translation>tipo</translation>
+    </message>
+    <message>
+      <source>points</source>
+      <translation>punti</translation>
+    </message>
+    <message>
+      <source>area (m²)</source>
+      <translation>area (m²)</translation>
+    </message>
+    <message>
+      <source>map area (m²)</source>
+      <translation>area in pianta (m²)</translation>
+    </message>
+    <message>
+      <source>volume (m³)</source>
+      <translation>volume (m³)</translation>
+    </message>
+    <message>
+      <source>mean d (m)</source>
+      <translation>d media (m)</translation>
+    </message>
+    <message>
+      <source>min d (m)</source>
+      <translation>d min (m)</translation>
+    </message>
+    <message>
+      <source>max d (m)</source>
+      <translation>d max (m)</translation>
+    </message>
+    <message>
+      <source>azimuth (°)</source>
+      <translation>azimut (°)</translation>
+    </message>
+    <message>
+      <source>slope (°)</source>
+      <translation>pendenza (°)</translation>
+    </message>
+    <message>
+      <source>Latest alert levels</source>
+      <translation>Livelli di allerta più recenti</translation>
+    </message>
+    <message>
+      <source>Surveys and periods</source>
+      <translation>Rilievi e periodi</translation>
+    </message>
+    <message>
+      <source>Zone evolution</source>
+      <translation>Evoluzione delle zone</translation>
+    </message>
+    <message>
+      <source>— (not given)</source>
+      <translation>— (non indicato)</translation>
+    </message>
+    <message>
+      <source>Co-registration</source>
+      <translation>Co-registrazione</translation>
+    </message>
+    <message>
+      <source>iteration</source>
+      <translation>iterazione</translation>
+    </message>
+    <message>
+      <source>RMS of the residuals (m)</source>
+      <translation>RMS dei residui (m)</translation>
+    </message>
+    <message>
+      <source>Points whose change is significant, by each criterion (no-data points left out)</source>
+      <translation>Punti con variazione significativa, per ciascun criterio (punti nulli esclusi)</translation>
+    </message>
+    <message>
+      <source>level of detection (m)</source>
+      <translation>livello di rilevabilità (m)</translation>
+    </message>
+    <message>
+      <source>sign</source>
+      <translation>segno</translation>
+    </message>
+    <message>
+      <source>significant points</source>
+      <translation>punti significativi</translation>
+    </message>
+    <message>
+      <source>link distance (m)</source>
+      <translation>distanza di collegamento (m)</translation>
+    </message>
+    <message>
+      <source>zones</source>
+      <translation>zone</translation>
+    </message>
+    <message>
+      <source>clusters dropped (too small)</source>
+      <translation>gruppi scartati (troppo piccoli)</translation>
+    </message>
+    <message>
+      <source>Clustering: link distance = F × mean nearest-neighbour distance of the significant points of that sign</source>
+      <translation>Raggruppamento: distanza di collegamento = F × distanza media dal vicino più prossimo dei punti significativi di quel segno</translation>
+    </message>
+    <message>
+      <source>± volume (m³)</source>
+      <translation>± volume (m³)</translation>
+    </message>
+    <message>
+      <source>Zones per sign; ± volume = LoD × area summed over the zones (the error volume of a DEM of difference, as GCD reports it)</source>
+      <translation>Zone per segno; ± volume = LoD × area sommato sulle zone (il volume d'errore di un DEM delle differenze, come lo riporta GCD)</translation>
+    </message>
+    <message>
+      <source>CRS unknown, coordinates taken as metres</source>
+      <translation>SR sconosciuto, coordinate prese in metri</translation>
+    </message>
+    <message>
+      <source>Zone map</source>
+      <translation>Carta delle zone</translation>
+    </message>
+    <message>
+      <source>Change in each zone</source>
+      <translation>Variazione in ogni zona</translation>
+    </message>
+    <message>
+      <source>Zones (as the thesis' tables 3–4)</source>
+      <translation>Zone (come nelle tabelle 3–4 della tesi)</translation>
+    </message>
+    <message>
+      <source>centroid x</source>
+      <translation>baricentro x</translation>
+    </message>
+    <message>
+      <source>centroid y</source>
+      <translation>baricentro y</translation>
+    </message>
+    <message>
+      <source>centroid z</source>
+      <translation>baricentro z</translation>
+    </message>
+    <message>
+      <source>No zone exceeds the level of detection in any period.</source>
+      <translation>Nessuna zona supera il livello di rilevabilità in alcun periodo.</translation>
+    </message>
+    <message>
+      <source>survey</source>
+      <translation>rilievo</translation>
+    </message>
+    <message>
+      <source>date</source>
+      <translation>data</translation>
+    </message>
+    <message>
+      <source>Surveys in date order</source>
+      <translation>Rilievi in ordine di data</translation>
+    </message>
+    <message>
+      <source>period</source>
+      <translation>periodo</translation>
+    </message>
+    <message>
+      <source>from</source>
+      <translation>dal</translation>
+    </message>
+    <message>
+      <source>to</source>
+      <translation>al</translation>
+    </message>
+    <message>
+      <source>days</source>
+      <translation>giorni</translation>
+    </message>
+    <message>
+      <source>Zone evolution: rate = mean distance ÷ days of the period; cumulative = displacement since the first survey; -1 = detachment / depletion, 1 = deformation / accumulation.</source>
+      <translation>Evoluzione delle zone: velocità = distanza media ÷ giorni del periodo; cumulato = spostamento dal primo rilievo; -1 = distacco / svuotamento, 1 = deformazione / accumulo.</translation>
+    </message>
+    <message>
+      <source>survey date</source>
+      <translation>data del rilievo</translation>
+    </message>
+    <message>
+      <source>cumulative mean displacement (m)</source>
+      <translation>spostamento medio cumulato (m)</translation>
+    </message>
+    <message>
+      <source>RMS before (m)</source>
+      <translation>RMS prima (m)</translation>
+    </message>
+    <message>
+      <source>RMS after (m)</source>
+      <translation>RMS dopo (m)</translation>
+    </message>
+    <message>
+      <source>registration error (m)</source>
+      <translation>errore di registrazione (m)</translation>
+    </message>
+    <message>
+      <source>iterations</source>
+      <translation>iterazioni</translation>
+    </message>
+    <message>
+      <source>fitted points</source>
+      <translation>punti adattati</translation>
+    </message>
+    <message>
+      <source>row</source>
+      <translation>riga</translation>
+    </message>
+    <message>
+      <source>Transformation (TRANSFORM, in the compared cloud's file units): moved point = matrix × (x, y, z, 1)</source>
+      <translation>Trasformazione (TRANSFORM, nelle unità del file della nuvola confrontata): punto spostato = matrice × (x, y, z, 1)</translation>
+    </message>
+    <message>
+      <source>The motion in metres: R = Rz · Ry · Rx</source>
+      <translation>Il movimento in metri: R = Rz · Ry · Rx</translation>
+    </message>
+    <message>
+      <source>residual before</source>
+      <translation>residuo prima</translation>
+    </message>
+    <message>
+      <source>residual after</source>
+      <translation>residuo dopo</translation>
+    </message>
+    <message>
+      <source>area</source>
+      <translation>area</translation>
+    </message>
+    <message>
+      <source>mean before</source>
+      <translation>media prima</translation>
+    </message>
+    <message>
+      <source>σ before</source>
+      <translation>σ prima</translation>
+    </message>
+    <message>
+      <source>RMSE before</source>
+      <translation>RMSE prima</translation>
+    </message>
+    <message>
+      <source>mean after</source>
+      <translation>media dopo</translation>
+    </message>
+    <message>
+      <source>σ after</source>
+      <translation>σ dopo</translation>
+    </message>
+    <message>
+      <source>RMSE after</source>
+      <translation>RMSE dopo</translation>
+    </message>
+    <message>
+      <source>Residuals (m) per stable polygon, before and after. A polygon whose mean or σ after the fit stands out from the others has probably moved: leave it out.</source>
+      <translation>Residui (m) per poligono stabile, prima e dopo. Un poligono la cui media o σ dopo l'adattamento si distingue dagli altri probabilmente si è mosso: escludetelo.</translation>
+    </message>
+    <message>
+      <source>Convergence: RMS of the fitted residuals before each step and after the last</source>
+      <translation>Convergenza: RMS dei residui adattati prima di ogni passo e dopo l'ultimo</translation>
+    </message>
+    <message>
+      <source>outlier limit (m)</source>
+      <translation>limite dei punti anomali (m)</translation>
+    </message>
+    <message>
+      <source>reason</source>
+      <translation>motivo</translation>
+    </message>
+    <message>
+      <source>share</source>
+      <translation>quota</translation>
+    </message>
+    <message>
+      <source>Points kept and removed per reason (the first filter that removed a point)</source>
+      <translation>Punti conservati e rimossi per motivo (il primo filtro che ha rimosso un punto)</translation>
+    </message>
+    <message>
+      <source>criterion</source>
+      <translation>criterio</translation>
+    </message>
+    <message>
+      <source>rule</source>
+      <translation>regola</translation>
+    </message>
+    <message>
+      <source>valid points</source>
+      <translation>punti validi</translation>
+    </message>
+    <message>
+      <source>share (%)</source>
+      <translation>quota (%)</translation>
+    </message>
+    <message>
+      <source>all stable areas</source>
+      <translation>tutte le aree stabili</translation>
+    </message>
+    <message>
+      <source>Map of the zones (outline on each zone's plane, seen from above)</source>
+      <translation>Carta delle zone (contorno sul piano di ogni zona, visto dall'alto)</translation>
+    </message>
+    <message>
+      <source>Area of each zone (blue: negative, red: positive)</source>
+      <translation>Area di ogni zona (blu: negativa, rosso: positiva)</translation>
+    </message>
+    <message>
+      <source>why it was not drawn</source>
+      <translation>perché non è stata disegnata</translation>
+    </message>
+    <message>
+      <source>Degenerate zones</source>
+      <translation>Zone degeneri</translation>
+    </message>
+    <message>
+      <source>median (m)</source>
+      <translation>mediana (m)</translation>
+    </message>
+    <message>
+      <source>Each later survey registered onto the reference on the stable areas first</source>
+      <translation>Ogni rilievo successivo registrato prima sul riferimento, sulle aree stabili</translation>
+    </message>
+    <message>
+      <source>zone {zone} ({kind})</source>
+      <translation>zona {zone} ({kind})</translation>
+    </message>
+    <message>
+      <source>rotation about (°)</source>
+      <translation>rotazione attorno a (°)</translation>
+    </message>
+    <message>
+      <source>translation of the origin (m)</source>
+      <translation>traslazione dell'origine (m)</translation>
+    </message>
+    <message>
+      <source>motion of the stable points' centroid (m)</source>
+      <translation>spostamento del baricentro dei punti stabili (m)</translation>
+    </message>
+    <message>
+      <source>−LoD95 (median)</source>
+      <translation>−LoD95 (mediana)</translation>
+    </message>
+    <message>
+      <source>+LoD95 (median)</source>
+      <translation>+LoD95 (mediana)</translation>
+    </message>
+    <message>
+      <source>Statistics of '{field}' (m) per stable polygon and overall. A polygon whose σ or mean stands out from the others is probably not stable.</source>
+      <translation>Statistiche di '{field}' (m) per poligono stabile e complessive. Un poligono la cui σ o media si distingue dalle altre probabilmente non è stabile.</translation>
+    </message>
+    <message>
+      <source>Centroids (in the cloud's coordinates), true area (on the zone's plane) and map area (horizontal projection), volume and its uncertainty LoD × area (LoD = {lod:g} m)</source>
+      <translation>Baricentri (nelle coordinate della nuvola), area reale (sul piano della zona) e area in pianta (proiezione orizzontale), volume e sua incertezza LoD × area (LoD = {lod:g} m)</translation>
+    </message>
+    <message>
+      <source>Distribution of '{field}' over the points of each zone</source>
+      <translation>Distribuzione di '{field}' sui punti di ogni zona</translation>
+    </message>
+    <message>
+      <source>last period</source>
+      <translation>ultimo periodo</translation>
+    </message>
+    <message>
+      <source>rate (mm/h)</source>
+      <translation>velocità (mm/h)</translation>
+    </message>
+    <message>
+      <source>cumulative (m)</source>
+      <translation>cumulato (m)</translation>
+    </message>
+    <message>
+      <source>alert</source>
+      <translation>allerta</translation>
+    </message>
+    <message>
+      <source>no thresholds given</source>
+      <translation>nessuna soglia indicata</translation>
+    </message>
+    <message>
+      <source>Each zone followed across the periods, at the last period it was found in: its current rate (interval rate, mm/h) and the alert level of that rate (pre-alarm above {pre_alarm}, alarm above {alarm})</source>
+      <translation>Ogni zona seguita nei periodi, all'ultimo periodo in cui è stata trovata: la sua velocità attuale (velocità nell'intervallo, mm/h) e il livello di allerta di quella velocità (preallarme oltre {pre_alarm}, allarme oltre {alarm})</translation>
+    </message>
+    <message>
+      <source>Cumulative displacement of {zone} since the first survey</source>
+      <translation>Spostamento cumulato della {zone} dal primo rilievo</translation>
+    </message>
+    <message>
+      <source>The later surveys were not in date order; they are taken in date order.</source>
+      <translation>I rilievi successivi non erano in ordine di data; vengono presi in ordine di data.</translation>
+    </message>
+    <message>
+      <source>{count} periods: {periods}</source>
+      <translation>{count} periodi: {periods}</translation>
+    </message>
+    <message>
+      <source>The survey {path} ({date}) is older than the reference {reference} ({reference_date}): the reference must be the first survey. Give the oldest survey as REFERENCE, or correct DATES.</source>
+      <translation>Il rilievo {path} ({date}) è più vecchio del riferimento {reference} ({reference_date}): il riferimento deve essere il primo rilievo. Indicate il rilievo più vecchio come REFERENCE, oppure correggete DATES.</translation>
+    </message>
+    <message>
+      <source>{period} {start} → {end} ({days} days)</source>
+      <translation>{period} {start} → {end} ({days} giorni)</translation>
+    </message>
+    <message>
+      <source>Registering {path} onto the reference</source>
+      <translation>Registrazione di {path} sul riferimento</translation>
+    </message>
+    <message>
+      <source>Period {period}: {reference} → {compared}</source>
+      <translation>Periodo {period}: {reference} → {compared}</translation>
+    </message>
+    <message>
+      <source>Level of detection of period {period}</source>
+      <translation>Livello di rilevabilità del periodo {period}</translation>
+    </message>
+    <message>
+      <source>Period {period}: LoD {lod:.3f} m, {zones} zones</source>
+      <translation>Periodo {period}: LoD {lod:.3f} m, {zones} zone</translation>
+    </message>
+    <message>
+      <source>DATES has {dates} dates but there are {surveys} surveys (the reference and {later} later ones): give one date YYYY-MM-DD per survey, the reference first.</source>
+      <translation>DATES contiene {dates} date ma i rilievi sono {surveys} (il riferimento e {later} successivi): indicate una data AAAA-MM-GG per rilievo, prima il riferimento.</translation>
+    </message>
+    <message>
+      <source>The survey {path} has no date in its header: give every survey's date in DATES (YYYY-MM-DD, the reference first).</source>
+      <translation>Il rilievo {path} non ha una data nell'intestazione: indicate la data di ogni rilievo in DATES (AAAA-MM-GG, prima il riferimento).</translation>
+    </message>
+    <message>
+      <source>Normal Distance writes no attribute '{name}': choose avg_distance or distance.</source>
+      <translation>Distanza normale non scrive alcun attributo '{name}': scegliete avg_distance o distance.</translation>
+    </message>
+    <message>
+      <source>The dates must be written YYYY-MM-DD (got '{text}').</source>
+      <translation>Le date vanno scritte AAAA-MM-GG (indicato: '{text}').</translation>
+    </message>
+    <message>
+      <source>Orienting the normals towards the sensor needs the sensor position as three finite numbers 'x, y, z' in the cloud's CRS.</source>
+      <translation>Per orientare le normali verso il sensore serve la posizione del sensore come tre numeri finiti 'x, y, z' nel SR della nuvola.</translation>
+    </message>
+    <message>
+      <source>The method 'User value' needs the level of detection in metres: set LOD_VALUE (the thesis chose 0.2 m by hand at Ricasoli).</source>
+      <translation>Il metodo 'Valore dell'utente' richiede il livello di rilevabilità in metri: impostate LOD_VALUE (la tesi ha scelto a mano 0,2 m a Ricasoli).</translation>
+    </message>
+    <message>
+      <source>Orienting the normals towards the sensor needs the sensor position as three finite numbers 'x, y, z' in the cloud's CRS (got '{text}').</source>
+      <translation>Per orientare le normali verso il sensore serve la posizione del sensore come tre numeri finiti 'x, y, z' nel SR della nuvola (indicato: '{text}').</translation>
+    </message>
+    <message>
+      <source>The multiplication factor F must be greater than 0 (got {factor}); the thesis found 12.8–13 best at San Leo.</source>
+      <translation>Il fattore moltiplicativo F deve essere maggiore di 0 (indicato: {factor}); la tesi ha trovato ottimale 12,8–13 a San Leo.</translation>
+    </message>
+    <message>
+      <source>The pre-alarm rate ({pre_alarm} mm/h) must be below the alarm rate ({alarm} mm/h); Calatabiano used 0.5 and 1.0 mm/h.</source>
+      <translation>La velocità di preallarme ({pre_alarm} mm/h) deve essere inferiore a quella di allarme ({alarm} mm/h); a Calatabiano si sono usati 0,5 e 1,0 mm/h.</translation>
+    </message>
+    <message>
+      <source>{name} must be a whole number of at least 1 (got {value}); leave it empty to switch that filter off.</source>
+      <translation>{name} deve essere un numero intero pari almeno a 1 (indicato: {value}); lasciatelo vuoto per disattivare quel filtro.</translation>
+    </message>
+    <message>
+      <source>The reference cloud is in {first} but the compared cloud is in {second}. Reproject one of them so that both use the same CRS (e.g. with PDAL or CloudCompare), or set the CRS parameter if a file's CRS is wrong.</source>
+      <translation>La nuvola di riferimento è in {first} ma quella confrontata è in {second}. Riproiettatene una in modo che usino lo stesso SR (ad es. con PDAL o CloudCompare), oppure impostate il parametro CRS se l'SR di un file è sbagliato.</translation>
+    </message>
+    <message>
+      <source>The {label} cloud has no coordinate reference system; its coordinates are taken as metres. Set the CRS parameter to give it one.</source>
+      <translation>La nuvola «{label}» non ha un sistema di riferimento delle coordinate; le sue coordinate sono prese in metri. Impostate il parametro CRS per assegnargliene uno.</translation>
+    </message>
+    <message>
+      <source>The {label} cloud is in a geographic CRS ({crs}), with coordinates in degrees. The method measures distances in metres: reproject the cloud to a projected CRS (e.g. UTM) first, or set the CRS parameter if the file's CRS is wrong.</source>
+      <translation>La nuvola «{label}» è in un SR geografico ({crs}), con coordinate in gradi. Il metodo misura distanze in metri: riproiettate prima la nuvola in un SR proiettato (ad es. UTM), oppure impostate il parametro CRS se l'SR del file è sbagliato.</translation>
+    </message>
+    <message>
+      <source>The {label} cloud's CRS ({crs}) has x/y in units of {horizontal:g} m and heights in units of {vertical:g} m: coordinates are converted to metres for the computation; all lengths, distances and areas in the results are in metres.</source>
+      <translation>L'SR della nuvola «{label}» ({crs}) ha x/y in unità di {horizontal:g} m e quote in unità di {vertical:g} m: per il calcolo le coordinate sono convertite in metri; tutte le lunghezze, distanze e aree dei risultati sono in metri.</translation>
+    </message>
+    <message>
+      <source>detachment / depletion</source>
+      <translation>distacco / svuotamento</translation>
+    </message>
+    <message>
+      <source>deformation / accumulation</source>
+      <translation>deformazione / accumulo</translation>
+    </message>
+    <message>
+      <source>negative</source>
+      <translation>negative</translation>
+    </message>
+    <message>
+      <source>positive</source>
+      <translation>positive</translation>
+    </message>
+    <message>
+      <source>No zone: the {count:,} significant points form only clusters smaller than {min_points} points, which were dropped. Lower the minimum points per zone or raise F. The zones layer is empty.</source>
+      <translation>Nessuna zona: i {count:,} punti significativi formano solo gruppi con meno di {min_points} punti, che sono stati scartati. Riducete il numero minimo di punti per zona o aumentate F. Il layer delle zone è vuoto.</translation>
+    </message>
+    <message>
+      <source>No zone: no change exceeds the level of detection of {lod} m in '{field}'. The zones layer is empty.</source>
+      <translation>Nessuna zona: nessuna variazione supera il livello di rilevabilità di {lod} m in '{field}'. Il layer delle zone è vuoto.</translation>
+    </message>
+    <message>
+      <source>The level of detection must be greater than 0 m (got {lod}): compute it with Level of Detection, or give the noise level of your surveys.</source>
+      <translation>Il livello di rilevabilità deve essere maggiore di 0 m (indicato: {lod}): calcolatelo con Livello di rilevabilità, oppure indicate il livello di rumore dei vostri rilievi.</translation>
+    </message>
+    <message>
+      <source>F = {factor:g} is below {whole:g}, the factor from which a randomly sampled zone of 200–20,000 points stays one zone (with probability 95 %): zones may break into fragments and lose area. Use F ≥ {whole:g} (the thesis used 12.8–13).</source>
+      <translation>F = {factor:g} è inferiore a {whole:g}, il fattore dal quale una zona campionata a caso di 200–20.000 punti resta un'unica zona (con probabilità del 95 %): le zone possono spezzarsi in frammenti e perdere area. Usate F ≥ {whole:g} (la tesi ha usato 12,8–13).</translation>
+    </message>
+    <message>
+      <source>{sign}: {count:,} significant points, link distance {link:.3f} m, {zones} zones, {dropped} clusters smaller than {min_points} points dropped</source>
+      <translation>{sign}: {count:,} punti significativi, distanza di collegamento {link:.3f} m, {zones} zone, {dropped} gruppi con meno di {min_points} punti scartati</translation>
+    </message>
+    <message>
+      <source>A zone of {count} points was not drawn: {reason}</source>
+      <translation>Una zona di {count} punti non è stata disegnata: {reason}</translation>
     </message>
     <message>
       <source>&lt;p&gt;Runs the thesis' framework on a &lt;b&gt;series of surveys&lt;/b&gt; (San Leo had five scans, each
