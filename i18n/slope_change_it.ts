@@ -1949,10 +1949,11 @@ out of date order are taken in date order; a survey older than the reference is 
 &lt;p&gt;&lt;b&gt;Periods&lt;/b&gt;: each survey against the reference (cumulative change, the thesis), or each
 against the one before (incremental change; the cumulative displacement is then the sum).&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Zone evolution table&lt;/b&gt; (one row per zone and period): track_id (the same zone across
-periods, matched by overlap of their points), period, dates, days, area_m2, mean_dist,
-volume_m3, &lt;b&gt;rate_m_per_day&lt;/b&gt; = mean_dist ÷ days, &lt;b&gt;rate_mm_per_h&lt;/b&gt;, cumulative_dist,
-and the change since the zone's previous survey: interval_days, interval_change and
-&lt;b&gt;interval_rate_mm_per_h&lt;/b&gt;. Against the reference the period's rate averages everything
+periods, matched by overlap of their points), period, dates, days, area_m2, mean_dist_m,
+volume_m3, &lt;b&gt;rate_m_per_day&lt;/b&gt; = mean_dist_m ÷ days, &lt;b&gt;rate_mm_per_h&lt;/b&gt;, cumulative_dist_m,
+and the change since the zone's previous survey: interval_days, interval_change_m and
+&lt;b&gt;interval_rate_mm_per_h&lt;/b&gt;, then the alert and the period's level of detection lod_m (each
+name ends with its unit: m, m2, m3, days, per day, per hour). Against the reference the period's rate averages everything
 since the first survey, so an acceleration shows in the interval rate first; the &lt;b&gt;alert&lt;/b&gt;
 level follows it: with rate thresholds (mm/h) each zone and period is "ordinary",
 "pre-alarm" (|interval rate| above the pre-alarm rate) or "alarm" (above the alarm rate) — the
@@ -1977,9 +1978,11 @@ oppure ciascuno rispetto al precedente (variazione incrementale; lo spostamento 
 allora la somma).&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Tabella dell'evoluzione delle zone&lt;/b&gt; (una riga per zona e periodo): track_id (la stessa
 zona nei diversi periodi, riconosciuta dalla sovrapposizione dei suoi punti), period, date,
-days, area_m2, mean_dist, volume_m3, &lt;b&gt;rate_m_per_day&lt;/b&gt; = mean_dist ÷ giorni,
-&lt;b&gt;rate_mm_per_h&lt;/b&gt;, cumulative_dist, e la variazione dal rilievo precedente della zona:
-interval_days, interval_change e &lt;b&gt;interval_rate_mm_per_h&lt;/b&gt;. Rispetto al riferimento la
+days, area_m2, mean_dist_m, volume_m3, &lt;b&gt;rate_m_per_day&lt;/b&gt; = mean_dist_m ÷ giorni,
+&lt;b&gt;rate_mm_per_h&lt;/b&gt;, cumulative_dist_m, e la variazione dal rilievo precedente della zona:
+interval_days, interval_change_m e &lt;b&gt;interval_rate_mm_per_h&lt;/b&gt;, poi alert e il livello di
+rilevabilità del periodo lod_m (ogni nome termina con la sua unità: m, m2, m3, giorni, al
+giorno, all'ora). Rispetto al riferimento la
 velocità del periodo è una media su tutto il tempo dal primo rilievo, quindi
 un'accelerazione si vede prima nella velocità dell'intervallo; il livello di &lt;b&gt;allerta&lt;/b&gt; la
 segue: con soglie di velocità (mm/h) ogni zona e periodo è "ordinario", "preallarme"

@@ -161,16 +161,16 @@ def evolution_rows(periods, zones_per_period, track_ids, lods, mode, pre_alarm=N
                     "sign": zone.sign,
                     "n_points": zone.n_points,
                     "area_m2": zone.area_m2,
-                    "mean_dist": zone.mean_dist,
+                    "mean_dist_m": zone.mean_dist,
                     "volume_m3": zone.volume_m3,
                     "rate_m_per_day": rate_per_day,
                     "rate_mm_per_h": rate_per_day * 1000.0 / 24.0,
-                    "cumulative_dist": cumulative[track],
+                    "cumulative_dist_m": cumulative[track],
                     "interval_days": interval_days,
-                    "interval_change": interval_change,
+                    "interval_change_m": interval_change,
                     "interval_rate_mm_per_h": interval_rate,
                     "alert": alert_level(interval_rate, pre_alarm, alarm),
-                    "lod": lod,
+                    "lod_m": lod,
                 }
             )
     return rows

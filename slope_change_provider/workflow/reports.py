@@ -352,7 +352,7 @@ def series_report(series: SeriesResult, settings: SeriesSettings) -> Report:
                     row["period"],
                     row["end_date"],
                     row["interval_rate_mm_per_h"],
-                    row["cumulative_dist"],
+                    row["cumulative_dist_m"],
                     tr(row["alert"]) if row["alert"] else tr("no thresholds given"),
                 ]
                 for row in latest
@@ -403,7 +403,7 @@ def series_report(series: SeriesResult, settings: SeriesSettings) -> Report:
             {
                 label: (
                     [dates[0]] + [datetime.date.fromisoformat(r["end_date"]) for r in rows],
-                    [0.0] + [r["cumulative_dist"] for r in rows],
+                    [0.0] + [r["cumulative_dist_m"] for r in rows],
                 )
             },
             tr("survey date"),

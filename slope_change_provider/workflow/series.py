@@ -47,7 +47,9 @@ from .settings import SeriesSettings
 from .survey import Survey
 from .zones import find_zones
 
-#: the evolution table's fields and kinds, in order (engine.series.evolution_rows)
+#: the evolution table's fields and kinds, in order (engine.series.evolution_rows); each
+#: name says its unit (m, m2, m3, days, m_per_day, mm_per_h) so that the header row of
+#: evolution.csv does, in names QGIS's delimited-text provider and spreadsheets take as they are
 EVOLUTION_FIELDS = {
     "track_id": "int",
     "period": "string",
@@ -58,16 +60,16 @@ EVOLUTION_FIELDS = {
     "sign": "int",
     "n_points": "int",
     "area_m2": "double",
-    "mean_dist": "double",
+    "mean_dist_m": "double",
     "volume_m3": "double",
     "rate_m_per_day": "double",
     "rate_mm_per_h": "double",
-    "cumulative_dist": "double",
+    "cumulative_dist_m": "double",
     "interval_days": "int",
-    "interval_change": "double",
+    "interval_change_m": "double",
     "interval_rate_mm_per_h": "double",
     "alert": "string",
-    "lod": "double",
+    "lod_m": "double",
 }
 
 #: fields the zones layer of a series has before the usual zone fields

@@ -85,15 +85,15 @@ def test_evolution_rates_are_distance_over_days_and_cumulate_when_chained():
     )
     assert [row["rate_m_per_day"] for row in chained] == pytest.approx([-0.05, -0.01])
     assert chained[1]["rate_mm_per_h"] == pytest.approx(-0.01 * 1000 / 24)
-    assert [row["cumulative_dist"] for row in chained] == pytest.approx([-0.5, -0.7])
+    assert [row["cumulative_dist_m"] for row in chained] == pytest.approx([-0.5, -0.7])
     from_reference = evolution_rows(
         make_periods(dates, "reference"), zones, [[1], [1]], [0.1, 0.2], "reference"
     )
     assert [row["days"] for row in from_reference] == [10, 30]
-    assert [row["cumulative_dist"] for row in from_reference] == pytest.approx([-0.5, -0.2])
-    assert [row["lod"] for row in from_reference] == [0.1, 0.2]
+    assert [row["cumulative_dist_m"] for row in from_reference] == pytest.approx([-0.5, -0.2])
+    assert [row["lod_m"] for row in from_reference] == [0.1, 0.2]
     # the latest speed: −0.5 m in 10 days, then +0.3 m in the next 20 days
-    assert [row["interval_change"] for row in from_reference] == pytest.approx([-0.5, 0.3])
+    assert [row["interval_change_m"] for row in from_reference] == pytest.approx([-0.5, 0.3])
     assert [row["interval_days"] for row in from_reference] == [10, 20]
     assert from_reference[1]["interval_rate_mm_per_h"] == pytest.approx(0.3 / 20 * 1000 / 24)
-    assert [row["interval_change"] for row in chained] == pytest.approx([-0.5, -0.2])
+    assert [row["interval_change_m"] for row in chained] == pytest.approx([-0.5, -0.2])

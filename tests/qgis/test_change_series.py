@@ -65,7 +65,7 @@ def test_periods_are_in_date_order_and_rates_are_distance_over_days(
         ("B", "2023-06-01", 730),
     }
     for row in rows:
-        rate = float(row["mean_dist"]) / int(row["days"])
+        rate = float(row["mean_dist_m"]) / int(row["days"])
         assert float(row["rate_m_per_day"]) == pytest.approx(rate)
         assert float(row["rate_mm_per_h"]) == pytest.approx(rate * 1000 / 24)
     for name in ("distances_A.copc.laz", "distances_B.copc.laz", "zones.gpkg", "series.html"):
@@ -79,24 +79,83 @@ def test_periods_are_in_date_order_and_rates_are_distance_over_days(
     assert "<svg" in Path(folder, "series.html").read_text(encoding="utf-8")
 
 
+#: evolution.csv's header: every measure names its unit (m, m2, m3, days, per day, per hour)
+EVOLUTION_HEADER = [
+    "track_id",
+    "period",
+    "start_date",
+    "end_date",
+    "days",
+    "zone_id",
+    "sign",
+    "n_points",
+    "area_m2",
+    "mean_dist_m",
+    "volume_m3",
+    "rate_m_per_day",
+    "rate_mm_per_h",
+    "cumulative_dist_m",
+    "interval_days",
+    "interval_change_m",
+    "interval_rate_mm_per_h",
+    "alert",
+    "lod_m",
+]
+
+
+def test_the_evolution_table_names_its_units_and_reads_back_in_qgis(
+    qgis_app, series_against_reference
+):
+    """The header row names the units, in names QGIS's delimited-text provider takes as they
+    are (no quoting, no renaming); its values read back equal and agree with each other."""
+    from qgis.core import QgsVectorLayer
+
+    folder, _, rows = series_against_reference
+    path = os.path.join(folder, "evolution.csv")
+    with open(path, encoding="utf-8", newline="") as table:
+        assert next(csv.reader(table)) == EVOLUTION_HEADER
+    uri = f"file://{path}?type=csv&delimiter=,&detectTypes=yes&geomType=none"
+    layer = QgsVectorLayer(uri, "evolution", "delimitedtext")
+    assert layer.isValid() and layer.fields().names() == EVOLUTION_HEADER
+    for name in ("days", "zone_id", "n_points", "interval_days"):
+        assert layer.fields().field(name).typeName().lower().startswith("integer"), name
+    for name in ("area_m2", "mean_dist_m", "volume_m3", "cumulative_dist_m", "lod_m"):
+        assert layer.fields().field(name).isNumeric(), name
+    features = list(layer.getFeatures())
+    assert len(features) == len(rows) > 0
+    for feature, row in zip(features, rows):
+        for name in ("area_m2", "mean_dist_m", "interval_change_m", "lod_m"):
+            assert feature[name] == pytest.approx(float(row[name]), rel=1e-12), name
+        assert feature["lod_m"] == pytest.approx(0.3)  # LOD_VALUE, in metres
+        # against the reference the cumulative displacement is the period's mean distance;
+        # the volume is area × mean distance (m² × m = m³)
+        assert feature["cumulative_dist_m"] == pytest.approx(feature["mean_dist_m"])
+        assert feature["volume_m3"] == pytest.approx(feature["area_m2"] * feature["mean_dist_m"])
+        rate = feature["interval_change_m"] / feature["interval_days"] * 1000 / 24
+        assert feature["interval_rate_mm_per_h"] == pytest.approx(rate)
+    # the report's evolution table has the same header
+    page = Path(folder, "series.html").read_text(encoding="utf-8")
+    assert "".join(f'<th class="text">{name}</th>' for name in EVOLUTION_HEADER) in page
+
+
 def test_the_scar_and_the_bulge_are_followed_and_grow(series_against_reference):
     _, _, rows = series_against_reference
     by_track = {}
     for row in rows:
         by_track.setdefault(row["track_id"], {})[row["period"]] = row
     followed = [periods for periods in by_track.values() if set(periods) == {"A", "B"}]
-    scar = min(followed, key=lambda periods: float(periods["A"]["mean_dist"]))
-    bulge = max(followed, key=lambda periods: float(periods["A"]["mean_dist"]))
+    scar = min(followed, key=lambda periods: float(periods["A"]["mean_dist_m"]))
+    bulge = max(followed, key=lambda periods: float(periods["A"]["mean_dist_m"]))
     assert int(scar["A"]["sign"]) == -1 and int(bulge["A"]["sign"]) == 1
     # truth (resources/sample/README.md): the scar deepens from 2 to 3 m, the bulge 1.5 to 2 m
-    assert float(scar["B"]["mean_dist"]) < float(scar["A"]["mean_dist"]) < 0
-    assert float(bulge["B"]["mean_dist"]) > float(bulge["A"]["mean_dist"]) > 0
+    assert float(scar["B"]["mean_dist_m"]) < float(scar["A"]["mean_dist_m"]) < 0
+    assert float(bulge["B"]["mean_dist_m"]) > float(bulge["A"]["mean_dist_m"]) > 0
     assert float(scar["B"]["area_m2"]) > float(scar["A"]["area_m2"])
     # alert levels follow the latest speed: the change since the previous epoch ÷ its days
     scar_b = scar["B"]
     assert int(scar_b["interval_days"]) == 365
-    step = float(scar_b["mean_dist"]) - float(scar["A"]["mean_dist"])
-    assert float(scar_b["interval_change"]) == pytest.approx(step)
+    step = float(scar_b["mean_dist_m"]) - float(scar["A"]["mean_dist_m"])
+    assert float(scar_b["interval_change_m"]) == pytest.approx(step)
     assert float(scar_b["interval_rate_mm_per_h"]) == pytest.approx(step / 365 * 1000 / 24)
     for periods in followed:
         for row in periods.values():
@@ -133,8 +192,8 @@ def test_each_against_the_previous_sums_the_displacements(qgis_process, tmp_path
     for track_rows in by_track.values():
         total = 0.0
         for row in track_rows:
-            total += float(row["mean_dist"])
-            assert float(row["cumulative_dist"]) == pytest.approx(total)
+            total += float(row["mean_dist_m"])
+            assert float(row["cumulative_dist_m"]) == pytest.approx(total)
 
 
 def test_a_survey_older_than_the_reference_is_refused(qgis_process, tmp_path):
@@ -368,7 +427,7 @@ def test_change_series_applies_correct_bias_as_the_steps_by_hand(
     )
     with open(series["EVOLUTION"], encoding="utf-8") as table:
         rows = list(csv.DictReader(table))
-    assert float(rows[0]["lod"]) == pytest.approx(lod["LOD"], rel=1e-6)
+    assert float(rows[0]["lod_m"]) == pytest.approx(lod["LOD"], rel=1e-6)
     by_series, by_hand = _zones(series["ZONES"]), _zones(str(tmp_path / "zones.gpkg"))
     assert len(by_series) == len(by_hand) == 1  # the scar, and only the scar
     (sign, n_points, deepest), (_, n_hand, deepest_hand) = by_series[0], by_hand[0]
