@@ -4,8 +4,8 @@ Every text the plugin shows goes through ``tr`` / ``_tr`` / ``QCoreApplication.t
 in the one context ``SlopeChange`` (see algorithms/base.py); the core's texts (errors, log
 lines, reports) through ``slope_change_provider.i18n.tr``, which the adapter points at the
 same context; the help pages (resources/help/*.html) are messages too. New texts are added
-unfinished, translations of texts that still exist are kept, texts that are gone are dropped. Then ``lrelease`` (Debian:
-qttools5-dev-tools) compiles each .ts into the .qm the plugin loads.
+unfinished, translations of texts that still exist are kept, texts that are gone are dropped.
+Then ``lrelease`` (Debian: qttools5-dev-tools) compiles each .ts into the .qm the plugin loads.
 Usage: python3 scripts/update_translations.py [language...]   (default: every .ts in i18n/)
 """
 
