@@ -6,6 +6,7 @@ and write the outputs. Everything they have in common lives here, once.
 """
 
 import contextlib
+import datetime
 import errno
 import math
 import os
@@ -20,6 +21,7 @@ from qgis.core import (
     QgsProcessingContext,
     QgsProcessingException,
     QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingOutputHtml,
     QgsProcessingOutputLayerDefinition,
     QgsProcessingOutputNumber,
     QgsProcessingParameterCrs,
@@ -261,17 +263,26 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             self.addOutput(QgsProcessingOutputNumber(name, description))
 
     def add_report_output(self):
-        """``REPORT``: the HTML report; the Results Viewer names its entry after the
-        output's description, so that it names the algorithm ("Cluster Zones report")."""
+        """``REPORT``: the HTML report. QGIS's Results Viewer names its entry after the
+        description of the HTML output of the algorithm instance the dialog holds (and adds
+        only the time of day), so that output is declared here with the algorithm's name and
+        the date this instance was made, i.e. the day the dialog was opened ("Cluster Zones
+        report, 2026-05-14"); the parameter keeps the plain name ("Cluster Zones report")."""
+        description = self.tr("{} report").format(self.displayName())
         self.addParameter(
             QgsProcessingParameterFileDestination(
                 "REPORT",
-                self.tr("{} report").format(self.displayName()),
+                description,
                 fileFilter=self.tr("HTML files (*.html)"),
                 optional=True,
                 createByDefault=True,
-            )
+            ),
+            createOutput=False,
         )
+        dated = self.tr("{report}, {date}").format(
+            report=description, date=datetime.date.today().isoformat()
+        )
+        self.addOutput(QgsProcessingOutputHtml("REPORT", dated))
 
     def checkParameterValues(self, parameters, context):
         """Accept point cloud files that this QGIS cannot open as layers; refuse missing

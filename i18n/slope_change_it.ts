@@ -44,6 +44,14 @@
       <translation>Sistema di riferimento delle coordinate (sostituisce quello del file)</translation>
     </message>
     <message>
+      <source>{} report</source>
+      <translation>Rapporto {}</translation>
+    </message>
+    <message>
+      <source>{report}, {date}</source>
+      <translation>{report}, {date}</translation>
+    </message>
+    <message>
       <source>this computer</source>
       <translation>questo computer</translation>
     </message>
@@ -114,10 +122,6 @@
     <message>
       <source>at most {}</source>
       <translation>al massimo {}</translation>
-    </message>
-    <message>
-      <source>{} report</source>
-      <translation>Rapporto {}</translation>
     </message>
     <message>
       <source>{:,} points do not fit the memory limit of {:g} GB, so they are processed tile by tile, and a cloud written tile by tile must be a .copc.laz or a .vpc (virtual point cloud). Choose one of these for {}, or raise MEMORY_LIMIT.</source>

@@ -284,16 +284,64 @@ def test_a_wrong_output_is_refused_before_the_work(
     assert os.listdir(tmp_path) == []
 
 
-def test_each_report_is_named_after_its_algorithm_in_the_results_viewer(qgis_app):
+def test_each_report_is_named_after_its_algorithm_and_dated_in_the_results_viewer(qgis_app):
+    import datetime
+
     from qgis.core import QgsApplication, QgsProcessingOutputHtml
 
-    provider = QgsApplication.processingRegistry().providerById("slopechange")
+    today = datetime.date.today().isoformat()
+    registry = QgsApplication.processingRegistry()
+    provider = registry.providerById("slopechange")
     named = {}
-    for algorithm in provider.algorithms():
+    for listed in provider.algorithms():
+        # a new instance, as the toolbox makes for each dialog it opens
+        algorithm = registry.createAlgorithmById(listed.id())
         report = algorithm.outputDefinition("REPORT")
         if report is not None:  # the Results Viewer lists an HTML output by its description
             assert isinstance(report, QgsProcessingOutputHtml)
             named[algorithm.displayName()] = report.description()
-    assert named["Cluster Zones"] == "Cluster Zones report"
-    assert all(text == f"{name} report" for name, text in named.items()), named
+            # the dialog's label stays the plain name
+            assert algorithm.parameterDefinition("REPORT").description() == (
+                f"{algorithm.displayName()} report"
+            )
+    assert named["Cluster Zones"] == f"Cluster Zones report, {today}"
+    assert all(text == f"{name} report, {today}" for name, text in named.items()), named
     assert len(named) >= 5
+
+
+def test_the_results_viewer_entry_of_a_run_from_the_dialog(qgis_app, north_east_plane, tmp_path):
+    """A run from the dialog, as a user starts it (Run): when it ends the report goes into
+    the Results Viewer's list under the algorithm's name and the date, and the dock adds the
+    time of day."""
+    import datetime
+    import time
+
+    from processing.core.ProcessingResults import resultsList
+    from processing.gui.AlgorithmDialog import AlgorithmDialog
+    from processing.gui.ResultsDock import TreeResultItem
+    from qgis.core import QgsApplication, QgsProcessingContext
+
+    algorithm = QgsApplication.processingRegistry().createAlgorithmById(ALGORITHM)
+    dialog = AlgorithmDialog(algorithm)
+    report = str(tmp_path / "morphometry.html")
+    context = QgsProcessingContext()
+    wrappers = dialog.mainWidget().wrappers
+    values = {"INPUT": north_east_plane, "OUTPUT": str(tmp_path / "m.copc.laz"), "REPORT": report}
+    for name, value in values.items():
+        wrappers[name].setParameterValue(value, context)
+    finished = []
+    dialog.algorithmFinished.connect(lambda ok, results: finished.append(ok))
+    before = len(resultsList.getResults())
+    dialog.runAlgorithm()
+    deadline = time.monotonic() + 120
+    while not finished and time.monotonic() < deadline:
+        QgsApplication.processEvents()
+        time.sleep(0.05)
+    assert finished == [True]
+    entries = resultsList.getResults()[before:]
+    assert [(entry.name, entry.filename) for entry in entries] == [
+        (f"Morphometry report, {datetime.date.today().isoformat()}", report)
+    ]
+    assert os.path.isfile(report)
+    shown = TreeResultItem(entries[0]).text(0)
+    assert shown == f"{entries[0].name} [{time.strftime('%I:%M:%S%p', entries[0].timestamp)}]"
