@@ -864,6 +864,10 @@
       <translation>Il limite di memoria di {limit:.3g} GB è troppo basso: un tassello con il suo bordo di {halo:g} unità contiene circa {points:,.0f} punti e richiede almeno {needed:.2f} GB. Portate il limite di memoria almeno a questo valore, oppure usate un vicinato più piccolo.</translation>
     </message>
     <message>
+      <source>collinear or coincident points</source>
+      <translation>punti allineati o coincidenti</translation>
+    </message>
+    <message>
       <source>The Level of Detection must be a positive distance in metres (got {lod}).</source>
       <translation>Il livello di rilevabilità deve essere una distanza positiva in metri (indicato: {lod}).</translation>
     </message>

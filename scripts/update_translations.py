@@ -58,8 +58,9 @@ def _text_argument(node):
 
 def built_texts():
     """``path:line`` of every translate call of the core whose text is built (an f-string,
-    a concatenation, a ``.format`` inside the call): the extractor cannot see such a text,
-    so it would stay English. Write ``tr("… {name} …").format(name=…)`` instead."""
+    a concatenation, a ``.format`` or ``.join`` inside the call): the extractor cannot see
+    such a text, so it would stay English. Write ``tr("… {name} …").format(name=…)``
+    instead (a looked-up text, ``tr(KIND[sign])``, is marked ``translatable`` where defined)."""
     found = []
     for path in _python_files():
         if not path.startswith(os.path.join(REPO, "slope_change_provider", "")):
@@ -67,7 +68,12 @@ def built_texts():
         with open(path, encoding="utf-8") as source:
             tree = ast.parse(source.read())
         for node in ast.walk(tree):
-            if isinstance(_text_argument(node), (ast.JoinedStr, ast.BinOp, ast.Call)):
+            argument = _text_argument(node)
+            formatted = isinstance(argument, ast.Call) and getattr(argument.func, "attr", "") in (
+                "format",
+                "join",
+            )
+            if isinstance(argument, (ast.JoinedStr, ast.BinOp)) or formatted:
                 found.append(f"{os.path.relpath(path, REPO)}:{node.lineno}")
     return found
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import ConvexHull, Delaunay, QhullError
 
-from ..i18n import tr
+from ..i18n import tr, translatable
 from .clustering import dbscan, mean_nearest_neighbour_distance, single_linkage
 from .orientation import azimuth_slope, face_towards
 from .progress import Progress
@@ -30,7 +30,7 @@ SIGNS = (-1, 1)
 WHOLE_ZONE_FACTOR = 4.3
 #: share of each sign's progress: spacing, clustering, zones
 _SIGN_STAGES = ((0.0, 0.3), (0.3, 0.8), (0.8, 1.0))
-_COLLINEAR = "collinear or coincident points"
+_COLLINEAR = translatable("collinear or coincident points")  # translated where shown
 
 
 @dataclass

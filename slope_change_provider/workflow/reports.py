@@ -236,7 +236,7 @@ def zones_report(
     if result.degenerate:
         report.add_table(
             [tr("points"), tr("why it was not drawn")],
-            [[zone.get("n_points", ""), zone.get("reason", "")] for zone in result.degenerate],
+            [[zone.get("n_points", ""), tr(zone.get("reason", ""))] for zone in result.degenerate],
             caption=tr("Degenerate zones"),
         )
     return report

@@ -121,7 +121,7 @@ def _log_zones(result: ClusterResult, settings: ZoneSettings, lod: float, field:
     for zone in result.degenerate:
         log.warning(
             tr("A zone of {count} points was not drawn: {reason}").format(
-                count=zone.get("n_points", "?"), reason=zone.get("reason", "")
+                count=zone.get("n_points", "?"), reason=tr(zone.get("reason", ""))
             )
         )
     if not result.zones:
