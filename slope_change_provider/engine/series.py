@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..i18n import tr, translatable
+
 #: a zone joins a track when at least this fraction of one of them lies on the other
 MIN_OVERLAP = 0.2
 
@@ -41,8 +43,10 @@ def epoch_order(dates: list[datetime.date]) -> list[int]:
     for first, second in zip(order, order[1:]):
         if dates[first] == dates[second]:
             raise ValueError(
-                f"Two epochs have the same survey date ({dates[first].isoformat()}): a rate "
-                "needs time between them. Check the dates (DATES parameter or file headers)."
+                tr(
+                    "Two epochs have the same survey date ({date}): a rate needs time between "
+                    "them. Check the dates (DATES parameter or file headers)."
+                ).format(date=dates[first].isoformat())
             )
     return order
 
@@ -115,10 +119,10 @@ def alert_level(rate_mm_per_hour: float, pre_alarm: float | None, alarm: float |
         return ""
     speed = abs(rate_mm_per_hour)
     if alarm is not None and speed > alarm:
-        return "alarm"
+        return translatable("alarm")
     if pre_alarm is not None and speed > pre_alarm:
-        return "pre-alarm"
-    return "ordinary"
+        return translatable("pre-alarm")
+    return translatable("ordinary")
 
 
 def evolution_rows(periods, zones_per_period, track_ids, lods, mode, pre_alarm=None, alarm=None):
@@ -157,16 +161,16 @@ def evolution_rows(periods, zones_per_period, track_ids, lods, mode, pre_alarm=N
                     "sign": zone.sign,
                     "n_points": zone.n_points,
                     "area_m2": zone.area_m2,
-                    "mean_dist": zone.mean_dist,
+                    "mean_dist_m": zone.mean_dist,
                     "volume_m3": zone.volume_m3,
                     "rate_m_per_day": rate_per_day,
                     "rate_mm_per_h": rate_per_day * 1000.0 / 24.0,
-                    "cumulative_dist": cumulative[track],
+                    "cumulative_dist_m": cumulative[track],
                     "interval_days": interval_days,
-                    "interval_change": interval_change,
+                    "interval_change_m": interval_change,
                     "interval_rate_mm_per_h": interval_rate,
                     "alert": alert_level(interval_rate, pre_alarm, alarm),
-                    "lod": lod,
+                    "lod_m": lod,
                 }
             )
     return rows

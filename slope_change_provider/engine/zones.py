@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import ConvexHull, Delaunay, QhullError
 
+from ..i18n import tr, translatable
 from .clustering import dbscan, mean_nearest_neighbour_distance, single_linkage
 from .orientation import azimuth_slope, face_towards
 from .progress import Progress
@@ -29,7 +30,7 @@ SIGNS = (-1, 1)
 WHOLE_ZONE_FACTOR = 4.3
 #: share of each sign's progress: spacing, clustering, zones
 _SIGN_STAGES = ((0.0, 0.3), (0.3, 0.8), (0.8, 1.0))
-_COLLINEAR = "collinear or coincident points"
+_COLLINEAR = translatable("collinear or coincident points")  # translated where shown
 
 
 @dataclass
@@ -323,12 +324,16 @@ def check_zone_settings(lod, factor, method, hull) -> None:
     or hull (the refusals of :func:`cluster_zones`, also of its tiled run)."""
     if not np.isfinite(lod) or lod <= 0:
         raise ValueError(
-            f"The Level of Detection must be a positive distance in metres (got {lod})."
+            tr("The Level of Detection must be a positive distance in metres (got {lod}).").format(
+                lod=lod
+            )
         )
     if not np.isfinite(factor) or factor <= 0:
         raise ValueError(
-            f"The multiplication factor F of the mean point spacing must be "
-            f"positive (got {factor})."
+            tr(
+                "The multiplication factor F of the mean point spacing must be positive (got "
+                "{factor})."
+            ).format(factor=factor)
         )
     if method not in CLUSTER_METHODS:
         raise ValueError(
