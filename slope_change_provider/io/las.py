@@ -276,22 +276,40 @@ class _ExtraBytesRanges:
 
     def grow(self, record: laspy.ScaleAwarePointRecord) -> None:
         """Widen the ranges to the values (as stored) of ``record``."""
+        self.include(*self.ranges_of(record))
+
+    def ranges_of(self, record: laspy.ScaleAwarePointRecord) -> tuple[dict, dict]:
+        """The minimum and maximum (NaN where no value) of each extra-bytes dimension of
+        ``record`` (as stored), by name: what :meth:`include` takes."""
+        low, high = {}, {}
         if self.vlr is None or not len(record):
-            return
+            return low, high
         for descriptor in self.vlr.extra_bytes_structs:
             name = descriptor.format_name()
             raw = np.asarray(record.array[name]).reshape(len(record), -1)
             wide = {"f": np.float64, "i": np.int64, "u": np.uint64}[raw.dtype.kind]
-            low = np.fmin.reduce(raw, axis=0).astype(wide)  # fmin and fmax skip NaN
-            high = np.fmax.reduce(raw, axis=0).astype(wide)
-            if name in self.low:
-                low, high = np.fmin(low, self.low[name]), np.fmax(high, self.high[name])
-            self.low[name], self.high[name] = low, high
-            if np.isnan(low.astype(np.float64)).any():  # an element without any value yet
+            low[name] = np.fmin.reduce(raw, axis=0).astype(wide)  # fmin and fmax skip NaN
+            high[name] = np.fmax.reduce(raw, axis=0).astype(wide)
+        return low, high
+
+    def include(self, low: dict, high: dict) -> None:
+        """Widen the ranges to the minima ``low`` and maxima ``high`` (from
+        :meth:`ranges_of`, e.g. of a tile encoded elsewhere)."""
+        if self.vlr is None:
+            return
+        for descriptor in self.vlr.extra_bytes_structs:
+            name = descriptor.format_name()
+            if name not in low:
                 continue
-            count = len(low)
-            np.frombuffer(descriptor._min, dtype=wide)[:count] = low
-            np.frombuffer(descriptor._max, dtype=wide)[:count] = high
+            lows, highs = low[name], high[name]
+            if name in self.low:
+                lows, highs = np.fmin(lows, self.low[name]), np.fmax(highs, self.high[name])
+            self.low[name], self.high[name] = lows, highs
+            if np.isnan(lows.astype(np.float64)).any():  # an element without any value yet
+                continue
+            count, wide = len(lows), lows.dtype
+            np.frombuffer(descriptor._min, dtype=wide)[:count] = lows
+            np.frombuffer(descriptor._max, dtype=wide)[:count] = highs
             descriptor.options |= _RANGE_BITS
 
     def rewrite(self, path: str) -> None:

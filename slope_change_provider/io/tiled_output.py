@@ -26,9 +26,12 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import io
 import json
 import os
 import shutil
+import struct
+from dataclasses import dataclass
 
 import laspy
 import lazrs
@@ -173,10 +176,15 @@ class _Layout:
 
 
 class TiledWriter:
-    """Writes an output cloud one tile at a time (see :func:`open_tiled_writer`)."""
+    """Writes an output cloud one tile at a time (see :func:`open_tiled_writer`).
 
-    def __init__(self, path: str, layout: _Layout, depth: int):
-        self.path, self.layout, self.depth = path, layout, depth
+    A tile is written in two steps: :meth:`encoder` gives a :class:`TileEncoder` that a
+    task (a thread or a Dask worker) uses to turn the tile's points into what the output
+    stores, in a scratch file; :meth:`add_encoded` then adds that file to the output, in
+    this process. :meth:`add_tile` does both here."""
+
+    def __init__(self, path: str, layout: _Layout, depth: int, scratch: str):
+        self.path, self.layout, self.depth, self.scratch = path, layout, depth, scratch
         self.corner = layout.lo  # the octree's root cube (file units)
         self.side = float((layout.hi - layout.lo).max()) or 1.0
 
@@ -194,14 +202,56 @@ class TiledWriter:
     def add_tile(self, tile: PointCloud, new_attributes: dict[str, np.ndarray]) -> None:
         """Write the points of ``tile`` with their ``new_attributes`` (one array per name
         given to :func:`open_tiled_writer`, one value per point)."""
+        if tile.n:
+            self.add_encoded(self.encoder().encode(tile, new_attributes, self.scratch))
+
+    def encoder(self) -> TileEncoder:
+        """What encodes a tile for this output (picklable: it can run on a Dask worker)."""
+        raise NotImplementedError
+
+    def add_encoded(self, encoded) -> None:
+        """Add a tile encoded by :meth:`encoder` to the output; its scratch file goes."""
+        raise NotImplementedError
+
+
+class TileEncoder:
+    """Turns the points of one tile into what a tiled output stores (see
+    :meth:`TiledWriter.encoder`), for the output ``path`` in ``layout``."""
+
+    def __init__(self, path: str, layout: _Layout):
+        self.path, self.layout = path, layout
+
+    def encode(self, tile: PointCloud, new_attributes: dict[str, np.ndarray], scratch: str):
+        """Encode the points of ``tile`` with their ``new_attributes`` into the file
+        ``scratch``; what :meth:`TiledWriter.add_encoded` takes, or None for no point."""
         if tile.n == 0:
-            return
+            return None
         columns = self.layout.columns(tile, new_attributes)
         with plain_write_errors(self.path):
-            self._write_tile(tile, columns)
+            return self._encode(tile, columns, scratch)
 
-    def _write_tile(self, tile: PointCloud, columns: dict[str, np.ndarray]) -> None:
+    def _encode(self, tile: PointCloud, columns: dict[str, np.ndarray], scratch: str):
         raise NotImplementedError
+
+
+@dataclass(frozen=True)
+class _TileStats:
+    """What the header sums over the tiles: extra-bytes ranges, points by return, GPS time
+    range."""
+
+    low: dict
+    high: dict
+    by_return: np.ndarray
+    gps_range: tuple[float, float]
+
+    @classmethod
+    def of(cls, record: laspy.ScaleAwarePointRecord, ranges: _ExtraBytesRanges) -> _TileStats:
+        times = np.asarray(record.gps_time)
+        return cls(
+            *ranges.ranges_of(record),
+            np.bincount(record.return_number, minlength=16)[:16],
+            (float(times.min()), float(times.max())),
+        )
 
 
 # ----------------------------------------------------------------------------- VPC
@@ -233,22 +283,20 @@ def _vpc_writer(path: str, temporary: str, layout: _Layout, depth: int):
 
 class _VpcWriter(TiledWriter):
     def __init__(self, path: str, layout: _Layout, depth: int, folder: str):
-        super().__init__(path, layout, depth)
+        super().__init__(path, layout, depth, os.path.join(folder, ".tile.copc.laz"))
         self.folder, self.link_folder = folder, os.path.basename(vpc_tile_folder(path))
         self.items: list[dict] = []
 
-    def _write_tile(self, tile, columns):
-        header = self.layout.header()
-        ranges = _ExtraBytesRanges(header)
+    def encoder(self) -> TileEncoder:
+        return _VpcTileEncoder(self.path, self.layout)
 
-        def records(index):
-            record = self.layout.records(header, tile, columns, index)
-            ranges.grow(record)
-            return record
-
+    def add_encoded(self, encoded) -> None:
+        if encoded is None:
+            return
         name = f"tile-{len(self.items) + 1:04d}.copc.laz"
-        copc.write_copc(os.path.join(self.folder, name), header, tile.xyz, records)
-        self.items.append(self._item(name, header))
+        with plain_write_errors(self.path):
+            os.replace(encoded.path, os.path.join(self.folder, name))
+        self.items.append(self._item(name, encoded.header))
 
     def _item(self, name: str, header: laspy.LasHeader) -> dict:
         """The STAC item of the tile file ``name`` (as pdal_wrench's build_vpc writes it)."""
@@ -283,6 +331,30 @@ class _VpcWriter(TiledWriter):
             raise PointCloudError("No tile holds any point: there is nothing to write.")
         with open(path, "w", encoding="utf-8") as stream:
             json.dump({"type": "FeatureCollection", "features": self.items}, stream)
+
+
+@dataclass(frozen=True)
+class _EncodedVpcTile:
+    """A tile of a VPC: its COPC file and header."""
+
+    path: str
+    header: laspy.LasHeader
+
+
+class _VpcTileEncoder(TileEncoder):
+    """Writes a tile of a VPC as its own COPC file."""
+
+    def _encode(self, tile, columns, scratch):
+        header = self.layout.header()
+        ranges = _ExtraBytesRanges(header)
+
+        def records(index):
+            record = self.layout.records(header, tile, columns, index)
+            ranges.grow(record)
+            return record
+
+        copc.write_copc(scratch, header, tile.xyz, records)
+        return _EncodedVpcTile(scratch, header)
 
 
 def _polygon(box: list[float]) -> dict:
@@ -337,18 +409,21 @@ def _pdal_schema(point_format) -> list[dict]:
 
 
 class _CopcStreamWriter(TiledWriter):
-    """One COPC file from tiles that are whole columns of depth-``depth`` octree nodes."""
+    """One COPC file from tiles that are whole columns of depth-``depth`` octree nodes.
+
+    The LAZ point data is written here as LAZ lays it out (the offset of the chunk table,
+    the chunks, the chunk table); each tile's chunks come compressed by its task."""
 
     def __init__(self, path: str, temporary: str, layout: _Layout, depth: int):
-        super().__init__(path, layout, depth)
+        super().__init__(path, layout, depth, f"{temporary}.tile")
         self.header = header = layout.header()
         header.mins, header.maxs = layout.lo, layout.hi
-        self.laz_vlr = laz_vlr = _prepare_copc_header(header)
+        self.laz_vlr = _prepare_copc_header(header)
         self.ranges = _ExtraBytesRanges(header)
         self.by_return = np.zeros(16, dtype=np.int64)
         self.gps_range = [np.inf, -np.inf]
         self.keys: list[np.ndarray] = []  # of the nodes written, in file order
-        self.counts: list[int] = []
+        self.chunks: list[np.ndarray] = []  # (points, bytes) of each node's chunk
         self.columns_done: set[int] = set()
         self.lod_nodes: list[np.ndarray] = []
         self.lod_path = f"{temporary}.lod"  # the coarse nodes' points until finish()
@@ -356,58 +431,36 @@ class _CopcStreamWriter(TiledWriter):
         try:
             self.lod = open(self.lod_path, "w+b")
             header.write_to(self.dest)
-            self.compressor = lazrs.LasZipCompressor(self.dest, laz_vlr)
+            self.dest.write(bytes(_CHUNK_TABLE_OFFSET.size))  # filled in by finish()
         except BaseException:
-            self.dest.close()
-            with contextlib.suppress(OSError):
-                os.remove(self.lod_path)
+            self.close()
             raise
 
-    def _write_tile(self, tile, columns):
-        record = self.layout.records(self.header, tile, columns)
-        self._count(record)
-        xyz = np.column_stack([record.x, record.y, record.z])
-        depth, keys, voxel = assign_nodes(xyz, self.corner, self.side, self.depth)
-        nodes = np.column_stack([depth, keys, voxel.astype(np.int64)])
-        fine = depth >= self.depth
-        shift = (depth[fine] - self.depth).astype(np.int64)
-        column = (keys[fine, 0] >> shift) * (1 << self.depth) + (keys[fine, 1] >> shift)
-        columns_here = set(np.unique(column).tolist())
+    def encoder(self) -> TileEncoder:
+        return _CopcTileEncoder(self.path, self.layout, self.corner, self.side, self.depth)
+
+    def add_encoded(self, encoded) -> None:
+        if encoded is None:
+            return
+        columns_here = set(encoded.columns)
         if columns_here & self.columns_done:
             raise ValueError("a tile holds points of an earlier tile's column (see tile_index)")
         self.columns_done |= columns_here
-        self._write_nodes(record[np.flatnonzero(fine)], nodes[fine])
-        coarse = np.flatnonzero(~fine)
-        self.lod.write(record.array[coarse].tobytes())
-        self.lod_nodes.append(nodes[coarse])
-
-    def _count(self, record) -> None:
-        self.ranges.grow(record)
-        self.by_return += np.bincount(record.return_number, minlength=16)[:16]
-        times = np.asarray(record.gps_time)
+        stats = encoded.stats
+        self.ranges.include(stats.low, stats.high)
+        self.by_return += stats.by_return
         self.gps_range = [
-            min(self.gps_range[0], float(times.min())),
-            max(self.gps_range[1], float(times.max())),
+            min(self.gps_range[0], stats.gps_range[0]),
+            max(self.gps_range[1], stats.gps_range[1]),
         ]
-
-    def _write_nodes(self, record, nodes: np.ndarray) -> None:
-        """Compress the points of ``record`` node by node, one LAZ chunk per node; ``nodes``
-        holds the depth, x, y, z and voxel of each point (see :func:`assign_nodes`); none
-        when every point of the tile belongs to a coarser node."""
-        if not len(nodes):
-            return
-        code = _node_code(nodes[:, 0], nodes[:, 1:4])
-        order = np.lexsort((nodes[:, 4].astype(np.uint64), code))
-        code = code[order]
-        starts = np.flatnonzero(np.r_[True, code[1:] != code[:-1]])
-        stops = np.r_[starts[1:], len(order)]
-        data = record.array[order].view(np.uint8).reshape(len(order), -1)
-        for start, stop in zip(starts, stops):
-            if self.counts:
-                self.compressor.finish_current_chunk()
-            self.compressor.compress_many(data[start:stop].reshape(-1))
-            self.keys.append(nodes[order[start], :4])
-            self.counts.append(int(stop - start))
+        with plain_write_errors(self.path):
+            with open(encoded.path, "rb") as stream:
+                _copy(stream, self.dest, int(encoded.chunks[:, 1].sum()))
+                _copy(stream, self.lod, -1)
+            os.remove(encoded.path)
+        self.chunks.append(encoded.chunks)
+        self.keys.append(encoded.keys)
+        self.lod_nodes.append(encoded.coarse_nodes)
 
     def finish(self) -> None:
         """Write the coarse nodes, the chunk table and the hierarchy; complete the header."""
@@ -427,34 +480,128 @@ class _CopcStreamWriter(TiledWriter):
                     self.header.scales,
                     self.header.offsets,
                 )
-                self._write_nodes(record, nodes[index])
+                data, chunks, keys = compress_nodes(record, nodes[index], self.laz_vlr)
+                self.dest.write(data)
+                self.chunks.append(chunks)
+                self.keys.append(keys)
             del stored
-        if not self.counts:
+        chunks = np.vstack(self.chunks) if self.chunks else np.zeros((0, 2), np.int64)
+        if not len(chunks):
             raise PointCloudError("No tile holds any point: there is nothing to write.")
-        self.compressor.done()
-        _write_hierarchy(
-            self.dest, self.header, self.laz_vlr, np.array(self.keys), np.array(self.counts)
-        )
+        table = self.dest.tell()
+        lazrs.write_chunk_table(self.dest, [tuple(map(int, row)) for row in chunks], self.laz_vlr)
+        self.dest.seek(self.header.offset_to_point_data)
+        self.dest.write(_CHUNK_TABLE_OFFSET.pack(table))
+        self.dest.seek(0, 2)
+        _write_hierarchy(self.dest, self.header, np.vstack(self.keys), chunks)
         info = self.header.vlrs[0]
         info.record_data = copc._COPC_INFO.pack(
             *(self.corner + self.side / 2.0),
             self.side / 2.0,
             self.side / copc.GRID,
             self.header.start_of_first_evlr + copc._EVLR_HEADER.size,
-            len(self.counts) * copc._ENTRY.itemsize,
+            len(chunks) * copc._ENTRY.itemsize,
             *self.gps_range,
         )
-        self.header.point_count = int(sum(self.counts))
+        self.header.point_count = int(chunks[:, 0].sum())
         self.header.number_of_points_by_return = self.by_return[1:16]
         self.dest.seek(0)
         self.header.write_to(self.dest, ensure_same_size=True)
 
     def close(self) -> None:
-        """Close the file and remove the temporary store of the coarse nodes."""
+        """Close the file and remove the temporary stores of the coarse nodes and tiles."""
         self.dest.close()
-        self.lod.close()
-        with contextlib.suppress(OSError):
-            os.remove(self.lod_path)
+        if hasattr(self, "lod"):
+            self.lod.close()
+        for path in (self.lod_path, self.scratch):
+            with contextlib.suppress(OSError):
+                os.remove(path)
+
+
+#: the first 8 bytes of LAZ point data: where the chunk table starts
+_CHUNK_TABLE_OFFSET = struct.Struct("<q")
+
+
+@dataclass(frozen=True)
+class _EncodedCopcTile:
+    """A tile of a streamed COPC: its scratch file holds the compressed chunks of its fine
+    nodes, then the raw records of its coarse points."""
+
+    path: str
+    chunks: np.ndarray  # (points, bytes) of each chunk, in the file's order
+    keys: np.ndarray  # (depth, x, y, z) of each chunk's node
+    coarse_nodes: np.ndarray  # depth, x, y, z and voxel of each coarse point
+    columns: tuple  # the octree columns the tile holds
+    stats: _TileStats
+
+
+class _CopcTileEncoder(TileEncoder):
+    """Assigns a tile's points to the octree's nodes and compresses the nodes from the
+    tile depth down; the coarser nodes' points are kept raw for the writer's finish."""
+
+    def __init__(self, path, layout, corner, side, depth):
+        super().__init__(path, layout)
+        self.corner, self.side, self.depth = corner, side, depth
+
+    def _encode(self, tile, columns, scratch):
+        header = self.layout.header()
+        laz_vlr = _prepare_copc_header(header)
+        record = self.layout.records(header, tile, columns)
+        stats = _TileStats.of(record, _ExtraBytesRanges(header))
+        xyz = np.column_stack([record.x, record.y, record.z])
+        depth, keys, voxel = assign_nodes(xyz, self.corner, self.side, self.depth)
+        nodes = np.column_stack([depth, keys, voxel.astype(np.int64)])
+        fine = depth >= self.depth
+        shift = (depth[fine] - self.depth).astype(np.int64)
+        column = (keys[fine, 0] >> shift) * (1 << self.depth) + (keys[fine, 1] >> shift)
+        data, chunks, chunk_keys = compress_nodes(
+            record[np.flatnonzero(fine)], nodes[fine], laz_vlr
+        )
+        coarse = np.flatnonzero(~fine)
+        with open(scratch, "wb") as stream:
+            stream.write(data)
+            stream.write(record.array[coarse].tobytes())
+        return _EncodedCopcTile(
+            scratch, chunks, chunk_keys, nodes[coarse], tuple(np.unique(column).tolist()), stats
+        )
+
+
+def compress_nodes(record, nodes: np.ndarray, laz_vlr) -> tuple[bytes, np.ndarray, np.ndarray]:
+    """The points of ``record`` compressed node by node, one LAZ chunk per node, in the
+    order of the nodes' codes (each node's points by voxel); ``nodes`` holds the depth,
+    x, y, z and voxel of each point (see :func:`assign_nodes`). Returns the chunks' bytes,
+    (points, bytes) of each chunk and its node's (depth, x, y, z)."""
+    if not len(nodes):
+        return b"", np.zeros((0, 2), np.int64), np.zeros((0, 4), np.int64)
+    code = _node_code(nodes[:, 0], nodes[:, 1:4])
+    order = np.lexsort((nodes[:, 4].astype(np.uint64), code))
+    code = code[order]
+    starts = np.flatnonzero(np.r_[True, code[1:] != code[:-1]])
+    stops = np.r_[starts[1:], len(order)]
+    data = record.array[order].view(np.uint8).reshape(len(order), -1)
+    buffer = io.BytesIO()
+    compressor = lazrs.LasZipCompressor(buffer, laz_vlr)
+    for number, (start, stop) in enumerate(zip(starts, stops)):
+        if number:
+            compressor.finish_current_chunk()
+        compressor.compress_many(data[start:stop].reshape(-1))
+    compressor.done()
+    buffer.seek(0)
+    chunks = np.array(lazrs.read_chunk_table(buffer, laz_vlr), dtype=np.int64)
+    head = _CHUNK_TABLE_OFFSET.size
+    compressed = buffer.getbuffer()[head : head + int(chunks[:, 1].sum())].tobytes()
+    return compressed, chunks, nodes[order[starts], :4]
+
+
+def _copy(source, dest, size: int) -> None:
+    """Copy ``size`` bytes (-1: the rest) of ``source`` to ``dest`` in blocks."""
+    block = 1 << 24
+    while size:
+        data = source.read(block if size < 0 else min(block, size))
+        if not data:
+            break
+        dest.write(data)
+        size -= len(data) if size > 0 else 0
 
 
 def _prepare_copc_header(header: laspy.LasHeader):
@@ -468,19 +615,16 @@ def _prepare_copc_header(header: laspy.LasHeader):
     return laz_vlr
 
 
-def _write_hierarchy(dest, header, laz_vlr, keys: np.ndarray, counts: np.ndarray) -> None:
-    """Append the COPC hierarchy EVLR of the nodes ``keys`` (depth, x, y, z), whose chunks lie
-    in this order in ``dest``; sets the header's EVLR fields."""
-    dest.seek(header.offset_to_point_data)
-    sizes = np.array([size for _, size in lazrs.read_chunk_table(dest, laz_vlr)], np.int64)
-    if len(sizes) != len(counts):
-        raise RuntimeError("LAZ chunk table does not match the octree nodes")
+def _write_hierarchy(dest, header, keys: np.ndarray, chunks: np.ndarray) -> None:
+    """Append the COPC hierarchy EVLR of the nodes ``keys`` (depth, x, y, z), whose chunks
+    ((points, bytes) each) lie in this order in ``dest``; sets the header's EVLR fields."""
+    sizes = chunks[:, 1]
     entries = np.zeros(len(sizes), dtype=copc._ENTRY)
     for j, name in enumerate(("level", "x", "y", "z")):
         entries[name] = keys[:, j]
     entries["offset"] = header.offset_to_point_data + 8 + np.r_[0, sizes[:-1]].cumsum()
     entries["byte_size"] = sizes
-    entries["point_count"] = counts
+    entries["point_count"] = chunks[:, 0]
     dest.seek(0, 2)
     header.start_of_first_evlr = dest.tell()
     header.number_of_evlrs = 1

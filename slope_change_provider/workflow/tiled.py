@@ -26,7 +26,7 @@ from ..engine.progress import Progress
 from ..engine.tiles import Box, MemoryBudgetError, Tile, plan_tiles
 from ..errors import ParameterError
 from ..execution import ExecutionSettings, run_tasks
-from ..io import PointCloud, read_point_cloud, write_point_cloud
+from ..io import PointCloud
 from ..io.atomic import temporary_folder
 from ..io.regions import cloud_extent, empty_cloud, open_region_reader
 from ..io.tiled_output import column_index, open_tiled_writer
@@ -68,10 +68,11 @@ class TiledSettings:
 
 @dataclass(frozen=True)
 class TileResult:
-    """What one task wrote: its tile file (None when its core holds no point), the number
-    of core points, no-data counts per attribute and a regular sample of the attributes."""
+    """What one task wrote: its encoded tile (what the encoder returned; None when its
+    core holds no point), the number of core points, no-data counts per attribute and a
+    regular sample of the attributes."""
 
-    path: str | None
+    encoded: object
     points: int
     counts: dict
     sample: dict = field(default_factory=dict)
@@ -89,13 +90,14 @@ def run_tiled(
     inputs: list[TileInput],
     tiles: list[Tile],
     folder: str,
-    write_settings: dict,
+    encoder,
     settings: TiledSettings,
     progress: Progress | None = None,
     grid: ColumnGrid | None = None,
 ) -> list[TileResult]:
-    """Run ``step`` on every tile; the results of each tile's core points are written to
-    a tile file in ``folder`` (``write_settings``: ``metadata`` and ``crs_wkt``). With a
+    """Run ``step`` on every tile; each tile's core points with their results are encoded
+    into a scratch file in ``folder`` by ``encoder`` (a tiled writer's
+    :class:`..io.tiled_output.TileEncoder`, or anything with its ``encode``). With a
     ``grid``, a tile's core points are those of its column of the grid."""
     progress = progress or Progress()
     if len(tiles) > 1 and settings.execution.in_process:
@@ -113,8 +115,7 @@ def run_tiled(
         readers = [item.path for item in inputs]
     try:
         arguments = [
-            (step, inputs, readers, tile, _tile_path(folder, tile), write_settings, grid)
-            for tile in tiles
+            (step, inputs, readers, tile, _tile_path(folder, tile), encoder, grid) for tile in tiles
         ]
         return run_tasks(run_tile, arguments, settings.execution, progress.sub(0.1, 1.0))
     finally:
@@ -123,8 +124,8 @@ def run_tiled(
                 reader.close()
 
 
-def run_tile(step, inputs, readers, tile, path, write_settings, grid, progress=None) -> TileResult:
-    """One task: read every input around ``tile``, run ``step``, write the core points."""
+def run_tile(step, inputs, readers, tile, path, encoder, grid, progress=None) -> TileResult:
+    """One task: read every input around ``tile``, run ``step``, encode the core points."""
     progress = progress or Progress()
     read = [
         _read(
@@ -144,10 +145,10 @@ def run_tile(step, inputs, readers, tile, path, write_settings, grid, progress=N
     else:
         attributes = step(clouds, xyz_m, progress)
     kept = {name: values[core] for name, values in attributes.items()}
-    write_point_cloud(path, subset(clouds[0], core), kept, **write_settings)
+    encoded = encoder.encode(subset(clouds[0], core), kept, path)
     every = max(1, int(core.sum()) // REPORT_SAMPLE_PER_TILE)
     sample = {name: values[::every] for name, values in kept.items()}
-    return TileResult(path, int(core.sum()), step.counts(kept), sample)
+    return TileResult(encoded, int(core.sum()), step.counts(kept), sample)
 
 
 def subset(cloud: PointCloud, keep: np.ndarray) -> PointCloud:
@@ -180,7 +181,7 @@ def _input_tiles(tiles: list[Tile], item: TileInput) -> list[Tile]:
 
 
 def _tile_path(folder: str, tile: Tile) -> str:
-    return os.path.join(folder, f"tile_{tile.column}_{tile.row}.las")
+    return os.path.join(folder, f"tile_{tile.column}_{tile.row}")
 
 
 @dataclass(frozen=True)
@@ -252,9 +253,10 @@ def run_to_output(
     """Run ``step`` tile by tile and write the output ``path`` (``.copc.laz`` or ``.vpc``)
     as the tiles finish, never holding more than the tasks' tiles in memory.
 
-    The tasks write their core points to scratch tiles in a hidden folder beside the
-    output; the tiles are then added to the tiled writer one by one and removed.
-    ``new_dtypes``: the attributes the step adds, by name."""
+    The tasks encode their core points for the output (for a ``.copc.laz``: the octree
+    nodes of their columns, compressed; for a ``.vpc``: their COPC tile) into scratch files
+    in a hidden folder beside the output; the tiles are then added to the output one by one
+    and removed. ``new_dtypes``: the attributes the step adds, by name."""
     progress = progress or Progress()
     extent = cloud_extent(inputs[0].path)
     halo = max(item.halo_m / item.factors[0] for item in inputs)
@@ -268,16 +270,13 @@ def run_to_output(
         grid = ColumnGrid.of(writer)
         tiles = grid.tiles(halo)
         with temporary_folder(output_path) as folder:
+            encoder = writer.encoder()
             results = run_tiled(
-                step, inputs, tiles, folder, {"metadata": {}}, settings, progress.sub(0, 0.9), grid
+                step, inputs, tiles, folder, encoder, settings, progress.sub(0, 0.95), grid
             )
             for number, result in enumerate(results):
-                if result.path is not None:
-                    tile = read_point_cloud(result.path)
-                    new = {name: tile.attributes.pop(name) for name in new_dtypes}
-                    writer.add_tile(tile, new)
-                    os.remove(result.path)
-                progress.sub(0.9, 1.0).step((number + 1) / len(results))
+                writer.add_encoded(result.encoded)
+                progress.sub(0.95, 1.0).step((number + 1) / len(results))
     return summarise(results, grid.side / (1 << grid.depth) * inputs[0].factors[0])
 
 

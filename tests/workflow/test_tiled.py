@@ -44,6 +44,14 @@ def _stored(path):
     return read_point_cloud(path).xyz
 
 
+class LasTiles:
+    """An encoder (as a tiled writer's) that writes each tile as a LAS file."""
+
+    def encode(self, cloud, attributes, path):
+        write_point_cloud(f"{path}.las", cloud, attributes)
+        return f"{path}.las"
+
+
 def _tiles_by_point(folder, names):
     """Every written tile's points as {stored (x, y, z): attribute values}."""
     rows = {}
@@ -81,7 +89,7 @@ def test_morphometry_in_many_tiles_equals_the_whole_cloud(tmp_path, extension):
     assert len(tiles) >= 9
     folder = tmp_path / "tiles"
     folder.mkdir()
-    results = run_tiled(step, inputs, tiles, str(folder), {"metadata": {}}, SMALL)
+    results = run_tiled(step, inputs, tiles, str(folder), LasTiles(), SMALL)
     assert sum(result.points for result in results) == 60_000
     xyz = _stored(source)
     expected = morphometry(xyz, 1.0, 10)
@@ -105,7 +113,7 @@ def test_normal_distance_with_averaging_in_many_tiles_equals_the_whole_clouds(tm
     assert len(tiles) >= 4
     folder = tmp_path / "tiles"
     folder.mkdir()
-    run_tiled(step, inputs, tiles, str(folder), {"metadata": {}}, SMALL)
+    run_tiled(step, inputs, tiles, str(folder), LasTiles(), SMALL)
     xyz, other = _stored(reference), _stored(compared)
     planes = morphometry(xyz, 1.0, 10)
     normals = np.column_stack([planes[f"normal_{axis}"] for axis in "xyz"]).astype(float)
