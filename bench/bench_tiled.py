@@ -1,11 +1,12 @@
 """Whole-process time and peak memory of Morphometry and Normal Distance through
 ``qgis_process``, tiled at the default memory limit (2 GB) against the run in memory.
 
-Usage: ``PYTHONPATH=. .venv/bin/python bench/bench_tiled.py [millions] [algorithm]``
-(default: 10 morphometry; or normaldistance). Writes the synthetic rough slope
-(bench/synthetic.py) as LAZ into a temporary folder, runs each case under
+Usage: ``PYTHONPATH=. .venv/bin/python bench/bench_tiled.py [--only=tiled] [millions]
+[algorithm]`` (default: 10 morphometry; or normaldistance; ``--only=tiled`` skips the run in
+memory, which needs ~30 GB at 100 M + 100 M). Writes the synthetic rough slope
+(bench/synthetic.py) as LAZ into a temporary folder (``TMPDIR``), runs each case under
 ``/usr/bin/time -v`` and prints the wall time and the maximum resident memory of the
-whole ``qgis_process``.
+whole ``qgis_process``, and the tiled run's own log line (tiles, peak memory).
 """
 
 from __future__ import annotations
@@ -57,8 +58,9 @@ def environment(profile: str) -> dict:
     return env
 
 
-def timed(env: dict, arguments: list[str]) -> tuple[float, float, int]:
-    """Wall seconds, peak resident GB and exit code of one ``qgis_process run``."""
+def timed(env: dict, arguments: list[str]) -> tuple[float, float, int, str]:
+    """Wall seconds, peak resident GB, exit code and the tiles log line of one
+    ``qgis_process run``."""
     completed = subprocess.run(
         ["/usr/bin/time", "-v", "qgis_process", "run", *arguments],
         env=env,
@@ -70,10 +72,12 @@ def timed(env: dict, arguments: list[str]) -> tuple[float, float, int]:
     peak = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", completed.stderr).group(1))
     if completed.returncode:
         print(completed.stderr[-2000:])
-    return hours * 3600 + minutes * 60 + seconds, peak / 1024**2, completed.returncode
+    tiles = re.findall(r".*tiles with points.*", completed.stdout)
+    wall_s = hours * 3600 + minutes * 60 + seconds
+    return wall_s, peak / 1024**2, completed.returncode, (tiles or [""])[-1].strip()
 
 
-def main(millions: float, algorithm: str) -> None:
+def main(millions: float, algorithm: str, only: str | None = None) -> None:
     with tempfile.TemporaryDirectory() as folder:
         count = int(millions * 1e6)
         reference = os.path.join(folder, "a.laz")
@@ -85,9 +89,11 @@ def main(millions: float, algorithm: str) -> None:
             inputs = [f"REFERENCE={reference}", f"COMPARED={compared}", "MAX_LENGTH=3"]
         env = environment(os.path.join(folder, "profile"))
         cases = {"tiled, MEMORY_LIMIT=2": "2", "in memory (MEMORY_LIMIT=1000)": "1000"}
+        if only == "tiled":
+            del cases["in memory (MEMORY_LIMIT=1000)"]
         for label, limit in cases.items():
             output = os.path.join(folder, f"out_{limit}.copc.laz")
-            wall, peak, code = timed(
+            wall, peak, code, tiles = timed(
                 env,
                 [
                     f"slopechange:{algorithm}",
@@ -99,14 +105,19 @@ def main(millions: float, algorithm: str) -> None:
             )
             print(
                 f"{algorithm} {millions:g} M points, {label}: {wall:.1f} s, peak RSS "
-                f"{peak:.2f} GB, exit {code}"
+                f"{peak:.2f} GB, exit {code} {tiles}"
             )
             if os.path.exists(output):
                 os.remove(output)
 
 
 if __name__ == "__main__":
+    arguments = sys.argv[1:]
+    only = None
+    if arguments and arguments[0].startswith("--only="):
+        only = arguments.pop(0).split("=", 1)[1]
     main(
-        float(sys.argv[1]) if len(sys.argv) > 1 else 10.0,
-        sys.argv[2] if len(sys.argv) > 2 else "morphometry",
+        float(arguments[0]) if arguments else 10.0,
+        arguments[1] if len(arguments) > 1 else "morphometry",
+        only,
     )
