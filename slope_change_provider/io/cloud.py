@@ -61,3 +61,17 @@ def plain_write_errors(path: str):
                 "larger than this folder allows. Free some space or choose another folder."
             ).format(path=path, reason=reason)
         ) from error
+
+
+def _opaque(records: np.ndarray) -> np.ndarray:
+    """``records`` as one opaque item per point (numpy copies those much faster)."""
+    size = records.dtype.itemsize * (records.shape[1] if records.ndim > 1 else 1)
+    raw = np.ascontiguousarray(records).view(np.uint8).reshape(len(records), size)
+    return raw.view(np.dtype((np.void, size)))[:, 0]
+
+
+def take_rows(records: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """``records[points]`` (raw point records, or rows of a 2-D array), taken as opaque
+    items (ten times faster for LAS records)."""
+    taken = _opaque(records)[points]
+    return taken.view(records.dtype).reshape(len(taken), *records.shape[1:])

@@ -41,7 +41,7 @@ import numpy as np
 
 from ..engine.progress import Progress
 from ..engine.tiles import Box, Extent, Tile
-from .cloud import CHUNK_POINTS, PointCloud, PointCloudError
+from .cloud import CHUNK_POINTS, PointCloud, PointCloudError, take_rows
 from .collections import collection_files
 from .formats import output_format
 from .las import header_crs_wkt, header_metadata, read_las
@@ -275,7 +275,7 @@ class _CopcRegions(RegionReader):
         xy = np.column_stack([records[n] * scales[i] + offsets[i] for i, n in enumerate("XY")])
         keep = np.flatnonzero(box.contains(xy))
         points = laspy.ScaleAwarePointRecord(
-            _take(records, keep), self.header.point_format, scales, offsets
+            take_rows(records, keep), self.header.point_format, scales, offsets
         )
         return _las_cloud(points, self.header, self.path), index[keep]
 
@@ -524,7 +524,7 @@ class _StreamRegions(RegionReader):
         box, parts, indices, first = _box(region), [], [], 0
         for records in self.source.chunks():
             keep = np.flatnonzero(box.contains(self.source.xy(records)))
-            parts.append(_take(records, keep))
+            parts.append(take_rows(records, keep))
             indices.append(keep + first)
             first += len(records)
         records = np.concatenate(parts or [np.empty(0, self.source.dtype)])
@@ -569,7 +569,7 @@ class TileStore:
         buffered, first = 0, 0
         for records in self.source.chunks(progress):
             tile_of, point_of = grid.members(self.source.xy(records), self.source.path)
-            copies = _take(records, point_of)  # every tile's records, tile after tile
+            copies = take_rows(records, point_of)  # every tile's records, tile after tile
             starts = np.flatnonzero(np.diff(tile_of, prepend=-1))
             for start, stop in zip(starts, [*starts[1:], len(tile_of)]):
                 points, number = point_of[start:stop], int(tile_of[start])
@@ -598,19 +598,6 @@ class TileStore:
     def remove(self) -> None:
         """Remove the folder and its tiles."""
         self._remover()
-
-
-def _opaque(records: np.ndarray) -> np.ndarray:
-    """``records`` as one opaque item per point (numpy copies those much faster)."""
-    size = records.dtype.itemsize * (records.shape[1] if records.ndim > 1 else 1)
-    raw = np.ascontiguousarray(records).view(np.uint8).reshape(len(records), size)
-    return raw.view(np.dtype((np.void, size)))[:, 0]
-
-
-def _take(records: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """``records[points]``, taken as opaque items (ten times faster for LAS records)."""
-    taken = _opaque(records)[points]
-    return taken.view(records.dtype).reshape(len(taken), *records.shape[1:])
 
 
 def _append(buffers: dict[str, list[bytes]]) -> None:

@@ -39,7 +39,7 @@ import numpy as np
 
 from . import copc
 from .atomic import atomic_destination, current_transaction, output_extension, replace_path
-from .cloud import PointCloud, PointCloudError, plain_write_errors
+from .cloud import PointCloud, PointCloudError, plain_write_errors, take_rows
 from .crs import stored_wkt
 from .formats import output_format
 from .las import _ExtraBytesRanges, _las_layout, _point_records
@@ -480,7 +480,10 @@ class _CopcStreamWriter(TiledWriter):
                     self.header.scales,
                     self.header.offsets,
                 )
-                data, chunks, keys = compress_nodes(record, nodes[index], self.laz_vlr)
+                depth_nodes = nodes[index]
+                data, chunks, keys = compress_nodes(
+                    record.array, depth_nodes, chunk_order(depth_nodes), self.laz_vlr
+                )
                 self.dest.write(data)
                 self.chunks.append(chunks)
                 self.keys.append(keys)
@@ -549,36 +552,44 @@ class _CopcTileEncoder(TileEncoder):
         record = self.layout.records(header, tile, columns)
         stats = _TileStats.of(record, _ExtraBytesRanges(header))
         xyz = np.column_stack([record.x, record.y, record.z])
-        depth, keys, voxel = assign_nodes(xyz, self.corner, self.side, self.depth)
+        depth, keys, voxel, sequence = assign_nodes(xyz, self.corner, self.side, self.depth)
         nodes = np.column_stack([depth, keys, voxel.astype(np.int64)])
         fine = depth >= self.depth
         shift = (depth[fine] - self.depth).astype(np.int64)
         column = (keys[fine, 0] >> shift) * (1 << self.depth) + (keys[fine, 1] >> shift)
         data, chunks, chunk_keys = compress_nodes(
-            record[np.flatnonzero(fine)], nodes[fine], laz_vlr
+            record.array, nodes, sequence[fine[sequence]], laz_vlr
         )
         coarse = np.flatnonzero(~fine)
         with open(scratch, "wb") as stream:
             stream.write(data)
-            stream.write(record.array[coarse].tobytes())
+            stream.write(take_rows(record.array, coarse).tobytes())
         return _EncodedCopcTile(
             scratch, chunks, chunk_keys, nodes[coarse], tuple(np.unique(column).tolist()), stats
         )
 
 
-def compress_nodes(record, nodes: np.ndarray, laz_vlr) -> tuple[bytes, np.ndarray, np.ndarray]:
-    """The points of ``record`` compressed node by node, one LAZ chunk per node, in the
-    order of the nodes' codes (each node's points by voxel); ``nodes`` holds the depth,
-    x, y, z and voxel of each point (see :func:`assign_nodes`). Returns the chunks' bytes,
-    (points, bytes) of each chunk and its node's (depth, x, y, z)."""
-    if not len(nodes):
-        return b"", np.zeros((0, 2), np.int64), np.zeros((0, 4), np.int64)
+def chunk_order(nodes: np.ndarray) -> np.ndarray:
+    """The points ordered node after node (by node code) and by voxel in each node;
+    ``nodes`` holds the depth, x, y, z and voxel of each point (see :func:`assign_nodes`)."""
     code = _node_code(nodes[:, 0], nodes[:, 1:4])
-    order = np.lexsort((nodes[:, 4].astype(np.uint64), code))
-    code = code[order]
+    return np.lexsort((nodes[:, 4].astype(np.uint64), code))
+
+
+def compress_nodes(
+    records: np.ndarray, nodes: np.ndarray, order: np.ndarray, laz_vlr
+) -> tuple[bytes, np.ndarray, np.ndarray]:
+    """The points ``order`` of the raw point ``records`` compressed node by node, one LAZ
+    chunk per node, in that order (each node's points consecutive, as
+    :func:`chunk_order` gives them); ``nodes`` holds the depth, x, y, z and voxel of each
+    point. Returns the chunks' bytes, (points, bytes) of each chunk and its node's
+    (depth, x, y, z)."""
+    if not len(order):
+        return b"", np.zeros((0, 2), np.int64), np.zeros((0, 4), np.int64)
+    code = _node_code(nodes[order, 0], nodes[order, 1:4])
     starts = np.flatnonzero(np.r_[True, code[1:] != code[:-1]])
     stops = np.r_[starts[1:], len(order)]
-    data = record.array[order].view(np.uint8).reshape(len(order), -1)
+    data = take_rows(records, order).view(np.uint8).reshape(len(order), -1)
     buffer = io.BytesIO()
     compressor = lazrs.LasZipCompressor(buffer, laz_vlr)
     for number, (start, stop) in enumerate(zip(starts, stops)):
@@ -662,18 +673,20 @@ def _node_code(depth: np.ndarray, keys: np.ndarray) -> np.ndarray:
 
 def assign_nodes(
     xyz: np.ndarray, corner: np.ndarray, side: float, full_depth: int
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Depth (n,), key (n, 3) and voxel (n,) of the octree node of each point ``xyz`` (stored
     coordinates) in the cube at ``corner`` with ``side``: each node keeps the first point of
     each voxel of its ``copc.GRID``³ grid, the rest go down; from ``full_depth`` on, a node of
     at most ``copc.LEAF_POINTS`` points keeps them all. A point outside a child's bounds as
     readers compute them stays in the parent. ``voxel`` is the Morton code of the point's voxel
-    in its node: the order of the points in the node's chunk (neighbours close, as LAZ likes)."""
+    in its node: the order of the points in the node's chunk (neighbours close, as LAZ likes).
+    Also the points in :func:`chunk_order` (by depth, node code and voxel), found on the way."""
     n = len(xyz)
     depth = np.full(n, -1, dtype=np.int8)
     keys = np.zeros((n, 3), dtype=np.int64)
     voxel = np.zeros(n, dtype=np.uint64)
     left = np.arange(n)
+    sequence = []  # of each depth, the points that stay, in chunk order
     for level in range(copc.MAX_DEPTH + 1):
         points = xyz[left]
         index = np.column_stack(
@@ -703,7 +716,8 @@ def assign_nodes(
             stays[order] |= small
         depth[left[stays]] = level
         voxel[left[stays]] = morton[stays]
+        sequence.append(left[order[stays[order]]])
         left = left[~stays]
         if not len(left):
             break
-    return depth, keys, voxel
+    return depth, keys, voxel, np.concatenate(sequence)
