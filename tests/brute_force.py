@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from slope_change_provider.io import copc
+
 
 def cube_members(xyz, p, half_side):
     """Boolean mask of the points of ``xyz`` in the axis-aligned cube of ``half_side`` at p."""
@@ -84,3 +86,67 @@ def cube_average(xyz, values, half_side):
         if len(selected):
             mean[i] = selected.mean()
     return mean
+
+
+def octree_nodes(xyz, corner, side, full_depth):
+    """Depth, key (x, y, z) and voxel Morton code of each point's COPC node, level by level
+    in plain numpy (the rules of ``io.tiled_output.assign_nodes``: each node keeps the first
+    point of each voxel of its GRID³ grid, from ``full_depth`` on a node of at most
+    LEAF_POINTS points keeps them all; a point outside a child's bounds as readers compute
+    them, lower = corner + index × side / 2^depth and upper = lower + side / 2^depth, stays
+    in the parent)."""
+    n = len(xyz)
+    depth = np.full(n, -1, dtype=np.int8)
+    keys = np.zeros((n, 3), dtype=np.int64)
+    voxel = np.zeros(n, dtype=np.uint64)
+    left = np.arange(n)
+    for level in range(copc.MAX_DEPTH + 1):
+        points = xyz[left]
+        index = np.column_stack(
+            [_node_index_reference(points[:, a], corner[a], side, level) for a in range(3)]
+        )
+        step = side / (1 << level)
+        lower = index * step + corner
+        inside = ((lower <= points) & (points <= lower + step)).all(axis=1) | (level == 0)
+        depth[left[~inside]] = level - 1  # stays in its parent node
+        left, index, points, lower = left[inside], index[inside], points[inside], lower[inside]
+        keys[left] = index
+        cells = np.clip(np.floor((points - lower) / (step / copc.GRID)), 0, copc.GRID - 1)
+        cells = cells.astype(np.uint64)
+        morton = sum(copc._spread_bits(cells[:, a]) << np.uint64(2 - a) for a in range(3))
+        code = (
+            _node_code_reference(np.full(len(left), level), index) << np.uint64(3 * copc._GRID_BITS)
+        ) | morton
+        order = np.argsort(code)
+        code = code[order]
+        stays = np.empty(len(left), dtype=bool)
+        stays[order] = np.r_[True, code[1:] != code[:-1]]  # the first point of each voxel
+        if level >= full_depth or level == copc.MAX_DEPTH:
+            node = code >> np.uint64(3 * copc._GRID_BITS)
+            starts = np.flatnonzero(np.r_[True, node[1:] != node[:-1]])
+            counts = np.diff(np.r_[starts, len(node)])
+            small = np.repeat((counts <= copc.LEAF_POINTS) | (level == copc.MAX_DEPTH), counts)
+            stays[order] |= small
+        depth[left[stays]] = level
+        voxel[left[stays]] = morton[stays]
+        left = left[~stays]
+        if not len(left):
+            break
+    return depth, keys, voxel
+
+
+def _node_index_reference(values, corner, side, depth):
+    """Index along one axis of the depth-``depth`` node whose reader bounds hold each value."""
+    step = side / (1 << depth)
+    top = (1 << depth) - 1
+    index = np.clip(np.floor((values - corner) / step), 0, top)
+    index -= (index * step + corner > values) & (index > 0)
+    index += ((index * step + corner) + step < values) & (index < top)
+    return index.astype(np.int64)
+
+
+def _node_code_reference(depth, keys):
+    depth = depth.astype(np.uint64)
+    keys = keys.astype(np.uint64)
+    packed = (keys[:, 0] << (2 * depth)) | (keys[:, 1] << depth) | keys[:, 2]
+    return (depth << np.uint64(58)) | packed

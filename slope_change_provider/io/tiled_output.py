@@ -681,29 +681,31 @@ def assign_nodes(
     readers compute them stays in the parent. ``voxel`` is the Morton code of the point's voxel
     in its node: the order of the points in the node's chunk (neighbours close, as LAZ likes).
     Also the points in :func:`chunk_order` (by depth, node code and voxel), found on the way."""
+    from ..engine.jit import jit
+
+    global _level_codes
+    if _level_codes is None:  # compiled on first use: the plugin loads without numba
+        _level_codes = jit(_level_codes_kernel)
     n = len(xyz)
+    xyz = np.ascontiguousarray(xyz, dtype=np.float64)
+    corner = np.ascontiguousarray(corner, dtype=np.float64)
     depth = np.full(n, -1, dtype=np.int8)
     keys = np.zeros((n, 3), dtype=np.int64)
     voxel = np.zeros(n, dtype=np.uint64)
     left = np.arange(n)
     sequence = []  # of each depth, the points that stay, in chunk order
+    late = False  # a point left in its parent after the parent's points were ordered
     for level in range(copc.MAX_DEPTH + 1):
-        points = xyz[left]
-        index = np.column_stack(
-            [_node_index(points[:, a], corner[a], side, level) for a in range(3)]
-        )
-        step = side / (1 << level)
-        lower = index * step + corner
-        inside = ((lower <= points) & (points <= lower + step)).all(axis=1) | (level == 0)
-        depth[left[~inside]] = level - 1  # stays in its parent node
-        left, index, points, lower = left[inside], index[inside], points[inside], lower[inside]
+        index = np.empty((len(left), 3), dtype=np.int64)
+        inside = np.empty(len(left), dtype=np.bool_)
+        morton = np.empty(len(left), dtype=np.uint64)
+        code = np.empty(len(left), dtype=np.uint64)
+        _level_codes(xyz, left, corner, float(side), level, index, inside, morton, code)
+        if not inside.all():
+            depth[left[~inside]] = level - 1  # stays in its parent node
+            late = True
+            left, index, morton, code = left[inside], index[inside], morton[inside], code[inside]
         keys[left] = index
-        cells = np.clip(np.floor((points - lower) / (step / copc.GRID)), 0, copc.GRID - 1)
-        cells = cells.astype(np.uint64)
-        morton = sum(copc._spread_bits(cells[:, a]) << np.uint64(2 - a) for a in range(3))
-        code = (
-            _node_code(np.full(len(left), level), index) << np.uint64(3 * copc._GRID_BITS)
-        ) | morton
         order = np.argsort(code)
         code = code[order]
         stays = np.empty(len(left), dtype=bool)
@@ -720,4 +722,47 @@ def assign_nodes(
         left = left[~stays]
         if not len(left):
             break
+    if late:
+        return depth, keys, voxel, chunk_order(np.column_stack([depth, keys, voxel]))
     return depth, keys, voxel, np.concatenate(sequence)
+
+
+def _level_codes_kernel(xyz, left, corner, side, level, index, inside, morton, code):
+    """For the points ``left`` of ``xyz`` at depth ``level``: the key of the node holding
+    each (``index``, bounds as :func:`_node_index` computes them), whether the point lies
+    in that node's bounds as readers compute them (``inside``; always at the root), the
+    Morton code of its voxel in the node's ``copc.GRID``³ grid (``morton``) and the sort key
+    (node code, then voxel) of the level (``code``)."""
+    step = side / (1 << level)
+    top = float((1 << level) - 1)
+    voxel_side = step / GRID
+    grid_top = float(GRID - 1)
+    voxel_bits = np.uint64(3 * GRID_BITS)
+    shifts = (np.uint64(2 * level), np.uint64(level), np.uint64(0))
+    for k in range(len(left)):
+        point = left[k]
+        inside[k] = True
+        packed = np.uint64(0)
+        bits = np.uint64(0)
+        for axis in range(3):
+            value = xyz[point, axis]
+            node = min(max(np.floor((value - corner[axis]) / step), 0.0), top)
+            if node * step + corner[axis] > value and node > 0:
+                node -= 1.0
+            if (node * step + corner[axis]) + step < value and node < top:
+                node += 1.0
+            lower = node * step + corner[axis]
+            if level > 0 and not (lower <= value and value <= lower + step):
+                inside[k] = False
+            index[k, axis] = np.int64(node)
+            packed |= np.uint64(node) << shifts[axis]
+            cell = np.uint64(min(max(np.floor((value - lower) / voxel_side), 0.0), grid_top))
+            for bit in range(GRID_BITS):
+                bit_value = (cell >> np.uint64(bit)) & np.uint64(1)
+                bits |= bit_value << np.uint64(3 * bit + 2 - axis)
+        morton[k] = bits
+        code[k] = (packed << voxel_bits) | bits
+
+
+_level_codes = None  # _level_codes_kernel compiled (see assign_nodes)
+GRID, GRID_BITS = copc.GRID, copc._GRID_BITS

@@ -14,6 +14,7 @@ import os
 import laspy
 import numpy as np
 import pytest
+from brute_force import octree_nodes
 from io_checks import (
     UTM42,
     bounds,
@@ -29,7 +30,12 @@ from io_checks import (
 from slope_change_provider.engine.progress import Canceled
 from slope_change_provider.io import read_point_cloud, write_point_cloud
 from slope_change_provider.io.atomic import OutputTransaction
-from slope_change_provider.io.tiled_output import open_tiled_writer, vpc_tile_folder
+from slope_change_provider.io.tiled_output import (
+    _node_code,
+    assign_nodes,
+    open_tiled_writer,
+    vpc_tile_folder,
+)
 
 
 @pytest.fixture(scope="module")
@@ -211,3 +217,31 @@ def test_a_vpc_inside_a_transaction_replaces_the_first_and_rollback_leaves_nothi
     with OutputTransaction():
         write_tiled(str(tmp_path / "new.vpc"), cloud, {}, grid_tiles(cloud.xyz, 2))
     assert sorted(os.listdir(tmp_path)) == ["out", "out.vpc"]
+
+
+@pytest.mark.parametrize("origin", [0.0, 500_000.123])
+def test_node_assignment_equals_the_level_by_level_reference(origin):
+    """The compiled node assignment of the streamed COPC gives every point the node and voxel
+    of the plain-numpy reference, on points of a smooth surface (denser than a leaf node, so
+    that several depths fill) and on a lattice lying on node edges, the root's top included;
+    its chunk order holds each node's points together, by voxel."""
+    rng = np.random.default_rng(3)
+    side = 64.0
+    x, y = rng.uniform(0, side / 4, (2, 300_000))  # 300,000 points in one depth-2 column
+    surface = np.column_stack([x, y, 10 + 0.3 * x + np.sin(y / 5.0)])
+    lattice = np.stack(np.meshgrid(*[np.arange(0, side + 0.5, 0.5)] * 2), -1).reshape(-1, 2)
+    edges = np.column_stack([lattice, np.full(len(lattice), 16.0)])
+    xyz = np.round(np.vstack([surface, edges]), 3) + origin
+    corner = np.full(3, origin)
+    depth, keys, voxel, sequence = assign_nodes(xyz, corner, side, 2)
+    want_depth, want_keys, want_voxel = octree_nodes(xyz, corner, side, 2)
+    np.testing.assert_array_equal(depth, want_depth)
+    np.testing.assert_array_equal(keys, want_keys)
+    np.testing.assert_array_equal(voxel, want_voxel)
+    assert depth.max() >= 3, "several depths below the tile depth are filled"
+    assert np.array_equal(np.sort(sequence), np.arange(len(xyz)))
+    nodes = np.column_stack([depth, keys, voxel.astype(np.int64)])[sequence]
+    code = _node_code(nodes[:, 0], nodes[:, 1:4])
+    assert (code[1:] >= code[:-1]).all()
+    same_node = code[1:] == code[:-1]
+    assert (nodes[1:, 4][same_node] >= nodes[:-1, 4][same_node]).all()
