@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from slope_change_provider.io import copc
+from slope_change_provider.io.tiled_output import _node_code, _node_index
 
 
 def cube_members(xyz, p, half_side):
@@ -94,7 +95,7 @@ def octree_nodes(xyz, corner, side, full_depth):
     point of each voxel of its GRID³ grid, from ``full_depth`` on a node of at most
     LEAF_POINTS points keeps them all; a point outside a child's bounds as readers compute
     them, lower = corner + index × side / 2^depth and upper = lower + side / 2^depth, stays
-    in the parent)."""
+    in the parent), with the writer's numpy node index and code of one axis / level."""
     n = len(xyz)
     depth = np.full(n, -1, dtype=np.int8)
     keys = np.zeros((n, 3), dtype=np.int64)
@@ -103,7 +104,7 @@ def octree_nodes(xyz, corner, side, full_depth):
     for level in range(copc.MAX_DEPTH + 1):
         points = xyz[left]
         index = np.column_stack(
-            [_node_index_reference(points[:, a], corner[a], side, level) for a in range(3)]
+            [_node_index(points[:, a], corner[a], side, level) for a in range(3)]
         )
         step = side / (1 << level)
         lower = index * step + corner
@@ -115,7 +116,7 @@ def octree_nodes(xyz, corner, side, full_depth):
         cells = cells.astype(np.uint64)
         morton = sum(copc._spread_bits(cells[:, a]) << np.uint64(2 - a) for a in range(3))
         code = (
-            _node_code_reference(np.full(len(left), level), index) << np.uint64(3 * copc._GRID_BITS)
+            _node_code(np.full(len(left), level), index) << np.uint64(3 * copc._GRID_BITS)
         ) | morton
         order = np.argsort(code)
         code = code[order]
@@ -133,20 +134,3 @@ def octree_nodes(xyz, corner, side, full_depth):
         if not len(left):
             break
     return depth, keys, voxel
-
-
-def _node_index_reference(values, corner, side, depth):
-    """Index along one axis of the depth-``depth`` node whose reader bounds hold each value."""
-    step = side / (1 << depth)
-    top = (1 << depth) - 1
-    index = np.clip(np.floor((values - corner) / step), 0, top)
-    index -= (index * step + corner > values) & (index > 0)
-    index += ((index * step + corner) + step < values) & (index < top)
-    return index.astype(np.int64)
-
-
-def _node_code_reference(depth, keys):
-    depth = depth.astype(np.uint64)
-    keys = keys.astype(np.uint64)
-    packed = (keys[:, 0] << (2 * depth)) | (keys[:, 1] << depth) | keys[:, 2]
-    return (depth << np.uint64(58)) | packed
