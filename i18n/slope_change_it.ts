@@ -2469,6 +2469,11 @@ coalesce(@Registration_REGISTRATION_ERROR, 0), which fall back on the compared s
 when the step was skipped (a step fed directly by a skipped step's outputs would be skipped
 too). So one chain of steps serves both cases, from the dialog, the Model Designer and
 qgis_process (register=true).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Memory limit&lt;/b&gt; (GB, advanced, default 2): given to every step. Surveys whose points
+need more are processed tile by tile, each tile with a halo wide enough that every point gets
+the result it has in memory; the steps' clouds are then written as COPC (.copc.laz). A Dask
+scheduler for all the steps is set in the provider's settings (Processing options, Slope
+Change).&lt;/p&gt;
 </source>
       <translation>&lt;p&gt;L'intero metodo della tesi su due rilievi: Morfometria del riferimento, Distanza normale
 dal rilievo confrontato, il Livello di rilevabilità dalle aree stabili (σ delle distanze
@@ -2496,6 +2501,11 @@ coalesce(@Registration_REGISTRATION_ERROR, 0), che ripiegano sul rilievo confron
 quando il passo è stato saltato (un passo alimentato direttamente dagli output di un passo
 saltato sarebbe saltato anch'esso). Così un'unica catena di passi serve entrambi i casi, dalla
 finestra di dialogo, dal Model Designer e da qgis_process (register=true).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Limite di memoria&lt;/b&gt; (GB, avanzato, predefinito 2): passato a ogni passo. I rilievi i cui
+punti richiedono di più sono elaborati per tasselli, ciascuno con un alone abbastanza ampio
+perché ogni punto abbia il risultato che ha in memoria; le nuvole dei passi sono allora scritte
+in COPC (.copc.laz). Uno scheduler Dask per tutti i passi si imposta nelle impostazioni del
+provider (Opzioni di Processing, Slope Change).&lt;/p&gt;
 </translation>
     </message>
   </context>

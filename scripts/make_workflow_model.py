@@ -2,7 +2,8 @@
 
 Morphometry → (optional Co-registration) → Normal Distance → Level of Detection → Cluster
 Zones, with the reference and compared clouds, the stable-area polygons, R, r, Za, Ra and F
-as inputs. The help is resources/help/workflow.html. Run it again after changing an
+as inputs, and the memory limit (advanced) that every step tiles its surveys by. The help
+is resources/help/workflow.html. Run it again after changing an
 algorithm's parameters; the Model Designer opens the result.
 
 The registration step is optional through a "Conditional branch" (native:condition), the
@@ -34,6 +35,7 @@ from qgis.core import (  # noqa: E402 (QT_QPA_PLATFORM must be set first)
     QgsProcessingModelOutput,
     QgsProcessingModelParameter,
     QgsProcessingParameterBoolean,
+    QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudLayer,
@@ -161,6 +163,16 @@ def build_model():
             minValue=1e-6,
         )
     )
+    memory = QgsProcessingParameterNumber(
+        "memory_limit",
+        "Memory limit (GB; larger surveys are processed tile by tile)",
+        QgsProcessingParameterNumber.Double,
+        2.0,
+        minValue=0.001,
+        maxValue=4096.0,
+    )
+    memory.setFlags(memory.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+    inputs.append(memory)
     for index, parameter in enumerate(inputs):
         if isinstance(parameter, QgsProcessingParameterNumber):
             parameter.setMetadata({"widget_wrapper": {"decimals": 3}})
@@ -174,7 +186,11 @@ def build_model():
         "slopechange:morphometry",
         "morphometry",
         (120, 300),
-        {"INPUT": _source("reference"), "CUBE_HALF_SIDE": _source("cube_half_side")},
+        {
+            "INPUT": _source("reference"),
+            "CUBE_HALF_SIDE": _source("cube_half_side"),
+            "MEMORY_LIMIT": _source("memory_limit"),
+        },
         {
             "morphometry": ("OUTPUT", "Morphometry cloud"),
             "morphometry_report": ("REPORT", "Morphometry report"),
@@ -220,6 +236,7 @@ def build_model():
             "MAX_LENGTH": _source("max_length"),
             "AVERAGE_HALF_SIDE": _source("average_half_side"),
             "REGISTRATION_ERROR": _expression(REGISTRATION_ERROR),
+            "MEMORY_LIMIT": _source("memory_limit"),
         },
         {
             "distances": ("OUTPUT", "Normal distances cloud"),
@@ -236,6 +253,7 @@ def build_model():
             "STABLE_AREAS": _source("stable_areas"),
             "METHOD": _source("lod_method"),
             "LOD_VALUE": _source("lod_value"),
+            "MEMORY_LIMIT": _source("memory_limit"),
         },
         {"lod_report": ("REPORT", "Level of Detection report")},
     )
@@ -249,6 +267,7 @@ def build_model():
             "LOD": _child_output("level_of_detection", "LOD"),
             "FACTOR": _source("factor"),
             "MIN_ZONE_POINTS": _source("min_zone_points"),
+            "MEMORY_LIMIT": _source("memory_limit"),
         },
         {
             "zones": ("ZONES", "Zones"),

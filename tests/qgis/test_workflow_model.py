@@ -237,3 +237,37 @@ def test_the_model_file_runs_as_the_model_designer_runs_it(qgis_app, moved_pair,
     registered_path = results["CHILD_RESULTS"]["registration"]["OUTPUT"]
     assert results["CHILD_INPUTS"]["normal_distance"]["COMPARED"] == registered_path
     assert (tmp_path / "transform.txt").exists()
+
+
+def test_the_model_under_a_small_memory_limit_runs_in_tiles_with_the_same_result(
+    model_runs, moved_pair, tmp_path
+):
+    """The model's memory limit reaches every step; at 20 MB Morphometry and Normal Distance
+    work tile by tile on the 60,000 points (their logs say so; Level of Detection and Cluster
+    Zones need less and stay in memory, their tiles are tested in test_tiled_lod_zones.py),
+    and the model gives the in-memory model's distances point for point, its LoD and zones."""
+    import processing
+    from point_checks import assert_same_points
+    from qgis.core import QgsProcessingContext, QgsProcessingFeedback
+
+    whole_folder, whole = model_runs[False]
+    messages = []
+
+    class Recorder(QgsProcessingFeedback):
+        def pushInfo(self, info):
+            messages.append(info)
+
+    parameters = {**model_parameters(moved_pair, tmp_path, False), "memory_limit": 0.02}
+    tiled = processing.run(
+        "slopechange:workflow", parameters, context=QgsProcessingContext(), feedback=Recorder()
+    )
+    steps = ("morphometry", "normal_distance", "level_of_detection", "cluster_zones")
+    for step in steps:
+        assert tiled["CHILD_INPUTS"][step]["MEMORY_LIMIT"] == 0.02, step
+    assert sum("tiles with points" in message for message in messages) == 2, messages
+    names = ["distance", "avg_distance", "lod95", "significant", "normal_x", "slope"]
+    assert_same_points(tmp_path / "distances.copc.laz", whole_folder / "distances.copc.laz", names)
+    assert tiled["LOD"] == whole["LOD"]
+    assert tiled["ZONE_COUNT"] == whole["ZONE_COUNT"] > 0
+    for name in ("NEGATIVE_AREA", "POSITIVE_AREA"):
+        assert tiled[name] == pytest.approx(whole[name], rel=1e-3), name
