@@ -996,8 +996,28 @@
       <translation>'{path}' ha un record di metadati Slope Change che non è un oggetto JSON; un altro programma l'ha modificato. Usate il file come l'ha scritto Slope Change, oppure riscrivetelo senza quel record (ad es. esportandolo da CloudCompare).</translation>
     </message>
     <message>
+      <source>The folder '{folder}' for temporary tiles does not exist.</source>
+      <translation>La cartella '{folder}' per i tasselli temporanei non esiste.</translation>
+    </message>
+    <message>
       <source>'{path}' does not hold at least three numeric columns x y z on every line. Save the points as text with one point per line: x y z [more columns].</source>
       <translation>'{path}' non contiene almeno tre colonne numeriche x y z su ogni riga. Salvate i punti come testo con un punto per riga: x y z [altre colonne].</translation>
+    </message>
+    <message>
+      <source>'{path}' has points whose x, y or z is not a number (nan, inf or empty), the first on line {line}. Remove those lines and run again.</source>
+      <translation>'{path}' ha punti la cui x, y o z non è un numero (nan, inf o vuoto), il primo alla riga {line}. Eliminate quelle righe ed eseguite di nuovo.</translation>
+    </message>
+    <message>
+      <source>'{path}' holds points outside the bounds its header declares. The header is wrong; export the file again (e.g. with CloudCompare or PDAL).</source>
+      <translation>'{path}' contiene punti fuori dai limiti dichiarati nella sua intestazione. L'intestazione è sbagliata; esportate di nuovo il file (ad es. con CloudCompare o PDAL).</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a readable COPC file ({error}).</source>
+      <translation>'{path}' non è un file COPC leggibile ({error}).</translation>
+    </message>
+    <message>
+      <source>'{path}' does not hold the same number of columns on every line. Save the points as text with one point per line.</source>
+      <translation>'{path}' non ha lo stesso numero di colonne su ogni riga. Salvate i punti come testo con un punto per riga.</translation>
     </message>
     <message>
       <source>'{path}' has {count:,} points whose x, y or z is not a number (nan, inf or empty), the first on line {line}. Remove those lines and run again.</source>
@@ -1006,6 +1026,14 @@
     <message>
       <source>'{path}' has a line that is not numeric x y z ({error}). Every line after the optional header line must hold numbers only.</source>
       <translation>'{path}' ha una riga che non è x y z numerica ({error}). Ogni riga dopo l'eventuale riga di intestazione deve contenere solo numeri.</translation>
+    </message>
+    <message>
+      <source>No tile holds any point: there is nothing to write.</source>
+      <translation>Nessun tassello contiene punti: non c'è nulla da scrivere.</translation>
+    </message>
+    <message>
+      <source>'{name}' cannot be written tile by tile: use a .copc.laz or a .vpc (virtual point cloud) output.</source>
+      <translation>'{name}' non può essere scritto a tasselli: come output usate un .copc.laz o un .vpc (nuvola di punti virtuale).</translation>
     </message>
     <message>
       <source>Installing the Python packages of Slope Change</source>
@@ -1910,6 +1938,18 @@
     <message>
       <source>The {label} cloud's CRS ({crs}) has x/y in units of {horizontal:g} m and heights in units of {vertical:g} m: coordinates are converted to metres for the computation; all lengths, distances and areas in the results are in metres.</source>
       <translation>L'SR della nuvola «{label}» ({crs}) ha x/y in unità di {horizontal:g} m e quote in unità di {vertical:g} m: per il calcolo le coordinate sono convertite in metri; tutte le lunghezze, distanze e aree dei risultati sono in metri.</translation>
+    </message>
+    <message>
+      <source>The memory limit of {limit:g} GB is too small for neighbourhoods reaching {halo:g} units: one tile with its halo needs {tile:.2f} GB, and {share:g} tiles are computed at a time. Set the memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB.</source>
+      <translation>Il limite di memoria di {limit:g} GB è troppo basso per vicinati che arrivano a {halo:g} unità: un tassello con il suo bordo richiede {tile:.2f} GB, e si calcolano {share:g} tasselli alla volta. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:.2f} GB.</translation>
+    </message>
+    <message>
+      <source>'{path}' has no field '{field}': choose the distance field of a Normal Distance output.</source>
+      <translation>'{path}' non ha il campo '{field}': scegliete il campo della distanza di un output di Distanza normale.</translation>
+    </message>
+    <message>
+      <source>The stable areas hold {count:,} points, more than the memory limit of {limit:g} GB can keep for the Level of Detection. Draw smaller stable areas, or raise the memory limit.</source>
+      <translation>Le aree stabili contengono {count:,} punti, più di quanti il limite di memoria di {limit:g} GB possa tenere per il Livello di rilevabilità. Disegnate aree stabili più piccole, oppure aumentate il limite di memoria.</translation>
     </message>
     <message>
       <source>detachment / depletion</source>

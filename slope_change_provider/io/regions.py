@@ -41,6 +41,7 @@ import numpy as np
 
 from ..engine.progress import Progress
 from ..engine.tiles import Box, Extent, Tile
+from ..i18n import tr
 from .cloud import CHUNK_POINTS, PointCloud, PointCloudError, take_rows
 from .collections import collection_files
 from .formats import output_format
@@ -59,7 +60,9 @@ _EVERYWHERE = (-np.inf, np.inf)
 def _kind(path: str) -> str:
     """The kind of cloud: copc, las, ept, vpc or text (a .las/.laz with an octree is copc)."""
     if not os.path.isfile(path):
-        raise PointCloudError(f"The point cloud file '{path}' does not exist. Check the path.")
+        raise PointCloudError(
+            tr("The point cloud file '{path}' does not exist. Check the path.").format(path=path)
+        )
     name = os.path.basename(path).lower()
     if name.endswith(".json"):
         return "ept"
@@ -75,7 +78,9 @@ def _las_header(path: str) -> laspy.LasHeader:
         with laspy.open(path) as reader:
             return reader.header
     except (laspy.LaspyException, OSError, ValueError) as error:
-        raise PointCloudError(f"'{path}' is not a readable LAS/LAZ file ({error}).") from error
+        raise PointCloudError(
+            tr("'{path}' is not a readable LAS/LAZ file ({error}).").format(path=path, error=error)
+        ) from error
 
 
 def _is_copc(header: laspy.LasHeader) -> bool:
@@ -111,7 +116,7 @@ def cloud_extent(path: str) -> Extent:
     counts_and_bounds = _ept_summary(description) if kind == "ept" else _vpc_summary(description)
     files, wkt = collection_files(path)
     if not files:
-        raise PointCloudError(f"'{path}' lists no point data file.")
+        raise PointCloudError(tr("'{path}' lists no point data file.").format(path=path))
     if counts_and_bounds is None:  # not declared: from the data files' headers
         headers = [_las_header(name) for name in files]
         lo = np.min([h.mins for h in headers], axis=0)
@@ -128,7 +133,9 @@ def _description(path: str) -> dict:
             return json.load(stream)
     except (OSError, ValueError) as error:
         raise PointCloudError(
-            f"'{path}' is not a readable EPT or VPC description ({error})."
+            tr("'{path}' is not a readable EPT or VPC description ({error}).").format(
+                path=path, error=error
+            )
         ) from error
 
 
@@ -239,7 +246,9 @@ class _CopcRegions(RegionReader):
         try:
             self.reader = laspy.CopcReader.open(path)
         except (laspy.LaspyException, OSError, ValueError) as error:
-            raise PointCloudError(f"'{path}' is not a readable COPC file ({error}).") from error
+            raise PointCloudError(
+                tr("'{path}' is not a readable COPC file ({error}).").format(path=path, error=error)
+            ) from error
         nodes = self._nodes(None)
         counts = np.array([node.point_count for node in nodes], dtype=np.int64)
         self.first_point = dict(zip((node.offset for node in nodes), np.cumsum(counts) - counts))
@@ -320,7 +329,7 @@ class _CollectionRegions(RegionReader):
         self.path = path
         files, wkt = collection_files(path)
         if not files:
-            raise PointCloudError(f"'{path}' lists no point data file.")
+            raise PointCloudError(tr("'{path}' lists no point data file.").format(path=path))
         description = _description(path)
         boxes = _ept_boxes(description, files) if kind == "ept" else _vpc_boxes(description)
         self.assets, first = [], 0
@@ -443,8 +452,10 @@ class _TextSource:
         columns = parse_rows([data], self.separator, path).shape[1] if data else len(tokens)
         if columns < 3:
             raise PointCloudError(
-                f"'{path}' does not hold at least three numeric columns x y z on every line. "
-                "Save the points as text with one point per line: x y z [more columns]."
+                tr(
+                    "'{path}' does not hold at least three numeric columns x y z on every line. "
+                    "Save the points as text with one point per line: x y z [more columns]."
+                ).format(path=path)
             )
         names = tokens if self.has_header and len(tokens) == columns else []
         self.names = names or ["x", "y", "z"] + [f"column_{i + 1}" for i in range(3, columns)]
@@ -464,8 +475,10 @@ class _TextSource:
                 table = parse_rows(block, self.separator, self.path)
                 if table.shape[1] != self.dtype.shape[0]:
                     raise PointCloudError(
-                        f"'{self.path}' does not hold the same number of columns on every "
-                        "line. Save the points as text with one point per line."
+                        tr(
+                            "'{path}' does not hold the same number of columns on every line. "
+                            "Save the points as text with one point per line."
+                        ).format(path=self.path)
                     )
                 self._check_numbers(table, row)
                 row += len(block)
@@ -478,9 +491,10 @@ class _TextSource:
         broken = ~np.isfinite(table[:, self.xyz_columns]).all(axis=1)
         if broken.any():
             raise PointCloudError(
-                f"'{self.path}' has points whose x, y or z is not a number (nan, inf or "
-                f"empty), the first on line {row + int(np.argmax(broken)) + 1}. Remove those "
-                "lines and run again."
+                tr(
+                    "'{path}' has points whose x, y or z is not a number (nan, inf or empty), the "
+                    "first on line {line}. Remove those lines and run again."
+                ).format(path=self.path, line=row + int(np.argmax(broken)) + 1)
             )
 
     def xy(self, table: np.ndarray) -> np.ndarray:
@@ -631,8 +645,10 @@ class _HaloGrid:
         (c0, c1), (r0, r1) = spans
         if ((c0 > c1) | (r0 > r1)).any():
             raise PointCloudError(
-                f"'{path}' holds points outside the bounds its header declares. The header "
-                "is wrong; export the file again (e.g. with CloudCompare or PDAL)."
+                tr(
+                    "'{path}' holds points outside the bounds its header declares. The header is "
+                    "wrong; export the file again (e.g. with CloudCompare or PDAL)."
+                ).format(path=path)
             )
         widest = max(int((c1 - c0).max(initial=0)), int((r1 - r0).max(initial=0))) + 1
         candidates = np.full((len(xy), widest * widest), -1, dtype=np.int64)
@@ -655,7 +671,9 @@ def _host() -> str:
 def _new_store_folder(parent: str) -> str:
     """A new store folder in ``parent``, after removing those of dead local processes."""
     if not os.path.isdir(parent):
-        raise PointCloudError(f"The folder '{parent}' for temporary tiles does not exist.")
+        raise PointCloudError(
+            tr("The folder '{folder}' for temporary tiles does not exist.").format(folder=parent)
+        )
     host = _host()
     for name in os.listdir(parent):
         match = _STORE_NAME.match(name)

@@ -37,6 +37,7 @@ import laspy
 import lazrs
 import numpy as np
 
+from ..i18n import tr
 from . import copc
 from .atomic import atomic_destination, current_transaction, output_extension, replace_path
 from .cloud import PointCloud, PointCloudError, plain_write_errors, take_rows
@@ -80,13 +81,17 @@ def open_tiled_writer(
     kind = "vpc" if path.lower().endswith(".vpc") else output_format(path)
     if kind not in ("vpc", "copc"):
         raise PointCloudError(
-            f"'{os.path.basename(path)}' cannot be written tile by tile: use a .copc.laz or a "
-            ".vpc (virtual point cloud) output."
+            tr(
+                "'{name}' cannot be written tile by tile: use a .copc.laz or a .vpc (virtual "
+                "point cloud) output."
+            ).format(name=os.path.basename(path))
         )
     if os.path.abspath(path) == os.path.abspath(template.source):
         raise PointCloudError(
-            f"The output '{path}' is the input point cloud. Choose another output file; "
-            "the input is never overwritten."
+            tr(
+                "The output '{path}' is the input point cloud. Choose another output file; the "
+                "input is never overwritten."
+            ).format(path=path)
         )
     with plain_write_errors(path):
         layout = _Layout(template, attribute_dtypes, total_bounds, crs_wkt, metadata)
@@ -328,7 +333,7 @@ class _VpcWriter(TiledWriter):
     def write_collection(self, path: str) -> None:
         """Write the FeatureCollection of the tiles written to ``path``."""
         if not self.items:
-            raise PointCloudError("No tile holds any point: there is nothing to write.")
+            raise PointCloudError(tr("No tile holds any point: there is nothing to write."))
         with open(path, "w", encoding="utf-8") as stream:
             json.dump({"type": "FeatureCollection", "features": self.items}, stream)
 
@@ -490,7 +495,7 @@ class _CopcStreamWriter(TiledWriter):
             del stored
         chunks = np.vstack(self.chunks) if self.chunks else np.zeros((0, 2), np.int64)
         if not len(chunks):
-            raise PointCloudError("No tile holds any point: there is nothing to write.")
+            raise PointCloudError(tr("No tile holds any point: there is nothing to write."))
         table = self.dest.tell()
         lazrs.write_chunk_table(self.dest, [tuple(map(int, row)) for row in chunks], self.laz_vlr)
         self.dest.seek(self.header.offset_to_point_data)

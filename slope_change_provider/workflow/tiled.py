@@ -26,6 +26,7 @@ from ..engine.progress import Progress
 from ..engine.tiles import Box, MemoryBudgetError, Tile, plan_tiles
 from ..errors import ParameterError
 from ..execution import ExecutionSettings, run_tasks
+from ..i18n import tr
 from ..io import PointCloud
 from ..io.atomic import temporary_folder
 from ..io.regions import cloud_extent, empty_cloud, open_region_reader
@@ -290,10 +291,18 @@ def budget_refusal(settings: TiledSettings, halo: float):
         share = settings.memory_limit_gb * 1e9 / settings.task_budget_bytes()
         needed = math.ceil(error.needed_gb * share * 100) / 100
         raise ParameterError(
-            f"The memory limit of {settings.memory_limit_gb:g} GB is too small for "
-            f"neighbourhoods reaching {halo:g} units: one tile with its halo needs "
-            f"{error.needed_gb:.2f} GB, and {share:g} tiles are computed at a time. Set the "
-            f"memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB."
+            tr(
+                "The memory limit of {limit:g} GB is too small for neighbourhoods reaching "
+                "{halo:g} units: one tile with its halo needs {tile:.2f} GB, and {share:g} tiles "
+                "are computed at a time. Set the memory limit (MEMORY_LIMIT) to at least "
+                "{needed:.2f} GB."
+            ).format(
+                limit=settings.memory_limit_gb,
+                halo=halo,
+                tile=error.needed_gb,
+                share=share,
+                needed=needed,
+            )
         ) from None
 
 

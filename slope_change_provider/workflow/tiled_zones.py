@@ -70,6 +70,7 @@ from ..engine.tiles import Box, Tile, plan_tiles
 from ..engine.zones import SIGNS, check_zone_settings, describe_zones
 from ..errors import InputError, ParameterError
 from ..execution import run_tasks
+from ..i18n import tr
 from ..io.regions import cloud_extent, open_region_reader
 from .guard import engine_refusals
 from .lod import (
@@ -468,8 +469,10 @@ def _check_field(cloud, source: DistanceInput) -> None:
     """Refuse a cloud without the distance field."""
     if source.field not in cloud.attributes:
         raise InputError(
-            f"'{source.path}' has no field '{source.field}': choose the distance field of a "
-            "Normal Distance output."
+            tr(
+                "'{path}' has no field '{field}': choose the distance field of a Normal Distance "
+                "output."
+            ).format(path=source.path, field=source.field)
         )
 
 
@@ -601,9 +604,11 @@ def stable_values_in_tiles(
     count = sum(len(p[0]) for p in parts)
     if count * STABLE_POINT_BYTES > settings.memory_limit_gb * 1e9:
         raise ParameterError(
-            f"The stable areas hold {count:,} points, more than the memory limit of "
-            f"{settings.memory_limit_gb:g} GB can keep for the Level of Detection. Draw "
-            "smaller stable areas, or raise the memory limit."
+            tr(
+                "The stable areas hold {count:,} points, more than the memory limit of {limit:g} "
+                "GB can keep for the Level of Detection. Draw smaller stable areas, or raise the "
+                "memory limit."
+            ).format(count=count, limit=settings.memory_limit_gb)
         )
     positions = np.concatenate([p[0] for p in parts] or [np.empty(0, np.int64)])
     order = np.argsort(positions, kind="stable")

@@ -67,8 +67,16 @@ try:
     core_error = ""
 except QgsProcessingException as exception:
     core_error = str(exception)
+# a tiled run's refusal: a memory limit too small for one tile with its neighbourhoods
+try:
+    processing.run("slopechange:morphometry", {"INPUT": sys.argv[3], "CUBE_HALF_SIDE": 3.0,
+                   "MEMORY_LIMIT": 0.001, "OUTPUT": folder + "/tiled.copc.laz"})
+    tiled_error = ""
+except QgsProcessingException as exception:
+    tiled_error = str(exception)
 print("REPORT" + json.dumps({"labels": labels, "error": error, "name": algorithm.displayName(),
-      "help": algorithm.shortHelpString()[:400], "core_error": core_error, "log": feedback.log}))
+      "help": algorithm.shortHelpString()[:400], "core_error": core_error, "log": feedback.log,
+      "tiled_error": tiled_error}))
 """
 
 
@@ -116,6 +124,14 @@ def test_qgis_in_italian_shows_italian_labels_and_messages(tmp_path):
         in (report["log"])
     ), report["log"]
     assert any(line.startswith("'slope' non è una delle distanze") for line in report["log"])
+    # a tiled run's refusal (workflow.tiled), with its numbers written as in English
+    assert re.fullmatch(
+        r"Il limite di memoria di 0\.001 GB è troppo basso per vicinati che arrivano a [\d.]+ "
+        r"unità: un tassello con il suo bordo richiede \d+\.\d\d GB, e si calcolano \d+ tasselli "
+        r"alla volta\. Portate il limite di memoria \(MEMORY_LIMIT\) almeno a \d+\.\d\d GB\.",
+        report["tiled_error"].splitlines()[-1],
+    ), report["tiled_error"]
+    assert not (tmp_path / "tiled.copc.laz").exists()
     # the report: its language, title, headings, table headers and captions in Italian, the
     # numbers written as in English
     page = (tmp_path / "morphometry.html").read_text(encoding="utf-8")
