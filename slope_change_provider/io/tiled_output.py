@@ -159,13 +159,17 @@ class _Layout:
         """``xyz`` as a LAS reader gives them back from the stored integers."""
         return np.round((xyz - self.offsets) / self.scales) * self.scales + self.offsets
 
-    def columns(self, tile: PointCloud, new_attributes: dict[str, np.ndarray]) -> dict:
-        """The values of every output dimension but X, Y, Z for the points of ``tile``."""
+    def check(self, tile: PointCloud, new_attributes: dict[str, np.ndarray]) -> None:
+        """Refuse new attributes that are not the output's, or not one value per point."""
         if set(new_attributes) != set(self._new):
             raise ValueError(f"a tile brings {sorted(new_attributes)}, not {sorted(self._new)}")
         for name, values in new_attributes.items():
             if values.shape != (tile.n,):
                 raise ValueError(f"attribute '{name}' has {values.shape} values for {tile.n}")
+
+    def columns(self, tile: PointCloud, new_attributes: dict[str, np.ndarray]) -> dict:
+        """The values of every output dimension but X, Y, Z for the points of ``tile``."""
+        self.check(tile, new_attributes)
         new = {
             name: values.astype(self._new[name].dtype) for name, values in new_attributes.items()
         }
@@ -231,11 +235,11 @@ class TileEncoder:
         ``scratch``; what :meth:`TiledWriter.add_encoded` takes, or None for no point."""
         if tile.n == 0:
             return None
-        columns = self.layout.columns(tile, new_attributes)
+        self.layout.check(tile, new_attributes)
         with plain_write_errors(self.path):
-            return self._encode(tile, columns, scratch)
+            return self._encode(tile, new_attributes, scratch)
 
-    def _encode(self, tile: PointCloud, columns: dict[str, np.ndarray], scratch: str):
+    def _encode(self, tile: PointCloud, new_attributes: dict[str, np.ndarray], scratch: str):
         raise NotImplementedError
 
 
@@ -349,9 +353,10 @@ class _EncodedVpcTile:
 class _VpcTileEncoder(TileEncoder):
     """Writes a tile of a VPC as its own COPC file."""
 
-    def _encode(self, tile, columns, scratch):
+    def _encode(self, tile, new_attributes, scratch):
         header = self.layout.header()
         ranges = _ExtraBytesRanges(header)
+        columns = self.layout.columns(tile, new_attributes)
 
         def records(index):
             record = self.layout.records(header, tile, columns, index)
@@ -551,10 +556,10 @@ class _CopcTileEncoder(TileEncoder):
         super().__init__(path, layout)
         self.corner, self.side, self.depth = corner, side, depth
 
-    def _encode(self, tile, columns, scratch):
+    def _encode(self, tile, new_attributes, scratch):
         header = self.layout.header()
         laz_vlr = _prepare_copc_header(header)
-        record = self.layout.records(header, tile, columns)
+        record = self.layout.records(header, tile, self.layout.columns(tile, new_attributes))
         stats = _TileStats.of(record, _ExtraBytesRanges(header))
         xyz = np.column_stack([record.x, record.y, record.z])
         depth, keys, voxel, sequence = assign_nodes(xyz, self.corner, self.side, self.depth)

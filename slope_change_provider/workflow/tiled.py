@@ -146,9 +146,11 @@ def run_tile(step, inputs, readers, tile, path, encoder, grid, progress=None) ->
     else:
         attributes = step(clouds, xyz_m, progress)
     kept = {name: values[core] for name, values in attributes.items()}
-    encoded = encoder.encode(subset(clouds[0], core), kept, path)
+    points = subset(clouds[0], core)
+    del read, clouds, xyz_m, attributes  # the halo's points and results: freed before encoding
+    encoded = encoder.encode(points, kept, path)
     every = max(1, int(core.sum()) // REPORT_SAMPLE_PER_TILE)
-    sample = {name: values[::every] for name, values in kept.items()}
+    sample = {name: values[::every].copy() for name, values in kept.items()}  # not views
     return TileResult(encoded, int(core.sum()), step.counts(kept), sample)
 
 
