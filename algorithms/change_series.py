@@ -40,6 +40,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         )
         p.add_series_parameters(self)
         self.add_crs_override()
+        p.add_scaling_parameters(self)
         self.addParameter(
             QgsProcessingParameterFolderDestination(
                 p.OUTPUT_FOLDER, self.tr("Folder for the period clouds")
@@ -60,12 +61,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
 
     def run_algorithm(self, parameters, context, feedback):
         from ..slope_change_provider.io import current_transaction
-        from ..slope_change_provider.workflow import (
-            EVOLUTION_FIELDS,
-            run_series,
-            series_report,
-            survey_dates,
-        )
+        from ..slope_change_provider.workflow import EVOLUTION_FIELDS, series_report, survey_dates
 
         settings = p.read_series_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, p.OUTPUT_FOLDER, context)
@@ -82,9 +78,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             # the dates come from DATES or the headers, before the long work starts
             text = self.parameterAsString(parameters, p.DATES, context)
             dates = survey_dates(text, paths)
-            io = self.series_io(folder, parameters, context, feedback)
-            log = FeedbackLog(feedback)
-            series = run_series(paths, dates, settings, io, log, self.progress(feedback))
+            series = self.run_series(folder, paths, dates, settings, parameters, context, feedback)
             zones_id = self.write_zones(parameters, context, series, settings.zones.factor)
             evolution_id = self.write_layer(
                 parameters,
@@ -141,6 +135,45 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
                 ).format(folder, parent)
             )
 
+    def run_series(self, folder, paths, dates, settings, parameters, context, feedback):
+        """The series in memory, or tile by tile when a survey exceeds the memory limit
+        (or a Dask scheduler is given): the same numbers, period clouds and zones."""
+        from ..slope_change_provider.io.atomic import temporary_folder
+        from ..slope_change_provider.workflow import run_series
+        from ..slope_change_provider.workflow.tiled import DISTANCE_BYTES_PER_POINT
+        from ..slope_change_provider.workflow.tiled_series import run_series_tiled
+
+        log, progress = FeedbackLog(feedback), self.progress(feedback)
+        tiled = p.read_scaling_parameters(self, parameters, context)
+        if not self.runs_in_tiles(paths, DISTANCE_BYTES_PER_POINT, tiled, "", feedback):
+            io = self.series_io(folder, parameters, context, feedback)
+            return run_series(paths, dates, settings, io, log, progress)
+        with temporary_folder(self.period_path(folder, "tiles")) as scratch:
+            io = self.tiled_series_io(folder, scratch, parameters, context, feedback)
+            series, summary = run_series_tiled(paths, dates, settings, tiled, io, log, progress)
+        self.log_tiles(summary, feedback)
+        return series
+
+    def period_path(self, folder, label):
+        """The file of a period's distances in the output folder."""
+        return os.path.join(folder, f"distances_{label}.copc.laz")
+
+    def tiled_series_io(self, folder, scratch, parameters, context, feedback):
+        """The callbacks of a series run tile by tile: surveys from their headers, period
+        clouds written into ``folder`` (in the run's output transaction), temporary tiles
+        in ``scratch``."""
+        from ..slope_change_provider.io import current_transaction
+        from ..slope_change_provider.workflow.tiled_series import TiledSeriesIO
+
+        stable_areas = self.series_io(folder, parameters, context, feedback).stable_areas
+        return TiledSeriesIO(
+            lambda path, label: self.header_survey(path, label, parameters, context, feedback),
+            lambda period: self.period_path(folder, period.label),
+            lambda path: current_transaction().written_path(path),
+            stable_areas,
+            scratch,
+        )
+
     def series_io(self, folder, parameters, context, feedback):
         """The series' callbacks: surveys read with the CRS parameter, period clouds written
         into ``folder`` (in the run's output transaction) and read back, the stable areas
@@ -157,7 +190,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             return open_survey(path, crs_of, label, log, progress)
 
         def write_period(period, survey, attributes, metadata, progress):
-            path = os.path.join(folder, f"distances_{period.label}.copc.laz")
+            path = self.period_path(folder, period.label)
             write_point_cloud(
                 path,
                 survey.cloud,

@@ -209,7 +209,7 @@ def run_series(
     handles, stable_values = _measure_periods(
         series, first, settings, load, io, stable_of, log, progress
     )
-    lod_results = _period_lods(series, stable_values, settings, log)
+    lod_results = period_lods(series, stable_values, settings, log)
     series.lods = [result.lod for result in lod_results]
     _zones_of_periods(series, handles, lod_results, settings, io, log, progress)
     return series
@@ -260,36 +260,18 @@ def _measure_periods(series, first, settings, load, io, stable_of, log, progress
     clouds = {paths[0]: first}
     handles, stable_values = [], []
     for number, period in enumerate(periods):
-        step = progress.sub(
-            0.05 + 0.6 * number / len(periods), 0.05 + 0.6 * (number + 1) / len(periods)
-        )
-        log.info(
-            tr("Period {period}: {reference} → {compared}").format(
-                period=period.label,
-                reference=paths[period.reference],
-                compared=paths[period.compared],
-            )
-        )
+        step = period_progress(progress, MEASURE_PROGRESS, number, len(periods))
+        announce_period(period, paths, log)
         reference = _cached(clouds, paths[period.reference], "reference", load, step.sub(0.0, 0.1))
         compared = _cached(clouds, paths[period.compared], "compared", load, step.sub(0.1, 0.2))
         distance = _period_distance_settings(
             settings, series.registration_errors, paths[period.reference], paths[period.compared]
         )
         attributes = measure_change(reference, compared, distance, log, step.sub(0.2, 0.85))
-        metadata = {
-            "algorithm": "normaldistance",
-            "compared": paths[period.compared],
-            "period": period.label,
-            **distance.metadata(),
-        }
+        metadata = period_metadata(period, paths, distance)
         handles.append(io.write_period(period, reference, attributes, metadata, step.sub(0.85, 1)))
         stable = stable_of(paths[period.reference], reference)
-        if field_name not in attributes:
-            raise ParameterError(
-                tr(
-                    "Normal Distance writes no attribute '{name}': choose avg_distance or distance."
-                ).format(name=field_name)
-            )
+        check_distance_field(field_name, attributes)
         stable_values.append((attributes[field_name].astype(float), stable))
         # keep in memory only the cloud the next period reads again
         kept = period.reference if settings.mode == "previous" else period.compared
@@ -304,7 +286,51 @@ def _cached(clouds, path, label, load, progress) -> Survey:
     return clouds[path]
 
 
-def _period_lods(series, stable_values, settings, log) -> list[LodResult]:
+#: the share of the progress bar each pass of a series takes (start, end)
+MEASURE_PROGRESS, ZONES_PROGRESS = (0.05, 0.65), (0.65, 0.9)
+
+
+def period_progress(progress: Progress, part: tuple, number: int, count: int) -> Progress:
+    """The progress of period ``number`` of ``count`` in the ``part`` (start, end) of a pass."""
+    start, end = part
+    width = (end - start) / count
+    return progress.sub(start + width * number, start + width * (number + 1))
+
+
+def announce_period(period: Period, paths: list[str], log: Log) -> None:
+    """Log which surveys a period compares."""
+    log.info(
+        tr("Period {period}: {reference} → {compared}").format(
+            period=period.label,
+            reference=paths[period.reference],
+            compared=paths[period.compared],
+        )
+    )
+
+
+def period_metadata(period: Period, paths: list[str], distance) -> dict:
+    """The metadata of a period's distances cloud (a Normal Distance output's, with the
+    period)."""
+    return {
+        "algorithm": "normaldistance",
+        "compared": paths[period.compared],
+        "period": period.label,
+        **distance.metadata(),
+    }
+
+
+def check_distance_field(name: str, attributes) -> None:
+    """Refuse a level-of-detection field that the period clouds (``attributes``: their
+    attribute names) do not have."""
+    if name not in attributes:
+        raise ParameterError(
+            tr(
+                "Normal Distance writes no attribute '{name}': choose avg_distance or distance."
+            ).format(name=name)
+        )
+
+
+def period_lods(series, stable_values, settings, log) -> list[LodResult]:
     """One level of detection per period, or one of all periods' stable distances pooled
     (the same :func:`~.lod.compute_lod` as Level of Detection, so every option acts alike)."""
     if settings.shared_lod:
@@ -323,22 +349,32 @@ def _zones_of_periods(series, handles, lod_results, settings, io, log, progress)
     followed across periods, and the evolution table."""
     periods, points = series.periods, []
     for number, (period, handle, lod) in enumerate(zip(periods, handles, lod_results)):
-        step = progress.sub(
-            0.65 + 0.25 * number / len(periods), 0.65 + 0.25 * (number + 1) / len(periods)
-        )
+        step = period_progress(progress, ZONES_PROGRESS, number, len(periods))
         survey = io.read_period(handle, step.sub(0.0, 0.3))
         values = lod.corrected(distance_values(survey, settings.lod.field))
         result = find_zones(
             survey, values, lod.lod, settings.lod.field, settings.zones, log, step.sub(0.3, 1.0)
         )
-        log.info(
-            tr("Period {period}: LoD {lod:.3f} m, {zones} zones").format(
-                period=period.label, lod=lod.lod, zones=len(result.zones)
-            )
-        )
-        series.zones.append(result.zones)
-        series.surveys.append(survey)
+        add_period_zones(series, period, lod, result.zones, survey, log)
         points.append([(zone.sign, survey.xyz_metres[zone.member_index]) for zone in result.zones])
+    follow_zones(series, points, settings)
+
+
+def add_period_zones(series, period, lod: LodResult, zones: list[Zone], survey, log) -> None:
+    """Keep a period's zones and the survey they lie on in ``series``, and log them."""
+    log.info(
+        tr("Period {period}: LoD {lod:.3f} m, {zones} zones").format(
+            period=period.label, lod=lod.lod, zones=len(zones)
+        )
+    )
+    series.zones.append(zones)
+    series.surveys.append(survey)
+
+
+def follow_zones(series: SeriesResult, points: list, settings: SeriesSettings) -> None:
+    """Follow the zones across the periods (``points``: each period's zones as (sign, their
+    points in m)) and fill the evolution table."""
+    periods = series.periods
     tolerance = 2.0 * settings.distance.base_half_side
     series.track_ids = track_zones(points, tolerance)
     series.rows = evolution_rows(

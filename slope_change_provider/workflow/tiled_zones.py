@@ -110,12 +110,14 @@ _RECORD = np.dtype(
 
 @dataclass(frozen=True)
 class DistanceInput:
-    """A Normal Distance output: its file, the distance field and metres per file unit
-    (x, y, z)."""
+    """A Normal Distance output: its file, the distance field, metres per file unit
+    (x, y, z) and the bias (m) Level of Detection's CORRECT_BIAS subtracts from the
+    distances (0: none)."""
 
     path: str
     field: str
     factors: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    bias: float = 0.0
 
     @property
     def metres_per_unit(self) -> float:
@@ -130,8 +132,9 @@ class TiledZonesResult:
     but the whole-cloud ``point_zone_id`` (see :meth:`TiledZones.zone_ids_of_tile`); with
     ``keep_members``, ``zone_values`` holds the distances of every zone's points (zone
     after zone, in file order) and each zone's ``member_index`` indexes it (as the
-    in-memory ``member_index`` indexes the whole cloud's distances). ``tiles`` and
-    ``tile_side_m`` (m) describe the plan."""
+    in-memory ``member_index`` indexes the whole cloud's distances) and ``zone_xyz``
+    their coordinates (m; 24 bytes more per zone point). ``tiles`` and ``tile_side_m`` (m)
+    describe the plan."""
 
     zones: list = field(default_factory=list)
     dropped_small: dict = field(default_factory=dict)
@@ -141,6 +144,7 @@ class TiledZonesResult:
     tiles: int = 0
     tile_side_m: float = 0.0
     zone_values: np.ndarray = field(default_factory=lambda: np.empty(0))
+    zone_xyz: np.ndarray = field(default_factory=lambda: np.empty((0, 3)))
 
 
 def plan_zone_tiles(
@@ -207,7 +211,7 @@ class TiledZones:
             tiles=len(self.tiles), tile_side_m=side * self.source.metres_per_unit
         )
         if keep_members:
-            result.zone_values = []
+            result.zone_values, result.zone_xyz = [], []
         links = {}
         for sign, (total, count) in self._spacing(extent, progress.sub(0.0, 0.35)).items():
             links[sign] = self.zones.factor * total / count if count > 1 else np.nan
@@ -230,6 +234,7 @@ class TiledZones:
             )
         if keep_members:
             result.zone_values = np.concatenate(result.zone_values or [np.empty(0)])
+            result.zone_xyz = np.concatenate(result.zone_xyz or [np.empty((0, 3))])
         self.result = result
         return result
 
@@ -398,6 +403,7 @@ class TiledZones:
                 first_member = sum(len(values) for values in result.zone_values)
                 members = first_member + np.arange(len(points))
                 result.zone_values.append(points["value"])
+                result.zone_xyz.append(points["xyz"])
             for item in zones:
                 item.member_index = members
                 zone_id[nodes] = item.zone_id
@@ -449,7 +455,7 @@ def _distances(cloud, source: DistanceInput) -> dict:
     n = len(cloud.xyz)
     data = {
         "xyz": cloud.xyz * np.asarray(source.factors),
-        "value": attributes[source.field].astype(np.float64),
+        "value": attributes[source.field].astype(np.float64) - source.bias,
         "components": np.full((n, 3), np.nan),
         "roughness": np.full(n, np.nan),
         "density": np.full(n, np.nan),
@@ -638,19 +644,35 @@ def level_of_detection_tiled(
     :func:`.lod.level_of_detection`, the stable distances in file order, and the stable
     points and tiles read."""
     lod_values(survey, settings, log)  # the header's dimensions: refused as in memory
+    values, stable, summary = stable_distances_tiled(
+        survey, areas, settings, tiled, temp_folder, progress
+    )
+    return compute_lod(values, stable, settings, log), values, summary
+
+
+def stable_distances_tiled(
+    survey,
+    areas: StableAreas | None,
+    settings: LodSettings,
+    tiled: TiledSettings,
+    temp_folder: str | None = None,
+    progress: Progress | None = None,
+) -> tuple[np.ndarray, StablePoints, TiledSummary]:
+    """The distances ``settings.field`` of the survey's file inside the stable ``areas``
+    in file order and their :class:`StablePoints` (what :func:`.lod.compute_lod` takes),
+    read tile by tile, and the stable points and tiles read."""
     if areas is None:  # the user's value (refused for the other methods, as in memory)
         stable = stable_points(survey, None, settings, None)
-        result = compute_lod(np.empty(0), stable, settings, log)
-        return result, np.empty(0), TiledSummary(0, {}, 0, {})
+        return np.empty(0), stable, TiledSummary(0, {}, 0, {})
     source = DistanceInput(survey.cloud.source, settings.field, survey.factors)
     extent = cloud_extent(source.path)
     tiles = plan_tiles(extent, 0.0, tiled.task_budget_bytes(), ZONES_BYTES_PER_POINT)
     values, polygon = stable_values_in_tiles(source, areas, tiles, tiled, temp_folder, progress)
     if values.size == 0:
         raise outside_the_cloud(areas, survey, extent.mins, extent.maxs)
-    result = compute_lod(values, StablePoints(polygon, list(areas.names)), settings, log)
     side_m = (tiles[0].core.xmax - tiles[0].core.xmin) * source.metres_per_unit
-    return result, values, TiledSummary(values.size, {}, len(tiles), {}, side_m)
+    stable = StablePoints(polygon, list(areas.names))
+    return values, stable, TiledSummary(values.size, {}, len(tiles), {}, side_m)
 
 
 @dataclass(frozen=True)
@@ -746,14 +768,15 @@ def zones_in_tiles(
     temp_folder: str | None = None,
     keep_members: bool = False,
     progress: Progress | None = None,
+    bias: float = 0.0,
 ):
     """Cluster Zones (thesis 4.3) of the survey's file (``survey``: its headers) tile by
     tile, with the checks and logs of :func:`.zones.find_zones`: yields the
     :class:`TiledZones` after its run (``.result``; its temporary files are removed at the
-    end of the block)."""
+    end of the block). ``bias`` (m) is subtracted from the distances first."""
     distance_values(survey, field)  # the header's dimensions: refused as in memory
     check_lod(lod)
-    source = DistanceInput(survey.cloud.source, field, survey.factors)
+    source = DistanceInput(survey.cloud.source, field, survey.factors, bias)
     tiles = plan_zone_tiles(source, tiled)
     with engine_refusals():
         run = TiledZones(source, settings, lod, tiles, tiled, temp_folder)

@@ -1,0 +1,131 @@
+"""Change Series on surveys larger than the memory limit, tile by tile, with the numbers of
+the in-memory series (:func:`.series.run_series`; issue 10).
+
+Pass 1 measures each period with :func:`.tiled.normal_distance_tiled` straight into its
+``.copc.laz`` and reads the distances inside the stable areas back from it tile by tile
+(:func:`.tiled_zones.stable_distances_tiled`): the same values in the same order as the
+in-memory run, so :func:`.series.period_lods` gives the same levels of detection. Pass 2
+finds each period's zones with :func:`.tiled_zones.zones_in_tiles` on the bias-corrected
+distances, keeping every zone's points (their coordinates and distances: 32 bytes per
+zone point of every period) for following the zones across periods. No survey is ever
+whole in memory. The registration step is not run tile by tile: a tiled series with it
+is refused (run Co-registration on each survey first).
+"""
+
+from __future__ import annotations
+
+import datetime
+from dataclasses import dataclass
+from typing import Callable
+
+from ..engine import Period, Progress
+from ..errors import InputError, ParameterError
+from ..i18n import tr
+from .lod import StableAreas
+from .log import Log
+from .series import (
+    MEASURE_PROGRESS,
+    ZONES_PROGRESS,
+    SeriesResult,
+    add_period_zones,
+    announce_period,
+    check_distance_field,
+    follow_zones,
+    period_lods,
+    period_metadata,
+    period_progress,
+    series_periods,
+)
+from .settings import SeriesSettings
+from .survey import Survey, check_same_crs
+from .tiled import TiledSettings, TiledSummary, normal_distance_tiled
+from .tiled_zones import stable_distances_tiled, zones_in_tiles
+
+
+@dataclass
+class TiledSeriesIO:
+    """The callbacks of :func:`run_series_tiled`: ``header(path, label) -> Survey`` a
+    survey from its file's headers (no point read); ``period_path(period) -> str`` where
+    a period's distances are written (a ``.copc.laz`` or ``.vpc``); ``written(path) ->
+    str`` where that output is until the run's outputs are committed;
+    ``stable_areas(survey)`` the stable polygons in its CRS; ``temp_folder`` a folder for
+    the temporary tiles (shared with the workers on a Dask cluster)."""
+
+    header: Callable[[str, str], Survey]
+    period_path: Callable[[Period], str]
+    written: Callable[[str], str]
+    stable_areas: Callable[[Survey], StableAreas | None]
+    temp_folder: str
+
+
+def refuse_registration(settings: SeriesSettings, tiled: TiledSettings) -> None:
+    """Refuse the registration step in a series run tile by tile."""
+    if settings.registration is not None:
+        raise ParameterError(
+            tr(
+                "The surveys are processed tile by tile (larger than the memory limit of "
+                "{limit:g} GB, or sent to a Dask cluster), and the registration step is not "
+                "run tile by tile. Register each later survey with Co-registration first and "
+                "run the series on the moved surveys without REGISTER, or raise MEMORY_LIMIT."
+            ).format(limit=tiled.memory_limit_gb)
+        )
+
+
+def run_series_tiled(
+    paths: list[str],
+    dates: list[datetime.date],
+    settings: SeriesSettings,
+    tiled: TiledSettings,
+    io: TiledSeriesIO,
+    log: Log,
+    progress: Progress,
+) -> tuple[SeriesResult, TiledSummary]:
+    """The whole series tile by tile (see the module's docstring): the result of
+    :func:`.series.run_series` (its ``surveys`` the period clouds' headers) and the
+    summary of the period measured in the most tiles."""
+    refuse_registration(settings, tiled)
+    series = series_periods(paths, dates, settings.mode, log)
+    outputs, stable_values, summaries = [], [], []
+    for number, period in enumerate(series.periods):
+        step = period_progress(progress, MEASURE_PROGRESS, number, len(series.periods))
+        announce_period(period, series.paths, log)
+        reference, compared = (
+            io.header(series.paths[index], label)
+            for index, label in ((period.reference, "reference"), (period.compared, "compared"))
+        )
+        check_same_crs(reference, compared)
+        path = io.period_path(period)
+        metadata = period_metadata(period, series.paths, settings.distance)
+        summary = normal_distance_tiled(
+            reference, compared, path, settings.distance, tiled, metadata, step.sub(0, 0.8)
+        )
+        if summary.points == summary.counts.get("no_data", 0):
+            raise InputError(
+                tr(
+                    "No reference point found any compared point in its prism: the clouds "
+                    "{reference} and {compared} do not overlap. Check that both clouds are in "
+                    "the same CRS and cover the same area, or lengthen the prism (Za)."
+                ).format(reference=reference.cloud.source, compared=compared.cloud.source)
+            )
+        output = io.header(io.written(path), "period")
+        check_distance_field(settings.lod.field, output.cloud.attributes)
+        values, stable, _ = stable_distances_tiled(
+            output, io.stable_areas(output), settings.lod, tiled, io.temp_folder, step.sub(0.8, 1)
+        )
+        outputs.append(output)
+        summaries.append(summary)
+        stable_values.append((values, stable))
+    lod_results = period_lods(series, stable_values, settings, log)
+    series.lods = [result.lod for result in lod_results]
+    points = []
+    for number, (period, output, lod) in enumerate(zip(series.periods, outputs, lod_results)):
+        step = period_progress(progress, ZONES_PROGRESS, number, len(series.periods))
+        field = settings.lod.field
+        with zones_in_tiles(
+            output, lod.lod, field, settings.zones, tiled, log, io.temp_folder, True, step, lod.bias
+        ) as run:
+            zones, xyz = run.result.zones, run.result.zone_xyz
+        add_period_zones(series, period, lod, zones, output, log)
+        points.append([(zone.sign, xyz[zone.member_index]) for zone in zones])
+    follow_zones(series, points, settings)
+    return series, max(summaries, key=lambda summary: summary.tiles)

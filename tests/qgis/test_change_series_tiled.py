@@ -1,0 +1,93 @@
+"""Change Series on surveys larger than the memory limit, in the real QGIS: forced into many
+tiles (a tiny MEMORY_LIMIT), it gives the evolution table, the zones and every point of
+the period clouds of the in-memory run; temporary tiles are removed after success, error
+and cancel; the registration step is refused tile by tile with what to do."""
+
+import csv
+import os
+
+import pytest
+from point_checks import assert_same_points
+from test_change_series import EPOCH_2021, EPOCH_2022, EPOCH_2023, SAMPLE_PARAMETERS
+from test_tiled_lod_zones import _Log
+
+#: a few MB: the sample's 35,000-point surveys need many tiles (see workflow.tiled)
+SMALL = 0.004
+#: a statistical LoD with the bias corrected: the stable distances and the bias matter
+PARAMETERS = {**SAMPLE_PARAMETERS, "LOD_METHOD": 1, "CORRECT_BIAS": True}
+#: the period clouds' attributes compared point for point
+NAMES = ["distance", "avg_distance", "lod95", "significant", "normal_z"]
+
+
+def _series(folder, feedback=None, **parameters):
+    import processing
+
+    arguments = {**PARAMETERS, **parameters}
+    arguments.update(
+        REFERENCE=EPOCH_2021,
+        EPOCHS=[EPOCH_2022, EPOCH_2023],
+        OUTPUT_FOLDER=str(folder),
+        ZONES=str(folder / "zones.gpkg"),
+        EVOLUTION=str(folder / "evolution.csv"),
+        REPORT=str(folder / "series.html"),
+    )
+    return processing.run("slopechange:changeseries", arguments, feedback=feedback or _Log())
+
+
+def _rows(folder):
+    with open(folder / "evolution.csv", encoding="utf-8") as table:
+        return list(csv.DictReader(table))
+
+
+@pytest.mark.parametrize("mode, scope", [(0, 0), (1, 1)])
+def test_change_series_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path, mode, scope):
+    from qgis.core import QgsVectorLayer
+
+    whole, tiled = tmp_path / "whole", tmp_path / "tiled"
+    expected = _series(whole, MODE=mode, LOD_SCOPE=scope)
+    feedback = _Log()
+    result = _series(tiled, feedback, MODE=mode, LOD_SCOPE=scope, MEMORY_LIMIT=SMALL)
+    assert any("tile by tile" in text for text in feedback.lines)
+    line = next(text for text in feedback.lines if "tiles with points" in text)
+    assert int(line.split(" tiles with points")[0]) >= 4
+    assert result["PERIODS"] == expected["PERIODS"] == 2
+    assert result["TRACKS"] == expected["TRACKS"] > 0
+    rows, expected_rows = _rows(tiled), _rows(whole)
+    assert len(rows) == len(expected_rows) > 0
+    for row, other in zip(rows, expected_rows):
+        for name in ("track_id", "period", "zone_id", "sign", "n_points", "alert", "lod_m"):
+            assert row[name] == other[name], name
+        for name in ("area_m2", "volume_m3", "mean_dist_m", "cumulative_dist_m"):
+            assert float(row[name]) == pytest.approx(float(other[name]), rel=1e-3), name
+    lods = {row["lod_m"] for row in rows}
+    assert len(lods) == (1 if scope else 2)  # one LoD per period, or one for the series
+    for label in ("A", "B"):
+        name = f"distances_{label}.copc.laz"
+        assert_same_points(str(tiled / name), str(whole / name), NAMES)
+    zones = QgsVectorLayer(str(tiled / "zones.gpkg"), "zones", "ogr")
+    assert zones.isValid() and zones.featureCount() == len(rows)
+    assert zones.crs().authid() == "EPSG:32642"
+    assert [name for name in os.listdir(tiled) if name.startswith(".")] == []
+    assert sorted(os.listdir(tiled)) == sorted(os.listdir(whole))
+
+
+def test_a_failed_or_cancelled_tiled_series_leaves_nothing(qgis_app, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    folder = tmp_path / "series"
+    for cancel_at in (30, 75):  # while measuring, while finding the zones
+        with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
+            _series(folder, _Log(cancel_at), MEMORY_LIMIT=SMALL)
+        assert os.listdir(tmp_path) == []
+    with pytest.raises(QgsProcessingException, match="no attribute 'nothing'"):
+        _series(folder, FIELD="nothing", MEMORY_LIMIT=SMALL)
+    assert os.listdir(tmp_path) == []
+
+
+def test_registration_in_a_tiled_series_is_refused_with_what_to_do(qgis_app, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    folder = tmp_path / "series"
+    with pytest.raises(QgsProcessingException, match="Co-registration first.*MEMORY_LIMIT"):
+        _series(folder, REGISTER=True, MEMORY_LIMIT=SMALL)
+    assert os.listdir(tmp_path) == []
