@@ -1832,6 +1832,14 @@
       <translation>{count} periodi: {periods}</translation>
     </message>
     <message>
+      <source>Period {period}: {reference} → {compared}</source>
+      <translation>Periodo {period}: {reference} → {compared}</translation>
+    </message>
+    <message>
+      <source>Period {period}: LoD {lod:.3f} m, {zones} zones</source>
+      <translation>Periodo {period}: LoD {lod:.3f} m, {zones} zone</translation>
+    </message>
+    <message>
       <source>The survey {path} ({date}) is older than the reference {reference} ({reference_date}): the reference must be the first survey. Give the oldest survey as REFERENCE, or correct DATES.</source>
       <translation>Il rilievo {path} ({date}) è più vecchio del riferimento {reference} ({reference_date}): il riferimento deve essere il primo rilievo. Indicate il rilievo più vecchio come REFERENCE, oppure correggete DATES.</translation>
     </message>
@@ -1844,16 +1852,12 @@
       <translation>Registrazione di {path} sul riferimento</translation>
     </message>
     <message>
-      <source>Period {period}: {reference} → {compared}</source>
-      <translation>Periodo {period}: {reference} → {compared}</translation>
+      <source>Normal Distance writes no attribute '{name}': choose avg_distance or distance.</source>
+      <translation>Distanza normale non scrive alcun attributo '{name}': scegliete avg_distance o distance.</translation>
     </message>
     <message>
       <source>Level of detection of period {period}</source>
       <translation>Livello di rilevabilità del periodo {period}</translation>
-    </message>
-    <message>
-      <source>Period {period}: LoD {lod:.3f} m, {zones} zones</source>
-      <translation>Periodo {period}: LoD {lod:.3f} m, {zones} zone</translation>
     </message>
     <message>
       <source>DATES has {dates} dates but there are {surveys} surveys (the reference and {later} later ones): give one date YYYY-MM-DD per survey, the reference first.</source>
@@ -1862,10 +1866,6 @@
     <message>
       <source>The survey {path} has no date in its header: give every survey's date in DATES (YYYY-MM-DD, the reference first).</source>
       <translation>Il rilievo {path} non ha una data nell'intestazione: indicate la data di ogni rilievo in DATES (AAAA-MM-GG, prima il riferimento).</translation>
-    </message>
-    <message>
-      <source>Normal Distance writes no attribute '{name}': choose avg_distance or distance.</source>
-      <translation>Distanza normale non scrive alcun attributo '{name}': scegliete avg_distance o distance.</translation>
     </message>
     <message>
       <source>The dates must be written YYYY-MM-DD (got '{text}').</source>
@@ -1910,6 +1910,14 @@
     <message>
       <source>The {label} cloud's CRS ({crs}) has x/y in units of {horizontal:g} m and heights in units of {vertical:g} m: coordinates are converted to metres for the computation; all lengths, distances and areas in the results are in metres.</source>
       <translation>L'SR della nuvola «{label}» ({crs}) ha x/y in unità di {horizontal:g} m e quote in unità di {vertical:g} m: per il calcolo le coordinate sono convertite in metri; tutte le lunghezze, distanze e aree dei risultati sono in metri.</translation>
+    </message>
+    <message>
+      <source>The surveys are processed tile by tile (larger than the memory limit of {limit:g} GB, or sent to a Dask cluster), and the registration step is not run tile by tile. Register each later survey with Co-registration first and run the series on the moved surveys without REGISTER, or raise MEMORY_LIMIT.</source>
+      <translation>I rilievi sono elaborati a tasselli (più grandi del limite di memoria di {limit:g} GB, oppure inviati a un cluster Dask), e la fase di registrazione non viene eseguita a tasselli. Registrate prima ogni rilievo successivo con Co-registrazione ed eseguite la serie sui rilievi spostati senza REGISTER, oppure aumentate MEMORY_LIMIT.</translation>
+    </message>
+    <message>
+      <source>No reference point found any compared point in its prism: the clouds {reference} and {compared} do not overlap. Check that both clouds are in the same CRS and cover the same area, or lengthen the prism (Za).</source>
+      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {reference} e {compared} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area, oppure allungate il prisma (Za).</translation>
     </message>
     <message>
       <source>detachment / depletion</source>
@@ -1978,6 +1986,13 @@ Calatabiano early-warning levels (pre-alarm 0.5–1.0 mm/h, alarm above 1.0 mm/h
 the zones of every period in one layer (fields period and track_id added), the evolution
 table and a report with a line chart of each zone's cumulative displacement over time.&lt;/p&gt;
 &lt;p&gt;A survey that does not overlap the reference is named in the error.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Large surveys&lt;/b&gt; (advanced &lt;b&gt;MEMORY_LIMIT&lt;/b&gt;, GB, and &lt;b&gt;DASK_SCHEDULER&lt;/b&gt;): when a
+survey needs more than the memory limit, or a Dask scheduler is given, the series runs tile by
+tile with the same numbers, period clouds and zones as in memory: each period is measured tile
+by tile into its .copc.laz, the stable distances and the zones are read back from it tile by
+tile (zones merged across tile borders), and the points of every zone (32 bytes each) are kept
+to follow the zones across the periods. The registration step (REGISTER) is not run tile by
+tile: register each later survey with Co-registration first, or raise MEMORY_LIMIT.&lt;/p&gt;
 </source>
       <translation>&lt;p&gt;Applica il metodo della tesi a una &lt;b&gt;serie di rilievi&lt;/b&gt; (a San Leo cinque scansioni,
 ciascuna confrontata con la prima: periodi A–D): per ogni periodo le distanze normali (come
@@ -2010,6 +2025,13 @@ allarme) — i livelli di preallerta di Calatabiano (preallarme 0,5–1,0 mm/h, 
 track_id), la tabella dell'evoluzione e un rapporto con il grafico dello spostamento cumulato
 di ogni zona nel tempo.&lt;/p&gt;
 &lt;p&gt;Un rilievo che non si sovrappone al riferimento viene indicato nell'errore.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Rilievi grandi&lt;/b&gt; (parametri avanzati &lt;b&gt;MEMORY_LIMIT&lt;/b&gt;, GB, e &lt;b&gt;DASK_SCHEDULER&lt;/b&gt;): quando un rilievo richiede più del limite di memoria, o è indicato
+uno scheduler Dask, la serie è elaborata a tasselli con gli stessi numeri, le stesse nuvole dei
+periodi e le stesse zone che in memoria: ogni periodo è misurato a tasselli nel suo .copc.laz,
+le distanze stabili e le zone sono rilette da esso a tasselli (zone unite attraverso i bordi
+dei tasselli), e i punti di ogni zona (32 byte ciascuno) sono conservati per seguire le zone
+nei periodi. La fase di registrazione (REGISTER) non viene eseguita a tasselli: registrate
+prima ogni rilievo successivo con Co-registrazione, oppure aumentate MEMORY_LIMIT.&lt;/p&gt;
 </translation>
     </message>
     <message>
