@@ -8,8 +8,10 @@ in-memory run, so :func:`.series.period_lods` gives the same levels of detection
 finds each period's zones with :func:`.tiled_zones.zones_in_tiles` on the bias-corrected
 distances, keeping every zone's points (their coordinates and distances: 32 bytes per
 zone point of every period) for following the zones across periods. No survey is ever
-whole in memory. The registration step is not run tile by tile: a tiled series with it
-is refused (run Co-registration on each survey first).
+whole in memory. The period clouds carry every Normal Distance (and Morphometry)
+attribute, so both passes read them in tiles planned for :data:`PERIOD_BYTES_PER_POINT`.
+The registration step is not run tile by tile: a tiled series with it is refused (run
+Co-registration on each survey first).
 """
 
 from __future__ import annotations
@@ -38,8 +40,13 @@ from .series import (
 )
 from .settings import SeriesSettings
 from .survey import Survey, check_same_crs
-from .tiled import TiledSettings, TiledSummary, normal_distance_tiled
+from .tiled import DISTANCE_BYTES_PER_POINT, TiledSettings, TiledSummary, normal_distance_tiled
 from .tiled_zones import stable_distances_tiled, zones_in_tiles
+
+#: what a task is taken to hold per point of a period cloud read with every dimension:
+#: measured ~370 bytes (3 M points read in one tile), more than the 200 of a bare distance
+#: cloud (tiled_zones.ZONES_BYTES_PER_POINT); so pass 2 plans its tiles as pass 1 does
+PERIOD_BYTES_PER_POINT = DISTANCE_BYTES_PER_POINT
 
 
 @dataclass
@@ -110,7 +117,13 @@ def run_series_tiled(
         output = io.header(io.written(path), "period")
         check_distance_field(settings.lod.field, output.cloud.attributes)
         values, stable, _ = stable_distances_tiled(
-            output, io.stable_areas(output), settings.lod, tiled, io.temp_folder, step.sub(0.8, 1)
+            output,
+            io.stable_areas(output),
+            settings.lod,
+            tiled,
+            io.temp_folder,
+            step.sub(0.8, 1),
+            PERIOD_BYTES_PER_POINT,
         )
         outputs.append(output)
         summaries.append(summary)
@@ -120,9 +133,18 @@ def run_series_tiled(
     points = []
     for number, (period, output, lod) in enumerate(zip(series.periods, outputs, lod_results)):
         step = period_progress(progress, ZONES_PROGRESS, number, len(series.periods))
-        field = settings.lod.field
         with zones_in_tiles(
-            output, lod.lod, field, settings.zones, tiled, log, io.temp_folder, True, step, lod.bias
+            output,
+            lod.lod,
+            settings.lod.field,
+            settings.zones,
+            tiled,
+            log,
+            io.temp_folder,
+            True,
+            step,
+            lod.bias,
+            PERIOD_BYTES_PER_POINT,
         ) as run:
             zones, xyz = run.result.zones, run.result.zone_xyz
         add_period_zones(series, period, lod, zones, output, log)

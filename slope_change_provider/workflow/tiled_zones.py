@@ -657,16 +657,18 @@ def stable_distances_tiled(
     tiled: TiledSettings,
     temp_folder: str | None = None,
     progress: Progress | None = None,
+    bytes_per_point: float = ZONES_BYTES_PER_POINT,
 ) -> tuple[np.ndarray, StablePoints, TiledSummary]:
     """The distances ``settings.field`` of the survey's file inside the stable ``areas``
     in file order and their :class:`StablePoints` (what :func:`.lod.compute_lod` takes),
-    read tile by tile, and the stable points and tiles read."""
+    read tile by tile (tiles planned for ``bytes_per_point``), and the stable points and
+    tiles read."""
     if areas is None:  # the user's value (refused for the other methods, as in memory)
         stable = stable_points(survey, None, settings, None)
         return np.empty(0), stable, TiledSummary(0, {}, 0, {})
     source = DistanceInput(survey.cloud.source, settings.field, survey.factors)
     extent = cloud_extent(source.path)
-    tiles = plan_tiles(extent, 0.0, tiled.task_budget_bytes(), ZONES_BYTES_PER_POINT)
+    tiles = plan_tiles(extent, 0.0, tiled.task_budget_bytes(), bytes_per_point)
     values, polygon = stable_values_in_tiles(source, areas, tiles, tiled, temp_folder, progress)
     if values.size == 0:
         raise outside_the_cloud(areas, survey, extent.mins, extent.maxs)
@@ -769,15 +771,17 @@ def zones_in_tiles(
     keep_members: bool = False,
     progress: Progress | None = None,
     bias: float = 0.0,
+    bytes_per_point: float = ZONES_BYTES_PER_POINT,
 ):
     """Cluster Zones (thesis 4.3) of the survey's file (``survey``: its headers) tile by
     tile, with the checks and logs of :func:`.zones.find_zones`: yields the
     :class:`TiledZones` after its run (``.result``; its temporary files are removed at the
-    end of the block). ``bias`` (m) is subtracted from the distances first."""
+    end of the block). ``bias`` (m) is subtracted from the distances first; the tiles are
+    planned for ``bytes_per_point``."""
     distance_values(survey, field)  # the header's dimensions: refused as in memory
     check_lod(lod)
     source = DistanceInput(survey.cloud.source, field, survey.factors, bias)
-    tiles = plan_zone_tiles(source, tiled)
+    tiles = plan_zone_tiles(source, tiled, bytes_per_point)
     with engine_refusals():
         run = TiledZones(source, settings, lod, tiles, tiled, temp_folder)
     with run:
