@@ -1,11 +1,13 @@
 """The Slope Change Processing provider (id ``slopechange``)."""
 
 import configparser
+import datetime
 import os
 
 from qgis.core import (
     QgsApplication,
     QgsProcessingModelAlgorithm,
+    QgsProcessingOutputHtml,
     QgsProcessingOutputNumber,
     QgsProcessingParameterPointCloudLayer,
     QgsProcessingProvider,
@@ -191,7 +193,19 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         model.setSourceFilePath(path)
         model.updateDestinationParameters()  # the model's outputs, for help and qgis_process
         model.add_number_results()
+        model.date_reports()
         return model
+
+    def date_reports(self):
+        """Give each HTML report output the date this instance was made, as the algorithms'
+        reports have it (the Results Viewer names its entry after the output's description:
+        "Morphometry report, 2026-05-14"); the dialog's labels keep the plain names."""
+        today = datetime.date.today().isoformat()
+        for output in self.outputDefinitions():
+            if isinstance(output, QgsProcessingOutputHtml):
+                output.setDescription(
+                    _tr("{report}, {date}").format(report=output.description(), date=today)
+                )
 
     def add_number_results(self):
         """Declare :data:`NUMBER_RESULTS` as outputs (a model declares only its files)."""

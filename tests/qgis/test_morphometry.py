@@ -345,3 +345,25 @@ def test_the_results_viewer_entry_of_a_run_from_the_dialog(qgis_app, north_east_
     assert os.path.isfile(report)
     shown = TreeResultItem(entries[0]).text(0)
     assert shown == f"{entries[0].name} [{time.strftime('%I:%M:%S%p', entries[0].timestamp)}]"
+
+
+def test_the_workflow_model_dates_its_reports_in_the_results_viewer(qgis_app):
+    """Each report output of a new instance of the workflow model (one per dialog) is named
+    after its step and the date, as the algorithms' reports are; the dialog's labels keep
+    the plain names."""
+    import datetime
+
+    from qgis.core import QgsApplication, QgsProcessingOutputHtml
+
+    today = datetime.date.today().isoformat()
+    model = QgsApplication.processingRegistry().createAlgorithmById("slopechange:workflow")
+    reports = {
+        output.name(): output.description()
+        for output in model.outputDefinitions()
+        if isinstance(output, QgsProcessingOutputHtml)
+    }
+    assert len(reports) >= 5, reports
+    for name, description in reports.items():
+        plain = model.parameterDefinition(name).description()
+        assert plain.endswith("report"), plain
+        assert description == f"{plain}, {today}"
