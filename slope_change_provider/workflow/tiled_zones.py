@@ -92,10 +92,11 @@ from .zones import check_lod, log_zones
 SPACING_HALO = 8.0
 #: bytes per stable point kept for the Level of Detection (value, position, polygon)
 STABLE_POINT_BYTES = 20
-#: what a task holds per point of its box (every dimension read, the fields in float64),
-#: the figure bench/bench_tiled_zones.py plans with; also what an in-memory run of Level
-#: of Detection or Cluster Zones is taken to need per point
-ZONES_BYTES_PER_POINT = 200.0
+#: what a task holds per point of its box (every dimension read, the fields in float64):
+#: measured about 370 bytes on a Normal Distance output that carries the Morphometry
+#: attributes too (bench/bench_tiled_series.py); also what an in-memory run of Level of
+#: Detection or Cluster Zones is taken to need per point
+ZONES_BYTES_PER_POINT = 400.0
 #: one significant point in a tile's temporary file
 _RECORD = np.dtype(
     [
