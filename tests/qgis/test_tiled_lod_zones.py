@@ -189,8 +189,8 @@ def test_cluster_zones_in_tiles_equals_the_run_in_memory(qgis_app, distances, tm
     quadrants = {(bool(x), bool(y)) for x, y in (xyz[scar, :2] - ORIGIN[:2] > 20.0)}
     assert len(quadrants) == 4
     tables = [
-        Path(path).read_text(encoding="utf-8").split("Change in each zone")[1]
-        for path in (tiled["REPORT"], whole["REPORT"])
+        Path(path).read_text(encoding="utf-8").split("Change in each zone")[1].split("<footer")[0]
+        for path in (tiled["REPORT"], whole["REPORT"])  # the footers' times may differ
     ]
     assert tables[0] == tables[1]  # each zone's distribution from the same values
     assert _hidden(tmp_path) == []

@@ -239,13 +239,12 @@ def test_the_model_file_runs_as_the_model_designer_runs_it(qgis_app, moved_pair,
     assert (tmp_path / "transform.txt").exists()
 
 
-def test_the_model_under_a_small_memory_limit_runs_in_tiles_with_the_same_result(
+def test_the_model_under_a_small_memory_limit_runs_every_step_in_tiles_with_the_same_result(
     model_runs, moved_pair, tmp_path
 ):
-    """The model's memory limit reaches every step; at 20 MB Morphometry and Normal Distance
-    work tile by tile on the 60,000 points (their logs say so; Level of Detection and Cluster
-    Zones need less and stay in memory, their tiles are tested in test_tiled_lod_zones.py),
-    and the model gives the in-memory model's distances point for point, its LoD and zones."""
+    """The model's memory limit reaches every step: at 20 MB each of the four works tile by
+    tile on the 60,000 points (their logs say so), and the model gives the in-memory model's
+    distances point for point, its LoD and its zones."""
     import processing
     from point_checks import assert_same_points
     from qgis.core import QgsProcessingContext, QgsProcessingFeedback
@@ -264,7 +263,7 @@ def test_the_model_under_a_small_memory_limit_runs_in_tiles_with_the_same_result
     steps = ("morphometry", "normal_distance", "level_of_detection", "cluster_zones")
     for step in steps:
         assert tiled["CHILD_INPUTS"][step]["MEMORY_LIMIT"] == 0.02, step
-    assert sum("tiles with points" in message for message in messages) == 2, messages
+    assert sum("tiles with points" in message for message in messages) == 4, messages
     names = ["distance", "avg_distance", "lod95", "significant", "normal_x", "slope"]
     assert_same_points(tmp_path / "distances.copc.laz", whole_folder / "distances.copc.laz", names)
     assert tiled["LOD"] == whole["LOD"]
