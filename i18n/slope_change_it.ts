@@ -864,8 +864,8 @@
       <translation>La deviazione standard richiede almeno 2 distanze valide sulle aree stabili.</translation>
     </message>
     <message>
-      <source>The memory limit of {limit:.3g} GB is too small: one tile with its halo of {halo:g} units holds about {points:,.0f} points and needs at least {needed:.2f} GB. Raise the memory limit to at least that, or use a smaller neighbourhood.</source>
-      <translation>Il limite di memoria di {limit:.3g} GB è troppo basso: un tassello con il suo bordo di {halo:g} unità contiene circa {points:,.0f} punti e richiede almeno {needed:.2f} GB. Portate il limite di memoria almeno a questo valore, oppure usate un vicinato più piccolo.</translation>
+      <source>The memory limit of {limit:.3g} GB is too small: one tile with its halo of {halo:g} units holds about {points:,.0f} points and needs at least {needed:g} GB. Raise the memory limit to at least that, or use a smaller neighbourhood.</source>
+      <translation>Il limite di memoria di {limit:.3g} GB è troppo basso: un tassello con il suo bordo di {halo:g} unità contiene circa {points:,.0f} punti e richiede almeno {needed:g} GB. Portate il limite di memoria almeno a questo valore, oppure usate un vicinato più piccolo.</translation>
     </message>
     <message>
       <source>collinear or coincident points</source>
@@ -1940,8 +1940,8 @@
       <translation>L'SR della nuvola «{label}» ({crs}) ha x/y in unità di {horizontal:g} m e quote in unità di {vertical:g} m: per il calcolo le coordinate sono convertite in metri; tutte le lunghezze, distanze e aree dei risultati sono in metri.</translation>
     </message>
     <message>
-      <source>The memory limit of {limit:g} GB is too small for neighbourhoods reaching {halo:g} units: one tile with its halo needs {tile:.2f} GB, and {share:g} tiles are computed at a time. Set the memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB.</source>
-      <translation>Il limite di memoria di {limit:g} GB è troppo basso per vicinati che arrivano a {halo:g} unità: un tassello con il suo bordo richiede {tile:.2f} GB, e si calcolano {share:g} tasselli alla volta. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:.2f} GB.</translation>
+      <source>The memory limit of {limit:g} GB is too small for neighbourhoods reaching {halo:g} units: one tile with its halo needs {tile:.2g} GB, and {share:g} tiles are computed at a time. Set the memory limit (MEMORY_LIMIT) to at least {needed:g} GB.</source>
+      <translation>Il limite di memoria di {limit:g} GB è troppo basso per vicinati che arrivano a {halo:g} unità: un tassello con il suo bordo richiede {tile:.2g} GB, e si calcolano {share:g} tasselli alla volta. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:g} GB.</translation>
     </message>
     <message>
       <source>The surveys are processed tile by tile (larger than the memory limit of {limit:g} GB, or sent to a Dask cluster), and the registration step is not run tile by tile. Register each later survey with Co-registration first and run the series on the moved surveys without REGISTER, or raise MEMORY_LIMIT.</source>

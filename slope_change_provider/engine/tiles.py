@@ -23,6 +23,15 @@ from ..i18n import tr
 DENSITY_SAFETY = 2.0
 
 
+def round_up_gb(gigabytes: float) -> float:
+    """``gigabytes`` rounded up to 2 significant digits (at least 0.001 GB, the smallest
+    MEMORY_LIMIT): a minimum to quote, e.g. 0.0042 → 0.0042, 1.234 → 1.3."""
+    if gigabytes <= 0.001:
+        return 0.001
+    step = 10.0 ** (math.floor(math.log10(gigabytes)) - 1)
+    return round(math.ceil(gigabytes / step - 1e-9) * step, 12)
+
+
 class MemoryBudgetError(ValueError):
     """The memory budget cannot hold even one tile with its halo; the message names the
     smallest budget that can (``needed_gb``)."""
@@ -141,13 +150,13 @@ def plan_tiles(
             tr(
                 "The memory limit of {limit:.3g} GB is too small: one tile with its halo of "
                 "{halo:g} units holds about {points:,.0f} points and needs at least "
-                "{needed:.2f} GB. Raise the memory limit to at least that, or use a smaller "
+                "{needed:g} GB. Raise the memory limit to at least that, or use a smaller "
                 "neighbourhood."
             ).format(
                 limit=memory_limit_bytes / 1e9,
                 halo=halo,
                 points=needed * 1e9 / bytes_per_point,
-                needed=math.ceil(needed * 100) / 100,
+                needed=round_up_gb(needed),
             ),
             needed,
         )

@@ -23,7 +23,7 @@ import numpy as np
 from ..engine.morphometry import morphometry
 from ..engine.normal_distance import normal_distance
 from ..engine.progress import Progress
-from ..engine.tiles import Box, MemoryBudgetError, Tile, plan_tiles
+from ..engine.tiles import Box, MemoryBudgetError, Tile, plan_tiles, round_up_gb
 from ..errors import ParameterError
 from ..execution import ExecutionSettings, run_tasks
 from ..i18n import tr
@@ -291,19 +291,18 @@ def budget_refusal(settings: TiledSettings, halo: float):
         yield
     except MemoryBudgetError as error:
         share = settings.memory_limit_gb * 1e9 / settings.task_budget_bytes()
-        needed = math.ceil(error.needed_gb * share * 100) / 100
         raise ParameterError(
             tr(
                 "The memory limit of {limit:g} GB is too small for neighbourhoods reaching "
-                "{halo:g} units: one tile with its halo needs {tile:.2f} GB, and {share:g} tiles "
+                "{halo:g} units: one tile with its halo needs {tile:.2g} GB, and {share:g} tiles "
                 "are computed at a time. Set the memory limit (MEMORY_LIMIT) to at least "
-                "{needed:.2f} GB."
+                "{needed:g} GB."
             ).format(
                 limit=settings.memory_limit_gb,
                 halo=halo,
                 tile=error.needed_gb,
                 share=share,
-                needed=needed,
+                needed=round_up_gb(error.needed_gb * share),
             )
         ) from None
 

@@ -1,5 +1,7 @@
 """Tile plans: cores partition the points, halos are the cores grown, sizes fit the budget."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -70,11 +72,25 @@ def test_too_small_budget_names_the_minimum():
     _, extent = uniform(200_000)
     halo = 3.0
     needed = halo_points(2 * halo, halo, mean_density(extent)) * BYTES / 1e9
-    minimum = np.ceil(needed * 100) / 100
-    with pytest.raises(MemoryBudgetError, match=f"at least {minimum:.2f} GB"):
+    with pytest.raises(MemoryBudgetError) as refusal:
         plan_tiles(extent, halo, needed * 1e9 * 0.99, BYTES)
+    minimum = float(re.search(r"at least ([\d.]+) GB", str(refusal.value)).group(1))
+    assert needed <= minimum <= max(1.1 * needed, 0.001)  # rounded up, 2 significant digits
     tiles = plan_tiles(extent, halo, minimum * 1e9, BYTES)  # the named minimum is enough
     assert len(tiles) > 1
+
+
+@pytest.mark.parametrize("halo", [0.05, 0.3, 3.0, 30.0])
+def test_the_named_minimum_is_never_zero(halo):
+    """Tiny tiles need a few MB: the message names that, not "0.00 GB"."""
+    _, extent = uniform(200_000)
+    needed = halo_points(2 * halo, halo, mean_density(extent)) * BYTES / 1e9
+    with pytest.raises(MemoryBudgetError) as refusal:
+        plan_tiles(extent, halo, needed * 1e9 * 0.5, BYTES)
+    minimum = float(re.search(r"at least ([\d.]+) GB", str(refusal.value)).group(1))
+    assert minimum >= max(needed, 0.001) and minimum <= max(1.1 * needed, 0.001)
+    tiles = plan_tiles(extent, halo, minimum * 1e9, BYTES)
+    assert tiles
 
 
 def test_box_overlaps_and_contains():

@@ -127,8 +127,8 @@ def test_qgis_in_italian_shows_italian_labels_and_messages(tmp_path):
     # a tiled run's refusal (workflow.tiled), with its numbers written as in English
     assert re.fullmatch(
         r"Il limite di memoria di 0\.001 GB è troppo basso per vicinati che arrivano a [\d.]+ "
-        r"unità: un tassello con il suo bordo richiede \d+\.\d\d GB, e si calcolano \d+ tasselli "
-        r"alla volta\. Portate il limite di memoria \(MEMORY_LIMIT\) almeno a \d+\.\d\d GB\.",
+        r"unità: un tassello con il suo bordo richiede [\d.]+ GB, e si calcolano \d+ tasselli "
+        r"alla volta\. Portate il limite di memoria \(MEMORY_LIMIT\) almeno a [\d.]+ GB\.",
         report["tiled_error"].splitlines()[-1],
     ), report["tiled_error"]
     assert not (tmp_path / "tiled.copc.laz").exists()

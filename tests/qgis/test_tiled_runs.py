@@ -4,6 +4,7 @@ one .copc.laz or .vpc that QGIS loads; a silent Dask scheduler, a too small budg
 output that cannot be written tile by tile are refused with a sentence and no file."""
 
 import os
+import re
 import time
 
 import numpy as np
@@ -96,6 +97,12 @@ def test_a_budget_too_small_for_one_tile_names_the_minimum(qgis_app, tmp_path):
     parameters = {"INPUT": source, "OUTPUT": str(tmp_path / "out.copc.laz"), "MEMORY_LIMIT": 0.001}
     message = _refusal("morphometry", {**parameters, "CUBE_HALF_SIDE": 3.0})
     assert "too small" in message and "MEMORY_LIMIT) to at least" in message
+    # a tile of a few MB is named as such, never "0.00 GB"
+    tile, minimum = (
+        float(value)
+        for value in re.search(r"needs ([\d.e-]+) GB.*at least ([\d.]+) GB", message).groups()
+    )
+    assert 0 < tile < minimum, message
     assert sorted(os.listdir(tmp_path)) == ["slope.las"]
 
 
