@@ -9,7 +9,7 @@ import os
 import pytest
 from point_checks import assert_same_points
 from test_change_series import EPOCH_2021, EPOCH_2022, EPOCH_2023, SAMPLE_PARAMETERS
-from test_tiled_lod_zones import _Log
+from test_tiled_lod_zones import _Log, plugin_cluster
 
 #: a few MB: the sample's 35,000-point surveys need many tiles (see workflow.tiled)
 SMALL = 0.004
@@ -41,12 +41,32 @@ def _rows(folder):
 
 @pytest.mark.parametrize("mode, scope", [(0, 0), (1, 1)])
 def test_change_series_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path, mode, scope):
-    from qgis.core import QgsVectorLayer
-
     whole, tiled = tmp_path / "whole", tmp_path / "tiled"
     expected = _series(whole, MODE=mode, LOD_SCOPE=scope)
     feedback = _Log()
     result = _series(tiled, feedback, MODE=mode, LOD_SCOPE=scope, MEMORY_LIMIT=SMALL)
+    _assert_same_series(tiled, whole, result, expected, feedback, scope)
+
+
+def test_change_series_on_a_dask_cluster_on_the_loopback(qgis_app, tmp_path, monkeypatch):
+    """The same series with its tiles computed by two workers of a real dask.distributed
+    cluster on 127.0.0.1: every output equals the in-memory run's."""
+    whole, tiled = tmp_path / "whole", tmp_path / "tiled"
+    expected = _series(whole, MODE=1, LOD_SCOPE=0)
+    feedback = _Log()
+    with plugin_cluster(monkeypatch) as (address, _):
+        result = _series(
+            tiled, feedback, MODE=1, LOD_SCOPE=0, MEMORY_LIMIT=SMALL, DASK_SCHEDULER=address
+        )
+    assert any(address in text for text in feedback.lines), feedback.lines
+    _assert_same_series(tiled, whole, result, expected, feedback, 0)
+
+
+def _assert_same_series(tiled, whole, result, expected, feedback, scope):
+    """The tiled series ``tiled`` (its results and log) equals the in-memory one ``whole``:
+    evolution rows, LoDs, period clouds point for point, zones, files."""
+    from qgis.core import QgsVectorLayer
+
     assert any("tile by tile" in text for text in feedback.lines)
     line = next(text for text in feedback.lines if "tiles with points" in text)
     assert int(line.split(" tiles with points")[0]) >= 4

@@ -216,21 +216,24 @@ def test_a_failed_or_cancelled_tiled_run_leaves_nothing(qgis_app, distances, tmp
     assert os.listdir(tmp_path) == []
 
 
-def test_on_a_dask_cluster_on_the_loopback(qgis_app, distances, tmp_path, monkeypatch):
+def plugin_cluster(monkeypatch, workers=2):
+    """A dask scheduler and ``workers`` workers on 127.0.0.1 whose workers import the plugin
+    as QGIS does, as the package slope_change (README): yields (address, worker processes)."""
     import test_execution
 
-    # the workers import the plugin as QGIS does, as the package slope_change (README)
     plugins = os.path.join(test_execution.REPO, "build")
     monkeypatch.setattr(test_execution, "REPO", plugins + os.pathsep + test_execution.REPO)
-    _cluster = test_execution._cluster
+    return test_execution._cluster(workers)
 
+
+def test_on_a_dask_cluster_on_the_loopback(qgis_app, distances, tmp_path, monkeypatch):
     common = {"INPUT": distances, **ZONE_PARAMETERS}
     whole = {"ZONES": str(tmp_path / "whole.gpkg"), "OUTPUT": str(tmp_path / "whole.copc.laz")}
     expected = _run("clusterzones", {**common, **whole})
     lod_common = {"INPUT": distances, "STABLE_AREAS": _stable_layer(), "METHOD": 2}
     expected_lod = _run("levelofdetection", lod_common)
     tiled = {"ZONES": str(tmp_path / "tiled.gpkg"), "OUTPUT": str(tmp_path / "tiled.copc.laz")}
-    with _cluster(workers=2) as (address, _):
+    with plugin_cluster(monkeypatch) as (address, _):
         cluster = {"DASK_SCHEDULER": address, "MEMORY_LIMIT": SMALL}
         result = _run("clusterzones", {**common, **tiled, **cluster})
         lod = _run("levelofdetection", {**lod_common, **cluster})
