@@ -126,3 +126,41 @@ def test_qgis_process_runs_in_tiles_and_says_so(qgis_process, tmp_path):
     assert result["results"]["POINTS"] == 40_000
     log = result["log"]["info"] if isinstance(result.get("log"), dict) else str(result)
     assert "tile by tile" in str(log) and "tiles with points" in str(log)
+
+
+def test_normal_distance_on_a_cluster_that_loses_a_worker_gives_the_in_memory_result(
+    qgis_app, tmp_path, monkeypatch
+):
+    """A real scheduler and two workers on 127.0.0.1; one worker is killed (SIGKILL, by its
+    PID) once a quarter of the tiles are done: Dask computes its tiles again on the other,
+    and every point's value is the in-memory run's."""
+    import signal
+
+    import processing
+    from test_tiled_lod_zones import _Log, plugin_cluster
+
+    reference = _slope(tmp_path / "a.las", 30_000, 2)
+    compared = _slope(tmp_path / "b.las", 30_000, 3, scar=True)
+    common = {"REFERENCE": reference, "COMPARED": compared, "MAX_LENGTH": 3.0}
+    whole = str(tmp_path / "whole.copc.laz")
+    tiled = str(tmp_path / "tiled.copc.laz")
+    _run("normaldistance", {**common, "OUTPUT": whole})
+    killed = []
+    with plugin_cluster(monkeypatch) as (address, workers):
+        feedback = _Log()
+
+        def kill_one_worker(percent):
+            if percent > 25 and not killed:
+                os.kill(workers[0].pid, signal.SIGKILL)
+                killed.append(percent)
+
+        feedback.progressChanged.connect(kill_one_worker)
+        parameters = {**common, "OUTPUT": tiled, "MEMORY_LIMIT": 0.04, "DASK_SCHEDULER": address}
+        result = processing.run("slopechange:normaldistance", parameters, feedback=feedback)
+    assert killed, "the worker was not killed mid-run"
+    assert workers[0].poll() is not None  # it is dead
+    assert result["POINTS"] == 30_000
+    assert any(address in line for line in feedback.lines)
+    names = ["distance", "distance_x", "avg_distance", "lod95", "significant", "normal_z"]
+    assert_same_points(tiled, whole, names)
+    assert not [name for name in os.listdir(tmp_path) if name.startswith(".")]
