@@ -31,6 +31,12 @@ def _run(algorithm, parameters):
     return processing.run(f"slopechange:{algorithm}", parameters)
 
 
+def _run_with(algorithm, parameters, feedback):
+    import processing
+
+    return processing.run(f"slopechange:{algorithm}", parameters, feedback=feedback)
+
+
 @pytest.mark.parametrize("extension", [".copc.laz", ".vpc"])
 def test_morphometry_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path, extension):
     from qgis.core import QgsPointCloudLayer
@@ -164,3 +170,30 @@ def test_normal_distance_on_a_cluster_that_loses_a_worker_gives_the_in_memory_re
     names = ["distance", "distance_x", "avg_distance", "lod95", "significant", "normal_z"]
     assert_same_points(tiled, whole, names)
     assert not [name for name in os.listdir(tmp_path) if name.startswith(".")]
+
+
+def test_a_cancel_stops_a_tiled_run_within_two_seconds_and_leaves_nothing(qgis_app, tmp_path):
+    """Cancelled once its tiles are being computed (in this process, on threads), a tiled
+    Morphometry stops within 2 s of the cancel and leaves no file and no hidden folder."""
+    from qgis.core import QgsProcessingException
+    from test_tiled_lod_zones import _Log
+
+    source = _slope(tmp_path / "slope.las", 400_000, 6)
+    feedback = _Log()
+    cancelled = []
+
+    def cancel_while_computing(percent):
+        if percent > 20 and not cancelled:
+            cancelled.append(time.monotonic())
+            feedback.cancel()
+
+    feedback.progressChanged.connect(cancel_while_computing)
+    output = str(tmp_path / "out.copc.laz")
+    with pytest.raises(QgsProcessingException):
+        _run_with(
+            "morphometry", {"INPUT": source, "OUTPUT": output, "MEMORY_LIMIT": 0.05}, feedback
+        )
+    stopped = time.monotonic() - cancelled[0]
+    assert any("tile by tile" in line for line in feedback.lines)
+    assert stopped < 2.0, f"the run stopped {stopped:.2f} s after the cancel"
+    assert sorted(os.listdir(tmp_path)) == ["slope.las"]
