@@ -79,12 +79,18 @@ def run(env: dict, arguments: list[str], kill: subprocess.Popen | None = None):
 
 
 def same_points(path: str, expected: str) -> bool:
-    """Every dimension of every point of ``path`` equals ``expected``'s (in file order)."""
+    """``path`` holds the points of ``expected`` with every dimension equal, matched by
+    position (the order of points inside an octree node follows the order of the tile
+    reads, which differs between this process and the workers)."""
     got, want = laspy.read(path), laspy.read(expected)
     if len(got.points) != len(want.points):
         return False
+    orders = [np.lexsort((cloud.Z, cloud.Y, cloud.X)) for cloud in (got, want)]
     names = list(want.point_format.dimension_names)
-    return all(np.array_equal(got[name], want[name], equal_nan=True) for name in names)
+    return all(
+        np.array_equal(got[name][orders[0]], want[name][orders[1]], equal_nan=True)
+        for name in names
+    )
 
 
 def main(millions: float) -> None:

@@ -179,8 +179,12 @@ def open_region_reader(
         return _CopcRegions(path)
     if kind in ("ept", "vpc"):
         return _CollectionRegions(path, kind)
-    source = _TextSource(path) if kind == "text" else _LasSource(path)
-    return _StreamRegions(source, tiles, keep_index, temp_folder, progress)
+    return _StreamRegions(_source(path, kind), tiles, keep_index, temp_folder, progress)
+
+
+def _source(path: str, kind: str):
+    """The streaming source of a cloud without index."""
+    return _TextSource(path) if kind == "text" else _LasSource(path)
 
 
 class RegionReader:
@@ -197,11 +201,39 @@ class RegionReader:
     def close(self) -> None:
         """Release the files (and remove temporary tiles)."""
 
+    def for_workers(self):
+        """What a task on a cluster worker reads this cloud from, for
+        :func:`open_shared_reader`: the file's path (an indexed format is read by region
+        there too), or the temporary tiles of a LAS/LAZ/text, which the workers then read
+        from the folder they share with this process instead of streaming the file again
+        for every tile."""
+        return self.path
+
     def __enter__(self) -> RegionReader:
         return self
 
     def __exit__(self, *exc_info) -> None:
         self.close()
+
+
+def open_shared_reader(shared) -> RegionReader:
+    """A reader, on a cluster worker, of what :meth:`RegionReader.for_workers` gave."""
+    if isinstance(shared, SharedTiles):
+        return _StreamRegions.of_shared(shared)
+    return open_region_reader(shared)
+
+
+@dataclass(frozen=True)
+class SharedTiles:
+    """The temporary tiles of a LAS/LAZ/text cloud (a :class:`TileStore`'s folder and tile
+    numbers) as a cluster worker reads them: the folder is beside the output, on the path
+    the workers share with the client."""
+
+    path: str
+    kind: str
+    folder: str
+    number: dict
+    keep_index: bool
 
 
 def _box(region: Box | Tile) -> Box:
@@ -516,10 +548,24 @@ class _StreamRegions(RegionReader):
     """LAS/LAZ/text: tiles from a :class:`TileStore`, other boxes by a streaming pass."""
 
     def __init__(self, source, tiles, keep_index, temp_folder, progress):
-        self.source = source
+        self.source, self.path = source, source.path
         self.store = None
         if tiles and len(tiles) > 1:  # one tile is read by one streaming pass, like any box
             self.store = TileStore(source, tiles, temp_folder, keep_index, progress)
+
+    @classmethod
+    def of_shared(cls, shared: SharedTiles) -> _StreamRegions:
+        """A reader of the tiles another process stored (see :class:`SharedTiles`)."""
+        reader = cls(_source(shared.path, shared.kind), None, shared.keep_index, None, None)
+        reader.store = TileStore.of_shared(reader.source, shared)
+        return reader
+
+    def for_workers(self):
+        if self.store is None:
+            return self.path
+        store = self.store
+        kind = "text" if isinstance(self.source, _TextSource) else "las"
+        return SharedTiles(self.path, kind, store.folder, store.number, store.keep_index)
 
     def _stored(self, region) -> bool:
         return self.store is not None and isinstance(region, Tile) and region in self.store
@@ -571,6 +617,16 @@ class TileStore:
         except BaseException:
             self.remove()
             raise
+
+    @classmethod
+    def of_shared(cls, source, shared: SharedTiles) -> TileStore:
+        """The store another process filled, read from its folder (not removed here: the
+        process that filled it removes it)."""
+        store = cls.__new__(cls)
+        store.source, store.keep_index = source, shared.keep_index
+        store.number, store.folder = shared.number, shared.folder
+        store._remover = lambda: None
+        return store
 
     def __contains__(self, tile: Tile) -> bool:
         return tile in self.number

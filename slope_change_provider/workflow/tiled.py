@@ -29,7 +29,13 @@ from ..execution import ExecutionSettings, run_tasks
 from ..i18n import tr
 from ..io import PointCloud
 from ..io.atomic import temporary_folder
-from ..io.regions import cloud_extent, empty_cloud, open_region_reader
+from ..io.regions import (
+    RegionReader,
+    cloud_extent,
+    empty_cloud,
+    open_region_reader,
+    open_shared_reader,
+)
 from ..io.tiled_output import column_index, open_tiled_writer
 from .change import plane_counts
 from .settings import NormalSettings
@@ -101,28 +107,26 @@ def run_tiled(
     :class:`..io.tiled_output.TileEncoder`, or anything with its ``encode``). With a
     ``grid``, a tile's core points are those of its column of the grid."""
     progress = progress or Progress()
-    if len(tiles) > 1 and settings.execution.in_process:
-        readers = [
-            open_region_reader(
-                item.path,
-                _input_tiles(tiles, item),
-                _uses_positions(step) and k == 0,
-                temp_folder=folder,
-                progress=progress.sub(0.0, 0.1).sub(k / len(inputs), (k + 1) / len(inputs)),
-            )
-            for k, item in enumerate(inputs)
-        ]
-    else:
-        readers = [item.path for item in inputs]
+    readers = []
     try:
+        for k, item in enumerate(inputs):
+            readers.append(
+                open_region_reader(
+                    item.path,
+                    _input_tiles(tiles, item),
+                    _uses_positions(step) and k == 0,
+                    temp_folder=folder,
+                    progress=progress.sub(0.0, 0.1).sub(k / len(inputs), (k + 1) / len(inputs)),
+                )
+            )
+        given = readers if settings.execution.in_process else [r.for_workers() for r in readers]
         arguments = [
-            (step, inputs, readers, tile, _tile_path(folder, tile), encoder, grid) for tile in tiles
+            (step, inputs, given, tile, _tile_path(folder, tile), encoder, grid) for tile in tiles
         ]
         return run_tasks(run_tile, arguments, settings.execution, progress.sub(0.1, 1.0))
     finally:
         for reader in readers:
-            if not isinstance(reader, str):
-                reader.close()
+            reader.close()
 
 
 def run_tile(step, inputs, readers, tile, path, encoder, grid, progress=None) -> TileResult:
@@ -165,8 +169,8 @@ def subset(cloud: PointCloud, keep: np.ndarray) -> PointCloud:
 
 def _read(reader, tile: Tile, positions: bool = False) -> tuple[PointCloud, np.ndarray | None]:
     """The points of ``tile``'s halo, and their positions in the file when asked."""
-    if isinstance(reader, str):  # a cluster worker opens the file itself
-        with open_region_reader(reader) as own:
+    if not isinstance(reader, RegionReader):  # a cluster worker opens the file or tiles
+        with open_shared_reader(reader) as own:
             return _read(own, tile, positions)
     if positions:
         return reader.read_with_index(tile)

@@ -247,6 +247,36 @@ def test_tiles_cover_every_point_once_and_halos_are_exact(clouds, kind, tmp_path
     assert not os.listdir(tmp_path)
 
 
+@pytest.mark.parametrize("kind", KINDS)
+def test_a_worker_reads_the_tiles_the_client_stored_without_streaming_the_file(
+    clouds, kind, tmp_path, monkeypatch
+):
+    """What a cluster worker gets (pickled, as Dask sends it) reads every tile as the
+    client's reader does; for LAS/LAZ/text from the client's temporary tiles, never by
+    streaming the file again (one pass per tile per worker, before)."""
+    import pickle
+
+    from slope_change_provider.io import regions
+
+    whole = read_point_cloud(clouds[kind])
+    tiles = many_tiles(clouds[kind])
+    with open_region_reader(clouds[kind], tiles, True, str(tmp_path)) as reader:
+        shared = pickle.loads(pickle.dumps(reader.for_workers()))
+        stored = kind in ("las", "laz", "text")
+        assert isinstance(shared, regions.SharedTiles) == stored
+        if stored:
+            for source in (regions._LasSource, regions._TextSource):
+                monkeypatch.setattr(source, "chunks", None)  # any streaming pass fails
+        with regions.open_shared_reader(shared) as worker:
+            for tile in tiles:
+                cloud, index = worker.read_with_index(tile)
+                expected = np.flatnonzero(tile.in_halo(whole.xyz))
+                assert np.array_equal(index, expected)
+                assert_same(cloud, whole, expected)
+        assert bool(stores(tmp_path)) == stored  # the worker leaves the client's tiles
+    assert not os.listdir(tmp_path)
+
+
 def stores(folder):
     return [name for name in os.listdir(folder) if name.startswith(STORE_PREFIX)]
 
