@@ -78,19 +78,24 @@ def run(env: dict, arguments: list[str], kill: subprocess.Popen | None = None):
     return time.monotonic() - start, code, killed_at
 
 
-def same_points(path: str, expected: str) -> bool:
-    """``path`` holds the points of ``expected`` with every dimension equal, matched by
-    position (the order of points inside an octree node follows the order of the tile
-    reads, which differs between this process and the workers)."""
+def differences(path: str, expected: str) -> str:
+    """ "identical" when ``path`` holds the points of ``expected`` with every dimension
+    equal, matched by position (the order of points inside an octree node follows the
+    order of the tile reads, which differs between this process and the workers); else the
+    dimensions that differ, with their count of points and largest difference."""
     got, want = laspy.read(path), laspy.read(expected)
     if len(got.points) != len(want.points):
-        return False
+        return f"{len(got.points):,} points instead of {len(want.points):,}"
     orders = [np.lexsort((cloud.Z, cloud.Y, cloud.X)) for cloud in (got, want)]
-    names = list(want.point_format.dimension_names)
-    return all(
-        np.array_equal(got[name][orders[0]], want[name][orders[1]], equal_nan=True)
-        for name in names
-    )
+    found = []
+    for name in want.point_format.dimension_names:
+        a = np.asarray(got[name])[orders[0]].astype(float)
+        b = np.asarray(want[name])[orders[1]].astype(float)
+        differ = (a != b) & ~(np.isnan(a) & np.isnan(b))
+        if differ.any():
+            largest = np.nan_to_num(np.abs(a - b)[differ], nan=np.inf).max()
+            found.append(f"{name}: {int(differ.sum())} points, largest {largest:.2g}")
+    return "; ".join(found) or "identical"
 
 
 def main(millions: float) -> None:
@@ -110,15 +115,15 @@ def main(millions: float) -> None:
         try:
             cluster = [f"DASK_SCHEDULER={address}"]
             wall, code, _ = run(env, [*common, *cluster, f"OUTPUT={outputs['a']}"])
-            identical = same_points(outputs["a"], outputs["here"])
+            verdict = differences(outputs["a"], outputs["here"])
             print(
                 f"on the cluster (2 workers): {wall:.1f} s, exit {code}, "
-                f"identical to this process: {identical}"
+                f"against this process: {verdict}"
             )
             wall, code, killed = run(
                 env, [*common, *cluster, f"OUTPUT={outputs['b']}"], processes[1]
             )
-            identical = same_points(outputs["b"], outputs["here"])
+            verdict = differences(outputs["b"], outputs["here"])
             when = (
                 "not killed (the run ended first)"
                 if killed is None
@@ -126,7 +131,7 @@ def main(millions: float) -> None:
             )
             print(
                 f"on the cluster, worker {processes[1].pid} {when}: "
-                f"{wall:.1f} s, exit {code}, identical to this process: {identical}"
+                f"{wall:.1f} s, exit {code}, against this process: {verdict}"
             )
         finally:
             for process in processes:

@@ -51,7 +51,7 @@ class CellGrid(NamedTuple):
     keys: np.ndarray  # (m,) int64, sorted numbers of the occupied cells
     starts: np.ndarray  # (m + 1,) int64, first sorted point of each occupied cell
     columns: np.ndarray  # (nx * ny + 1,) int64, first occupied cell of each column, or (0,)
-    origin: np.ndarray  # (3,) float64, lower corner of cell (0, 0, 0)
+    first_cell: np.ndarray  # (3,) float64, floor(coordinate / cell_size) of cell (0, 0, 0)
     dims: np.ndarray  # (3,) int64, number of cells along x, y, z
     cell_size: float  # m
 
@@ -65,7 +65,7 @@ class Grid:
     keys: np.ndarray  # (m,) int64, sorted numbers of the occupied cells
     starts: np.ndarray  # (m + 1,) int64, first sorted point of each occupied cell
     columns: np.ndarray  # (nx * ny + 1,) int64, first occupied cell of each column, or (0,)
-    origin: np.ndarray  # (3,) float64, lower corner of cell (0, 0, 0)
+    first_cell: np.ndarray  # (3,) float64, floor(coordinate / cell_size) of cell (0, 0, 0)
     dims: np.ndarray  # (3,) int64, number of cells along x, y, z
     cell_size: float
 
@@ -77,7 +77,7 @@ class Grid:
             self.keys,
             self.starts,
             self.columns,
-            self.origin,
+            self.first_cell,
             self.dims,
             self.cell_size,
         )
@@ -94,12 +94,12 @@ def _column_number(ix, iy, dims):
 
 
 @jit
-def _cell_numbers(xyz, origin, cell_size, dims):
+def _cell_numbers(xyz, first_cell, cell_size, dims):
     keys = np.empty(xyz.shape[0], dtype=np.int64)
     for i in range(xyz.shape[0]):
-        ix = np.int64(np.floor((xyz[i, 0] - origin[0]) / cell_size))
-        iy = np.int64(np.floor((xyz[i, 1] - origin[1]) / cell_size))
-        iz = np.int64(np.floor((xyz[i, 2] - origin[2]) / cell_size))
+        ix = np.int64(np.floor(xyz[i, 0] / cell_size) - first_cell[0])
+        iy = np.int64(np.floor(xyz[i, 1] / cell_size) - first_cell[1])
+        iz = np.int64(np.floor(xyz[i, 2] / cell_size) - first_cell[2])
         keys[i] = _column_number(ix, iy, dims) * dims[2] + iz
     return keys
 
@@ -184,17 +184,26 @@ def build_grid(
 
     ``corners`` (lower, upper), covering ``xyz``, puts several clouds on the same cells.
     ``progress`` is stepped between the phases (about 0.5 s apart at 10 M points).
+
+    The cells are those of one grid over all space (cell ``floor(x / cell_size)`` along
+    each axis), whatever part of a cloud is sorted: a tile of a cloud and the whole cloud
+    put a point and its neighbours in the same cells, so the kernels visit the neighbours
+    in the same order (cell after cell, then in input order) and their sums are the same
+    to the last bit.
     """
     progress = Progress.optional(progress)
     if not cell_size > 0:
         raise ValueError("The cell size must be positive.")
     xyz = np.ascontiguousarray(xyz, dtype=np.float64)
-    origin, upper = bounds(xyz) if corners is None else corners
-    dims = (np.floor((upper - origin) / cell_size) + 1).astype(np.int64)
+    lower, upper = bounds(xyz) if corners is None else corners
+    first_cell = np.floor(np.asarray(lower, dtype=np.float64) / cell_size)
+    dims = (np.floor(np.asarray(upper, dtype=np.float64) / cell_size) - first_cell + 1).astype(
+        np.int64
+    )
     dims[:2] = -(-dims[:2] // _TILE) * _TILE
     if float(np.prod(dims.astype(np.float64))) >= _MAX_CELLS:
         raise ValueError("The cloud is too large for this cell size.")
-    keys = _cell_numbers(xyz, origin, float(cell_size), dims)
+    keys = _cell_numbers(xyz, first_cell, float(cell_size), dims)
     progress.step(0.2)
     order = np.argsort(keys, kind="stable")
     progress.step(0.6)
@@ -210,13 +219,13 @@ def build_grid(
     with KERNEL_LOCK:
         sorted_xyz = _gather_rows(xyz, order)
     progress.step(1.0)
-    return Grid(sorted_xyz, order, cell_keys, starts, columns, origin, dims, float(cell_size))
+    return Grid(sorted_xyz, order, cell_keys, starts, columns, first_cell, dims, float(cell_size))
 
 
 @inline_jit
-def _cell_index(value, origin, cell_size, size):
+def _cell_index(value, first_cell, cell_size, size):
     """Index of the cell holding coordinate ``value``, clamped to ``[-1, size]``."""
-    i = np.floor((value - origin) / cell_size)
+    i = np.floor(value / cell_size) - first_cell
     if i < -1.0:
         return np.int64(-1)
     if i > size:
@@ -266,13 +275,13 @@ def _append_run(grid, ix, iy, iz_low, iz_high, runs, count):
 def box_runs(grid, low, high, runs):
     """Point runs of the cells of ``grid`` (a :class:`CellGrid`) overlapping the box
     ``[low, high]``; returns their count."""
-    origin, dims, cell_size = grid.origin, grid.dims, grid.cell_size
-    ix0 = max(_cell_index(low[0], origin[0], cell_size, dims[0]), 0)
-    ix1 = min(_cell_index(high[0], origin[0], cell_size, dims[0]), dims[0] - 1)
-    iy0 = max(_cell_index(low[1], origin[1], cell_size, dims[1]), 0)
-    iy1 = min(_cell_index(high[1], origin[1], cell_size, dims[1]), dims[1] - 1)
-    iz0 = max(_cell_index(low[2], origin[2], cell_size, dims[2]), 0)
-    iz1 = min(_cell_index(high[2], origin[2], cell_size, dims[2]), dims[2] - 1)
+    first, dims, cell_size = grid.first_cell, grid.dims, grid.cell_size
+    ix0 = max(_cell_index(low[0], first[0], cell_size, dims[0]), 0)
+    ix1 = min(_cell_index(high[0], first[0], cell_size, dims[0]), dims[0] - 1)
+    iy0 = max(_cell_index(low[1], first[1], cell_size, dims[1]), 0)
+    iy1 = min(_cell_index(high[1], first[1], cell_size, dims[1]), dims[1] - 1)
+    iz0 = max(_cell_index(low[2], first[2], cell_size, dims[2]), 0)
+    iz1 = min(_cell_index(high[2], first[2], cell_size, dims[2]), dims[2] - 1)
     count = 0
     if iz0 > iz1:
         return 0
@@ -316,17 +325,17 @@ def prism_columns(grid, p, n, u, v, half_base, half_length, z_low, z_high):
     visited, not the whole bounding box of the prism. Fills ``z_low``/``z_high`` (empty
     columns get z_low > z_high) and returns the column block ``(ix0, iy0, ny, count)``.
     """
-    origin, dims, cell_size = grid.origin, grid.dims, grid.cell_size
+    first, dims, cell_size = grid.first_cell, grid.dims, grid.cell_size
     ex = half_base * (abs(u[0]) + abs(v[0]))
     ey = half_base * (abs(u[1]) + abs(v[1]))
     ez = half_base * (abs(u[2]) + abs(v[2]))
     pad = 1e-6 * cell_size
     hx = ex + half_length * abs(n[0]) + pad
     hy = ey + half_length * abs(n[1]) + pad
-    ix0 = max(_cell_index(p[0] - hx, origin[0], cell_size, dims[0]), 0)
-    ix1 = min(_cell_index(p[0] + hx, origin[0], cell_size, dims[0]), dims[0] - 1)
-    iy0 = max(_cell_index(p[1] - hy, origin[1], cell_size, dims[1]), 0)
-    iy1 = min(_cell_index(p[1] + hy, origin[1], cell_size, dims[1]), dims[1] - 1)
+    ix0 = max(_cell_index(p[0] - hx, first[0], cell_size, dims[0]), 0)
+    ix1 = min(_cell_index(p[0] + hx, first[0], cell_size, dims[0]), dims[0] - 1)
+    iy0 = max(_cell_index(p[1] - hy, first[1], cell_size, dims[1]), 0)
+    iy1 = min(_cell_index(p[1] + hy, first[1], cell_size, dims[1]), dims[1] - 1)
     ny = max(iy1 - iy0 + 1, 0)
     count = max(ix1 - ix0 + 1, 0) * ny
     for c in range(count):
@@ -342,14 +351,14 @@ def prism_columns(grid, p, n, u, v, half_base, half_length, z_low, z_high):
         cx = p[0] + t * n[0]
         cy = p[1] + t * n[1]
         cz = p[2] + t * n[2]
-        kz0 = max(_cell_index(cz - sz, origin[2], cell_size, dims[2]), 0)
-        kz1 = min(_cell_index(cz + sz, origin[2], cell_size, dims[2]), dims[2] - 1)
+        kz0 = max(_cell_index(cz - sz, first[2], cell_size, dims[2]), 0)
+        kz1 = min(_cell_index(cz + sz, first[2], cell_size, dims[2]), dims[2] - 1)
         if kz0 > kz1:
             continue
-        kx0 = max(_cell_index(cx - sx, origin[0], cell_size, dims[0]), ix0)
-        kx1 = min(_cell_index(cx + sx, origin[0], cell_size, dims[0]), ix1)
-        ky0 = max(_cell_index(cy - sy, origin[1], cell_size, dims[1]), iy0)
-        ky1 = min(_cell_index(cy + sy, origin[1], cell_size, dims[1]), iy1)
+        kx0 = max(_cell_index(cx - sx, first[0], cell_size, dims[0]), ix0)
+        kx1 = min(_cell_index(cx + sx, first[0], cell_size, dims[0]), ix1)
+        ky0 = max(_cell_index(cy - sy, first[1], cell_size, dims[1]), iy0)
+        ky1 = min(_cell_index(cy + sy, first[1], cell_size, dims[1]), iy1)
         for ix in range(kx0, kx1 + 1):
             for iy in range(ky0, ky1 + 1):
                 c = (ix - ix0) * ny + iy - iy0

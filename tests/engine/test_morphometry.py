@@ -196,3 +196,43 @@ def test_concurrent_callers_get_correct_results():
     for result in results:
         for name, values in expected.items():
             np.testing.assert_array_equal(result[name], values, err_msg=name)
+
+
+def _kernel_planes(xyz, half_side, cell_size):
+    """The plane-fit kernel's float64 normals and roughness of every point of ``xyz``, in
+    the input order."""
+    from slope_change_provider.engine import grid
+
+    module = importlib.import_module("slope_change_provider.engine.morphometry")
+    cells = grid.build_grid(xyz, cell_size)
+    count = len(xyz)
+    normal, rough = np.empty((count, 3)), np.empty(count)
+    counts = np.empty(count, dtype=np.int32)
+    rows = grid.box_scratch_rows(half_side, cell_size)
+    module._plane_fit_kernel(cells.cells, half_side, 10, rows, normal, rough, counts, 0, count)
+    back = np.empty_like(cells.order)
+    back[cells.order] = np.arange(count)
+    return normal[back], rough[back]
+
+
+def test_a_tile_with_its_halo_gives_the_whole_clouds_sums_to_the_last_bit():
+    """The cells are those of one grid over all space, so a tile (any part of a cloud, its
+    points in the cloud's order) visits each point's neighbours in the whole cloud's order:
+    the float64 normals and roughness are equal bit for bit, not only to rounding (with
+    cells starting at each tile's corner, their last bits differed and one roughness in
+    ~10⁶ came out one float32 step apart in a tiled run)."""
+    rng = np.random.default_rng(31)
+    count = 20_000
+    xy = rng.uniform(0.0, 12.0, (count, 2)) + (500_000.0, 4_600_000.0)
+    z = 0.4 * xy[:, 0] - 0.2 * xy[:, 1] + rng.normal(0.0, 0.05, count)
+    xyz = np.column_stack([xy, z])
+    whole_normal, whole_rough = _kernel_planes(xyz, 1.0, 0.37)
+    for low in ((500_000.3, 4_600_000.7), (500_005.1, 4_600_003.3), (500_007.9, 4_600_008.2)):
+        core = np.all((xyz[:, :2] >= low) & (xyz[:, :2] < np.add(low, 3.3)), axis=1)
+        halo = np.all(
+            (xyz[:, :2] >= np.subtract(low, 1.0)) & (xyz[:, :2] <= np.add(low, 4.3)), axis=1
+        )
+        normal, rough = _kernel_planes(xyz[halo], 1.0, 0.37)
+        inside = core[halo]
+        np.testing.assert_array_equal(rough[inside], whole_rough[core])
+        np.testing.assert_array_equal(normal[inside], whole_normal[core])
