@@ -425,15 +425,21 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
     def runs_in_tiles(self, paths, bytes_per_point, tiled, output_path, feedback):
         """True when the clouds ``paths`` are processed tile by tile (too large for the
         memory limit, a Dask scheduler given, or a .vpc output); says so in the log. A
-        tiled run writes .copc.laz or .vpc only."""
+        tiled run writes .copc.laz or .vpc only. ``output_path``: the cloud output, or a
+        list of them."""
         from ..slope_change_provider.io import output_format
         from ..slope_change_provider.io.regions import cloud_extent
         from ..slope_change_provider.workflow.tiled import needs_tiles
 
         points = max(cloud_extent(path).point_count for path in paths)
-        output_path = output_path or ""  # an optional cloud output not asked for
-        tiles = needs_tiles(points, bytes_per_point, tiled) or output_path.lower().endswith(".vpc")
-        if tiles and output_path and output_format(output_path) not in ("copc", "vpc"):
+        outputs = output_path if isinstance(output_path, list) else [output_path]
+        outputs = [path for path in outputs if path]  # optional cloud outputs not asked for
+        tiles = needs_tiles(points, bytes_per_point, tiled) or any(
+            path.lower().endswith(".vpc") for path in outputs
+        )
+        refused = [path for path in outputs if output_format(path) not in ("copc", "vpc")]
+        if tiles and refused:
+            output_path = refused[0]
             raise QgsProcessingException(
                 self.tr(
                     "{:,} points do not fit the memory limit of {:g} GB, so they are processed "

@@ -16,6 +16,7 @@ point carries the reason of the first filter that removed it:
 from __future__ import annotations
 
 import enum
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -62,13 +63,11 @@ class CleaningResult:
     outlier_limit: float
 
 
-def _check(settings: CleaningSettings, count: int, classification, returns, exclude_mask):
+def check_settings(settings: CleaningSettings) -> None:
+    """Refuse (ValueError) unknown returns, k or N not a positive whole number, n < 0 or
+    a radius ≤ 0."""
     if settings.returns not in RETURNS:
         raise ValueError(f"Unknown returns {settings.returns!r}; use one of {', '.join(RETURNS)}.")
-    if settings.classes is not None and classification is None:
-        raise ValueError(tr("Keeping chosen classes needs the classification of the points."))
-    if settings.returns != "all" and returns is None:
-        raise ValueError(tr("Keeping chosen returns needs the return numbers of the points."))
     for value, what in (
         (settings.outlier_neighbours, tr("k of outlier removal")),
         (settings.isolated_neighbours, tr("N of isolated points")),
@@ -87,6 +86,14 @@ def _check(settings: CleaningSettings, count: int, classification, returns, excl
             raise ValueError(
                 tr("The radius of isolated points must be a positive number of metres.")
             )
+
+
+def _check(settings: CleaningSettings, count: int, classification, returns, exclude_mask):
+    check_settings(settings)
+    if settings.classes is not None and classification is None:
+        raise ValueError(tr("Keeping chosen classes needs the classification of the points."))
+    if settings.returns != "all" and returns is None:
+        raise ValueError(tr("Keeping chosen returns needs the return numbers of the points."))
     arrays = [classification, exclude_mask, *(returns or ())]
     if any(a is not None and np.shape(a) != (count,) for a in arrays):
         raise ValueError("There must be one classification, return and mask value per point.")
@@ -104,20 +111,57 @@ def _return_kept(mode: str, return_number: np.ndarray, number_of_returns: np.nda
 def statistical_outliers(xyz: np.ndarray, k: int, std_ratio: float, progress=None):
     """Statistical outlier removal: (outlier mask, mean distance (m) of each point to its
     ``k`` nearest other points, limit (m) = mean + ``std_ratio`` · σ (ddof 1) of those)."""
-    if xyz.shape[0] <= k:
+    check_outlier_count(xyz.shape[0], k)
+    mean, _ = mean_distances(xyz, k, progress)
+    limit = float(mean.mean() + std_ratio * mean.std(ddof=1)) if mean.size > 1 else np.inf
+    return mean > limit, mean, limit
+
+
+def check_outlier_count(count: int, k: int) -> None:
+    """Refuse (ValueError) statistical outlier removal on ``count`` ≤ ``k`` points."""
+    if count <= k:
         raise ValueError(
             tr(
                 "Statistical outlier removal with k = {k} needs more than {k} points; {count} "
                 "are left."
-            ).format(k=k, count=xyz.shape[0])
+            ).format(k=k, count=count)
         )
+
+
+def mean_distances(xyz: np.ndarray, k: int, progress=None) -> tuple[np.ndarray, np.ndarray]:
+    """The mean distance (m) of each point of ``xyz`` to its ``k`` nearest other points,
+    and the distance to its k-th (inf when there are fewer)."""
     progress = Progress.optional(progress)
+    mean, kth = np.empty(xyz.shape[0]), np.empty(xyz.shape[0])
+    if xyz.shape[0] == 0:
+        return mean, kth
     grid = neighbour_grid(xyz, k, progress=progress.sub(0.0, 0.2))
     distance, _ = nearest_neighbours(grid, None, k, progress=progress.sub(0.2, 1.0))
-    mean = np.empty(xyz.shape[0])
     mean[grid.order] = distance.mean(axis=1)
-    limit = float(mean.mean() + std_ratio * mean.std(ddof=1)) if mean.size > 1 else np.inf
-    return mean > limit, mean, limit
+    kth[grid.order] = distance[:, k - 1]
+    return mean, kth
+
+
+def moments(values: np.ndarray) -> tuple[int, float, float]:
+    """(count, mean, sum of squared deviations from the mean) of ``values``: what
+    :func:`combined_limit` adds up over the parts of a cloud."""
+    if values.size == 0:
+        return 0, 0.0, 0.0
+    mean = float(values.mean())
+    return int(values.size), mean, float(np.square(values - mean).sum())
+
+
+def combined_limit(parts: list, std_ratio: float) -> float:
+    """The limit mean + ``std_ratio`` · σ (ddof 1) of statistical outlier removal over
+    values given as parts' :func:`moments`, combined as Chan, Golub and LeVeque (1979) do
+    (sums added exactly): the whole-array limit to the rounding of a sum."""
+    parts = [part for part in parts if part[0]]
+    count = sum(part[0] for part in parts)
+    if count <= 1:
+        return np.inf
+    mean = math.fsum(n * m for n, m, _ in parts) / count
+    squares = math.fsum([*(s for _, _, s in parts), *(n * (m - mean) ** 2 for n, m, _ in parts)])
+    return float(mean + std_ratio * math.sqrt(squares / (count - 1)))
 
 
 def isolated_points(xyz: np.ndarray, n: int, radius: float, progress=None) -> np.ndarray:
@@ -128,6 +172,25 @@ def isolated_points(xyz: np.ndarray, n: int, radius: float, progress=None) -> np
     isolated = np.empty(xyz.shape[0], dtype=bool)
     isolated[grid.order] = index[:, n - 1] < 0
     return isolated
+
+
+def point_reasons(
+    count: int, settings: CleaningSettings, classification, returns, exclude_mask
+) -> np.ndarray:
+    """The reason (uint8) of each of ``count`` points after the filters of one point at a
+    time (1–3 of the module docstring; 0: kept so far); arguments as :func:`clean`'s."""
+    reason = np.zeros(count, dtype=np.uint8)
+    if settings.classes is not None:
+        classes = np.asarray(settings.classes, dtype=np.int64)
+        reason[~np.isin(np.asarray(classification), classes)] = Reason.CLASSIFICATION
+    if settings.returns != "all":
+        kept = _return_kept(settings.returns, *(np.asarray(a) for a in returns))
+        reason[(reason == Reason.KEPT) & ~kept] = Reason.RETURN
+    if exclude_mask is not None:
+        reason[(reason == Reason.KEPT) & np.asarray(exclude_mask, dtype=bool)] = (
+            Reason.EXCLUDED_AREA
+        )
+    return reason
 
 
 def clean(
@@ -149,22 +212,12 @@ def clean(
     xyz = np.ascontiguousarray(xyz, dtype=np.float64)
     count = xyz.shape[0]
     _check(settings, count, classification, returns, exclude_mask)
-    reason = np.zeros(count, dtype=np.uint8)
+    reason = point_reasons(count, settings, classification, returns, exclude_mask)
 
     def remove(alive, removed, why):
         """Mark the points ``removed`` (mask over ``alive``) with ``why``."""
         reason[alive[removed]] = why
 
-    if settings.classes is not None:
-        classes = np.asarray(settings.classes, dtype=np.int64)
-        reason[~np.isin(np.asarray(classification), classes)] = Reason.CLASSIFICATION
-    if settings.returns != "all":
-        kept = _return_kept(settings.returns, *(np.asarray(a) for a in returns))
-        reason[(reason == Reason.KEPT) & ~kept] = Reason.RETURN
-    if exclude_mask is not None:
-        reason[(reason == Reason.KEPT) & np.asarray(exclude_mask, dtype=bool)] = (
-            Reason.EXCLUDED_AREA
-        )
     progress.step(0.05)
     limit = float("nan")
     if settings.outlier_neighbours is not None:

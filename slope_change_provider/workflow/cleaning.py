@@ -54,6 +54,64 @@ def clean_survey(
     """The points of ``survey`` kept by the filters of ``settings`` (engine.cleaning.clean)
     and those removed, with their reason; logs the counts per reason."""
     cloud = survey.cloud
+    classification, returns = check_dimensions(cloud, settings)
+    exclude = None
+    if exclude_areas is not None:
+        exclude = stable_points(
+            survey, exclude_areas, LodSettings(), progress.sub(0.0, 0.05)
+        ).inside
+    with engine_refusals():
+        result = clean(
+            survey.xyz_metres,
+            engine_settings(settings),
+            classification,
+            returns,
+            exclude,
+            progress.sub(0.05, 1.0),
+        )
+    log_counts(result.counts, cloud.source, log)
+    removed = ~result.keep
+    return Cleaned(
+        result, subset(cloud, result.keep), subset(cloud, removed), result.reason[removed]
+    )
+
+
+def engine_settings(settings: CleaningSettings) -> EngineSettings:
+    """The engine's settings for ``settings``."""
+    return EngineSettings(
+        classes=settings.classes,
+        returns=settings.returns,
+        outlier_neighbours=settings.sor_neighbours,
+        outlier_std_ratio=settings.sor_std_ratio,
+        isolated_neighbours=settings.min_neighbours,
+        isolated_radius=settings.radius,
+    )
+
+
+def log_counts(counts: dict, source: str, log: Log) -> None:
+    """Log the points kept and removed per reason (``counts`` by :class:`Reason`) of the
+    cloud ``source``; refused when no point is kept."""
+    total = sum(counts.values())
+    if counts[Reason.KEPT] == 0:
+        raise InputError(
+            tr(
+                "The filters remove all {count:,} points of {cloud}: keep more classes or "
+                "returns, or loosen the outlier filters."
+            ).format(count=total, cloud=source)
+        )
+    removed_counts = ", ".join(
+        f"{counts[why]:,} {tr(REASON_NAMES[why])}" for why in Reason if why != Reason.KEPT
+    )
+    log.info(
+        tr("Kept {kept:,} of {count:,} points; removed: {removed}").format(
+            kept=counts[Reason.KEPT], count=total, removed=removed_counts
+        )
+    )
+
+
+def check_dimensions(cloud: PointCloud, settings: CleaningSettings) -> tuple:
+    """The classification and (return number, number of returns) of ``cloud`` the filters
+    of ``settings`` need (None when off); refused when the cloud lacks one."""
     classification = _dimension(
         cloud, "classification", tr("keep chosen classes"), settings.classes
     )
@@ -65,43 +123,7 @@ def clean_survey(
             )
             for name in ("return_number", "number_of_returns")
         )
-    exclude = None
-    if exclude_areas is not None:
-        exclude = stable_points(
-            survey, exclude_areas, LodSettings(), progress.sub(0.0, 0.05)
-        ).inside
-    engine = EngineSettings(
-        classes=settings.classes,
-        returns=settings.returns,
-        outlier_neighbours=settings.sor_neighbours,
-        outlier_std_ratio=settings.sor_std_ratio,
-        isolated_neighbours=settings.min_neighbours,
-        isolated_radius=settings.radius,
-    )
-    with engine_refusals():
-        result = clean(
-            survey.xyz_metres, engine, classification, returns, exclude, progress.sub(0.05, 1.0)
-        )
-    kept = result.counts[Reason.KEPT]
-    if kept == 0:
-        raise InputError(
-            tr(
-                "The filters remove all {count:,} points of {cloud}: keep more classes or "
-                "returns, or loosen the outlier filters."
-            ).format(count=cloud.n, cloud=cloud.source)
-        )
-    removed_counts = ", ".join(
-        f"{result.counts[why]:,} {tr(REASON_NAMES[why])}" for why in Reason if why != Reason.KEPT
-    )
-    log.info(
-        tr("Kept {kept:,} of {count:,} points; removed: {removed}").format(
-            kept=kept, count=cloud.n, removed=removed_counts
-        )
-    )
-    removed = ~result.keep
-    return Cleaned(
-        result, subset(cloud, result.keep), subset(cloud, removed), result.reason[removed]
-    )
+    return classification, returns
 
 
 def _dimension(cloud: PointCloud, name: str, purpose: str, wanted) -> np.ndarray | None:
