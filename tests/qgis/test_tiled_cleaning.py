@@ -158,7 +158,7 @@ def test_a_failed_or_cancelled_tiled_run_leaves_nothing(qgis_app, survey, tmp_pa
         with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
             _run("cleancloud", parameters, _Log(cancel_at=cancel_at))
         assert os.listdir(tmp_path) == []
-    with pytest.raises(QgsProcessingException, match="remove all"):
+    with pytest.raises(QgsProcessingException, match="needs more than 8 points; 0 are left"):
         _run("cleancloud", {**parameters, "CLASSES": "7"})
     assert os.listdir(tmp_path) == []
     with pytest.raises(QgsProcessingException, match="tile by tile.*copc.laz"):
