@@ -220,6 +220,10 @@
       <translation>Punti rimossi (con il motivo)</translation>
     </message>
     <message>
+      <source>Limit of statistical outlier removal (m)</source>
+      <translation>Limite della rimozione statistica dei punti anomali (m)</translation>
+    </message>
+    <message>
       <source>Cluster Zones</source>
       <translation>Zone per raggruppamento</translation>
     </message>
@@ -700,20 +704,20 @@
       <translation>File di testo (*.txt)</translation>
     </message>
     <message>
-      <source>Keeping chosen classes needs the classification of the points.</source>
-      <translation>Per conservare le classi scelte serve la classificazione dei punti.</translation>
-    </message>
-    <message>
-      <source>Keeping chosen returns needs the return numbers of the points.</source>
-      <translation>Per conservare i ritorni scelti servono i numeri di ritorno dei punti.</translation>
-    </message>
-    <message>
       <source>k of outlier removal</source>
       <translation>k della rimozione dei punti anomali</translation>
     </message>
     <message>
       <source>N of isolated points</source>
       <translation>N dei punti isolati</translation>
+    </message>
+    <message>
+      <source>Keeping chosen classes needs the classification of the points.</source>
+      <translation>Per conservare le classi scelte serve la classificazione dei punti.</translation>
+    </message>
+    <message>
+      <source>Keeping chosen returns needs the return numbers of the points.</source>
+      <translation>Per conservare i ritorni scelti servono i numeri di ritorno dei punti.</translation>
     </message>
     <message>
       <source>The standard deviation multiplier n must be a number ≥ 0.</source>
@@ -2094,7 +2098,15 @@ radius (m) are removed. Empty N switches it off. k and N must be at least 1.&lt;
 their own cloud with a &lt;i&gt;reason&lt;/i&gt; attribute (1 classification, 2 return, 3 exclusion area,
 4 statistical outlier, 5 isolated point); the counts per reason (KEPT_POINTS,
 CLASSIFICATION_POINTS, RETURN_POINTS, EXCLUDED_AREA_POINTS, STATISTICAL_OUTLIER_POINTS,
-ISOLATED_POINTS) in the log, the results and the report.&lt;/p&gt;
+ISOLATED_POINTS) in the log, the results and the report, and the limit mean + n·σ of
+statistical outlier removal (OUTLIER_LIMIT, m; empty when it is off).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Large surveys&lt;/b&gt; (advanced &lt;b&gt;MEMORY_LIMIT&lt;/b&gt;, GB, and &lt;b&gt;DASK_SCHEDULER&lt;/b&gt;): when a
+survey needs more than the memory limit, or a Dask scheduler is given, the cloud is cleaned
+tile by tile with the same result as in memory: the same points kept, the same points removed
+with the same reason. The k nearest neighbours of each point are searched in its tile grown
+until they are certain (a sparse area makes its tiles look farther), the limit mean + n·σ is
+computed over all the tiles, and both clouds are written as the tiles finish, each as a
+.copc.laz or a .vpc (virtual point cloud).&lt;/p&gt;
 </source>
       <translation>&lt;p&gt;Pulisce un rilievo prima del confronto: conserva le classi LAS e i ritorni scelti, rimuove i punti
 dentro poligoni di esclusione disegnati a mano (vegetazione, come la tesi pulì a mano San Leo e
@@ -2115,7 +2127,15 @@ raggio (m) sono rimossi. N vuoto lo disattiva. k e N devono essere almeno 1.&lt;
 nuvola a sé con un attributo &lt;i&gt;reason&lt;/i&gt; (1 classificazione, 2 ritorno, 3 area di esclusione,
 4 punto anomalo statistico, 5 punto isolato); i conteggi per motivo (KEPT_POINTS,
 CLASSIFICATION_POINTS, RETURN_POINTS, EXCLUDED_AREA_POINTS, STATISTICAL_OUTLIER_POINTS,
-ISOLATED_POINTS) nel registro, nei risultati e nel rapporto.&lt;/p&gt;
+ISOLATED_POINTS) nel registro, nei risultati e nel rapporto, e il limite media + n·σ della
+rimozione statistica dei punti anomali (OUTLIER_LIMIT, m; vuoto quando è disattivata).&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Rilievi grandi&lt;/b&gt; (parametri avanzati &lt;b&gt;MEMORY_LIMIT&lt;/b&gt;, GB, e &lt;b&gt;DASK_SCHEDULER&lt;/b&gt;): quando un
+rilievo richiede più del limite di memoria, o è indicato uno scheduler Dask, la nuvola è pulita
+a tasselli con lo stesso risultato che in memoria: gli stessi punti conservati, gli stessi punti rimossi
+con lo stesso motivo. I k vicini più prossimi di ogni punto sono cercati nel suo tassello allargato
+finché sono certi (in un'area rada i tasselli cercano più lontano), il limite media + n·σ è
+calcolato su tutti i tasselli, ed entrambe le nuvole sono scritte man mano che i tasselli finiscono, ciascuna come
+.copc.laz o .vpc (nuvola di punti virtuale).&lt;/p&gt;
 </translation>
     </message>
     <message>
