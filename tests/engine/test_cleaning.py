@@ -8,7 +8,10 @@ from slope_change_provider.engine.cleaning import (
     CleaningSettings,
     Reason,
     clean,
+    combined_limit,
     isolated_points,
+    mean_distances,
+    moments,
     statistical_outliers,
 )
 from slope_change_provider.engine.progress import Canceled, Progress
@@ -174,3 +177,28 @@ def test_no_filter_keeps_everything_and_cancel_stops():
         clean(
             xyz, CleaningSettings(outlier_neighbours=4), progress=Progress(is_canceled=lambda: True)
         )
+
+
+@pytest.mark.parametrize("parts", [1, 7, 300])
+def test_the_limit_combined_over_parts_is_the_whole_arrays_limit(parts):
+    # the tiled Clean Cloud adds its tiles' moments: the in-memory limit to ~1e-15
+    rng = np.random.default_rng(parts)
+    means = np.concatenate([rng.gamma(4.0, 0.05, 20_000), rng.uniform(2, 9, 40)])
+    _, whole, limit = statistical_outliers(rough_ground(3000), 8, 2.5)
+    pieces = np.array_split(rng.permutation(whole), parts)
+    assert combined_limit([moments(p) for p in pieces], 2.5) == pytest.approx(limit, rel=1e-13)
+    pieces = np.array_split(means, parts)
+    expected = means.mean() + 3.0 * means.std(ddof=1)
+    assert combined_limit([moments(p) for p in pieces] + [moments(means[:0])], 3.0) == (
+        pytest.approx(expected, rel=1e-13)
+    )
+    assert combined_limit([moments(means[:1])], 3.0) == np.inf
+
+
+def test_mean_distances_and_the_kth_against_a_brute_force_reference():
+    xyz = rough_ground(2000, seed=4)
+    mean, kth = mean_distances(xyz, 6)
+    distances, _ = cKDTree(xyz).query(xyz, k=7)
+    np.testing.assert_allclose(mean, distances[:, 1:].mean(axis=1), rtol=1e-12)
+    np.testing.assert_allclose(kth, distances[:, 6], rtol=1e-12)
+    assert mean_distances(xyz[:0], 6)[0].shape == (0,)
