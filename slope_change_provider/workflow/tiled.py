@@ -95,24 +95,28 @@ def run_tiled(
     settings: TiledSettings,
     progress: Progress | None = None,
     grid: ColumnGrid | None = None,
+    readers: list | None = None,
 ) -> list[TileResult]:
     """Run ``step`` on every tile; each tile's core points with their results are encoded
     into a scratch file in ``folder`` by ``encoder`` (a tiled writer's
     :class:`..io.tiled_output.TileEncoder`, or anything with its ``encode``). With a
-    ``grid``, a tile's core points are those of its column of the grid."""
+    ``grid``, a tile's core points are those of its column of the grid. ``readers``: the
+    inputs' readers (or paths) to use, opened for the tiles by the caller, who closes
+    them (default: opened and closed here)."""
     progress = progress or Progress()
-    if len(tiles) > 1 and settings.execution.in_process:
+    own = readers is None
+    if own and len(tiles) > 1 and settings.execution.in_process:
         readers = [
             open_region_reader(
                 item.path,
-                _input_tiles(tiles, item),
+                input_tiles(tiles, item),
                 _uses_positions(step) and k == 0,
                 temp_folder=folder,
                 progress=progress.sub(0.0, 0.1).sub(k / len(inputs), (k + 1) / len(inputs)),
             )
             for k, item in enumerate(inputs)
         ]
-    else:
+    elif own:
         readers = [item.path for item in inputs]
     try:
         arguments = [
@@ -120,7 +124,7 @@ def run_tiled(
         ]
         return run_tasks(run_tile, arguments, settings.execution, progress.sub(0.1, 1.0))
     finally:
-        for reader in readers:
+        for reader in readers if own else []:
             if not isinstance(reader, str):
                 reader.close()
 
@@ -177,7 +181,7 @@ def _uses_positions(step) -> bool:
     return getattr(step, "uses_positions", False)
 
 
-def _input_tiles(tiles: list[Tile], item: TileInput) -> list[Tile]:
+def input_tiles(tiles: list[Tile], item: TileInput) -> list[Tile]:
     """The plan's tiles with this input's halo (the boxes its tile store keeps)."""
     grow = item.halo_m / item.factors[0]
     return [dataclasses.replace(tile, halo=tile.core.grown(grow)) for tile in tiles]

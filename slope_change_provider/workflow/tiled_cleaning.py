@@ -23,7 +23,8 @@ others need two passes:
    within the radius of a core point lies in the box), and its core points go to the kept
    cloud or, with their reason, to the removed cloud, as the tiles finish.
 
-Memory: one task's box with every dimension plus k distances per point; the scratch
+Memory: one task's box with every dimension plus k distances per point, and the points
+not certain at the first read (56 + 8·k bytes each, usually a small share); the scratch
 files hold 16 bytes per point kept by the filters of one point at a time.
 """
 
@@ -69,6 +70,7 @@ from .tiled import (
     _read,
     budget_refusal,
     grid_depth,
+    input_tiles,
     run_tiled,
     subset,
 )
@@ -172,19 +174,26 @@ def clean_tiled(
             )
         grid = ColumnGrid.of(kept_writer)
         folder = stack.enter_context(temporary_folder(kept_path))
+        # both passes read the same boxes: a LAS/LAZ/text survey is cut into tiles once
+        item = TileInput(source, factors, halo * metres_per_unit)
+        tiles = input_tiles(grid.tiles(0.0), item)
+        reader = source  # a cluster's workers open the file themselves
+        if len(tiles) > 1 and tiled.execution.in_process:
+            reader = stack.enter_context(
+                open_region_reader(source, tiles, True, folder, progress.sub(0.0, 0.1))
+            )
         limit = float("nan")
         if engine.outlier_neighbours is not None:
-            run = _OutlierPass(source, factors, filters, grid, tiled, folder)
+            run = _OutlierPass(reader, factors, filters, grid, tiled, folder)
             with engine_refusals():
-                limit = run.limit(grid.tiles(outlier_halo), extent, progress.sub(0.0, 0.5))
-        step = CleanStep(filters, limit, folder, tuple(t.core for t in grid.tiles(0.0)))
+                limit = run.limit(tiles, extent, progress.sub(0.1, 0.5))
+        step = CleanStep(filters, limit, folder, tuple(t.core for t in tiles))
         encoder = SplitEncoder(
             kept_writer.encoder(), removed_writer.encoder() if removed_writer else None
         )
-        inputs = [TileInput(source, factors, isolated_halo * metres_per_unit)]
         results = run_tiled(
-            step, inputs, grid.tiles(isolated_halo), folder, encoder, tiled,
-            progress.sub(0.5, 0.97), grid,
+            step, [item], tiles, folder, encoder, tiled, progress.sub(0.5, 0.97), grid,
+            [reader],
         )  # fmt: skip
         counts = {why: 0 for why in Reason}
         inside = 0
@@ -310,8 +319,8 @@ class _OutlierPass:
     """Pass 1: every remaining point's mean distance to its k nearest remaining
     neighbours, saved per tile, and the limit of statistical outlier removal."""
 
-    def __init__(self, source, factors, filters, grid, tiled, folder):
-        self.source, self.factors, self.filters = source, factors, filters
+    def __init__(self, reader, factors, filters, grid, tiled, folder):
+        self.reader, self.factors, self.filters = reader, factors, filters
         self.grid, self.tiled, self.folder = grid, tiled, folder
 
     def limit(self, tiles, extent, progress: Progress) -> float:
@@ -319,24 +328,14 @@ class _OutlierPass:
         settings = self.filters.settings
         k = int(settings.outlier_neighbours)
         whole = Box(extent.mins[0], extent.mins[1], extent.maxs[0], extent.maxs[1])
-        reader = self.source
-        if len(tiles) > 1 and self.tiled.execution.in_process:
-            reader = open_region_reader(self.source, tiles, True, self.folder, progress.sub(0, 0.2))
-        try:
-            common = (self.factors, self.filters, self.grid, k)
-            work = [
-                (reader, tile, *common, whole, _means_file(self.folder, n))
-                for n, tile in enumerate(tiles)
-            ]
-            parts = run_tasks(_outlier_task, work, self.tiled.execution, progress.sub(0.2, 0.8))
-            unsure = [np.concatenate([p[1][k] for p in parts]) for k in range(4)]
-            positions, xyz_m, xy, reach = unsure
-            near = [tile for tile in tiles if _near(tile.core, xy, reach / self.factors[0]).any()]
-            work = [(reader, tile, *common, positions, xyz_m, xy, reach) for tile in near]
-            farther = run_tasks(_farther_task, work, self.tiled.execution, progress.sub(0.8, 1.0))
-        finally:
-            if not isinstance(reader, str):
-                reader.close()
+        common = (self.reader, self.factors, self.filters, self.grid, k)
+        work = [(tile, *common, whole, _means_file(self.folder, n)) for n, tile in enumerate(tiles)]
+        parts = run_tasks(_outlier_task, work, self.tiled.execution, progress.sub(0.0, 0.8))
+        unsure = [np.concatenate([p[1][field] for p in parts]) for field in range(4)]
+        positions, xyz_m, xy, reach = unsure
+        near = [tile for tile in tiles if _near(tile.core, xy, reach / self.factors[0]).any()]
+        work = [(tile, *common, positions, xyz_m, xy, reach) for tile in near]
+        farther = run_tasks(_farther_task, work, self.tiled.execution, progress.sub(0.8, 1.0))
         best = np.full((len(positions), k), np.inf)
         for rows, distances in farther:
             merged = np.sort(np.concatenate([best[rows], distances], axis=1), axis=1)
@@ -365,7 +364,7 @@ def _remaining_core(reader, tile, factors, filters, grid):
     return cloud, positions, alive, owned, cloud.xyz[alive] * np.asarray(factors)
 
 
-def _outlier_task(reader, tile, factors, filters, grid, k, whole, path, progress=None):
+def _outlier_task(tile, reader, factors, filters, grid, k, whole, path, progress=None):
     """Pass 1 in a tile: the moments of its core points' certain means (saved in
     ``path``) and its core points not certain there (positions, coordinates in m, XY in
     file units, k-th distance found in the box, m)."""
@@ -381,7 +380,7 @@ def _outlier_task(reader, tile, factors, filters, grid, k, whole, path, progress
 
 
 def _farther_task(
-    reader, tile, factors, filters, grid, k, positions, xyz_m, xy, reach, progress=None
+    tile, reader, factors, filters, grid, k, positions, xyz_m, xy, reach, progress=None
 ):
     """The distances (m, ascending, inf: none) from the points ``positions`` within
     ``reach`` (m) of the tile's core to their ``k`` nearest remaining points of that core,
