@@ -191,10 +191,8 @@ def clean_tiled(
         encoder = SplitEncoder(
             kept_writer.encoder(), removed_writer.encoder() if removed_writer else None
         )
-        results = run_tiled(
-            step, [item], tiles, folder, encoder, tiled, progress.sub(0.5, 0.97), grid,
-            [reader],
-        )  # fmt: skip
+        writing = progress.sub(0.5, 0.97)
+        results = run_tiled(step, [item], tiles, folder, encoder, tiled, writing, grid, [reader])
         counts = {why: 0 for why in Reason}
         inside = 0
         for result in results:
