@@ -101,32 +101,48 @@ def run_tiled(
     settings: TiledSettings,
     progress: Progress | None = None,
     grid: ColumnGrid | None = None,
+    readers: list | None = None,
 ) -> list[TileResult]:
     """Run ``step`` on every tile; each tile's core points with their results are encoded
     into a scratch file in ``folder`` by ``encoder`` (a tiled writer's
     :class:`..io.tiled_output.TileEncoder`, or anything with its ``encode``). With a
-    ``grid``, a tile's core points are those of its column of the grid."""
+    ``grid``, a tile's core points are those of its column of the grid. ``readers``: the
+    inputs' readers (or paths) to use, opened for the tiles by the caller, who closes
+    them (default: opened and closed here)."""
     progress = progress or Progress()
-    readers = []
+    own = readers is None
+    readers = [] if own else readers
     try:
-        for k, item in enumerate(inputs):
+        for k, item in enumerate(inputs if own else ()):
             readers.append(
                 open_region_reader(
                     item.path,
-                    _input_tiles(tiles, item),
+                    input_tiles(tiles, item),
                     _uses_positions(step) and k == 0,
                     temp_folder=folder,
                     progress=progress.sub(0.0, 0.1).sub(k / len(inputs), (k + 1) / len(inputs)),
                 )
             )
-        given = readers if settings.execution.in_process else [r.for_workers() for r in readers]
+        given = readers_for_tasks(readers, settings)
         arguments = [
             (step, inputs, given, tile, _tile_path(folder, tile), encoder, grid) for tile in tiles
         ]
         return run_tasks(run_tile, arguments, settings.execution, progress.sub(0.1, 1.0))
     finally:
-        for reader in readers:
+        for reader in readers if own else ():
             reader.close()
+
+
+def readers_for_tasks(readers: list, settings: TiledSettings) -> list:
+    """What the tasks read the inputs from: the open ``readers`` in this process; on a
+    cluster, what each reader gives its workers (:meth:`..io.regions.RegionReader.for_workers`:
+    the path of an indexed file, or the temporary tiles of a LAS/LAZ/text beside the
+    output, so the file is streamed once, here)."""
+    if settings.execution.in_process:
+        return readers
+    return [
+        reader.for_workers() if isinstance(reader, RegionReader) else reader for reader in readers
+    ]
 
 
 def run_tile(step, inputs, readers, tile, path, encoder, grid, progress=None) -> TileResult:
@@ -181,7 +197,7 @@ def _uses_positions(step) -> bool:
     return getattr(step, "uses_positions", False)
 
 
-def _input_tiles(tiles: list[Tile], item: TileInput) -> list[Tile]:
+def input_tiles(tiles: list[Tile], item: TileInput) -> list[Tile]:
     """The plan's tiles with this input's halo (the boxes its tile store keeps)."""
     grow = item.halo_m / item.factors[0]
     return [dataclasses.replace(tile, halo=tile.core.grown(grow)) for tile in tiles]
