@@ -508,9 +508,19 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def write_layer(self, parameters, name, context, fields, geometry_type, crs, features):
         """Write ``features`` to the feature output ``name`` and close it; returns its
-        destination id. A file is written under a temporary name of the run's output
-        transaction (renamed with the run's other outputs at the end); a failed write (a
-        full disk) becomes one plain message naming the user's file."""
+        destination id (see :meth:`layer_sink`)."""
+        with self.layer_sink(parameters, name, context, fields, geometry_type, crs) as sink:
+            for feature in features:
+                sink.add(feature)
+        return sink.id
+
+    @contextlib.contextmanager
+    def layer_sink(self, parameters, name, context, fields, geometry_type, crs):
+        """The feature output ``name`` open for the block: its ``add(feature)`` writes a
+        feature at once; closed after the block, then its ``id`` is the destination id. A
+        file is written under a temporary name of the run's output transaction (renamed
+        with the run's other outputs at the end); a failed write (a full disk) becomes one
+        plain message naming the user's file."""
         from ..slope_change_provider.io import current_transaction, output_extension
 
         destination = self.parameterAsOutputLayer(parameters, name, context) or ""
@@ -541,21 +551,20 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             sink, sink_id = self.parameterAsSink(
                 parameters, name, context, fields, geometry_type, crs
             )
-            if sink is None:
-                raise failed
-            if added_name and sink_id.endswith(added_name):
-                sink_id = sink_id[: -len(added_name)]
-            count = 0
-            for feature in features:
-                if not sink.addFeature(feature, FAST_INSERT):
-                    raise failed
-                count += 1
-            if not sink.flushBuffer():
-                raise failed
         except QgsProcessingException:
             raise failed from None
+        if sink is None:
+            raise failed
+        if added_name and sink_id.endswith(added_name):
+            sink_id = sink_id[: -len(added_name)]
+        out = _LayerSink(sink, failed)
+        try:
+            yield out
+            if not sink.flushBuffer():
+                raise failed
         finally:
-            sink = None  # closes the file
+            out.sink = sink = None  # closes the file
+        count = out.count
         if transaction is not None and _is_file_destination(destination):
             written_path = transaction.written_path(destination.split("|")[0])
             if output_extension(written_path).lower() == ".csv":
@@ -564,7 +573,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             written = QgsVectorLayer(sink_id, "written", "ogr")
             if not written.isValid() or written.featureCount() != count:
                 raise failed
-        return sink_id
+        out.id = sink_id
 
     def check_outputs(self, parameters, context, inputs, outputs=()):
         """Refuse, before any work, an output that would write over an input, a report that
@@ -854,3 +863,20 @@ def _is_layer(value, context):
         QgsProcessingUtils.mapLayerFromString(value, context, allowLoadingNewLayers=False)
         is not None
     )
+
+
+class _LayerSink:
+    """A feature output open for writing (see :meth:`SlopeChangeAlgorithm.layer_sink`)."""
+
+    def __init__(self, sink, failed: QgsProcessingException):
+        self.sink, self.failed, self.count, self.id = sink, failed, 0, ""
+
+    def add(self, feature) -> None:
+        """Write ``feature`` now."""
+        try:
+            added = self.sink.addFeature(feature, FAST_INSERT)
+        except QgsProcessingException:
+            added = False
+        if not added:
+            raise self.failed
+        self.count += 1

@@ -99,7 +99,9 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
 
     def run_in_tiles(self, parameters, context, feedback, job, tiled):
         """Cluster Zones of a cloud too large for memory, tile by tile (see
-        workflow.tiled_zones): the same zones, zone ids, numbers and report."""
+        workflow.tiled_zones): the same zones, zone ids, numbers and report; each zone is
+        written to the layer as soon as it is described."""
+        from ..slope_change_provider.workflow import ZONE_FIELDS
         from ..slope_change_provider.workflow.tiled_zones import zones_in_tiles
 
         zones_path = self.parameterAsOutputLayer(parameters, p.ZONES, context) or ""
@@ -107,8 +109,12 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         survey = self.header_survey(job.input_path, "input", parameters, context, feedback)
         log = FeedbackLog(feedback)
         keep = bool(job.report_path)  # the report's distributions need the zones' values
+        fields = fields_of(ZONE_FIELDS)
         with (
             self.scratch_folder([job.output_path, zones_path, job.report_path]) as folder,
+            self.layer_sink(
+                parameters, p.ZONES, context, fields, POLYGON_Z, qgis_crs(survey)
+            ) as sink,
             zones_in_tiles(
                 survey,
                 job.lod,
@@ -119,18 +125,21 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
                 folder,
                 keep,
                 progress.sub(0, 0.7),
+                on_zone=lambda zone: sink.add(
+                    zone_feature(fields, zone, survey, job.lod, job.settings.factor)
+                ),
             ) as run,
         ):
             result = run.result
-            zones_id = self.write_zones(parameters, context, survey, result, job)
             if job.output_path:
                 write_settings = {
                     "metadata": self.zone_id_metadata(survey, job),
                     "crs_wkt": survey.crs_wkt,
                 }
                 run.write_zone_ids(job.output_path, write_settings, progress.sub(0.7, 0.95))
+        style_zones(sink.id, context)
         self.log_tiles(result, feedback)
-        return self.results(feedback, job, zones_id, survey, result, result.zone_values)
+        return self.results(feedback, job, sink.id, survey, result, result.zone_values)
 
     def write_zones(self, parameters, context, survey, result, job):
         """The zones layer (PolygonZ, the fields of ZONE_FIELDS), styled; its id."""

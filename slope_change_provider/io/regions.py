@@ -165,6 +165,7 @@ def open_region_reader(
     keep_index: bool = False,
     temp_folder: str | None = None,
     progress: Progress | None = None,
+    partial: bool = False,
 ) -> RegionReader:
     """A reader of the regions of the cloud ``path``; use it in a ``with`` block.
 
@@ -172,7 +173,9 @@ def open_region_reader(
     pass into a :class:`TileStore` inside ``temp_folder`` (default: the system's temporary
     folder; give the output's folder to keep the data on its disk), which ``progress``
     follows and may cancel; ``keep_index`` also stores each point's position for
-    ``read_with_index`` of a tile. Indexed formats ignore these arguments.
+    ``read_with_index`` of a tile; ``partial``: the tiles cover only part of the cloud
+    (the points in no tile's halo box are not stored). Indexed formats ignore these
+    arguments.
     """
     kind = _kind(path)
     if kind == "copc":
@@ -180,7 +183,7 @@ def open_region_reader(
     if kind in ("ept", "vpc"):
         return _CollectionRegions(path, kind)
     source = _TextSource(path) if kind == "text" else _LasSource(path)
-    return _StreamRegions(source, tiles, keep_index, temp_folder, progress)
+    return _StreamRegions(source, tiles, keep_index, temp_folder, progress, partial)
 
 
 class RegionReader:
@@ -515,11 +518,11 @@ class _TextSource:
 class _StreamRegions(RegionReader):
     """LAS/LAZ/text: tiles from a :class:`TileStore`, other boxes by a streaming pass."""
 
-    def __init__(self, source, tiles, keep_index, temp_folder, progress):
+    def __init__(self, source, tiles, keep_index, temp_folder, progress, partial=False):
         self.source = source
         self.store = None
         if tiles and len(tiles) > 1:  # one tile is read by one streaming pass, like any box
-            self.store = TileStore(source, tiles, temp_folder, keep_index, progress)
+            self.store = TileStore(source, tiles, temp_folder, keep_index, progress, partial)
 
     def _stored(self, region) -> bool:
         return self.store is not None and isinstance(region, Tile) and region in self.store
@@ -561,13 +564,13 @@ class TileStore:
     exits; folders left by dead processes of this host are removed on creation.
     """
 
-    def __init__(self, source, tiles, parent=None, keep_index=False, progress=None):
+    def __init__(self, source, tiles, parent=None, keep_index=False, progress=None, partial=False):
         self.source, self.keep_index = source, keep_index
         self.number = {tile: i for i, tile in enumerate(tiles)}
         self.folder = _new_store_folder(parent or tempfile.gettempdir())
         self._remover = weakref.finalize(self, shutil.rmtree, self.folder, True)
         try:
-            self._fill(_HaloGrid(tiles), progress)
+            self._fill(_HaloGrid(tiles, partial), progress)
         except BaseException:
             self.remove()
             raise
@@ -623,16 +626,19 @@ def _append(buffers: dict[str, list[bytes]]) -> None:
 
 
 class _HaloGrid:
-    """Which halo boxes of a grid plan hold each point (tiles overlap by their halos)."""
+    """Which halo boxes of a grid plan (or, ``partial``, of a block of its tiles: a point
+    outside them is in none) hold each point (tiles overlap by their halos)."""
 
-    def __init__(self, tiles: list[Tile]):
+    def __init__(self, tiles: list[Tile], partial: bool = False):
         columns = {t.column: (t.halo.xmin, t.halo.xmax) for t in tiles}
         rows = {t.row: (t.halo.ymin, t.halo.ymax) for t in tiles}
         self.x_lo, self.x_hi = (np.array([columns[c][i] for c in sorted(columns)]) for i in (0, 1))
         self.y_lo, self.y_hi = (np.array([rows[r][i] for r in sorted(rows)]) for i in (0, 1))
         self.number = np.full((len(rows), len(columns)), -1, dtype=np.int64)
+        column, row = min(columns), min(rows)
         for i, tile in enumerate(tiles):
-            self.number[tile.row, tile.column] = i
+            self.number[tile.row - row, tile.column - column] = i
+        self.partial = partial
 
     def members(self, xy: np.ndarray, path: str) -> tuple[np.ndarray, np.ndarray]:
         """Pairs (tile number, point position) of every point in every halo box holding it,
@@ -643,7 +649,7 @@ class _HaloGrid:
             last = np.searchsorted(lo, values, side="right") - 1  # last halo with min <= value
             spans.append((first, last))
         (c0, c1), (r0, r1) = spans
-        if ((c0 > c1) | (r0 > r1)).any():
+        if not self.partial and ((c0 > c1) | (r0 > r1)).any():
             raise PointCloudError(
                 tr(
                     "'{path}' holds points outside the bounds its header declares. The header is "

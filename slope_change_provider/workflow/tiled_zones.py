@@ -108,6 +108,9 @@ _RECORD = np.dtype(
         ("density", "<f8"),
     ]
 )
+#: one significant point of a tile's halo box kept by pass 1 for the later passes: XY in
+#: file units, then the fields of a record
+_SIGNIFICANT = np.dtype([("xy", "<f8", 2), *_RECORD.descr])
 
 
 @dataclass(frozen=True)
@@ -203,9 +206,12 @@ class TiledZones:
         """Remove the temporary files."""
         shutil.rmtree(self.folder, ignore_errors=True)
 
-    def run(self, keep_members: bool = False, progress: Progress | None = None):
+    def run(self, keep_members: bool = False, progress: Progress | None = None, on_zone=None):
         """The zones, numbered as the in-memory run numbers them (also kept as
-        ``self.result``)."""
+        ``self.result``). ``on_zone(zone)``, when given, gets each zone as soon as it is
+        described, in the order of the result (ids 1, 2, …); the zones kept in the result
+        then hold no outline (``ring`` None) unless ``keep_members`` (the report draws
+        them)."""
         progress = progress or Progress()
         extent = cloud_extent(self.source.path)
         side = self.tiles[0].core.xmax - self.tiles[0].core.xmin if self.tiles else 0.0
@@ -221,7 +227,7 @@ class TiledZones:
             result.link_distance[sign] = float(links[sign])
         reach = 2.0 if self.zones.method == "dbscan" else 1.0
         halo_m = max([reach * v for v in links.values() if v > 0] or [0.0])
-        clusters = self._clusters(links, halo_m, progress.sub(0.35, 0.7))
+        clusters = self._clusters(links, halo_m, spacing_halo(extent), progress.sub(0.35, 0.7))
         describe = progress.sub(0.7, 1.0)
         for part, sign in enumerate(SIGNS):
             tables = [c[sign][0] for c in clusters]
@@ -232,7 +238,12 @@ class TiledZones:
             result.dropped_small[sign] = dropped
             self.tables.append((sign, tables))
             self.zone_of_node[sign] = self._describe(
-                sign, tables, zone, result, keep_members, describe.sub(part / 2, (part + 1) / 2)
+                sign,
+                tables,
+                zone,
+                result,
+                (keep_members, on_zone),
+                describe.sub(part / 2, (part + 1) / 2),
             )
         if keep_members:
             result.zone_values = np.concatenate(result.zone_values or [np.empty(0)])
@@ -301,13 +312,17 @@ class TiledZones:
             if not isinstance(reader, str):
                 reader.close()
 
-    def _clusters(self, links: dict, halo_m: float, progress: Progress) -> list:
-        """Pass 2: every tile's clusters, read with a halo of ``halo_m`` metres."""
+    def _clusters(self, links: dict, halo_m: float, spacing: float, progress: Progress) -> list:
+        """Pass 2: every tile's clusters, with a halo of ``halo_m`` metres; from the
+        significant points pass 1 kept when its halo (``spacing`` file units) is as wide,
+        otherwise read again."""
         grid = _CoreGrid(self.tiles)
-        with self._reading(halo_m / self.source.metres_per_unit, progress.sub(0, 0.3)) as (
-            reader,
-            tiles,
-        ):
+        grow = halo_m / self.source.metres_per_unit
+        reading = self._reading(grow, progress.sub(0, 0.3))
+        if grow <= spacing:
+            tiles = [dataclasses.replace(t, halo=t.core.grown(grow)) for t in self.tiles]
+            reading = contextlib.nullcontext((None, tiles))
+        with reading as (reader, tiles):
             work = [
                 (reader, tile, self.source, self.lod, self.zones, links, grid, self._file(k))
                 for k, tile in enumerate(tiles)
@@ -320,14 +335,20 @@ class TiledZones:
         beyond their tile's halo are looked up in the cores of every tile near enough."""
         whole = Box(extent.mins[0], extent.mins[1], extent.maxs[0], extent.maxs[1])
         with self._reading(spacing_halo(extent), progress.sub(0.0, 0.3)) as (reader, tiles):
-            work = [(reader, tile, self.source, self.lod, whole) for tile in tiles]
+            work = [
+                (reader, tile, self.source, self.lod, whole, self._file(k))
+                for k, tile in enumerate(tiles)
+            ]
             parts = run_tasks(_spacing_task, work, self.execution, progress.sub(0.3, 0.8))
             unsure = {
                 sign: [np.concatenate([p[sign][k] for p in parts]) for k in range(2, 6)]
                 for sign in SIGNS
             }
-            near = [tile for tile in tiles if _any_near(tile.core, unsure, self.source)]
-            work = [(reader, tile, self.source, self.lod, unsure) for tile in near]
+            work = [
+                (None, tile, self.source, self.lod, unsure, self._file(k))
+                for k, tile in enumerate(tiles)
+                if _any_near(tile.core, unsure, self.source)
+            ]
             farther = run_tasks(_nearest_task, work, self.execution, progress.sub(0.8, 1.0))
         sums = {}
         for sign in SIGNS:
@@ -370,9 +391,11 @@ class TiledZones:
                 )
         return np.concatenate(pairs or [np.empty((0, 2), np.int64)])
 
-    def _describe(self, sign, tables, zone, result, keep_members, progress) -> np.ndarray:
-        """Describe the zones of ``sign`` one at a time; the zone id of every cluster
-        (``result.zone_values`` is a list of each zone's distances here)."""
+    def _describe(self, sign, tables, zone, result, keeping, progress) -> np.ndarray:
+        """Describe the zones of ``sign`` one at a time, each given to ``on_zone`` at once
+        (``keeping``: ``keep_members`` and ``on_zone`` of :meth:`run`); the zone id of
+        every cluster (``result.zone_values`` is a list of each zone's distances here)."""
+        keep_members, on_zone = keeping
         first = np.cumsum([0] + [t.counts.size for t in tables])
         starts = [np.cumsum(np.r_[0, t.counts]) for t in tables]
         tile_of = np.repeat(np.arange(len(tables)), np.diff(first))
@@ -409,6 +432,10 @@ class TiledZones:
             for item in zones:
                 item.member_index = members
                 zone_id[nodes] = item.zone_id
+                if on_zone is not None:
+                    on_zone(item)
+                    if not keep_members:
+                        item.ring = None
             for info in degenerate:
                 info.update(label=rank, member_index=members)
             result.zones.extend(zones)
@@ -489,27 +516,56 @@ def _signed(values: np.ndarray, lod: float, sign: int) -> np.ndarray:
         return np.flatnonzero((np.abs(values) > lod) & (sign * values > 0))
 
 
-def _spacing_task(reader, tile, source, lod, whole, progress=None) -> dict:
+def _significant(cloud, positions, source: DistanceInput, lod: float) -> np.ndarray:
+    """The significant points (|d| > LoD) of ``cloud`` as :data:`_SIGNIFICANT` records, in
+    the cloud's order."""
+    values = _distances(cloud, source)
+    with np.errstate(invalid="ignore"):
+        keep = np.flatnonzero(np.abs(values["value"]) > lod)
+    records = np.empty(keep.size, _SIGNIFICANT)
+    records["xy"] = cloud.xyz[keep, :2]
+    records["position"] = positions[keep]
+    for name in ("xyz", "value", "components", "roughness", "density"):
+        records[name] = values[name][keep]
+    return records
+
+
+def _significant_file(path: str) -> str:
+    return f"{path}_significant.npy"
+
+
+def _significant_in(reader, tile, source: DistanceInput, lod: float, path: str) -> np.ndarray:
+    """The significant points of ``tile``'s halo box: read from ``reader``, or, when it is
+    None, those pass 1 kept in ``path``'s file (a box at least as wide), in the same
+    order."""
+    if reader is not None:
+        return _significant(*_read(reader, tile), source, lod)
+    kept = np.load(_significant_file(path))
+    return kept[tile.halo.contains(kept["xy"])]
+
+
+def _spacing_task(reader, tile, source, lod, whole, path, progress=None) -> dict:
     """Pass 1 in a tile, per sign: the exactly rounded sum of the nearest-neighbour
     distances (m) of its core significant points that are certain, their number, and the
     others' positions, coordinates (m), XY (file units) and nearest distance found so far
-    (m)."""
-    cloud, positions = _read(reader, tile)
-    values = _distances(cloud, source)
-    core = tile.in_core(cloud.xyz)
+    (m). The significant points of the halo box are kept in ``path``'s file for the later
+    passes."""
+    points = _significant(*_read(reader, tile), source, lod)
+    np.save(_significant_file(path), points)
+    core = tile.in_core(points["xy"])
     sums = {}
     for sign in SIGNS:
-        index = _signed(values["value"], lod, sign)
+        index = _signed(points["value"], lod, sign)
         query = np.flatnonzero(core[index])
-        margin = box_margin_m(cloud.xyz[index[query]], tile.halo, source.metres_per_unit, whole)
-        found, certain = nearest_in_box(values["xyz"][index], query, margin)
+        margin = box_margin_m(points["xy"][index[query]], tile.halo, source.metres_per_unit, whole)
+        found, certain = nearest_in_box(points["xyz"][index], query, margin)
         unsure = index[query[~certain]]
         sums[sign] = (
             math.fsum(found[certain]),
             int(query.size),
-            positions[unsure],
-            values["xyz"][unsure],
-            cloud.xyz[unsure, :2],
+            points["position"][unsure],
+            points["xyz"][unsure],
+            points["xy"][unsure],
             found[~certain],
         )
         if progress is not None:
@@ -532,20 +588,20 @@ def _any_near(core: Box, unsure: dict, source: DistanceInput) -> bool:
     return False
 
 
-def _nearest_task(reader, tile, source, lod, unsure, progress=None) -> dict:
+def _nearest_task(reader, tile, source, lod, unsure, path, progress=None) -> dict:
     """Per sign, the distance (m) from each point ``unsure`` to the nearest other
-    significant point of its sign in the tile's core (inf: none)."""
-    cloud, positions = _read(reader, tile)
-    values = _distances(cloud, source)
-    core = tile.in_core(cloud.xyz)
+    significant point of its sign in the tile's core (inf: none); the tile's points as
+    :func:`_significant_in` gives them."""
+    points = _significant_in(reader, tile, source, lod, path)
+    core = tile.in_core(points["xy"])
     nearest = {}
     for sign, (wanted, xyz_m, _, _) in unsure.items():
-        index = _signed(values["value"], lod, sign)
+        index = _signed(points["value"], lod, sign)
         index = index[core[index]]
         nearest[sign] = np.full(wanted.size, np.inf)
         if index.size and wanted.size:
-            distances, found = cKDTree(values["xyz"][index]).query(xyz_m, k=2, workers=1)
-            position = np.append(positions[index], -1)[found]  # -1: no such neighbour
+            distances, found = cKDTree(points["xyz"][index]).query(xyz_m, k=2, workers=1)
+            position = np.append(points["position"][index], -1)[found]  # -1: no such neighbour
             itself = position[:, 0] == wanted
             nearest[sign] = np.where(itself, distances[:, 1], distances[:, 0])
         if progress is not None:
@@ -556,28 +612,28 @@ def _nearest_task(reader, tile, source, lod, unsure, progress=None) -> dict:
 def _cluster_task(reader, tile, source, lod, settings, links, grid, path, progress=None) -> dict:
     """Pass 2: per sign, the tile's clusters (:class:`LocalClusters`) and the points of its
     halo other tiles own (positions, cluster labels, owner tiles); the core's clustered
-    points go to ``path_<sign>.bin`` sorted by cluster label, then by file position."""
-    cloud, positions = _read(reader, tile)
-    values = _distances(cloud, source)
-    core = tile.in_core(cloud.xyz)
+    points go to ``path_<sign>.bin`` sorted by cluster label, then by file position. The
+    tile's points as :func:`_significant_in` gives them."""
+    points = _significant_in(reader, tile, source, lod, path)
+    positions = points["position"]
+    core = tile.in_core(points["xy"])
     out = {}
     for sign in SIGNS:
-        index = _signed(values["value"], lod, sign)
-        xyz = values["xyz"][index]
+        index = _signed(points["value"], lod, sign)
+        xyz = points["xyz"][index]
         labels = tile_labels(xyz, settings.method, links[sign], settings.min_neighbours)
         owned = core[index]
         table = local_clusters(labels, xyz, positions[index], owned)
         shared = np.flatnonzero(~owned & (labels >= 0))
         if settings.method == "dbscan" and links[sign] > 0:
             shared = shared[core_points(xyz, shared, links[sign], settings.min_neighbours)]
-        owner = grid.owner(cloud.xyz[index[shared]])
+        owner = grid.owner(points["xy"][index[shared]])
         out[sign] = (table, (positions[index[shared]], labels[shared], owner))
         kept = np.flatnonzero(owned & (labels >= 0))
         kept = kept[np.lexsort((positions[index[kept]], labels[kept]))]
         records = np.empty(kept.size, _RECORD)
-        records["position"] = positions[index[kept]]
-        for name in ("xyz", "value", "components", "roughness", "density"):
-            records[name] = values[name][index[kept]]
+        for name in _RECORD.names:
+            records[name] = points[name][index[kept]]
         records.tofile(f"{path}_{sign:+d}.bin")
         if progress is not None:
             progress.step((sign + 2) / 3)
@@ -598,10 +654,12 @@ def stable_values_in_tiles(
     points), read tile by tile."""
     settings = settings or TiledSettings()
     progress = progress or Progress()
-    cores = [dataclasses.replace(t, halo=t.core) for t in tiles]
+    cores = _cores_over(tiles, areas.parts)
     reader = source.path
     if len(cores) > 1 and settings.execution.in_process:
-        reader = open_region_reader(source.path, cores, True, temp_folder, progress.sub(0, 0.3))
+        reader = open_region_reader(
+            source.path, cores, True, temp_folder, progress.sub(0, 0.3), partial=True
+        )
     try:
         arguments = [(reader, tile, source, areas.parts) for tile in cores]
         parts = run_tasks(_stable_task, arguments, settings.execution, progress.sub(0.3, 1.0))
@@ -623,6 +681,31 @@ def stable_values_in_tiles(
     part = np.concatenate([p[2] for p in parts] or [np.empty(0, np.int32)])[order]
     owners = np.asarray(areas.part_owner, dtype=np.int32)
     return values, owners[part]
+
+
+def _cores_over(tiles: list[Tile], polygons: list) -> list[Tile]:
+    """The tiles whose core meets the bounding box of the ``polygons`` (rings in file
+    units), each read over that part of its core only (its "halo")."""
+    rings = [np.asarray(ring, dtype=np.float64)[:, :2] for rings in polygons for ring in rings]
+    if not rings:
+        return []
+    rings = np.concatenate(rings)
+    xmin, ymin = rings.min(axis=0)
+    xmax, ymax = rings.max(axis=0)
+    bounds = Box(float(xmin), float(ymin), float(xmax), float(ymax))
+    return [
+        dataclasses.replace(
+            t,
+            halo=Box(
+                max(t.core.xmin, bounds.xmin),
+                max(t.core.ymin, bounds.ymin),
+                min(t.core.xmax, bounds.xmax),
+                min(t.core.ymax, bounds.ymax),
+            ),
+        )
+        for t in tiles
+        if t.core.overlaps(bounds)
+    ]
 
 
 def _stable_task(reader, tile, source, polygons, progress=None):
@@ -778,12 +861,14 @@ def zones_in_tiles(
     progress: Progress | None = None,
     bias: float = 0.0,
     bytes_per_point: float = ZONES_BYTES_PER_POINT,
+    on_zone=None,
 ):
     """Cluster Zones (thesis 4.3) of the survey's file (``survey``: its headers) tile by
     tile, with the checks and logs of :func:`.zones.find_zones`: yields the
     :class:`TiledZones` after its run (``.result``; its temporary files are removed at the
     end of the block). ``bias`` (m) is subtracted from the distances first; the tiles are
-    planned for ``bytes_per_point``."""
+    planned for ``bytes_per_point``; ``on_zone`` gets each zone as soon as it is
+    described (see :meth:`TiledZones.run`)."""
     distance_values(survey, field)  # the header's dimensions: refused as in memory
     check_lod(lod)
     source = DistanceInput(survey.cloud.source, field, survey.factors, bias)
@@ -792,6 +877,6 @@ def zones_in_tiles(
         run = TiledZones(source, settings, lod, tiles, tiled, temp_folder)
     with run:
         with engine_refusals():
-            run.run(keep_members, progress)
+            run.run(keep_members, progress, on_zone)
         log_zones(run.result, settings, lod, field, log)
         yield run
