@@ -27,6 +27,7 @@ from slope_change_provider.workflow.settings import LodSettings, ZoneSettings
 from slope_change_provider.workflow.survey import Survey
 from slope_change_provider.workflow.tiled import TiledSettings
 from slope_change_provider.workflow.tiled_zones import (
+    SPACING_HALO,
     DistanceInput,
     TiledZones,
     stable_values_in_tiles,
@@ -255,3 +256,54 @@ def test_level_of_detection_in_tiles_equals_the_whole_cloud(tmp_path, extension,
         assert got.stable_points > 1000
         np.testing.assert_array_equal(got_values, values[stable.inside])
     assert not list(tmp_path.glob(".sc-*"))
+
+
+def test_each_zone_is_given_out_as_soon_as_it_is_described(tmp_path, monkeypatch):
+    import slope_change_provider.workflow.tiled_zones as tiled_zones
+
+    side = 60.0
+    path = _distance_cloud(tmp_path / "d.las", 40_000, side, _scattered_zones(3, side, 40), 1)
+    tiles = _tiles(path, 36)
+    settings = ZoneSettings(factor=4.5, min_zone_points=8)
+    source = DistanceInput(path, "distance")
+    with TiledZones(source, settings, 0.03, tiles, SETTINGS, str(tmp_path)) as run:
+        kept = run.run(keep_members=True)
+    described = []  # the zones described so far, each time one is described
+    describe = tiled_zones.describe_zones
+
+    def counting(*arguments, **options):
+        found = describe(*arguments, **options)
+        described.append(len(described) + 1)
+        return found
+
+    monkeypatch.setattr(tiled_zones, "describe_zones", counting)
+    given = []
+    with TiledZones(source, settings, 0.03, tiles, SETTINGS, str(tmp_path)) as run:
+
+        def on_zone(zone):
+            given.append((zone.zone_id, zone.ring.copy(), run.result is None, len(described)))
+
+        result = run.run(on_zone=on_zone)
+    assert len(kept.zones) >= 20 and len(described) >= len(kept.zones)
+    assert (
+        [g[0] for g in given] == [z.zone_id for z in kept.zones] == list(range(1, len(given) + 1))
+    )
+    assert all(g[2] for g in given), "every zone is given before the run ends"
+    assert given[0][3] == 1 and given[-2][3] < len(described), "given before the next is described"
+    for (_, ring, _, _), want in zip(given, kept.zones):
+        np.testing.assert_array_equal(ring, want.ring)
+    assert all(z.ring is None for z in result.zones)  # the outlines are not kept
+    assert [(z.n_points, z.area_m2) for z in result.zones] == [
+        (z.n_points, z.area_m2) for z in kept.zones
+    ]
+
+
+def test_a_link_distance_wider_than_the_spacing_halo_reads_the_tiles_again(tmp_path):
+    path = _distance_cloud(tmp_path / "d.las", 20_000, 40.0, [(20.0, 20.0, 6.0, -0.3)])
+    tiles = _tiles(path, 9)
+    settings = ZoneSettings(factor=40.0)  # link ≈ 40 × 0.5 spacing, wider than 8 spacings
+    expected = _in_memory(path, settings, 0.05)
+    spacing = SPACING_HALO * np.sqrt(40.0**2 / 20_000)
+    assert expected.link_distance[-1] > spacing
+    tiled, point_zone_id = _tiled(path, settings, 0.05, tiles, tmp_path)
+    _assert_same_zones(tiled, point_zone_id, expected, path)
