@@ -241,20 +241,32 @@ def _las_cloud(points: laspy.ScaleAwarePointRecord, header: laspy.LasHeader, pat
 
 class _CopcRegions(RegionReader):
     """COPC through its octree: only the nodes overlapping the box are decompressed.
-    Threads may share it; their reads take turns (one reader per thread reads in parallel)."""
+    Threads may share it: each thread reads the file through its own handle, in parallel,
+    and the cache of decompressed nodes is shared."""
 
     def __init__(self, path: str):
         self.path, self.header, self.lock = path, _las_header(path), threading.Lock()
         self.cache: collections.OrderedDict[int, np.ndarray] = collections.OrderedDict()
-        try:
-            self.reader = laspy.CopcReader.open(path)
-        except (laspy.LaspyException, OSError, ValueError) as error:
-            raise PointCloudError(
-                tr("'{path}' is not a readable COPC file ({error}).").format(path=path, error=error)
-            ) from error
+        self.local, self.readers = threading.local(), []
         nodes = self._nodes(None)
         counts = np.array([node.point_count for node in nodes], dtype=np.int64)
         self.first_point = dict(zip((node.offset for node in nodes), np.cumsum(counts) - counts))
+
+    @property
+    def reader(self) -> laspy.CopcReader:
+        """This thread's handle of the file."""
+        if getattr(self.local, "reader", None) is None:
+            try:
+                self.local.reader = laspy.CopcReader.open(self.path)
+            except (laspy.LaspyException, OSError, ValueError) as error:
+                raise PointCloudError(
+                    tr("'{path}' is not a readable COPC file ({error}).").format(
+                        path=self.path, error=error
+                    )
+                ) from error
+            with self.lock:
+                self.readers.append(self.local.reader)
+        return self.local.reader
 
     def _nodes(self, box: Box | None) -> list:
         """The octree nodes (overlapping ``box``) in file order."""
@@ -272,9 +284,8 @@ class _CopcRegions(RegionReader):
 
     def read_with_index(self, region):
         box = _box(region)
-        with self.lock:  # one file position, one cache
-            nodes = [node for node in self._nodes(box) if node.point_count > 0]
-            by_node = self._records(nodes)
+        nodes = [node for node in self._nodes(box) if node.point_count > 0]
+        by_node = self._records(nodes)
         records = np.concatenate(
             [by_node[node.offset] for node in nodes]
             or [np.empty(0, self.header.point_format.dtype())]
@@ -295,24 +306,30 @@ class _CopcRegions(RegionReader):
         """The point records of ``nodes`` (in file order) by node offset; decompressed
         nodes are kept up to :data:`NODE_CACHE_BYTES`, as the coarse nodes of the octree
         overlap many tiles."""
-        found = {
-            node.offset: self.cache[node.offset] for node in nodes if node.offset in self.cache
-        }
+        with self.lock:
+            found = {
+                node.offset: self.cache[node.offset] for node in nodes if node.offset in self.cache
+            }
         missing = [node for node in nodes if node.offset not in found]
         if missing:
             # the public query() decompresses the same nodes but hides which point is whose
             array = self.reader._fetch_and_decompress_points_of_nodes(missing).array
             starts = np.cumsum([0] + [node.point_count for node in missing])
             for node, start, stop in zip(missing, starts[:-1], starts[1:]):
-                found[node.offset] = self.cache[node.offset] = array[start:stop].copy()
-        for offset in found:
-            self.cache.move_to_end(offset)
-        while self.cache and sum(v.nbytes for v in self.cache.values()) > NODE_CACHE_BYTES:
-            self.cache.popitem(last=False)
+                found[node.offset] = array[start:stop].copy()
+        with self.lock:
+            for offset, records in found.items():
+                self.cache[offset] = records
+                self.cache.move_to_end(offset)
+            while self.cache and sum(v.nbytes for v in self.cache.values()) > NODE_CACHE_BYTES:
+                self.cache.popitem(last=False)
         return found
 
     def close(self):
-        self.reader.__exit__(None, None, None)
+        with self.lock:
+            for reader in self.readers:
+                reader.__exit__(None, None, None)
+            self.readers.clear()
 
 
 @dataclass
