@@ -4,19 +4,26 @@ tile, with the numbers of the in-memory run (issue 10).
 Cluster Zones (thesis 4.3) runs in three passes over the tiles of a plan (see
 :mod:`..engine.tiled_clustering` for why each gives the whole-cloud result):
 
-1. spacing: each tile finds, for the significant points of its core, the nearest other
-   point of their sign in its halo box and sums the distances; the few whose answer is not
-   certain there (an isolated point near the border) are looked up in one more read of
-   every tile near enough. The sums give each sign's mean nearest-neighbour distance,
-   hence the link distance (or DBSCAN eps) F × mean(minDist);
+1. spacing: each tile reads its halo box once and keeps its significant points (their
+   coordinates and fields, in read order) in a temporary file for the later passes; it
+   finds, for the significant points of its core, the nearest other point of their sign
+   in its halo box and sums the distances; the few whose answer is not certain there (an
+   isolated point near the border) are looked up in the kept points of every tile near
+   enough. The sums give each sign's mean nearest-neighbour distance, hence the link
+   distance (or DBSCAN eps) F × mean(minDist);
 2. clusters: each tile clusters the significant points of its core grown by the link
-   distance (2·eps for DBSCAN), writes its core's clustered points to a temporary file,
+   distance (2·eps for DBSCAN), taken from the points pass 1 kept when that is within the
+   spacing halo (the cloud is read again only when it is wider), writes its core's
+   clustered points to a temporary file,
    and tells which of its clusters hold points other tiles own (identified by their
    position in the file); a union–find over those shared points and the canonical order of
    :func:`..engine.clustering._canonical_labels` give each cluster its zone;
 3. zones: each zone's points are read back from the tiles' files, in file order, and
    described once by :func:`..engine.zones.describe_zones`, numbered as
-   :func:`..engine.zones.cluster_zones` numbers them (negative zones first).
+   :func:`..engine.zones.cluster_zones` numbers them (negative zones first); each zone is
+   handed to the caller's ``on_zone`` as soon as it is described (the adapter writes it
+   into the zones layer then), so the outlines are never all in memory. The ids depend on
+   every cluster's size, so no zone can be given before pass 2 has seen every tile.
 
 The link distance equals the in-memory one to the rounding of a sum (≈ 1e-15 relative;
 the tiles' partial sums are added exactly). With DBSCAN, a border point exactly as far
@@ -26,16 +33,17 @@ significant points of one tile; the union–find holds the significant points of
 rings only; pass 3 holds one zone at a time. Zones' members are kept only when asked
 (``keep_members``: their distances, 8 bytes per zone point, for the report); a tile's
 zone ids are read back by :meth:`TiledZones.zone_ids_of_tile` and written into an output
-cloud tile by tile by :meth:`TiledZones.write_zone_ids`. A significant point whose nearest
-neighbour of its sign lies beyond the spacing halo makes its tile read a wider box (for
-LAS/LAZ/text, one more streaming pass of the file).
+cloud tile by tile by :meth:`TiledZones.write_zone_ids`. Disk: pass 1 keeps 104 bytes per
+significant point of each halo box, pass 2 80 bytes per clustered point.
 
 Level of Detection (thesis 4.2) keeps, tile by tile, the values of the core points inside
-the stable polygons, in file order, and computes the statistics and the LoD once from them
-(the same array as in memory, so the same numbers bit for bit: :func:`.lod.compute_lod`
-takes them). The 95th percentile needs the values themselves, so they are kept (12 bytes
-per stable point) rather than streaming moments; a run whose stable points alone exceed
-the budget stops with a clear message. The flagged cloud is then written tile by tile.
+the stable polygons, in file order (a tile reads only the part of its core inside the
+polygons' bounding box; tiles outside it are not read), and computes the statistics and
+the LoD once from them (the same array as in memory, so the same numbers bit for bit:
+:func:`.lod.compute_lod` takes them). The 95th percentile needs the values themselves, so
+they are kept (12 bytes per stable point) rather than streaming moments; a run whose
+stable points alone exceed the budget stops with a clear message. The flagged cloud is
+then written tile by tile.
 
 :func:`level_of_detection_tiled` and :func:`zones_in_tiles` are the steps the algorithms
 call for a cloud larger than the memory limit, with the checks, logs and results of
