@@ -2,11 +2,13 @@
 against the run in memory, and whether both give the same evolution table.
 
 Usage: ``PYTHONPATH=. .venv/bin/python bench/bench_tiled_series.py [millions] [memory limit
-GB]`` (default: 3 M points per survey, the default limit of 2 GB). Three surveys of the
-synthetic rough slope (bench/synthetic.py; the later two with the scar and the bulge) as
-LAZ, a stable square in a corner, each survey against the reference; each case runs under
-``/usr/bin/time -v`` (see bench_tiled.py) and prints its wall time, the maximum resident
-memory of the whole ``qgis_process`` and the tiled run's log line.
+GB] [rounds]`` (default: 3 M points per survey, the default limit of 2 GB, 1 round; the
+rounds run in turn: tiled, in memory, tiled, in memory…, each pair's ratio printed).
+Three surveys of the synthetic rough slope (bench/synthetic.py; the later two with the
+scar and the bulge) as LAZ, a stable square in a corner, each survey against the
+reference; each case runs under ``/usr/bin/time -v`` (see bench_tiled.py) and prints its
+wall time, the maximum resident memory of the whole ``qgis_process`` and the tiled run's
+log line.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ def stable_square(path: str, side: float) -> None:
         json.dump({"type": "FeatureCollection", "features": [feature]}, file)
 
 
-def main(millions: float, limit: float) -> None:
+def main(millions: float, limit: float, rounds: int = 1) -> None:
     with tempfile.TemporaryDirectory() as folder:
         count = int(millions * 1e6)
         surveys = [os.path.join(folder, f"s{k}.laz") for k in range(3)]
@@ -42,9 +44,10 @@ def main(millions: float, limit: float) -> None:
         stable = os.path.join(folder, "stable.geojson")
         stable_square(stable, (count / DENSITY) ** 0.5)
         env = environment(os.path.join(folder, "profile"))
-        tables = {}
-        for label, memory in (("tiled", limit), ("in memory", 1000.0)):
-            out = os.path.join(folder, label.replace(" ", "_"))
+        tables, walls = {}, []
+        cases = [("tiled", limit), ("in memory", 1000.0)] * rounds
+        for turn, (label, memory) in enumerate(cases):
+            out = os.path.join(folder, f"{label.replace(' ', '_')}_{turn}")
             wall, peak, code, tiles = timed(
                 env,
                 [
@@ -63,13 +66,17 @@ def main(millions: float, limit: float) -> None:
                     f"MEMORY_LIMIT={memory:g}",
                 ],
             )
+            walls.append(wall)
             print(
                 f"changeseries 3 × {millions:g} M points, {label} (MEMORY_LIMIT={memory:g}): "
-                f"{wall:.1f} s, peak RSS {peak:.2f} GB, exit {code} {tiles}"
+                f"{wall:.1f} s, peak RSS {peak:.2f} GB, exit {code} {tiles}",
+                flush=True,
             )
             if code == 0:
                 with open(os.path.join(out, "evolution.csv"), encoding="utf-8") as table:
                     tables[label] = list(csv.DictReader(table))
+        ratios = [walls[k] / walls[k + 1] for k in range(0, len(walls), 2)]
+        print("tiled / in memory per round: " + ", ".join(f"{r:.2f}" for r in ratios))
         if len(tables) == 2:
             same = [
                 (a["track_id"], a["n_points"], a["lod_m"], a["alert"])
@@ -86,4 +93,5 @@ if __name__ == "__main__":
     main(
         float(arguments[0]) if arguments else 3.0,
         float(arguments[1]) if len(arguments) > 1 else 2.0,
+        int(arguments[2]) if len(arguments) > 2 else 1,
     )
