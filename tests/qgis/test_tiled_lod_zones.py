@@ -193,6 +193,11 @@ def test_cluster_zones_in_tiles_equals_the_run_in_memory(qgis_app, distances, tm
         for path in (tiled["REPORT"], whole["REPORT"])  # the footers' times may differ
     ]
     assert tables[0] == tables[1]  # each zone's distribution from the same values
+    # without a report the outlines are not kept: each zone went to the layer when described
+    alone = {"ZONES": str(tmp_path / "alone.gpkg"), "MEMORY_LIMIT": SMALL}
+    result = _run("clusterzones", {**common, **alone})
+    _assert_same_zones(alone["ZONES"], whole["ZONES"], result, expected)
+    assert list(_zones(alone["ZONES"])) == list(_zones(whole["ZONES"]))  # in the same order
     assert _hidden(tmp_path) == []
 
 
