@@ -165,6 +165,7 @@ def open_region_reader(
     keep_index: bool = False,
     temp_folder: str | None = None,
     progress: Progress | None = None,
+    partial: bool = False,
 ) -> RegionReader:
     """A reader of the regions of the cloud ``path``; use it in a ``with`` block.
 
@@ -172,14 +173,16 @@ def open_region_reader(
     pass into a :class:`TileStore` inside ``temp_folder`` (default: the system's temporary
     folder; give the output's folder to keep the data on its disk), which ``progress``
     follows and may cancel; ``keep_index`` also stores each point's position for
-    ``read_with_index`` of a tile. Indexed formats ignore these arguments.
+    ``read_with_index`` of a tile; ``partial``: the tiles cover only part of the cloud
+    (the points in no tile's halo box are not stored). Indexed formats ignore these
+    arguments.
     """
     kind = _kind(path)
     if kind == "copc":
         return _CopcRegions(path)
     if kind in ("ept", "vpc"):
         return _CollectionRegions(path, kind)
-    return _StreamRegions(_source(path, kind), tiles, keep_index, temp_folder, progress)
+    return _StreamRegions(_source(path, kind), tiles, keep_index, temp_folder, progress, partial)
 
 
 def _source(path: str, kind: str):
@@ -270,20 +273,32 @@ def _las_cloud(points: laspy.ScaleAwarePointRecord, header: laspy.LasHeader, pat
 
 class _CopcRegions(RegionReader):
     """COPC through its octree: only the nodes overlapping the box are decompressed.
-    Threads may share it; their reads take turns (one reader per thread reads in parallel)."""
+    Threads may share it: each thread reads the file through its own handle, in parallel,
+    and the cache of decompressed nodes is shared."""
 
     def __init__(self, path: str):
         self.path, self.header, self.lock = path, _las_header(path), threading.Lock()
         self.cache: collections.OrderedDict[int, np.ndarray] = collections.OrderedDict()
-        try:
-            self.reader = laspy.CopcReader.open(path)
-        except (laspy.LaspyException, OSError, ValueError) as error:
-            raise PointCloudError(
-                tr("'{path}' is not a readable COPC file ({error}).").format(path=path, error=error)
-            ) from error
+        self.local, self.readers = threading.local(), []
         nodes = self._nodes(None)
         counts = np.array([node.point_count for node in nodes], dtype=np.int64)
         self.first_point = dict(zip((node.offset for node in nodes), np.cumsum(counts) - counts))
+
+    @property
+    def reader(self) -> laspy.CopcReader:
+        """This thread's handle of the file."""
+        if getattr(self.local, "reader", None) is None:
+            try:
+                self.local.reader = laspy.CopcReader.open(self.path)
+            except (laspy.LaspyException, OSError, ValueError) as error:
+                raise PointCloudError(
+                    tr("'{path}' is not a readable COPC file ({error}).").format(
+                        path=self.path, error=error
+                    )
+                ) from error
+            with self.lock:
+                self.readers.append(self.local.reader)
+        return self.local.reader
 
     def _nodes(self, box: Box | None) -> list:
         """The octree nodes (overlapping ``box``) in file order."""
@@ -301,9 +316,8 @@ class _CopcRegions(RegionReader):
 
     def read_with_index(self, region):
         box = _box(region)
-        with self.lock:  # one file position, one cache
-            nodes = [node for node in self._nodes(box) if node.point_count > 0]
-            by_node = self._records(nodes)
+        nodes = [node for node in self._nodes(box) if node.point_count > 0]
+        by_node = self._records(nodes)
         records = np.concatenate(
             [by_node[node.offset] for node in nodes]
             or [np.empty(0, self.header.point_format.dtype())]
@@ -324,24 +338,30 @@ class _CopcRegions(RegionReader):
         """The point records of ``nodes`` (in file order) by node offset; decompressed
         nodes are kept up to :data:`NODE_CACHE_BYTES`, as the coarse nodes of the octree
         overlap many tiles."""
-        found = {
-            node.offset: self.cache[node.offset] for node in nodes if node.offset in self.cache
-        }
+        with self.lock:
+            found = {
+                node.offset: self.cache[node.offset] for node in nodes if node.offset in self.cache
+            }
         missing = [node for node in nodes if node.offset not in found]
         if missing:
             # the public query() decompresses the same nodes but hides which point is whose
             array = self.reader._fetch_and_decompress_points_of_nodes(missing).array
             starts = np.cumsum([0] + [node.point_count for node in missing])
             for node, start, stop in zip(missing, starts[:-1], starts[1:]):
-                found[node.offset] = self.cache[node.offset] = array[start:stop].copy()
-        for offset in found:
-            self.cache.move_to_end(offset)
-        while self.cache and sum(v.nbytes for v in self.cache.values()) > NODE_CACHE_BYTES:
-            self.cache.popitem(last=False)
+                found[node.offset] = array[start:stop].copy()
+        with self.lock:
+            for offset, records in found.items():
+                self.cache[offset] = records
+                self.cache.move_to_end(offset)
+            while self.cache and sum(v.nbytes for v in self.cache.values()) > NODE_CACHE_BYTES:
+                self.cache.popitem(last=False)
         return found
 
     def close(self):
-        self.reader.__exit__(None, None, None)
+        with self.lock:
+            for reader in self.readers:
+                reader.__exit__(None, None, None)
+            self.readers.clear()
 
 
 @dataclass
@@ -547,11 +567,11 @@ class _TextSource:
 class _StreamRegions(RegionReader):
     """LAS/LAZ/text: tiles from a :class:`TileStore`, other boxes by a streaming pass."""
 
-    def __init__(self, source, tiles, keep_index, temp_folder, progress):
+    def __init__(self, source, tiles, keep_index, temp_folder, progress, partial=False):
         self.source, self.path = source, source.path
         self.store = None
         if tiles and len(tiles) > 1:  # one tile is read by one streaming pass, like any box
-            self.store = TileStore(source, tiles, temp_folder, keep_index, progress)
+            self.store = TileStore(source, tiles, temp_folder, keep_index, progress, partial)
 
     @classmethod
     def of_shared(cls, shared: SharedTiles) -> _StreamRegions:
@@ -607,13 +627,13 @@ class TileStore:
     exits; folders left by dead processes of this host are removed on creation.
     """
 
-    def __init__(self, source, tiles, parent=None, keep_index=False, progress=None):
+    def __init__(self, source, tiles, parent=None, keep_index=False, progress=None, partial=False):
         self.source, self.keep_index = source, keep_index
         self.number = {tile: i for i, tile in enumerate(tiles)}
         self.folder = _new_store_folder(parent or tempfile.gettempdir())
         self._remover = weakref.finalize(self, shutil.rmtree, self.folder, True)
         try:
-            self._fill(_HaloGrid(tiles), progress)
+            self._fill(_HaloGrid(tiles, partial), progress)
         except BaseException:
             self.remove()
             raise
@@ -679,16 +699,19 @@ def _append(buffers: dict[str, list[bytes]]) -> None:
 
 
 class _HaloGrid:
-    """Which halo boxes of a grid plan hold each point (tiles overlap by their halos)."""
+    """Which halo boxes of a grid plan (or, ``partial``, of a block of its tiles: a point
+    outside them is in none) hold each point (tiles overlap by their halos)."""
 
-    def __init__(self, tiles: list[Tile]):
+    def __init__(self, tiles: list[Tile], partial: bool = False):
         columns = {t.column: (t.halo.xmin, t.halo.xmax) for t in tiles}
         rows = {t.row: (t.halo.ymin, t.halo.ymax) for t in tiles}
         self.x_lo, self.x_hi = (np.array([columns[c][i] for c in sorted(columns)]) for i in (0, 1))
         self.y_lo, self.y_hi = (np.array([rows[r][i] for r in sorted(rows)]) for i in (0, 1))
         self.number = np.full((len(rows), len(columns)), -1, dtype=np.int64)
+        column, row = min(columns), min(rows)
         for i, tile in enumerate(tiles):
-            self.number[tile.row, tile.column] = i
+            self.number[tile.row - row, tile.column - column] = i
+        self.partial = partial
 
     def members(self, xy: np.ndarray, path: str) -> tuple[np.ndarray, np.ndarray]:
         """Pairs (tile number, point position) of every point in every halo box holding it,
@@ -699,7 +722,7 @@ class _HaloGrid:
             last = np.searchsorted(lo, values, side="right") - 1  # last halo with min <= value
             spans.append((first, last))
         (c0, c1), (r0, r1) = spans
-        if ((c0 > c1) | (r0 > r1)).any():
+        if not self.partial and ((c0 > c1) | (r0 > r1)).any():
             raise PointCloudError(
                 tr(
                     "'{path}' holds points outside the bounds its header declares. The header is "
