@@ -24,8 +24,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import laspy  # noqa: E402
 import numpy as np  # noqa: E402
-from bench_tiled import REPO, environment, write_laz  # noqa: E402
-from synthetic import rough_slope  # noqa: E402
+from bench_tiled import REPO, environment, write_pair  # noqa: E402
 
 DASK = os.path.join(os.path.dirname(sys.executable), "dask")
 
@@ -100,10 +99,7 @@ def differences(path: str, expected: str) -> str:
 
 def main(millions: float) -> None:
     with tempfile.TemporaryDirectory() as folder:
-        count = int(millions * 1e6)
-        reference, compared = (os.path.join(folder, name) for name in ("a.laz", "b.laz"))
-        write_laz(reference, rough_slope(count, 0))
-        write_laz(compared, rough_slope(count, 1, changed=True))
+        reference, compared = write_pair(folder, int(millions * 1e6))
         env = environment(os.path.join(folder, "profile"))
         worker_env = dict(env, PYTHONPATH=os.pathsep.join([os.path.join(REPO, "build"), REPO]))
         common = ["slopechange:normaldistance", "--", f"REFERENCE={reference}"]

@@ -40,6 +40,15 @@ def write_laz(path: str, xyz: np.ndarray) -> None:
             writer.write_points(chunk)
 
 
+def write_pair(folder: str, count: int) -> tuple[str, str]:
+    """The synthetic survey pair of ``count`` points each as ``a.laz`` (reference) and
+    ``b.laz`` (compared: another sampling, with the scar and the bulge) in ``folder``."""
+    reference, compared = (os.path.join(folder, name) for name in ("a.laz", "b.laz"))
+    write_laz(reference, rough_slope(count, 0))
+    write_laz(compared, rough_slope(count, 1, changed=True))
+    return reference, compared
+
+
 def environment(profile: str) -> dict:
     build = os.path.join(REPO, "build")
     os.makedirs(build, exist_ok=True)
@@ -81,12 +90,12 @@ def main(millions: float, algorithm: str, only: str | None = None) -> None:
     with tempfile.TemporaryDirectory() as folder:
         count = int(millions * 1e6)
         reference = os.path.join(folder, "a.laz")
-        write_laz(reference, rough_slope(count, 0))
-        inputs = [f"INPUT={reference}"]
         if algorithm == "normaldistance":
-            compared = os.path.join(folder, "b.laz")
-            write_laz(compared, rough_slope(count, 1, changed=True))
+            reference, compared = write_pair(folder, count)
             inputs = [f"REFERENCE={reference}", f"COMPARED={compared}", "MAX_LENGTH=3"]
+        else:
+            write_laz(reference, rough_slope(count, 0))
+            inputs = [f"INPUT={reference}"]
         env = environment(os.path.join(folder, "profile"))
         cases = {"tiled, MEMORY_LIMIT=2": "2", "in memory (MEMORY_LIMIT=1000)": "1000"}
         if only == "tiled":

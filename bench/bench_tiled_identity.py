@@ -22,8 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import laspy  # noqa: E402
 import numpy as np  # noqa: E402
-from bench_tiled import environment, timed, write_laz  # noqa: E402
-from synthetic import rough_slope  # noqa: E402
+from bench_tiled import environment, timed, write_pair  # noqa: E402
 
 DISTANCE = ["CUBE_HALF_SIDE=1", "BASE_HALF_SIDE=0.5", "MAX_LENGTH=3", "AVERAGE_HALF_SIDE=1"]
 SMALL = "0.25"  # GB: many tiles at 3 M points
@@ -57,10 +56,7 @@ def zones(path: str) -> dict:
 
 def main(millions: float) -> None:
     with tempfile.TemporaryDirectory() as folder:
-        count = int(millions * 1e6)
-        reference, compared = (os.path.join(folder, name) for name in ("a.laz", "b.laz"))
-        write_laz(reference, rough_slope(count, 0))
-        write_laz(compared, rough_slope(count, 1, changed=True))
+        reference, compared = write_pair(folder, int(millions * 1e6))
         env = environment(os.path.join(folder, "profile"))
         clouds, layers = {}, {}
         for label, limit in (("in memory", BIG), ("tiled", SMALL)):
