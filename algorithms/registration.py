@@ -26,6 +26,7 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
         p.add_registration_parameters(self)
         p.add_initial_transform_parameter(self)
         self.add_crs_override()
+        p.add_scaling_parameters(self)
         self.add_point_cloud_output(p.OUTPUT, self.tr("Registered (moved) compared cloud"))
         self.addParameter(
             QgsProcessingParameterFileDestination(
@@ -57,18 +58,14 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from ..slope_change_provider.io import atomic_destination, write_point_cloud
-        from ..slope_change_provider.workflow import (
-            coregister,
-            moved_metadata,
-            registration_report,
-            transform_text,
+        from ..slope_change_provider.io import write_point_cloud
+        from ..slope_change_provider.workflow import coregister, moved_metadata
+        from ..slope_change_provider.workflow.tiled_registration import (
+            REGISTRATION_BYTES_PER_POINT,
         )
 
         settings = p.read_registration_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
-        transform_path = self.parameterAsFileOutput(parameters, p.TRANSFORM, context)
-        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
         reference_path = self.point_cloud_path(parameters, p.REFERENCE, context)
         compared_path = self.point_cloud_path(parameters, p.COMPARED, context)
         stable_path = self.layer_path(parameters, p.STABLE_AREAS, context)
@@ -79,6 +76,10 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
             [p.OUTPUT, p.TRANSFORM],
         )
         progress = self.progress(feedback)
+        tiled = p.read_scaling_parameters(self, parameters, context)
+        paths = [reference_path, compared_path]
+        if self.runs_in_tiles(paths, REGISTRATION_BYTES_PER_POINT, tiled, output_path, feedback):
+            return self.run_in_tiles(parameters, context, feedback, paths, settings, tiled)
 
         reference = self.survey(
             reference_path, "reference", parameters, context, feedback, progress.sub(0.0, 0.05)
@@ -91,21 +92,60 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
         result = coregister(
             reference, compared, areas, settings, FeedbackLog(feedback), progress.sub(0.1, 0.85)
         )
-        fit = result.fit
         write_point_cloud(
             output_path,
             result.moved.cloud,
             {},
-            metadata=moved_metadata(compared.cloud, reference_path, settings, fit),
+            metadata=moved_metadata(compared.cloud, reference_path, settings, result.fit),
             crs_wkt=compared.crs_wkt,
             progress=progress.sub(0.85, 0.98),
         )
+        return self.finish(parameters, context, feedback, paths, settings, result)
+
+    def run_in_tiles(self, parameters, context, feedback, paths, settings, tiled):
+        """Co-registration of surveys too large for memory, tile by tile (see
+        workflow.tiled_registration)."""
+        from ..slope_change_provider.workflow import moved_metadata
+        from ..slope_change_provider.workflow.tiled_registration import (
+            coregister_tiled,
+            write_moved_tiled,
+        )
+
+        output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
+        progress = self.progress(feedback)
+        reference, compared = (
+            self.header_survey(path, label, parameters, context, feedback)
+            for path, label in zip(paths, ("reference", "compared"))
+        )
+        source = self.parameterAsSource(parameters, p.STABLE_AREAS, context)
+        areas = read_stable_areas(source, compared, context, feedback)
+        log = FeedbackLog(feedback)
+        with self.scratch_folder([output_path]) as folder:
+            result = coregister_tiled(
+                reference, compared, areas, settings, tiled, folder, log, progress.sub(0, 0.6)
+            )
+        metadata = moved_metadata(compared.cloud, paths[0], settings, result.fit)
+        summary = write_moved_tiled(
+            compared, result.matrix_file, output_path, metadata, tiled, progress.sub(0.6, 0.98)
+        )
+        self.log_tiles(summary, feedback)
+        return self.finish(parameters, context, feedback, paths, settings, result)
+
+    def finish(self, parameters, context, feedback, paths, settings, result):
+        """The TRANSFORM file, the report and the results of a run (in memory or tiled)."""
+        from ..slope_change_provider.io import atomic_destination
+        from ..slope_change_provider.workflow import registration_report, transform_text
+
+        output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
+        transform_path = self.parameterAsFileOutput(parameters, p.TRANSFORM, context)
+        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
+        fit = result.fit
         if transform_path:
             with atomic_destination(transform_path) as temporary:
                 with open(temporary, "w", encoding="utf-8") as handle:
                     handle.write(transform_text(result.matrix_file))
         if report_path:
-            source_text = f"{compared_path} → {reference_path}"
+            source_text = f"{paths[1]} → {paths[0]}"
             registration_report(source_text, settings, result).write(report_path)
         feedback.setProgress(100)
         return {

@@ -93,6 +93,9 @@ class RegistrationResult:
     residuals_before: np.ndarray = field(repr=False)  # per driving point, NaN when unpaired
     residuals_after: np.ndarray = field(repr=False)
     driving_index: np.ndarray = field(repr=False)  # compared row of each residual
+    #: the farthest a driving point was moved from its start (after the initial
+    #: transformation) where it was paired, over every iteration (m)
+    largest_motion: float = 0.0
 
 
 def apply_transform(matrix: np.ndarray, xyz: np.ndarray) -> np.ndarray:
@@ -317,10 +320,11 @@ def _fitted(residual, needed, where, settings, trim, strict=True):
     return keep
 
 
-def _iterate(pairs, points, matrix, surveyed, fitted, settings, progress):
+def _iterate(pairs, points, matrix, surveyed, fitted, settings, progress, motion):
     """The ICP steps from ``matrix`` until the largest displacement of a step is below the
     convergence distance: (matrix, RMS of each step, number of steps). ``surveyed``: the
-    pairs of the unmoved ``points``; a step undoing the last one is halved."""
+    pairs of the unmoved ``points``; a step undoing the last one is halved; ``motion``
+    follows how far the paired points moved from their start."""
     rigid = settings.motion == "rigid"
     steps = int(settings.max_iterations)
     curve = []
@@ -328,7 +332,7 @@ def _iterate(pairs, points, matrix, surveyed, fitted, settings, progress):
     fraction = 1.0
     for iteration in range(steps):
         step_progress = progress.sub(iteration / steps, (iteration + 1) / steps)
-        moved = apply_transform(matrix, points)
+        moved = motion(apply_transform(matrix, points))
         unmoved = iteration == 0 and np.array_equal(matrix, np.eye(4))
         q, n, _, residual = surveyed if unmoved else pairs.match(moved, step_progress)
         keep = fitted(residual)
@@ -416,10 +420,11 @@ def register(
     surveyed = pairs.match(points)
     residuals_before = surveyed[3]
     rms_before = _rms(residuals_before[fitted(residuals_before, strict=False)])
+    motion = _Motion(apply_transform(matrix, points))
     matrix, curve, iterations = _iterate(
-        pairs, points, matrix, surveyed, fitted, settings, progress.sub(0.1, 0.95)
+        pairs, points, matrix, surveyed, fitted, settings, progress.sub(0.1, 0.95), motion
     )
-    moved = apply_transform(matrix, points)
+    moved = motion(apply_transform(matrix, points))
     _, _, vectors, residuals_after = pairs.match(moved)
     keep = fitted(residuals_after)
     rms_after = _rms(residuals_after[keep])
@@ -441,4 +446,19 @@ def register(
         residuals_before=residuals_before,
         residuals_after=residuals_after,
         driving_index=driving,
+        largest_motion=motion.largest,
     )
+
+
+class _Motion:
+    """The largest distance (m) of the driving points from their ``start``, over the
+    positions it is called with (each returned unchanged)."""
+
+    def __init__(self, start: np.ndarray):
+        self.start = start
+        self.largest = 0.0
+
+    def __call__(self, moved: np.ndarray) -> np.ndarray:
+        gap = moved - self.start
+        self.largest = max(self.largest, float(np.sqrt(np.max(np.einsum("ij,ij->i", gap, gap)))))
+        return moved

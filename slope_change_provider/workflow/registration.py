@@ -106,8 +106,19 @@ def transform_text(matrix: np.ndarray) -> str:
 
 def check_overlap(reference: Survey, compared: Survey, margin: float) -> None:
     """Refuse two surveys whose extents (widened by ``margin`` m) do not overlap."""
-    low_r, high_r = reference.xyz_metres.min(axis=0), reference.xyz_metres.max(axis=0)
-    low_c, high_c = compared.xyz_metres.min(axis=0), compared.xyz_metres.max(axis=0)
+    check_boxes_overlap(
+        (reference.xyz_metres.min(axis=0), reference.xyz_metres.max(axis=0)),
+        (compared.xyz_metres.min(axis=0), compared.xyz_metres.max(axis=0)),
+        margin,
+        _extent(reference.cloud.xyz),
+        _extent(compared.cloud.xyz),
+    )
+
+
+def check_boxes_overlap(reference_box, compared_box, margin, reference_xy, compared_xy) -> None:
+    """Refuse two clouds whose boxes (low, high corners in metres, widened by ``margin``
+    m) do not overlap; ``*_xy`` their x and y ranges in file units for the message."""
+    (low_r, high_r), (low_c, high_c) = reference_box, compared_box
     if np.all(low_c <= high_r + margin) and np.all(low_r <= high_c + margin):
         return
     raise InputError(
@@ -116,10 +127,7 @@ def check_overlap(reference: Survey, compared: Survey, margin: float) -> None:
             "y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}, in their CRS): check "
             "that both are in the same CRS and cover the same slope, or give a coarse "
             "INITIAL_TRANSFORM."
-        ).format(
-            *_extent(reference.cloud.xyz),
-            *_extent(compared.cloud.xyz),
-        )
+        ).format(*reference_xy, *compared_xy)
     )
 
 
@@ -157,16 +165,42 @@ def coregister(
     stable ``areas`` (or on the whole overlap, the largest residuals trimmed): the fit, the
     matrix in file units, the moved survey and the residuals per stable polygon."""
     check_same_crs(reference, compared)
-    initial = None
-    if settings.initial_transform is not None:
-        initial = to_metres(np.array(settings.initial_transform), compared)
+    initial = initial_metres(settings, compared)
     start = (
         compared.xyz_metres if initial is None else apply_transform(initial, compared.xyz_metres)
     )
     check_overlap(reference, dataclasses.replace(compared, _metres=start), settings.max_distance)
     stable = _stable(compared, areas, progress.sub(0.0, 0.05))
     normals = reference_normals(reference, settings, log, progress.sub(0.05, 0.35))
-    engine = EngineSettings(
+    fit = fit_motion(
+        reference.xyz_metres,
+        normals,
+        compared.xyz_metres,
+        engine_settings(settings, initial),
+        stable,
+        log,
+        progress.sub(0.35, 0.95),
+    )
+    matrix_file = to_file_units(fit.matrix, compared)
+    moved_cloud = dataclasses.replace(
+        compared.cloud, xyz=np.ascontiguousarray(apply_transform(matrix_file, compared.cloud.xyz))
+    )
+    moved = dataclasses.replace(compared, cloud=moved_cloud, _metres=None)
+    names, before, after = residual_statistics(fit, stable, compared.cloud.n)
+    log_fit(fit, log)
+    return Coregistration(fit, matrix_file, moved, names, before, after)
+
+
+def initial_metres(settings: CoregistrationSettings, compared: Survey) -> np.ndarray | None:
+    """INITIAL_TRANSFORM acting on metres (None without one)."""
+    if settings.initial_transform is None:
+        return None
+    return to_metres(np.array(settings.initial_transform), compared)
+
+
+def engine_settings(settings: CoregistrationSettings, initial) -> EngineSettings:
+    """The engine's settings of ``settings``, the initial transformation in metres."""
+    return EngineSettings(
         motion=settings.motion,
         method=settings.method,
         max_correspondence_distance=settings.max_distance,
@@ -174,19 +208,25 @@ def coregister(
         convergence=settings.convergence,
         initial_transform=initial,
     )
+
+
+def fit_motion(reference_xyz, normals, compared_xyz, engine, stable, log, progress):
+    """The engine's ICP of ``compared_xyz`` (m) onto ``reference_xyz`` (m, with its
+    ``normals`` or None), driven by the ``stable`` points (every point without stable
+    areas); its refusals as the workflow's errors."""
     log.info(
         tr("Registering on {count:,} stable points").format(count=int(stable.inside.sum()))
         if stable.names
         else tr("Registering on the whole overlap (the 10 % largest residuals left out)")
     )
     try:
-        fit = register(
-            reference.xyz_metres,
+        return register(
+            reference_xyz,
             normals,
-            compared.xyz_metres,
+            compared_xyz,
             engine,
             stable.inside if stable.names else None,
-            progress.sub(0.35, 0.95),
+            progress,
         )
     except TooFewPointsError as error:
         raise InputError(f"{error}{_counts(stable)}") from None
@@ -194,14 +234,6 @@ def coregister(
         raise InputError(f"{error} {tr('Nothing was written.')}") from None
     except RegistrationError as error:
         raise ParameterError(str(error)) from None
-    matrix_file = to_file_units(fit.matrix, compared)
-    moved_cloud = dataclasses.replace(
-        compared.cloud, xyz=np.ascontiguousarray(apply_transform(matrix_file, compared.cloud.xyz))
-    )
-    moved = dataclasses.replace(compared, cloud=moved_cloud, _metres=None)
-    names, before, after = _residual_statistics(fit, stable, compared.cloud.n)
-    _log_fit(fit, log)
-    return Coregistration(fit, matrix_file, moved, names, before, after)
 
 
 def _stable(compared: Survey, areas: StableAreas | None, progress) -> StablePoints:
@@ -220,7 +252,7 @@ def _counts(stable: StablePoints) -> str:
     return " " + tr("Points per stable polygon: {counts}.").format(counts=listed)
 
 
-def _residual_statistics(fit: RegistrationResult, stable: StablePoints, n: int):
+def residual_statistics(fit: RegistrationResult, stable: StablePoints, n: int):
     """Residual statistics (m) per stable polygon (or of the whole overlap), before and after."""
     names = stable.names or [tr("whole overlap")]
     index = np.full(n, -1, dtype=np.int32)
@@ -233,7 +265,7 @@ def _residual_statistics(fit: RegistrationResult, stable: StablePoints, n: int):
     return names, tables[0], tables[1]
 
 
-def _log_fit(fit: RegistrationResult, log: Log) -> None:
+def log_fit(fit: RegistrationResult, log: Log) -> None:
     rx, ry, rz = fit.rotation_deg
     tx, ty, tz = fit.centroid_shift
     log.info(

@@ -1,0 +1,429 @@
+"""Co-registration (thesis 2, 5.1.2) of surveys larger than the memory limit, tile by tile,
+with the fit of the in-memory run (:func:`.registration.coregister`; issue 10).
+
+1. The *driving* points (the compared points inside the stable polygons; every compared
+   point without stable areas) are gathered tile by tile in file order. When they would
+   take more than half the budget, every k-th is kept (said in the log).
+2. The reference points that can pair with them or be their paired point's plane
+   neighbours (within 2 d_max plus a margin for the motion of the driving points from
+   their start, after INITIAL_TRANSFORM) are gathered tile by tile with their normals:
+   Morphometry of the points around them inside the tile's R halo, or the reference's own
+   Morphometry attributes (as :func:`.registration.reference_normals` reuses them).
+3. The engine's ICP runs on the gathered points. A driving point paired farther from its
+   start than the margin (``RegistrationResult.largest_motion``) makes the reference
+   gathered again with twice that margin, so that the fit is the in-memory fit.
+4. The moved compared cloud is written column by column of the output's octree: a moved
+   point may fall in another column than where it was read, so each column reads the
+   compared points of its box moved back (a little wider) and keeps those whose moved,
+   rounded position it holds (:meth:`.tiled.ColumnGrid.holds`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+
+import numpy as np
+
+from ..engine.registration import apply_transform
+from ..engine.stable_areas import points_in_polygons
+from ..engine.tiles import Box, Extent, Tile, plan_tiles
+from ..errors import ParameterError
+from ..execution import run_tasks
+from ..i18n import tr
+from ..io.atomic import temporary_folder
+from ..io.regions import cloud_extent, empty_cloud, open_region_reader
+from ..io.tiled_output import open_tiled_writer
+from .change import reference_morphometry
+from .lod import StableAreas, StablePoints, outside_the_cloud
+from .log import Log
+from .registration import (
+    Coregistration,
+    check_boxes_overlap,
+    engine_settings,
+    fit_motion,
+    initial_metres,
+    log_fit,
+    residual_statistics,
+    to_file_units,
+)
+from .settings import CoregistrationSettings
+from .survey import Survey, check_same_crs
+from .tiled import (
+    MORPHOMETRY_BYTES_PER_POINT,
+    ColumnGrid,
+    MorphometryStep,
+    TiledSettings,
+    TileResult,
+    _read,
+    _tile_path,
+    budget_refusal,
+    grid_depth,
+    subset,
+    summarise,
+)
+
+#: what the ICP holds per gathered point (driving or reference: coordinates, normals, the
+#: search grids, the plane neighbours and the pairs of an iteration)
+REGISTRATION_BYTES_PER_POINT = 400.0
+#: what a gathering or writing task holds per point of the tile it reads
+TILE_BYTES_PER_POINT = MORPHOMETRY_BYTES_PER_POINT
+#: gatherings of the reference before the margin is taken as failing
+GATHERINGS = 4
+
+
+@dataclasses.dataclass
+class Gathered:
+    """Points gathered for the ICP, in file order: their positions in the file,
+    coordinates (m), and the driving points' stable polygons or the reference's normals."""
+
+    positions: np.ndarray
+    xyz: np.ndarray
+    extra: np.ndarray | None
+
+    @classmethod
+    def joined(cls, parts: list[tuple]) -> Gathered:
+        """The tiles' parts as one set in file order."""
+        positions = np.concatenate([part[0] for part in parts] or [np.empty(0, np.int64)])
+        order = np.argsort(positions, kind="stable")
+        xyz = np.concatenate([part[1] for part in parts] or [np.empty((0, 3))])[order]
+        extras = [part[2] for part in parts if part[2] is not None]
+        extra = np.concatenate(extras)[order] if extras else None
+        return cls(positions[order], np.ascontiguousarray(xyz), extra)
+
+
+def coregister_tiled(
+    reference: Survey,
+    compared: Survey,
+    areas: StableAreas | None,
+    settings: CoregistrationSettings,
+    tiled: TiledSettings,
+    temp_folder: str,
+    log: Log,
+    progress,
+    margin_m: float | None = None,
+) -> Coregistration:
+    """The fit of :func:`.registration.coregister` from the surveys' files, tile by tile
+    (``reference`` and ``compared`` may hold no point: only their files are read; its
+    ``moved`` is ``compared`` unchanged, written by :func:`write_moved_tiled`).
+    ``margin_m``: the first margin for the driving points' motion (default: the largest
+    correspondence distance)."""
+    check_same_crs(reference, compared)
+    initial = initial_metres(settings, compared)
+    extents = cloud_extent(reference.cloud.source), cloud_extent(compared.cloud.source)
+    _check_overlap(extents, (reference, compared), initial, settings.max_distance)
+    budget_points = tiled.memory_limit_gb * 1e9 / REGISTRATION_BYTES_PER_POINT
+    driving = _gather_driving(
+        compared, extents[1], areas, tiled, temp_folder, budget_points / 2, log, progress
+    )
+    if areas is not None and not len(driving.xyz):
+        raise outside_the_cloud(areas, compared, extents[1].mins, extents[1].maxs)
+    stable = StablePoints(driving.extra, list(areas.names) if areas is not None else [])
+    starts = driving.xyz if initial is None else apply_transform(initial, driving.xyz)
+    normals = _normal_source(reference, settings, log)
+    engine = engine_settings(settings, initial)
+    margin = settings.max_distance if margin_m is None else margin_m
+    for _ in range(GATHERINGS):
+        reach = 2.0 * settings.max_distance + margin
+        gathered = _gather_reference(
+            reference, extents[0], starts, reach, normals, tiled, temp_folder, progress
+        )
+        _check_budget(len(driving.xyz), len(gathered.xyz), tiled)
+        fit = fit_motion(
+            gathered.xyz, gathered.extra, driving.xyz, engine, stable, log, progress.sub(0.5, 0.9)
+        )
+        if fit.largest_motion <= margin:
+            break
+        margin = 2.0 * fit.largest_motion
+        log.info(
+            tr(
+                "The fit moved stable points by up to {motion:.3f} m, beyond the gathered "
+                "reference's margin: gathering the reference again {margin:.3f} m wider"
+            ).format(motion=fit.largest_motion, margin=margin)
+        )
+    else:
+        raise ParameterError(
+            tr(
+                "The fit kept moving the stable points farther than the reference gathered "
+                "around them ({motion:.3f} m). Give a coarse INITIAL_TRANSFORM or a smaller "
+                "largest correspondence distance."
+            ).format(motion=fit.largest_motion)
+        )
+    matrix_file = to_file_units(fit.matrix, compared)
+    names, before, after = residual_statistics(fit, stable, len(driving.xyz))
+    log_fit(fit, log)
+    return Coregistration(fit, matrix_file, compared, names, before, after)
+
+
+def _check_overlap(extents, surveys, initial, margin) -> None:
+    """:func:`.registration.check_overlap` on the clouds' header boxes (the compared's
+    moved by ``initial``)."""
+    boxes, xy = [], []
+    for extent, survey in zip(extents, surveys):
+        corners = _corners(extent.mins, extent.maxs) * np.asarray(survey.factors)
+        boxes.append(corners)
+        xy.append((extent.mins[0], extent.maxs[0], extent.mins[1], extent.maxs[1]))
+    if initial is not None:
+        boxes[1] = apply_transform(initial, boxes[1])
+    check_boxes_overlap(*[(box.min(axis=0), box.max(axis=0)) for box in boxes], margin, *xy)
+
+
+def _corners(lo, hi) -> np.ndarray:
+    """The 8 corners (8, 3) of the box ``lo``-``hi``."""
+    return np.array(list(itertools.product(*zip(lo, hi))), dtype=float)
+
+
+def _readers(path, tiles, keep_index, folder, tiled, progress):
+    """A reader of ``path`` shared by this process's tasks (a LAS/LAZ/text file copied
+    into ``tiles`` once), or the path itself for cluster workers."""
+    if len(tiles) > 1 and tiled.execution.in_process:
+        return open_region_reader(path, tiles, keep_index, folder, progress)
+    return _PathReader(path)
+
+
+class _PathReader(str):
+    """A path handed to the tasks in place of a reader (a cluster worker opens it)."""
+
+    def __enter__(self):
+        return str(self)
+
+    def __exit__(self, *exc_info):
+        return None
+
+
+def _plan(extent: Extent, halo: float, tiled: TiledSettings) -> list[Tile]:
+    with budget_refusal(tiled, halo):
+        return plan_tiles(extent, halo, tiled.task_budget_bytes(), TILE_BYTES_PER_POINT)
+
+
+def _gather_driving(compared, extent, areas, tiled, folder, cap, log, progress) -> Gathered:
+    """The driving points of ``compared`` (every k-th when more than ``cap``)."""
+    tiles = _plan(extent, 0.0, tiled)
+    factors = np.asarray(compared.factors)
+    with _readers(compared.cloud.source, tiles, True, folder, tiled, progress.sub(0, 0.05)) as r:
+        stride, firsts = 1, [0] * len(tiles)
+        if extent.point_count > cap:
+            counts = run_tasks(
+                driving_tile,
+                [(r, tile, areas, factors, 0, None) for tile in tiles],
+                tiled.execution,
+                progress.sub(0.05, 0.1),
+            )
+            total = int(sum(counts))
+            stride = max(1, math.ceil(total / cap))
+            firsts = list(np.cumsum([0, *counts[:-1]]))
+        parts = run_tasks(
+            driving_tile,
+            [(r, tile, areas, factors, int(first), stride) for tile, first in zip(tiles, firsts)],
+            tiled.execution,
+            progress.sub(0.1, 0.2),
+        )
+    gathered = Gathered.joined(parts)
+    if stride > 1:
+        log.warning(
+            tr(
+                "The stable points do not fit the memory limit of {limit:g} GB: the fit is "
+                "driven by every {stride}th of them, {kept:,} of {total:,}. Raise MEMORY_LIMIT "
+                "to fit on all of them."
+            ).format(
+                limit=tiled.memory_limit_gb, stride=stride, kept=len(gathered.xyz), total=total
+            )
+        )
+    return gathered
+
+
+def driving_tile(reader, tile, areas, factors, first, stride, progress=None):
+    """One task: the driving points of ``tile``'s core in file order (their positions,
+    coordinates in m and stable polygon; -1 without stable ``areas``), every ``stride``-th
+    counting from ``first`` (the driving points of the tiles before); with ``stride`` None
+    only their count."""
+    cloud, positions = _read(reader, tile, True)
+    core = tile.in_core(cloud.xyz)
+    xyz, positions = cloud.xyz[core], positions[core]
+    del cloud
+    polygon = np.full(len(xyz), -1, dtype=np.int32)
+    if areas is not None:
+        part = points_in_polygons(xyz[:, :2], areas.parts, progress)
+        inside = part >= 0
+        owner = np.asarray(areas.part_owner, dtype=np.int32)
+        xyz, positions, polygon = xyz[inside], positions[inside], owner[part[inside]]
+    if stride is None:
+        return len(xyz)
+    order = np.argsort(positions, kind="stable")
+    order = order[(first + np.arange(len(order))) % stride == 0]
+    return positions[order], xyz[order] * factors, polygon[order]
+
+
+def _normal_source(reference, settings, log):
+    """How the reference's normals are had: None (point-to-point), "reuse" (its own
+    Morphometry attributes) or the :class:`MorphometryStep` that fits them."""
+    if settings.method != "point_to_plane":
+        return None
+    if reference_morphometry(reference, settings.normal, log) is not None:
+        return "reuse"
+    log.info(
+        tr("Fitting the reference's local planes (R = {size} m)").format(
+            size=settings.normal.cube_half_side
+        )
+    )
+    return MorphometryStep.of(settings.normal, reference)
+
+
+def _gather_reference(reference, extent, starts, reach, normals, tiled, folder, progress):
+    """The reference points within ``reach`` (m) of a driving point's start ``starts``
+    (m), with their normals (:func:`_normal_source`'s ``normals``)."""
+    factors = np.asarray(reference.factors)
+    cube = normals.cube_half_side if isinstance(normals, MorphometryStep) else 0.0
+    tiles = _plan(extent, cube / factors[0], tiled)
+    support = reach + math.sqrt(3.0) * cube  # the cube of a kept point reaches that far
+    arguments = []
+    for tile in tiles:
+        box = tile.halo.grown(support / factors[0])
+        near = Box(
+            box.xmin * factors[0],
+            box.ymin * factors[1],
+            box.xmax * factors[0],
+            box.ymax * factors[1],
+        ).contains(starts)
+        arguments.append((tile, starts[near], reach, support, normals, factors))
+    with _readers(reference.cloud.source, tiles, True, folder, tiled, progress.sub(0.2, 0.25)) as r:
+        parts = run_tasks(
+            reference_tile,
+            [(r, *argument) for argument in arguments],
+            tiled.execution,
+            progress.sub(0.25, 0.5),
+        )
+    return Gathered.joined(parts)
+
+
+def reference_tile(reader, tile, starts, reach, support, normals, factors, progress=None):
+    """One task: the reference points of ``tile``'s core within ``reach`` (m) of a point
+    of ``starts`` (m): positions, coordinates (m) and unit normals (None point to point),
+    fitted on the points within ``support`` (m) of ``starts`` (the cubes of the kept
+    points) or read from the reference's attributes."""
+    from scipy.spatial import cKDTree
+
+    empty = (np.empty(0, np.int64), np.empty((0, 3)), None if normals is None else np.empty((0, 3)))
+    if not len(starts):
+        return empty
+    cloud, positions = _read(reader, tile, True)
+    xyz = cloud.xyz * factors
+    distance = cKDTree(starts).query(xyz, distance_upper_bound=support)[0]
+    near = tile.in_core(cloud.xyz) & (distance <= reach)
+    if not near.any():
+        return empty
+    unit = None
+    if normals == "reuse":
+        unit = np.column_stack([cloud.attributes[f"normal_{axis}"][near] for axis in "xyz"])
+    elif normals is not None:
+        around = distance <= support
+        attributes = normals([cloud], [xyz[around]], progress)
+        unit = np.column_stack([attributes[f"normal_{axis}"] for axis in "xyz"])[near[around]]
+    return positions[near], xyz[near], None if unit is None else unit.astype(float)
+
+
+def _check_budget(driving: int, gathered: int, tiled: TiledSettings) -> None:
+    """Refuse a gathered reference that does not fit the budget with the driving points."""
+    needed = (driving + gathered) * REGISTRATION_BYTES_PER_POINT / 1e9
+    if needed <= tiled.memory_limit_gb:
+        return
+    raise ParameterError(
+        tr(
+            "The {count:,} reference points around the stable points and the {driving:,} "
+            "stable points need {needed:.2f} GB, more than the memory limit of {limit:g} GB. "
+            "Set the memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB, or draw smaller "
+            "stable areas."
+        ).format(
+            count=gathered,
+            driving=driving,
+            needed=math.ceil(needed * 100) / 100,
+            limit=tiled.memory_limit_gb,
+        )
+    )
+
+
+def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tiled, progress):
+    """Write the compared cloud moved by ``matrix_file`` (file units) into ``output_path``
+    (.copc.laz or .vpc) column by column of its octree (see the module's docstring); the
+    :class:`.tiled.TiledSummary` of the run."""
+    path = compared.cloud.source
+    extent = cloud_extent(path)
+    moved = apply_transform(matrix_file, _corners(extent.mins, extent.maxs))
+    lo, hi = moved.min(axis=0), moved.max(axis=0)
+    moved_extent = Extent(extent.point_count, tuple(lo), tuple(hi))
+    with budget_refusal(tiled, 0.0):
+        depth = grid_depth(moved_extent, 0.0, tiled.task_budget_bytes(), TILE_BYTES_PER_POINT)
+    with open_tiled_writer(
+        output_path,
+        empty_cloud(path),
+        {},
+        (lo, hi),
+        crs_wkt=compared.crs_wkt,
+        metadata=metadata,
+        tile_depth=depth,
+    ) as writer:
+        grid = ColumnGrid.of(writer)
+        inverse = np.linalg.inv(matrix_file)
+        slack = 2.0 * max(grid.scales) + 1e-9 * float(np.max(np.abs(np.vstack([lo, hi]))))
+        tiles = _moved_back(grid.tiles(0.0), inverse, lo[2], hi[2], slack)
+        with temporary_folder(output_path) as folder:
+            encoder = writer.encoder()
+            with _readers(path, tiles, False, folder, tiled, progress.sub(0, 0.1)) as reader:
+                results = run_tasks(
+                    moved_tile,
+                    [
+                        (reader, tile, matrix_file, grid, encoder, _tile_path(folder, tile))
+                        for tile in tiles
+                    ],
+                    tiled.execution,
+                    progress.sub(0.1, 0.95),
+                )
+            for number, result in enumerate(results):
+                writer.add_encoded(result.encoded)
+                progress.sub(0.95, 1.0).step((number + 1) / len(results))
+    return summarise(results, grid.side / (1 << grid.depth) * compared.factors[0])
+
+
+def _moved_back(tiles: list[Tile], inverse, z_low, z_high, slack) -> list[Tile]:
+    """The columns ``tiles`` of the output reading the compared points of their prisms
+    moved back by ``inverse``: boxes ``slack`` file units wider than the prisms' XY boxes,
+    made a grid again (a column's x range and a row's y range the widest of its boxes),
+    as the readers' tile stores take them."""
+    boxes = {}
+    for tile in tiles:
+        lo, hi = (tile.core.xmin, tile.core.ymin, z_low), (tile.core.xmax, tile.core.ymax, z_high)
+        back = apply_transform(inverse, _corners(lo, hi))[:, :2]
+        boxes[tile.index] = (*(back.min(axis=0) - slack), *(back.max(axis=0) + slack))
+    x = {
+        c: (
+            min(b[0] for (k, _), b in boxes.items() if k == c),
+            max(b[2] for (k, _), b in boxes.items() if k == c),
+        )
+        for c, _ in boxes
+    }
+    y = {
+        r: (
+            min(b[1] for (_, k), b in boxes.items() if k == r),
+            max(b[3] for (_, k), b in boxes.items() if k == r),
+        )
+        for _, r in boxes
+    }
+    moved = []
+    for tile in tiles:
+        box = Box(x[tile.column][0], y[tile.row][0], x[tile.column][1], y[tile.row][1])
+        moved.append(Tile(tile.column, tile.row, box, box, True, True))
+    return moved
+
+
+def moved_tile(reader, tile, matrix_file, grid, encoder, path, progress=None) -> TileResult:
+    """One task: the compared points read around ``tile``, moved by ``matrix_file``, those
+    whose moved, rounded position lies in the tile's column encoded for the output."""
+    cloud = _read(reader, tile)[0]
+    moved = apply_transform(matrix_file, cloud.xyz)
+    keep = grid.holds(tile, moved)
+    if not keep.any():
+        return TileResult(None, 0, {})
+    points = dataclasses.replace(subset(cloud, keep), xyz=np.ascontiguousarray(moved[keep]))
+    del cloud, moved
+    return TileResult(encoder.encode(points, {}, path), points.n, {})

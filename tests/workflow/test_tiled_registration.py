@@ -1,0 +1,176 @@
+"""Co-registration tile by tile (issue 10) against the in-memory co-registration: the same
+fit (matrix, iterations, driving points) and the same moved cloud point for point, with a
+motion larger than the first gathering margin and points moved across the output's
+columns. No QGIS needed."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+from clouds import write_las
+
+from slope_change_provider.engine.progress import Progress
+from slope_change_provider.io import read_point_cloud, write_point_cloud
+from slope_change_provider.workflow import StableAreas, coregister
+from slope_change_provider.workflow.log import SilentLog
+from slope_change_provider.workflow.settings import CoregistrationSettings, NormalSettings
+from slope_change_provider.workflow.survey import Survey
+from slope_change_provider.workflow.tiled import TiledSettings
+from slope_change_provider.workflow.tiled_registration import coregister_tiled, write_moved_tiled
+
+DENSITY = 62.5
+CORNER = np.array([500_000.0, 4_600_000.0, 300.0])
+
+
+def _slope(count, seed, changed=False):
+    rng = np.random.default_rng(seed)
+    side = np.sqrt(count / DENSITY)
+    x, y = rng.uniform(0, side, (2, count))
+    z = 0.45 * x + 1.5 * np.sin(x / 9.0) * np.cos(y / 7.0) + rng.normal(0, 0.01, count)
+    if changed:
+        z -= 0.5 * np.exp(-(((x - 0.3 * side) ** 2 + (y - 0.5 * side) ** 2) / (0.1 * side) ** 2))
+    return np.column_stack([x, y, z]) + CORNER
+
+
+def motion(centre, angle_deg, shift):
+    """4×4: rotation of ``angle_deg`` about the vertical through ``centre``, then ``shift``."""
+    c, s = np.cos(np.radians(angle_deg)), np.sin(np.radians(angle_deg))
+    matrix = np.eye(4)
+    matrix[:3, :3] = [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
+    matrix[:3, 3] = centre + np.asarray(shift) - matrix[:3, :3] @ centre
+    return matrix
+
+
+COUNT = 30_000
+SIDE = np.sqrt(COUNT / DENSITY)
+
+
+@pytest.fixture(scope="module")
+def pair(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("tiled_registration")
+    reference = _slope(COUNT, 0)
+    truth = _slope(COUNT, 1, changed=True)
+    moved = truth @ motion(CORNER + SIDE / 2, 0.08, (0.0, 0.0, 0.0))[:3, :3].T
+    moved = moved + motion(CORNER + SIDE / 2, 0.08, (0.04, -0.03, 0.05))[:3, 3]
+    tag = np.arange(COUNT, dtype=np.int32)
+    return {
+        "reference": write_las(folder / "reference.las", reference, epsg=None),
+        "compared": write_las(folder / "compared.las", moved, epsg=None, extra={"tag": tag}),
+        "folder": folder,
+    }
+
+
+def _survey(path, label, whole=True):
+    if whole:
+        cloud = read_point_cloud(path)
+    else:
+        from slope_change_provider.io.regions import empty_cloud
+
+        cloud = empty_cloud(path)
+    return Survey(cloud, None, label=label)
+
+
+def _areas():
+    boxes = [(0.0, 0.0, SIDE, 0.25 * SIDE), (0.1 * SIDE, 0.75 * SIDE, 0.9 * SIDE, SIDE)]
+    parts = [
+        [np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)]) + CORNER[:2]]
+        for x0, y0, x1, y1 in boxes
+    ]
+    return StableAreas(parts, [0, 1], ["bottom", "top"])
+
+
+SETTINGS = CoregistrationSettings(
+    normal=NormalSettings(cube_half_side=1.0), max_distance=0.5, convergence=1e-5
+)
+
+
+def _both(pair, areas, settings, memory_gb, margin_m=None):
+    whole = coregister(
+        _survey(pair["reference"], "reference"),
+        _survey(pair["compared"], "compared"),
+        areas,
+        settings,
+        SilentLog(),
+        Progress(),
+    )
+    log = SilentLog()
+    tiled = coregister_tiled(
+        _survey(pair["reference"], "reference", False),
+        _survey(pair["compared"], "compared", False),
+        areas,
+        settings,
+        TiledSettings(memory_gb),
+        str(pair["folder"]),
+        log,
+        Progress(),
+        margin_m,
+    )
+    return whole, tiled, log
+
+
+@pytest.mark.parametrize("stable", [True, False])
+def test_the_tiled_fit_is_the_fit_in_memory(pair, stable):
+    areas = _areas() if stable else None
+    whole, tiled, log = _both(pair, areas, SETTINGS, 0.03, margin_m=0.005)
+    np.testing.assert_allclose(tiled.fit.matrix, whole.fit.matrix, rtol=0, atol=1e-9)
+    assert tiled.fit.iterations == whole.fit.iterations
+    assert tiled.fit.driving_points == whole.fit.driving_points
+    assert tiled.fit.registration_error == pytest.approx(whole.fit.registration_error, rel=1e-9)
+    assert tiled.names == whole.names
+    # the fit moved points beyond the first margin of 5 mm: the reference was gathered again
+    assert any("again" in text for text in log.infos), log.infos
+    for table in ("before", "after"):
+        expected, found = getattr(whole, table), getattr(tiled, table)
+        for a, b in zip(
+            [expected["overall"], *expected["polygons"]], [found["overall"], *found["polygons"]]
+        ):
+            assert a.keys() == b.keys()
+            for key in a:
+                assert b[key] == pytest.approx(a[key], rel=1e-9, nan_ok=True), key
+
+
+def test_the_moved_cloud_written_in_columns_is_the_cloud_moved_in_memory(pair, tmp_path):
+    """A compared survey turned by 2° (INITIAL_TRANSFORM undoing most of it): its points
+    move across the output's columns, each written once where the in-memory run puts it."""
+    from slope_change_provider.io.regions import cloud_extent
+
+    truth = read_point_cloud(pair["compared"])
+    turn = motion(CORNER + SIDE / 2, 2.0, (0.3, -0.2, 0.0))
+    turned = truth.xyz @ turn[:3, :3].T + turn[:3, 3]
+    path = write_las(
+        tmp_path / "turned.las", turned, epsg=None, extra={"tag": truth.attributes["tag"]}
+    )
+    coarse = np.linalg.inv(motion(CORNER + SIDE / 2, 1.97, (0.28, -0.21, 0.0)))
+    settings = CoregistrationSettings(
+        normal=NormalSettings(cube_half_side=1.0),
+        max_distance=0.5,
+        convergence=1e-5,
+        initial_transform=tuple(map(tuple, coarse)),
+    )
+    whole, tiled, _ = _both({**pair, "compared": path}, _areas(), settings, 0.03)
+    np.testing.assert_allclose(tiled.fit.matrix, whole.fit.matrix, rtol=0, atol=1e-9)
+    in_memory = str(tmp_path / "whole.copc.laz")
+    write_point_cloud(in_memory, whole.moved.cloud, {})
+    for name in ("tiled.copc.laz", "tiled.vpc"):
+        output = str(tmp_path / name)
+        summary = write_moved_tiled(
+            _survey(path, "compared", False),
+            whole.matrix_file,
+            output,
+            {},
+            TiledSettings(0.004),
+            Progress(),
+        )
+        assert summary.tiles > 4 and summary.points == COUNT
+        a, b = read_point_cloud(output), read_point_cloud(in_memory)
+        order_a, order_b = np.argsort(a.attributes["tag"]), np.argsort(b.attributes["tag"])
+        np.testing.assert_array_equal(a.xyz[order_a], b.xyz[order_b])
+        assert set(a.attributes) == set(b.attributes)
+        for dimension, values in b.attributes.items():
+            np.testing.assert_array_equal(a.attributes[dimension][order_a], values[order_b])
+        extent = cloud_extent(output)
+        assert np.all(np.asarray(extent.mins) <= a.xyz.min(axis=0))
+        assert np.all(np.asarray(extent.maxs) >= a.xyz.max(axis=0))
+    assert not [name for name in os.listdir(tmp_path) if name.startswith(".sc")]
