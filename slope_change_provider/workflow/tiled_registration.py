@@ -71,6 +71,9 @@ REGISTRATION_BYTES_PER_POINT = 400.0
 TILE_BYTES_PER_POINT = MORPHOMETRY_BYTES_PER_POINT
 #: gatherings of the reference before the margin is taken as failing
 GATHERINGS = 4
+#: the fewest driving points kept when they are thinned to fit the budget (ten times the
+#: engine's minimum for a rigid motion)
+MIN_DRIVING_POINTS = 600
 
 
 @dataclasses.dataclass
@@ -114,22 +117,30 @@ def coregister_tiled(
     extents = cloud_extent(reference.cloud.source), cloud_extent(compared.cloud.source)
     _check_overlap(extents, (reference, compared), initial, settings.max_distance)
     budget_points = tiled.memory_limit_gb * 1e9 / REGISTRATION_BYTES_PER_POINT
-    driving = _gather_driving(
-        compared, extents[1], areas, tiled, temp_folder, budget_points / 2, log, progress
+    driving, total = _gather_driving(
+        compared, extents[1], areas, tiled, temp_folder, budget_points / 2, progress
     )
     if areas is not None and not len(driving.xyz):
         raise outside_the_cloud(areas, compared, extents[1].mins, extents[1].maxs)
-    stable = StablePoints(driving.extra, list(areas.names) if areas is not None else [])
-    starts = driving.xyz if initial is None else apply_transform(initial, driving.xyz)
     normals = _normal_source(reference, settings, log)
     engine = engine_settings(settings, initial)
     margin = settings.max_distance if margin_m is None else margin_m
     for _ in range(GATHERINGS):
+        starts = driving.xyz if initial is None else apply_transform(initial, driving.xyz)
         reach = 2.0 * settings.max_distance + margin
         gathered = _gather_reference(
             reference, extents[0], starts, reach, normals, tiled, temp_folder, progress
         )
-        _check_budget(len(driving.xyz), len(gathered.xyz), tiled)
+        driving = _thinned(driving, len(gathered.xyz), budget_points, tiled)
+        if len(driving.xyz) < total:
+            log.warning(
+                tr(
+                    "The stable points do not fit the memory limit of {limit:g} GB with the "
+                    "reference around them: the fit is driven by {kept:,} of them, taken "
+                    "regularly, of {total:,}. Raise MEMORY_LIMIT to fit on all of them."
+                ).format(limit=tiled.memory_limit_gb, kept=len(driving.xyz), total=total)
+            )
+        stable = StablePoints(driving.extra, list(areas.names) if areas is not None else [])
         fit = fit_motion(
             gathered.xyz, gathered.extra, driving.xyz, engine, stable, log, progress.sub(0.5, 0.9)
         )
@@ -138,8 +149,9 @@ def coregister_tiled(
         margin = 2.0 * fit.largest_motion
         log.info(
             tr(
-                "The fit moved stable points by up to {motion:.3f} m, beyond the gathered "
-                "reference's margin: gathering the reference again {margin:.3f} m wider"
+                "The fit moved stable points by up to {motion:.3f} m, farther than the margin "
+                "the reference was gathered with: gathering it again with a margin of "
+                "{margin:.3f} m"
             ).format(motion=fit.largest_motion, margin=margin)
         )
     else:
@@ -197,12 +209,13 @@ def _plan(extent: Extent, halo: float, tiled: TiledSettings) -> list[Tile]:
         return plan_tiles(extent, halo, tiled.task_budget_bytes(), TILE_BYTES_PER_POINT)
 
 
-def _gather_driving(compared, extent, areas, tiled, folder, cap, log, progress) -> Gathered:
-    """The driving points of ``compared`` (every k-th when more than ``cap``)."""
+def _gather_driving(compared, extent, areas, tiled, folder, cap, progress):
+    """The driving points of ``compared`` (every k-th when more than ``cap``) and how
+    many there are."""
     tiles = _plan(extent, 0.0, tiled)
     factors = np.asarray(compared.factors)
     with _readers(compared.cloud.source, tiles, True, folder, tiled, progress.sub(0, 0.05)) as r:
-        stride, firsts = 1, [0] * len(tiles)
+        stride, firsts, total = 1, [0] * len(tiles), None
         if extent.point_count > cap:
             counts = run_tasks(
                 driving_tile,
@@ -220,17 +233,19 @@ def _gather_driving(compared, extent, areas, tiled, folder, cap, log, progress) 
             progress.sub(0.1, 0.2),
         )
     gathered = Gathered.joined(parts)
-    if stride > 1:
-        log.warning(
-            tr(
-                "The stable points do not fit the memory limit of {limit:g} GB: the fit is "
-                "driven by every {stride}th of them, {kept:,} of {total:,}. Raise MEMORY_LIMIT "
-                "to fit on all of them."
-            ).format(
-                limit=tiled.memory_limit_gb, stride=stride, kept=len(gathered.xyz), total=total
-            )
-        )
-    return gathered
+    return gathered, len(gathered.xyz) if total is None else total
+
+
+def _thinned(driving: Gathered, reference: int, budget_points: float, tiled) -> Gathered:
+    """``driving``, every k-th kept when it does not fit the budget with the ``reference``
+    points gathered around it; refused when the reference alone leaves no room."""
+    room = budget_points - reference
+    if len(driving.xyz) <= room:
+        return driving
+    if room < MIN_DRIVING_POINTS:
+        _refuse_budget(len(driving.xyz), reference, tiled)
+    keep = slice(None, None, math.ceil(len(driving.xyz) / room))
+    return Gathered(driving.positions[keep], driving.xyz[keep], driving.extra[keep])
 
 
 def driving_tile(reader, tile, areas, factors, first, stride, progress=None):
@@ -323,19 +338,16 @@ def reference_tile(reader, tile, starts, reach, support, normals, factors, progr
     return positions[near], xyz[near], None if unit is None else unit.astype(float)
 
 
-def _check_budget(driving: int, gathered: int, tiled: TiledSettings) -> None:
-    """Refuse a gathered reference that does not fit the budget with the driving points."""
-    needed = (driving + gathered) * REGISTRATION_BYTES_PER_POINT / 1e9
-    if needed <= tiled.memory_limit_gb:
-        return
+def _refuse_budget(driving: int, reference: int, tiled: TiledSettings) -> None:
+    """Refuse a reference gathered around the stable points too large for the budget."""
+    needed = (MIN_DRIVING_POINTS + reference) * REGISTRATION_BYTES_PER_POINT / 1e9
     raise ParameterError(
         tr(
-            "The {count:,} reference points around the stable points and the {driving:,} "
-            "stable points need {needed:.2f} GB, more than the memory limit of {limit:g} GB. "
-            "Set the memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB, or draw smaller "
-            "stable areas."
+            "The {count:,} reference points around the {driving:,} stable points do not fit "
+            "the memory limit of {limit:g} GB. Set the memory limit (MEMORY_LIMIT) to at least "
+            "{needed:.2f} GB, or draw smaller stable areas."
         ).format(
-            count=gathered,
+            count=reference,
             driving=driving,
             needed=math.ceil(needed * 100) / 100,
             limit=tiled.memory_limit_gb,

@@ -1,0 +1,190 @@
+"""Co-registration tile by tile through Processing (issue 10): a run forced into many small
+tiles gives the in-memory fit and moved cloud; beyond the budget the stable points are
+thinned regularly (said in the log); a dask.distributed cluster on the loopback and
+qgis_process give the same; failed and cancelled runs leave nothing."""
+
+import os
+import re
+
+import numpy as np
+import pytest
+from clouds import write_las
+from point_checks import by_position
+from test_registration import CORNER, SIDE, known_motion, moved_by, polygon_layer
+from test_tiled_lod_zones import _hidden, _Log, _tile_line
+
+COUNT = 60_000
+#: two strips clear of the scar and the bulge: about 18 000 stable points
+STRIPS = [(0.0, 0.0, SIDE, 0.15 * SIDE), (0.0, 0.85 * SIDE, SIDE, SIDE)]
+SMALL = 0.02  # GB: the gathered points fit, the tiles are many
+BASE = {"CUBE_HALF_SIDE": 1.0, "MAX_DISTANCE": 0.5, "CONVERGENCE": 1e-5}
+
+
+@pytest.fixture(scope="module")
+def surveys(tmp_path_factory):
+    from synthetic import rough_slope
+
+    folder = tmp_path_factory.mktemp("tiled_registration")
+    reference = rough_slope(COUNT, seed=0)
+    truth = rough_slope(COUNT, seed=1, changed=True)
+    tag = np.arange(COUNT, dtype=np.int32)
+    return {
+        "reference": write_las(folder / "reference.las", reference),
+        "compared": write_las(
+            folder / "compared.las",
+            moved_by(known_motion(reference.mean(axis=0)), truth),
+            extra={"tag": tag},
+        ),
+    }
+
+
+def _run(parameters, feedback=None):
+    import processing
+
+    return processing.run(
+        "slopechange:registration", {**BASE, **parameters}, feedback=feedback or _Log()
+    )
+
+
+def _matrix(path):
+    with open(path, encoding="utf-8") as handle:
+        return np.array([[float(v) for v in line.split()] for line in handle if line.strip()])
+
+
+def _common(surveys):
+    return {
+        "REFERENCE": surveys["reference"],
+        "COMPARED": surveys["compared"],
+        "STABLE_AREAS": polygon_layer(STRIPS),
+    }
+
+
+def _outputs(folder, name):
+    return {
+        "OUTPUT": str(folder / f"{name}.copc.laz"),
+        "TRANSFORM": str(folder / f"{name}.txt"),
+        "REPORT": str(folder / f"{name}.html"),
+    }
+
+
+@pytest.fixture(scope="module")
+def in_memory(qgis_app, surveys, tmp_path_factory):
+    folder = tmp_path_factory.mktemp("registration_in_memory")
+    outputs = _outputs(folder, "whole")
+    return _run({**_common(surveys), **outputs}), outputs
+
+
+def _assert_same_run(result, outputs, expected, expected_outputs):
+    np.testing.assert_allclose(
+        _matrix(outputs["TRANSFORM"]), _matrix(expected_outputs["TRANSFORM"]), rtol=0, atol=1e-9
+    )
+    for key in ("ITERATIONS", "FITTED_POINTS"):
+        assert result[key] == expected[key], key
+    for key in ("RMS_BEFORE", "RMS_AFTER", "REGISTRATION_ERROR"):
+        assert result[key] == pytest.approx(expected[key], rel=1e-9), key
+    (xyz_a, a), (xyz_b, b) = (
+        by_position(outputs["OUTPUT"], ["tag", "classification"]),
+        by_position(expected_outputs["OUTPUT"], ["tag", "classification"]),
+    )
+    np.testing.assert_array_equal(xyz_a, xyz_b)
+    for name in a:
+        np.testing.assert_array_equal(a[name], b[name])
+
+
+def test_registration_in_tiles_equals_the_run_in_memory(qgis_app, surveys, in_memory, tmp_path):
+    expected, expected_outputs = in_memory
+    outputs = _outputs(tmp_path, "tiled")
+    feedback = _Log()
+    result = _run({**_common(surveys), **outputs, "MEMORY_LIMIT": SMALL}, feedback)
+    _assert_same_run(result, outputs, expected, expected_outputs)
+    assert result["REGISTERED_PATH"] == outputs["OUTPUT"]
+    assert any("tile by tile" in line for line in feedback.lines)
+    assert _tile_line(feedback)[0] >= 8
+    with open(outputs["REPORT"], encoding="utf-8") as handle:
+        report = handle.read()
+    assert "strip 1" in report and "strip 2" in report
+    assert _hidden(tmp_path) == []
+
+
+def test_beyond_the_budget_the_stable_points_are_thinned_regularly(
+    qgis_app, surveys, in_memory, tmp_path
+):
+    from qgis.core import QgsProcessingFeedback
+
+    class Warnings(QgsProcessingFeedback):
+        lines = []
+
+        def pushWarning(self, text):
+            self.lines.append(text)
+
+    expected, _ = in_memory
+    feedback = Warnings()
+    result = _run(
+        {**_common(surveys), **_outputs(tmp_path, "thin"), "MEMORY_LIMIT": 0.014}, feedback
+    )
+    line = next(text for text in feedback.lines if "taken regularly" in text)
+    kept, total = (
+        int(v.replace(",", "")) for v in re.search(r"by ([\d,]+) of .* of ([\d,]+)", line).groups()
+    )
+    # every stable point counted, about one in two kept, and the fit driven by those
+    assert total >= expected["FITTED_POINTS"] and total / 3 < kept < total
+    assert expected["FITTED_POINTS"] / 3 < result["FITTED_POINTS"] <= kept
+    # the motion is still recovered: the slope's corners moved within 5 mm of
+    # where the fit on every stable point moves them
+    corners = CORNER + np.array([[0.0, 0.0, 0.0], [SIDE, SIDE, 0.0], [SIDE, 0.0, 10.0]])
+    thin = moved_by(_matrix(_outputs(tmp_path, "thin")["TRANSFORM"]), corners)
+    whole = moved_by(_matrix(in_memory[1]["TRANSFORM"]), corners)
+    assert np.abs(thin - whole).max() < 0.005
+    assert _hidden(tmp_path) == []
+
+
+def test_a_budget_too_small_for_the_reference_and_a_cancel_leave_nothing(
+    qgis_app, surveys, tmp_path
+):
+    from qgis.core import QgsProcessingException
+
+    common = {**_common(surveys), **_outputs(tmp_path, "none")}
+    with pytest.raises(QgsProcessingException, match="MEMORY_LIMIT.*at least"):
+        _run({**common, "MEMORY_LIMIT": 0.008})
+    assert os.listdir(tmp_path) == []
+    with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
+        _run({**common, "MEMORY_LIMIT": SMALL}, _Log(cancel_at=70))
+    assert os.listdir(tmp_path) == []
+    with pytest.raises(QgsProcessingException, match="tile by tile.*copc.laz"):
+        _run({**common, "MEMORY_LIMIT": SMALL, "OUTPUT": str(tmp_path / "moved.las")})
+    assert os.listdir(tmp_path) == []
+
+
+def test_on_a_dask_cluster_on_the_loopback(qgis_app, surveys, in_memory, tmp_path, monkeypatch):
+    import test_execution
+
+    plugins = os.path.join(test_execution.REPO, "build")
+    monkeypatch.setattr(test_execution, "REPO", plugins + os.pathsep + test_execution.REPO)
+    expected, expected_outputs = in_memory
+    outputs = _outputs(tmp_path, "cluster")
+    with test_execution._cluster(workers=2) as (address, _):
+        result = _run(
+            {**_common(surveys), **outputs, "DASK_SCHEDULER": address, "MEMORY_LIMIT": SMALL}
+        )
+    _assert_same_run(result, outputs, expected, expected_outputs)
+    assert _hidden(tmp_path) == []
+
+
+def test_qgis_process_registers_in_tiles(qgis_process, surveys, tmp_path):
+    output = str(tmp_path / "moved.vpc")
+    code, result, stderr = qgis_process(
+        "slopechange:registration",
+        REFERENCE=surveys["reference"],
+        COMPARED=surveys["compared"],
+        OUTPUT=output,
+        TRANSFORM=str(tmp_path / "t.txt"),
+        MEMORY_LIMIT=0.06,  # the whole overlap fits; a .vpc output is written tile by tile
+        MOTION=1,
+        **BASE,
+    )
+    assert code == 0, stderr
+    assert result["results"]["FITTED_POINTS"] > 0.8 * COUNT
+    from slope_change_provider.io.regions import cloud_extent
+
+    assert cloud_extent(output).point_count == COUNT
+    assert "tile by tile" in str(result)
