@@ -182,13 +182,23 @@ def coregister(
         progress.sub(0.35, 0.95),
     )
     matrix_file = to_file_units(fit.matrix, compared)
-    moved_cloud = dataclasses.replace(
-        compared.cloud, xyz=np.ascontiguousarray(apply_transform(matrix_file, compared.cloud.xyz))
-    )
+    moved_xyz = on_file_grid(apply_transform(matrix_file, compared.cloud.xyz), compared.cloud)
+    moved_cloud = dataclasses.replace(compared.cloud, xyz=np.ascontiguousarray(moved_xyz))
     moved = dataclasses.replace(compared, cloud=moved_cloud, _metres=None)
     names, before, after = residual_statistics(fit, stable, compared.cloud.n)
     log_fit(fit, log)
     return Coregistration(fit, matrix_file, moved, names, before, after)
+
+
+def on_file_grid(xyz: np.ndarray, cloud: PointCloud) -> np.ndarray:
+    """``xyz`` (file units) as ``cloud``'s LAS grid stores them (its scales and offsets;
+    unchanged for a text cloud): the moved survey is the one its output file holds, so
+    that a Change Series measures a survey registered in memory or tile by tile alike."""
+    header = cloud._header
+    if header is None:
+        return xyz
+    scales, offsets = np.asarray(header.scales), np.asarray(header.offsets)
+    return np.round((xyz - offsets) / scales) * scales + offsets
 
 
 def initial_metres(settings: CoregistrationSettings, compared: Survey) -> np.ndarray | None:

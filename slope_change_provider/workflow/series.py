@@ -244,7 +244,7 @@ def _registering(io, first, settings, errors, log):
     return load
 
 
-def _period_distance_settings(settings, errors, reference, compared):
+def period_distance_settings(settings, errors, reference, compared):
     """The Normal Distance settings of a period: with registration, the registration
     error is that of both surveys of the period combined (sqrt(e_ref² + e_comp²))."""
     if settings.registration is None:
@@ -264,7 +264,7 @@ def _measure_periods(series, first, settings, load, io, stable_of, log, progress
         announce_period(period, paths, log)
         reference = _cached(clouds, paths[period.reference], "reference", load, step.sub(0.0, 0.1))
         compared = _cached(clouds, paths[period.compared], "compared", load, step.sub(0.1, 0.2))
-        distance = _period_distance_settings(
+        distance = period_distance_settings(
             settings, series.registration_errors, paths[period.reference], paths[period.compared]
         )
         attributes = measure_change(reference, compared, distance, log, step.sub(0.2, 0.85))

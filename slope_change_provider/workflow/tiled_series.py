@@ -10,21 +10,26 @@ distances, keeping every zone's points (their coordinates and distances: 32 byte
 zone point of every period) for following the zones across periods. No survey is ever
 whole in memory. The period clouds carry every Normal Distance (and Morphometry)
 attribute, so both passes read them in tiles planned for :data:`PERIOD_BYTES_PER_POINT`.
-The registration step is not run tile by tile: a tiled series with it is refused (run
-Co-registration on each survey first).
+With REGISTER, each later survey is first registered onto the first one tile by tile
+(:mod:`.tiled_registration`) into a temporary ``.copc.laz`` in the scratch folder, removed
+at the end; its registration error enters the periods' REGISTRATION_ERROR as in memory.
 """
 
 from __future__ import annotations
 
+import contextlib
 import datetime
+import os
 from dataclasses import dataclass
 from typing import Callable
 
 from ..engine import Period, Progress
-from ..errors import InputError, ParameterError
+from ..errors import InputError
 from ..i18n import tr
+from ..io.atomic import current_transaction
 from .lod import StableAreas
 from .log import Log
+from .registration import moved_metadata
 from .series import (
     MEASURE_PROGRESS,
     ZONES_PROGRESS,
@@ -33,6 +38,7 @@ from .series import (
     announce_period,
     check_distance_field,
     follow_zones,
+    period_distance_settings,
     period_lods,
     period_metadata,
     period_progress,
@@ -41,6 +47,7 @@ from .series import (
 from .settings import SeriesSettings
 from .survey import Survey, check_same_crs
 from .tiled import DISTANCE_BYTES_PER_POINT, TiledSettings, TiledSummary, normal_distance_tiled
+from .tiled_registration import coregister_tiled, write_moved_tiled
 from .tiled_zones import stable_distances_tiled, zones_in_tiles
 
 #: what a task is taken to hold per point of a period cloud read with every dimension:
@@ -65,19 +72,6 @@ class TiledSeriesIO:
     temp_folder: str
 
 
-def refuse_registration(settings: SeriesSettings, tiled: TiledSettings) -> None:
-    """Refuse the registration step in a series run tile by tile."""
-    if settings.registration is not None:
-        raise ParameterError(
-            tr(
-                "The surveys are processed tile by tile (larger than the memory limit of "
-                "{limit:g} GB, or sent to a Dask cluster), and the registration step is not "
-                "run tile by tile. Register each later survey with Co-registration first and "
-                "run the series on the moved surveys without REGISTER, or raise MEMORY_LIMIT."
-            ).format(limit=tiled.memory_limit_gb)
-        )
-
-
 def run_series_tiled(
     paths: list[str],
     dates: list[datetime.date],
@@ -90,21 +84,85 @@ def run_series_tiled(
     """The whole series tile by tile (see the module's docstring): the result of
     :func:`.series.run_series` (its ``surveys`` the period clouds' headers) and the
     summary of the period measured in the most tiles."""
-    refuse_registration(settings, tiled)
     series = series_periods(paths, dates, settings.mode, log)
+    with _surveys(series, settings, tiled, io, log, progress) as survey:
+        return _run_series(series, settings, tiled, io, survey, log, progress)
+
+
+@contextlib.contextmanager
+def _surveys(series, settings, tiled, io, log, progress):
+    """Yield ``survey(index, label) -> Survey``: the header of the series' survey
+    ``index``, registered onto the first survey (tile by tile, into the scratch folder)
+    when REGISTER is on; the registered files are removed at the end."""
+    registered = {}
+
+    def survey(index, label):
+        path = series.paths[index]
+        if settings.registration is None or index == 0:
+            return io.header(path, label)
+        if path not in registered:
+            registered[path] = _registered(series, index, settings, tiled, io, log, progress)
+        return io.header(io.written(registered[path]), label)
+
+    if settings.registration is not None:
+        series.registration_errors[series.paths[0]] = 0.0
+    try:
+        yield survey
+    finally:
+        transaction = current_transaction()
+        for path in registered.values():
+            if transaction is not None:
+                transaction.discard(path)
+            with contextlib.suppress(OSError):
+                os.remove(path)
+
+
+def _registered(series, index, settings, tiled, io, log, progress) -> str:
+    """Register the series' survey ``index`` onto the first one tile by tile, into a
+    temporary ``.copc.laz``: its path (its registration error kept in the series)."""
+    path = series.paths[index]
+    first, survey = io.header(series.paths[0], "reference"), io.header(path, "compared")
+    log.info(tr("Registering {path} onto the reference").format(path=path))
+    result = coregister_tiled(
+        first,
+        survey,
+        io.stable_areas(survey),
+        settings.registration,
+        tiled,
+        io.temp_folder,
+        log,
+        Progress(None, progress.canceled),
+    )
+    series.registration_errors[path] = result.fit.registration_error
+    moved = os.path.join(io.temp_folder, f"registered_{index}.copc.laz")
+    metadata = moved_metadata(survey.cloud, series.paths[0], settings.registration, result.fit)
+    write_moved_tiled(
+        survey, result.matrix_file, moved, metadata, tiled, Progress(None, progress.canceled)
+    )
+    return moved
+
+
+def _run_series(series, settings, tiled, io, survey, log, progress):
+    """The two passes of :func:`run_series_tiled` on the surveys ``survey`` gives."""
     outputs, stable_values, summaries = [], [], []
     for number, period in enumerate(series.periods):
         step = period_progress(progress, MEASURE_PROGRESS, number, len(series.periods))
         announce_period(period, series.paths, log)
         reference, compared = (
-            io.header(series.paths[index], label)
+            survey(index, label)
             for index, label in ((period.reference, "reference"), (period.compared, "compared"))
         )
         check_same_crs(reference, compared)
         path = io.period_path(period)
-        metadata = period_metadata(period, series.paths, settings.distance)
+        distance = period_distance_settings(
+            settings,
+            series.registration_errors,
+            series.paths[period.reference],
+            series.paths[period.compared],
+        )
+        metadata = period_metadata(period, series.paths, distance)
         summary = normal_distance_tiled(
-            reference, compared, path, settings.distance, tiled, metadata, step.sub(0, 0.8)
+            reference, compared, path, distance, tiled, metadata, step.sub(0, 0.8)
         )
         if summary.points == summary.counts.get("no_data", 0):
             raise InputError(

@@ -1,7 +1,7 @@
 """Change Series on surveys larger than the memory limit, in the real QGIS: forced into many
 tiles (a tiny MEMORY_LIMIT), it gives the evolution table, the zones and every point of
 the period clouds of the in-memory run; temporary tiles are removed after success, error
-and cancel; the registration step is refused tile by tile with what to do."""
+and cancel; with REGISTER, the surveys registered tile by tile give the in-memory series."""
 
 import csv
 import os
@@ -13,6 +13,9 @@ from test_tiled_lod_zones import _Log
 
 #: a few MB: the sample's 35,000-point surveys need many tiles (see workflow.tiled)
 SMALL = 0.004
+#: the stable points of the sample and the reference around them fit this, so that the
+#: tiled registration is the in-memory one
+REGISTER_LIMIT = 0.012
 #: a statistical LoD with the bias corrected: the stable distances and the bias matter
 PARAMETERS = {**SAMPLE_PARAMETERS, "LOD_METHOD": 1, "CORRECT_BIAS": True}
 #: the period clouds' attributes compared point for point
@@ -84,10 +87,38 @@ def test_a_failed_or_cancelled_tiled_series_leaves_nothing(qgis_app, tmp_path):
     assert os.listdir(tmp_path) == []
 
 
-def test_registration_in_a_tiled_series_is_refused_with_what_to_do(qgis_app, tmp_path):
-    from qgis.core import QgsProcessingException
+def test_a_tiled_series_with_register_equals_the_run_in_memory(qgis_app, tmp_path):
+    """REGISTER: each later survey registered tile by tile into a temporary cloud (removed
+    at the end) before its tiled Normal Distance: the in-memory series' rows, zones and
+    registration errors."""
+    import json
 
-    folder = tmp_path / "series"
-    with pytest.raises(QgsProcessingException, match="Co-registration first.*MEMORY_LIMIT"):
-        _series(folder, REGISTER=True, MEMORY_LIMIT=SMALL)
-    assert os.listdir(tmp_path) == []
+    import laspy
+
+    register = {"REGISTER": True, "MOTION": 1, "MAX_DISTANCE": 0.5, "MODE": 1}
+    whole, tiled = tmp_path / "whole", tmp_path / "tiled"
+    expected = _series(whole, **register)
+    feedback = _Log()
+    result = _series(tiled, feedback, **register, MEMORY_LIMIT=REGISTER_LIMIT)
+    assert (
+        sum("Registering" in text and "onto the reference" in text for text in feedback.lines) == 2
+    )
+    assert not any("taken regularly" in text for text in feedback.lines)
+    assert result["TRACKS"] == expected["TRACKS"] > 0
+    rows, expected_rows = _rows(tiled), _rows(whole)
+    assert len(rows) == len(expected_rows) > 0
+    for row, other in zip(rows, expected_rows):
+        for name in ("track_id", "period", "zone_id", "sign", "n_points", "alert", "lod_m"):
+            assert row[name] == other[name], name
+        for name in ("area_m2", "volume_m3", "mean_dist_m", "cumulative_dist_m"):
+            assert float(row[name]) == pytest.approx(float(other[name]), rel=1e-3), name
+    for label in ("A", "B"):
+        name = f"distances_{label}.copc.laz"
+        errors = []
+        for folder in (tiled, whole):
+            header = laspy.read(str(folder / name)).header
+            vlr = next(v for v in header.vlrs if v.user_id == "SlopeChange")
+            errors.append(json.loads(vlr.record_data)["registration_error"])
+        assert errors[0] == pytest.approx(errors[1], rel=1e-9) and errors[0] > 0
+    assert [name for name in os.listdir(tiled) if name.startswith(".")] == []
+    assert sorted(os.listdir(tiled)) == sorted(os.listdir(whole))
