@@ -1944,8 +1944,20 @@
       <translation>Il limite di memoria di {limit:g} GB è troppo basso per vicinati che arrivano a {halo:g} unità: un tassello con il suo bordo richiede {tile:.2f} GB, e si calcolano {share:g} tasselli alla volta. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:.2f} GB.</translation>
     </message>
     <message>
-      <source>The surveys are processed tile by tile (larger than the memory limit of {limit:g} GB, or sent to a Dask cluster), and the registration step is not run tile by tile. Register each later survey with Co-registration first and run the series on the moved surveys without REGISTER, or raise MEMORY_LIMIT.</source>
-      <translation>I rilievi sono elaborati a tasselli (più grandi del limite di memoria di {limit:g} GB, oppure inviati a un cluster Dask), e la fase di registrazione non viene eseguita a tasselli. Registrate prima ogni rilievo successivo con Co-registrazione ed eseguite la serie sui rilievi spostati senza REGISTER, oppure aumentate MEMORY_LIMIT.</translation>
+      <source>The {count:,} reference points around the {driving:,} stable points do not fit the memory limit of {limit:g} GB. Set the memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB, or draw smaller stable areas.</source>
+      <translation>I {count:,} punti del riferimento attorno ai {driving:,} punti stabili non stanno nel limite di memoria di {limit:g} GB. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:.2f} GB, oppure disegnate aree stabili più piccole.</translation>
+    </message>
+    <message>
+      <source>The fit moved stable points by up to {motion:.3f} m, farther than the margin the reference was gathered with: gathering it again with a margin of {margin:.3f} m</source>
+      <translation>L'adattamento ha spostato punti stabili fino a {motion:.3f} m, oltre il margine con cui è stato raccolto il riferimento: lo si raccoglie di nuovo con un margine di {margin:.3f} m</translation>
+    </message>
+    <message>
+      <source>The fit kept moving the stable points farther than the reference gathered around them ({motion:.3f} m). Give a coarse INITIAL_TRANSFORM or a smaller largest correspondence distance.</source>
+      <translation>L'adattamento ha continuato a spostare i punti stabili oltre il riferimento raccolto attorno a essi ({motion:.3f} m). Indicate una INITIAL_TRANSFORM approssimativa o una distanza massima di corrispondenza più piccola.</translation>
+    </message>
+    <message>
+      <source>The stable points do not fit the memory limit of {limit:g} GB with the reference around them: the fit is driven by {kept:,} of them, taken regularly, of {total:,}. Raise MEMORY_LIMIT to fit on all of them.</source>
+      <translation>I punti stabili non stanno nel limite di memoria di {limit:g} GB insieme al riferimento attorno a essi: l'adattamento è guidato da {kept:,} di essi, presi a intervalli regolari, su {total:,}. Aumentate MEMORY_LIMIT per adattare su tutti.</translation>
     </message>
     <message>
       <source>No reference point found any compared point in its prism: the clouds {reference} and {compared} do not overlap. Check that both clouds are in the same CRS and cover the same area, or lengthen the prism (Za).</source>
@@ -2031,8 +2043,9 @@ survey needs more than the memory limit, or a Dask scheduler is given, the serie
 tile with the same numbers, period clouds and zones as in memory: each period is measured tile
 by tile into its .copc.laz, the stable distances and the zones are read back from it tile by
 tile (zones merged across tile borders), and the points of every zone (32 bytes each) are kept
-to follow the zones across the periods. The registration step (REGISTER) is not run tile by
-tile: register each later survey with Co-registration first, or raise MEMORY_LIMIT.&lt;/p&gt;
+to follow the zones across the periods. With REGISTER, each later survey is first registered
+onto the reference tile by tile (as Co-registration registers large surveys) into a temporary
+cloud, removed at the end.&lt;/p&gt;
 </source>
       <translation>&lt;p&gt;Applica il metodo della tesi a una &lt;b&gt;serie di rilievi&lt;/b&gt; (a San Leo cinque scansioni,
 ciascuna confrontata con la prima: periodi A–D): per ogni periodo le distanze normali (come
@@ -2070,8 +2083,9 @@ uno scheduler Dask, la serie è elaborata a tasselli con gli stessi numeri, le s
 periodi e le stesse zone che in memoria: ogni periodo è misurato a tasselli nel suo .copc.laz,
 le distanze stabili e le zone sono rilette da esso a tasselli (zone unite attraverso i bordi
 dei tasselli), e i punti di ogni zona (32 byte ciascuno) sono conservati per seguire le zone
-nei periodi. La fase di registrazione (REGISTER) non viene eseguita a tasselli: registrate
-prima ogni rilievo successivo con Co-registrazione, oppure aumentate MEMORY_LIMIT.&lt;/p&gt;
+nei periodi. Con REGISTER, ogni rilievo successivo è prima registrato sul riferimento a
+tasselli (come Co-registrazione registra i rilievi grandi) in una nuvola temporanea, rimossa
+alla fine.&lt;/p&gt;
 </translation>
     </message>
     <message>
@@ -2456,6 +2470,13 @@ the largest number of iterations stops with its last RMS, and nothing is written
 &lt;p&gt;&lt;b&gt;Initial transformation&lt;/b&gt;: an optional text file of 4 lines of 4 numbers separated by
 spaces (e.g. a coarse alignment saved by CloudCompare), in the compared cloud's coordinates;
 it is applied before the fit and is part of the result.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Large surveys&lt;/b&gt; (advanced &lt;b&gt;MEMORY_LIMIT&lt;/b&gt;, GB, and &lt;b&gt;DASK_SCHEDULER&lt;/b&gt;): when a
+survey needs more than the memory limit, a Dask scheduler is given or the output is a .vpc,
+the registration runs tile by tile with the fit of the run in memory: the stable points and
+the reference points within their reach (with their normals, fitted with their R halo) are
+gathered tile by tile, and the moved cloud (a .copc.laz or a .vpc) is written tile by tile.
+When the stable points and the reference around them do not fit the memory limit, the fit is
+driven by a regular subset of the stable points, said in the log with the count kept.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: the moved compared cloud, every input dimension kept; TRANSFORM, the 4×4
 matrix (moved point = matrix × (x, y, z, 1), in the compared file's units) as 4 lines of 4
 numbers separated by spaces, the layout CloudCompare reads with &lt;i&gt;-APPLY_TRANS&lt;/i&gt; and
@@ -2491,6 +2512,14 @@ il numero massimo di iterazioni si ferma con il suo ultimo RMS, e non si scrive 
 &lt;p&gt;&lt;b&gt;Trasformazione iniziale&lt;/b&gt;: un file di testo facoltativo di 4 righe di 4 numeri separati da
 spazi (es. un allineamento grossolano salvato da CloudCompare), nelle coordinate della nuvola confrontata;
 è applicata prima dell'adattamento e fa parte del risultato.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Rilievi grandi&lt;/b&gt; (parametri avanzati &lt;b&gt;MEMORY_LIMIT&lt;/b&gt;, GB, e &lt;b&gt;DASK_SCHEDULER&lt;/b&gt;): quando un
+rilievo richiede più del limite di memoria, è indicato uno scheduler Dask o il risultato è un
+.vpc, la registrazione è eseguita a tasselli con l'adattamento dell'esecuzione in memoria: i
+punti stabili e i punti del riferimento alla loro portata (con le loro normali, calcolate con il
+bordo R) sono raccolti a tasselli, e la nuvola spostata (un .copc.laz o un .vpc) è scritta a
+tasselli. Quando i punti stabili e il riferimento attorno a essi non stanno nel limite di
+memoria, l'adattamento è guidato da un sottoinsieme regolare dei punti stabili, indicato nel
+log con il numero di punti conservati.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Risultati&lt;/b&gt;: la nuvola confrontata spostata, con ogni dimensione conservata; TRANSFORM, la matrice 4×4
 (punto spostato = matrice × (x, y, z, 1), nelle unità del file confrontato) come 4 righe di 4
 numeri separati da spazi, il formato che CloudCompare legge con &lt;i&gt;-APPLY_TRANS&lt;/i&gt; e

@@ -216,6 +216,7 @@ def build_model():
             "STABLE_AREAS": _source("stable_areas"),
             "CUBE_HALF_SIDE": _source("cube_half_side"),
             "MAX_DISTANCE": _source("registration_max_distance"),
+            "MEMORY_LIMIT": _source("memory_limit"),
         },
         {
             "registration_transform": ("TRANSFORM", "Co-registration transformation"),

@@ -270,3 +270,35 @@ def test_the_model_under_a_small_memory_limit_runs_every_step_in_tiles_with_the_
     assert tiled["ZONE_COUNT"] == whole["ZONE_COUNT"] > 0
     for name in ("NEGATIVE_AREA", "POSITIVE_AREA"):
         assert tiled[name] == pytest.approx(whole[name], rel=1e-3), name
+
+
+def test_the_model_with_registration_under_a_small_memory_limit_registers_in_tiles(
+    model_runs, moved_pair, tmp_path
+):
+    """The memory limit also reaches Co-registration: at 20 MB the five steps work tile by
+    tile; the stable points and the reference around them exceed it, so the fit is driven
+    by a regular subset (the log says so) and recovers the in-memory model's motion."""
+    import processing
+    from qgis.core import QgsProcessingContext, QgsProcessingFeedback
+
+    _, whole = model_runs[True]
+    messages = []
+
+    class Recorder(QgsProcessingFeedback):
+        def pushInfo(self, info):
+            messages.append(info)
+
+        def pushWarning(self, warning):
+            messages.append(warning)
+
+    parameters = {**model_parameters(moved_pair, tmp_path, True), "memory_limit": 0.02}
+    tiled = processing.run(
+        "slopechange:workflow", parameters, context=QgsProcessingContext(), feedback=Recorder()
+    )
+    assert tiled["CHILD_INPUTS"]["registration"]["MEMORY_LIMIT"] == 0.02
+    assert sum("tiles with points" in message for message in messages) == 5, messages
+    assert any("taken regularly" in message for message in messages)
+    error = tiled["CHILD_RESULTS"]["registration"]["REGISTRATION_ERROR"]
+    assert 0 < error < 0.001
+    assert tiled["LOD"] == pytest.approx(whole["LOD"], abs=5e-4)  # m: the fit on a subset
+    assert tiled["ZONE_COUNT"] > 0  # the zones at a 2 mm LoD follow the subset's fit
