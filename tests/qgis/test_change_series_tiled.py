@@ -42,6 +42,19 @@ def _rows(folder):
         return list(csv.DictReader(table))
 
 
+def _assert_same_rows(tiled, whole):
+    """The evolution tables of the two folders: the same rows (ids, tracks, alerts, LoD),
+    areas, volumes and displacements within 0.1 %; the tiled rows."""
+    rows, expected_rows = _rows(tiled), _rows(whole)
+    assert len(rows) == len(expected_rows) > 0
+    for row, other in zip(rows, expected_rows):
+        for name in ("track_id", "period", "zone_id", "sign", "n_points", "alert", "lod_m"):
+            assert row[name] == other[name], name
+        for name in ("area_m2", "volume_m3", "mean_dist_m", "cumulative_dist_m"):
+            assert float(row[name]) == pytest.approx(float(other[name]), rel=1e-3), name
+    return rows
+
+
 @pytest.mark.parametrize("mode, scope", [(0, 0), (1, 1)])
 def test_change_series_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path, mode, scope):
     from qgis.core import QgsVectorLayer
@@ -55,13 +68,7 @@ def test_change_series_in_tiles_equals_the_run_in_memory(qgis_app, tmp_path, mod
     assert int(line.split(" tiles with points")[0]) >= 4
     assert result["PERIODS"] == expected["PERIODS"] == 2
     assert result["TRACKS"] == expected["TRACKS"] > 0
-    rows, expected_rows = _rows(tiled), _rows(whole)
-    assert len(rows) == len(expected_rows) > 0
-    for row, other in zip(rows, expected_rows):
-        for name in ("track_id", "period", "zone_id", "sign", "n_points", "alert", "lod_m"):
-            assert row[name] == other[name], name
-        for name in ("area_m2", "volume_m3", "mean_dist_m", "cumulative_dist_m"):
-            assert float(row[name]) == pytest.approx(float(other[name]), rel=1e-3), name
+    rows = _assert_same_rows(tiled, whole)
     lods = {row["lod_m"] for row in rows}
     assert len(lods) == (1 if scope else 2)  # one LoD per period, or one for the series
     for label in ("A", "B"):
@@ -105,13 +112,7 @@ def test_a_tiled_series_with_register_equals_the_run_in_memory(qgis_app, tmp_pat
     )
     assert not any("taken regularly" in text for text in feedback.lines)
     assert result["TRACKS"] == expected["TRACKS"] > 0
-    rows, expected_rows = _rows(tiled), _rows(whole)
-    assert len(rows) == len(expected_rows) > 0
-    for row, other in zip(rows, expected_rows):
-        for name in ("track_id", "period", "zone_id", "sign", "n_points", "alert", "lod_m"):
-            assert row[name] == other[name], name
-        for name in ("area_m2", "volume_m3", "mean_dist_m", "cumulative_dist_m"):
-            assert float(row[name]) == pytest.approx(float(other[name]), rel=1e-3), name
+    _assert_same_rows(tiled, whole)
     for label in ("A", "B"):
         name = f"distances_{label}.copc.laz"
         errors = []

@@ -10,6 +10,7 @@ import os
 import numpy as np
 import pytest
 from clouds import write_las
+from test_tiled import DENSITY, _slope
 
 from slope_change_provider.engine.progress import Progress
 from slope_change_provider.io import read_point_cloud, write_point_cloud
@@ -20,18 +21,7 @@ from slope_change_provider.workflow.survey import Survey
 from slope_change_provider.workflow.tiled import TiledSettings
 from slope_change_provider.workflow.tiled_registration import coregister_tiled, write_moved_tiled
 
-DENSITY = 62.5
 CORNER = np.array([500_000.0, 4_600_000.0, 300.0])
-
-
-def _slope(count, seed, changed=False):
-    rng = np.random.default_rng(seed)
-    side = np.sqrt(count / DENSITY)
-    x, y = rng.uniform(0, side, (2, count))
-    z = 0.45 * x + 1.5 * np.sin(x / 9.0) * np.cos(y / 7.0) + rng.normal(0, 0.01, count)
-    if changed:
-        z -= 0.5 * np.exp(-(((x - 0.3 * side) ** 2 + (y - 0.5 * side) ** 2) / (0.1 * side) ** 2))
-    return np.column_stack([x, y, z]) + CORNER
 
 
 def motion(centre, angle_deg, shift):
