@@ -61,7 +61,7 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
         from ..slope_change_provider.io import write_point_cloud
         from ..slope_change_provider.workflow import coregister, moved_metadata
         from ..slope_change_provider.workflow.tiled_registration import (
-            REGISTRATION_BYTES_PER_POINT,
+            IN_MEMORY_BYTES_PER_POINT,
         )
 
         settings = p.read_registration_parameters(self, parameters, context)
@@ -78,7 +78,7 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
         progress = self.progress(feedback)
         tiled = p.read_scaling_parameters(self, parameters, context)
         paths = [reference_path, compared_path]
-        if self.runs_in_tiles(paths, REGISTRATION_BYTES_PER_POINT, tiled, output_path, feedback):
+        if self.runs_in_tiles(paths, IN_MEMORY_BYTES_PER_POINT, tiled, output_path, feedback):
             return self.run_in_tiles(parameters, context, feedback, paths, settings, tiled)
 
         reference = self.survey(

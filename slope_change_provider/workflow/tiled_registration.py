@@ -67,6 +67,10 @@ from .tiled import (
 #: what the ICP holds per gathered point (driving or reference: coordinates, normals, the
 #: search grids, the plane neighbours and the pairs of an iteration)
 REGISTRATION_BYTES_PER_POINT = 400.0
+#: what the run in memory holds per point of the larger survey (both surveys loaded, the
+#: reference's planes, the ICP): 1.57 GB measured for 3 M + 3 M points
+#: (bench/bench_tiled_registration.py), so a larger pair is registered tile by tile
+IN_MEMORY_BYTES_PER_POINT = 550.0
 #: what a gathering or writing task holds per point of the tile it reads
 TILE_BYTES_PER_POINT = MORPHOMETRY_BYTES_PER_POINT
 #: gatherings of the reference before the margin is taken as failing
