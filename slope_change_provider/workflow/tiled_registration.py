@@ -26,6 +26,7 @@ import math
 
 import numpy as np
 
+from ..engine.progress import Progress
 from ..engine.registration import apply_transform
 from ..engine.stable_areas import points_in_polygons
 from ..engine.tiles import Box, Extent, Tile, plan_tiles
@@ -442,4 +443,5 @@ def moved_tile(reader, tile, matrix_file, grid, encoder, path, progress=None) ->
         return TileResult(None, 0, {})
     points = dataclasses.replace(subset(cloud, keep), xyz=np.ascontiguousarray(moved[keep]))
     del cloud, moved
+    Progress.optional(progress).step(0.5)  # a cancel stops the task before it writes
     return TileResult(encoder.encode(points, {}, path), points.n, {})
