@@ -10,7 +10,6 @@ paths. A worker lost mid-run costs nothing but time: the scheduler computes its 
 
 from __future__ import annotations
 
-import concurrent.futures
 import os
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
@@ -86,11 +85,10 @@ def _run_in_process(function, arguments, threads, progress):
         dask.delayed(function, pure=False)(*task_arguments, progress=watch)
         for task_arguments in arguments
     ]
-    # the pool's end waits for the tasks still running after a cancel or an error (they
-    # stop at their next step), so that none writes into a scratch folder being removed
-    with concurrent.futures.ThreadPoolExecutor(threads or os.cpu_count() or 1) as pool:
-        with Callback(pretask=before_task, posttask=after_task):
-            results = dask.compute(*tasks, scheduler="threads", pool=pool)
+    with Callback(pretask=before_task, posttask=after_task):
+        results = dask.compute(
+            *tasks, scheduler="threads", num_workers=threads or os.cpu_count() or 1
+        )
     return list(results)
 
 

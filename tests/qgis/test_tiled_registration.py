@@ -148,7 +148,7 @@ def test_a_budget_too_small_for_the_reference_and_a_cancel_leave_nothing(
         _run({**common, "MEMORY_LIMIT": 0.008})
     assert os.listdir(tmp_path) == []
     with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
-        _run({**common, "MEMORY_LIMIT": SMALL}, _Log(cancel_at=70))
+        _run({**common, "MEMORY_LIMIT": SMALL}, _Log(cancel_at=30))  # while gathering
     assert os.listdir(tmp_path) == []
     with pytest.raises(QgsProcessingException, match="tile by tile.*copc.laz"):
         _run({**common, "MEMORY_LIMIT": SMALL, "OUTPUT": str(tmp_path / "moved.las")})
