@@ -66,7 +66,13 @@ def run_tasks(
 
 
 def _run_in_process(function, arguments, threads, progress):
-    """The tasks on Dask's threaded scheduler; progress and cancel between tasks."""
+    """The tasks on Dask's threaded scheduler; progress and cancel between tasks.
+
+    A cancel or an error ends the run only once the tasks already running have stopped
+    (they stop at their next progress step): none of them is left writing into a scratch
+    folder its caller then removes."""
+    import concurrent.futures
+
     import dask
     from dask.callbacks import Callback
 
@@ -85,10 +91,10 @@ def _run_in_process(function, arguments, threads, progress):
         dask.delayed(function, pure=False)(*task_arguments, progress=watch)
         for task_arguments in arguments
     ]
-    with Callback(pretask=before_task, posttask=after_task):
-        results = dask.compute(
-            *tasks, scheduler="threads", num_workers=threads or os.cpu_count() or 1
-        )
+    workers = threads or os.cpu_count() or 1
+    with concurrent.futures.ThreadPoolExecutor(workers) as pool:  # its end waits for them
+        with Callback(pretask=before_task, posttask=after_task):
+            results = dask.compute(*tasks, scheduler="threads", pool=pool)
     return list(results)
 
 

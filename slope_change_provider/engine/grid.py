@@ -14,6 +14,7 @@ distance) use this module; the numba kernels are compiled once and cached on dis
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -22,10 +23,13 @@ from numba import prange
 
 from ..i18n import tr
 from .jit import KERNEL_LOCK, inline_jit, jit, parallel_jit
-from .progress import Progress
+from .progress import Canceled, Progress
 
-#: Query points handed to one kernel call; one call takes well under 0.5 s.
-BLOCK_SIZE = 1 << 16
+#: Query points handed to one kernel call: the first call's, then doubled or halved (never
+#: past the largest, nor below the smallest) so that a call takes about
+#: :data:`BLOCK_SECONDS`, however many neighbours a point has and however busy the machine.
+FIRST_BLOCK, SMALLEST_BLOCK, LARGEST_BLOCK = 1 << 12, 1 << 8, 1 << 16
+BLOCK_SECONDS = 0.2
 
 #: Query points per parallel work item (scratch buffers are allocated once per item).
 CHUNK_SIZE = 256
@@ -411,15 +415,27 @@ def chunk_queries(first, end, item):
 def run_blocks(kernel, count: int, arguments: tuple, progress: Progress | None = None) -> None:
     """Call ``kernel(*arguments, first, end)`` over ``count`` queries in blocks.
 
-    The kernel call holds :data:`KERNEL_LOCK`; ``progress.step`` runs between blocks, so a
-    cancellation is seen within one block (well under a second).
+    The kernel call holds :data:`KERNEL_LOCK`; ``progress.step`` runs between blocks, sized
+    to take about :data:`BLOCK_SECONDS` each, so a cancellation is seen within a fraction
+    of a second, and once more when the lock is won: a task that waited for another's
+    block does not start one after a cancel.
     """
     progress = Progress.optional(progress)
-    for first in range(0, count, BLOCK_SIZE):
-        end = min(first + BLOCK_SIZE, count)
+    first, size = 0, FIRST_BLOCK
+    while first < count:
+        end = min(first + size, count)
         with KERNEL_LOCK:
+            if progress.canceled():
+                raise Canceled()
+            start = time.perf_counter()
             kernel(*arguments, first, end)
+            seconds = time.perf_counter() - start
         progress.step(end / count)
+        first = end
+        if seconds < 0.5 * BLOCK_SECONDS:
+            size = min(2 * size, LARGEST_BLOCK)
+        elif seconds > 2.0 * BLOCK_SECONDS:
+            size = max(size // 2, SMALLEST_BLOCK)
 
 
 @jit
