@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from clouds import ORIGIN, read_las, write_las
 from point_checks import by_position
-from test_tiled_lod_zones import _hidden, _Log, _run, _tile_line
+from test_tiled_lod_zones import _hidden, _Log, _run, _tile_line, plugin_cluster
 
 SIDE = 40.0  # m; the outputs' tile borders are at multiples of 40 / 2^depth from ORIGIN
 #: a few MB: 40,000 points need many tiles
@@ -167,12 +167,8 @@ def test_a_failed_or_cancelled_tiled_run_leaves_nothing(qgis_app, survey, tmp_pa
 
 
 def test_on_a_dask_cluster_on_the_loopback(qgis_app, survey, in_memory, tmp_path, monkeypatch):
-    import test_execution
-
-    plugins = os.path.join(test_execution.REPO, "build")
-    monkeypatch.setattr(test_execution, "REPO", plugins + os.pathsep + test_execution.REPO)
     whole, expected = in_memory
-    with test_execution._cluster(workers=2) as (address, _):
+    with plugin_cluster(monkeypatch) as (address, _):
         parameters = _parameters(
             survey, tmp_path, "tiled", MEMORY_LIMIT=SMALL, DASK_SCHEDULER=address
         )

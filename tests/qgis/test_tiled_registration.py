@@ -11,7 +11,7 @@ import pytest
 from clouds import write_las
 from point_checks import by_position
 from test_registration import CORNER, SIDE, known_motion, moved_by, polygon_layer
-from test_tiled_lod_zones import _hidden, _Log, _tile_line
+from test_tiled_lod_zones import _hidden, _Log, _tile_line, plugin_cluster
 
 COUNT = 60_000
 #: two strips clear of the scar and the bulge: about 18 000 stable points
@@ -147,22 +147,19 @@ def test_a_budget_too_small_for_the_reference_and_a_cancel_leave_nothing(
     with pytest.raises(QgsProcessingException, match="MEMORY_LIMIT.*at least"):
         _run({**common, "MEMORY_LIMIT": 0.008})
     assert os.listdir(tmp_path) == []
-    with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
-        _run({**common, "MEMORY_LIMIT": SMALL}, _Log(cancel_at=30))  # while gathering
-    assert os.listdir(tmp_path) == []
+    for cancel_at in (30, 80):  # while gathering; while the moved cloud's tiles are written
+        with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
+            _run({**common, "MEMORY_LIMIT": SMALL}, _Log(cancel_at=cancel_at))
+        assert os.listdir(tmp_path) == []
     with pytest.raises(QgsProcessingException, match="tile by tile.*copc.laz"):
         _run({**common, "MEMORY_LIMIT": SMALL, "OUTPUT": str(tmp_path / "moved.las")})
     assert os.listdir(tmp_path) == []
 
 
 def test_on_a_dask_cluster_on_the_loopback(qgis_app, surveys, in_memory, tmp_path, monkeypatch):
-    import test_execution
-
-    plugins = os.path.join(test_execution.REPO, "build")
-    monkeypatch.setattr(test_execution, "REPO", plugins + os.pathsep + test_execution.REPO)
     expected, expected_outputs = in_memory
     outputs = _outputs(tmp_path, "cluster")
-    with test_execution._cluster(workers=2) as (address, _):
+    with plugin_cluster(monkeypatch) as (address, _):
         result = _run(
             {**_common(surveys), **outputs, "DASK_SCHEDULER": address, "MEMORY_LIMIT": SMALL}
         )
