@@ -102,9 +102,14 @@ def search_start(spacing: float, k: int) -> float:
     return 1.5 * spacing * np.sqrt(max(k, 1) / np.pi) + spacing
 
 
-def neighbour_grid(xyz: np.ndarray, k: int, progress: Progress | None = None) -> Grid:
-    """The cell grid of ``xyz`` for k-nearest searches: cells as wide as :func:`search_start`."""
-    return build_grid(xyz, search_start(typical_spacing(xyz), k), progress=progress)
+def neighbour_grid(
+    xyz: np.ndarray, k: int, progress: Progress | None = None, spacing: float | None = None
+) -> Grid:
+    """The cell grid of ``xyz`` for k-nearest searches: cells as wide as :func:`search_start`.
+    ``spacing`` (m): the points' typical spacing when they are patches picked from a cloud
+    (default: :func:`typical_spacing` of ``xyz``)."""
+    spacing = typical_spacing(xyz) if spacing is None else spacing
+    return build_grid(xyz, search_start(spacing, k), progress=progress)
 
 
 def nearest_neighbours(

@@ -48,7 +48,7 @@ from ..engine.cleaning import (
     moments,
     point_reasons,
 )
-from ..engine.neighbours import nearest_neighbours, neighbour_grid
+from ..engine.neighbours import nearest_neighbours, neighbour_grid, typical_spacing
 from ..engine.progress import Progress
 from ..engine.stable_areas import points_in_polygons
 from ..engine.tiled_clustering import box_margin_m
@@ -285,20 +285,35 @@ def saved_means(folder: str, cores: tuple, xyz: np.ndarray, positions: np.ndarra
     if not len(positions):
         return means
     box = Box(*xyz[:, :2].min(axis=0), *xyz[:, :2].max(axis=0))
-    files = [_means_file(folder, n) for n, core in enumerate(cores) if core.overlaps(box)]
-    for path in [*files, _means_file(folder, "farther")]:
+    # the tiles holding most of the box first; each later file is searched only for the
+    # points not found yet (a point's mean is in one file)
+    near = [(n, core) for n, core in enumerate(cores) if core.overlaps(box)]
+    near.sort(key=lambda item: -_overlap_area(item[1], box))
+    missing = np.arange(len(positions))
+    for path in [*(_means_file(folder, n) for n, _ in near), _means_file(folder, "farther")]:
+        if not missing.size:
+            break
         if not os.path.exists(path):
             continue
         saved = np.load(path)
         known, values = saved["position"], saved["mean"]
         if not known.size:
             continue
-        found = np.minimum(np.searchsorted(known, positions), known.size - 1)
-        hit = known[found] == positions
-        means[hit] = values[found[hit]]
+        wanted = positions[missing]
+        found = np.minimum(np.searchsorted(known, wanted), known.size - 1)
+        hit = known[found] == wanted
+        means[missing[hit]] = values[found[hit]]
+        missing = missing[~hit]
     if np.isnan(means).any():
         raise RuntimeError("A point's mean neighbour distance is missing from the outlier pass.")
     return means
+
+
+def _overlap_area(core: Box, box: Box) -> float:
+    """The area (file units²) the two boxes share."""
+    width = min(core.xmax, box.xmax) - max(core.xmin, box.xmin)
+    height = min(core.ymax, box.ymax) - max(core.ymin, box.ymin)
+    return max(width, 0.0) * max(height, 0.0)
 
 
 _SAVED = np.dtype([("position", "<i8"), ("mean", "<f8")])
@@ -393,10 +408,29 @@ def _farther_task(
     low, high = box_m[core].min(axis=0), box_m[core].max(axis=0)
     span = np.maximum(np.abs(xyz_m[rows] - low), np.abs(xyz_m[rows] - high))
     farthest = min(float(reach[rows].max()), float(np.linalg.norm(span, axis=1).max()))
-    search = neighbour_grid(box_m[core], k + 1)
-    found, index = nearest_neighbours(
-        search, xyz_m[rows], k + 1, farthest * (1 + 1e-9) + 1e-9, progress
-    )
+    limit = farthest * (1 + 1e-9) + 1e-9
+    spacing = typical_spacing(box_m[core])
+    core = core[_within_reach(box_m[core, :2], xyz_m[rows, :2], limit)]
+    if not core.size:
+        return rows, distances
+    search = neighbour_grid(box_m[core], k + 1, spacing=spacing)
+    found, index = nearest_neighbours(search, xyz_m[rows], k + 1, limit, progress)
     position = np.append(own[alive[core]][search.order], -1)[index]
     found[position == positions[rows, None]] = np.inf  # the point itself
     return rows, np.sort(found, axis=1)[:, :k]
+
+
+def _within_reach(points: np.ndarray, queries: np.ndarray, reach: float) -> np.ndarray:
+    """Which ``points`` (XY, m) may lie within ``reach`` (m) of one of the ``queries`` (XY,
+    m): those in the 3 × 3 cells of side ``reach`` around a query's cell (every point
+    within reach is among them), so a search keeps its answer on far fewer points."""
+    low = queries.min(axis=0)
+    cells = np.floor((queries - low) / reach).astype(np.int64)
+    span = int(cells[:, 1].max()) + 3  # cell rows of the queries and the ones around them
+    offsets = np.array([(dx, dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)])
+    around = (cells[:, None, :] + offsets + 1).reshape(-1, 2)
+    keys = np.unique(around[:, 0] * span + around[:, 1])
+    cell = np.floor((points - low) / reach) + 1
+    inside = (cell[:, 1] >= 0) & (cell[:, 1] < span) & (cell[:, 0] >= 0)
+    cell = np.where(inside[:, None], cell, -1.0).astype(np.int64)  # outside: no key matches
+    return inside & np.isin(cell[:, 0] * span + cell[:, 1], keys)
