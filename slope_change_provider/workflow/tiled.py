@@ -145,6 +145,16 @@ def readers_for_tasks(readers: list, settings: TiledSettings) -> list:
     ]
 
 
+@contextlib.contextmanager
+def task_reader(path, tiles, keep_index, folder, settings, progress=None, partial=False):
+    """A reader of the cloud ``path`` for the tasks of a pass over ``tiles``, as they get
+    it (:func:`readers_for_tasks`; arguments of :func:`..io.regions.open_region_reader`):
+    a LAS/LAZ/text is copied into the tiles once, here, for this process's threads and for
+    cluster workers alike; closed (its temporary tiles removed) at the end of the block."""
+    with open_region_reader(path, tiles, keep_index, folder, progress, partial) as reader:
+        yield readers_for_tasks([reader], settings)[0]
+
+
 def run_tile(step, inputs, readers, tile, path, encoder, grid, progress=None) -> TileResult:
     """One task: read every input around ``tile``, run ``step``, encode the core points."""
     progress = progress or Progress()

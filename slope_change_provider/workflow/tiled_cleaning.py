@@ -55,7 +55,7 @@ from ..engine.tiled_clustering import box_margin_m
 from ..engine.tiles import Box
 from ..execution import run_tasks
 from ..io.atomic import temporary_folder
-from ..io.regions import cloud_extent, empty_cloud, open_region_reader
+from ..io.regions import cloud_extent, empty_cloud
 from ..io.tiled_output import open_tiled_writer
 from .cleaning import check_dimensions, engine_settings, log_counts
 from .guard import engine_refusals
@@ -71,9 +71,9 @@ from .tiled import (
     budget_refusal,
     grid_depth,
     input_tiles,
-    readers_for_tasks,
     run_tiled,
     subset,
+    task_reader,
 )
 from .tiled_zones import spacing_halo
 
@@ -179,7 +179,7 @@ def clean_tiled(
         item = TileInput(source, factors, halo * metres_per_unit)
         tiles = input_tiles(grid.tiles(0.0), item)
         reader = stack.enter_context(
-            open_region_reader(source, tiles, True, folder, progress.sub(0.0, 0.1))
+            task_reader(source, tiles, True, folder, tiled, progress.sub(0.0, 0.1))
         )
         limit = float("nan")
         if engine.outlier_neighbours is not None:
@@ -340,8 +340,7 @@ class _OutlierPass:
         settings = self.filters.settings
         k = int(settings.outlier_neighbours)
         whole = Box(extent.mins[0], extent.mins[1], extent.maxs[0], extent.maxs[1])
-        (reader,) = readers_for_tasks([self.reader], self.tiled)
-        common = (reader, self.factors, self.filters, self.grid, k)
+        common = (self.reader, self.factors, self.filters, self.grid, k)
         work = [(tile, *common, whole, _means_file(self.folder, n)) for n, tile in enumerate(tiles)]
         parts = run_tasks(_outlier_task, work, self.tiled.execution, progress.sub(0.0, 0.8))
         unsure = [np.concatenate([p[1][field] for p in parts]) for field in range(4)]

@@ -20,7 +20,6 @@ with the fit of the in-memory run (:func:`.registration.coregister`; issue 10).
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import itertools
 import math
@@ -35,7 +34,7 @@ from ..errors import ParameterError
 from ..execution import run_tasks
 from ..i18n import tr
 from ..io.atomic import temporary_folder
-from ..io.regions import cloud_extent, empty_cloud, open_region_reader
+from ..io.regions import cloud_extent, empty_cloud
 from ..io.tiled_output import open_tiled_writer
 from .change import reference_morphometry
 from .lod import StableAreas, StablePoints, outside_the_cloud
@@ -62,9 +61,9 @@ from .tiled import (
     _tile_path,
     budget_refusal,
     grid_depth,
-    readers_for_tasks,
     subset,
     summarise,
+    task_reader,
 )
 
 #: what the ICP holds per gathered point (driving or reference: coordinates, normals, the
@@ -193,15 +192,6 @@ def _corners(lo, hi) -> np.ndarray:
     return np.array(list(itertools.product(*zip(lo, hi))), dtype=float)
 
 
-@contextlib.contextmanager
-def _readers(path, tiles, keep_index, folder, tiled, progress):
-    """What the tasks read ``path`` from (see :func:`.tiled.readers_for_tasks`): a LAS/
-    LAZ/text file is copied into ``tiles`` once, here, for this process's threads and
-    for cluster workers alike."""
-    with open_region_reader(path, tiles, keep_index, folder, progress) as reader:
-        yield readers_for_tasks([reader], tiled)[0]
-
-
 def _plan(extent: Extent, halo: float, tiled: TiledSettings) -> list[Tile]:
     with budget_refusal(tiled, halo):
         return plan_tiles(extent, halo, tiled.task_budget_bytes(), TILE_BYTES_PER_POINT)
@@ -212,7 +202,7 @@ def _gather_driving(compared, extent, areas, tiled, folder, cap, progress):
     many there are."""
     tiles = _plan(extent, 0.0, tiled)
     factors = np.asarray(compared.factors)
-    with _readers(compared.cloud.source, tiles, True, folder, tiled, progress.sub(0, 0.05)) as r:
+    with task_reader(compared.cloud.source, tiles, True, folder, tiled, progress.sub(0, 0.05)) as r:
         stride, firsts, total = 1, [0] * len(tiles), None
         if extent.point_count > cap:
             counts = run_tasks(
@@ -300,7 +290,9 @@ def _gather_reference(reference, extent, starts, reach, normals, tiled, folder, 
             box.ymax * factors[1],
         ).contains(starts)
         arguments.append((tile, starts[near], reach, support, normals, factors))
-    with _readers(reference.cloud.source, tiles, True, folder, tiled, progress.sub(0.2, 0.25)) as r:
+    with task_reader(
+        reference.cloud.source, tiles, True, folder, tiled, progress.sub(0.2, 0.25)
+    ) as r:
         parts = run_tasks(
             reference_tile,
             [(r, *argument) for argument in arguments],
@@ -379,7 +371,7 @@ def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tile
         tiles = _moved_back(grid.tiles(0.0), inverse, lo[2], hi[2], slack)
         with temporary_folder(output_path) as folder:
             encoder = writer.encoder()
-            with _readers(path, tiles, False, folder, tiled, progress.sub(0, 0.1)) as reader:
+            with task_reader(path, tiles, False, folder, tiled, progress.sub(0, 0.1)) as reader:
                 results = run_tasks(
                     moved_tile,
                     [

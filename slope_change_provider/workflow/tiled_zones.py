@@ -79,7 +79,7 @@ from ..engine.zones import SIGNS, check_zone_settings, describe_zones
 from ..errors import InputError, ParameterError
 from ..execution import run_tasks
 from ..i18n import tr
-from ..io.regions import RegionReader, cloud_extent, open_region_reader, open_shared_reader
+from ..io.regions import cloud_extent
 from .guard import engine_refusals
 from .lod import (
     LodResult,
@@ -97,9 +97,10 @@ from .tiled import (
     TiledSettings,
     TiledSummary,
     TileInput,
+    _read,
     budget_refusal,
-    readers_for_tasks,
     run_to_output,
+    task_reader,
 )
 from .zones import check_lod, log_zones
 
@@ -318,8 +319,10 @@ class TiledZones:
         """A reader shared by the tasks (a path for cluster workers) and the tiles, their
         halo ``grow`` file units."""
         tiles = [dataclasses.replace(t, halo=t.core.grown(grow)) for t in self.tiles]
-        with open_region_reader(self.source.path, tiles, True, self.folder, progress) as reader:
-            yield readers_for_tasks([reader], self.tiled)[0], tiles
+        with task_reader(
+            self.source.path, tiles, True, self.folder, self.tiled, progress
+        ) as reader:
+            yield reader, tiles
 
     def _clusters(self, links: dict, halo_m: float, spacing: float, progress: Progress) -> list:
         """Pass 2: every tile's clusters, with a halo of ``halo_m`` metres; from the
@@ -477,14 +480,6 @@ class _CoreGrid:
         return self.number[np.maximum(row, 0), np.maximum(column, 0)]
 
 
-def _read(reader, region):
-    """The points of ``region`` (a tile's halo or a box) and their positions."""
-    if not isinstance(reader, RegionReader):  # a cluster worker opens the file or tiles
-        with open_shared_reader(reader) as own:
-            return own.read_with_index(region)
-    return reader.read_with_index(region)
-
-
 def _distances(cloud, source: DistanceInput) -> dict:
     """The cloud's points in metres and the fields Cluster Zones uses, as the adapter
     passes them to the engine."""
@@ -548,7 +543,7 @@ def _significant_in(reader, tile, source: DistanceInput, lod: float, path: str) 
     None, those pass 1 kept in ``path``'s file (a box at least as wide), in the same
     order."""
     if reader is not None:
-        return _significant(*_read(reader, tile), source, lod)
+        return _significant(*_read(reader, tile, True), source, lod)
     kept = np.load(_significant_file(path))
     return kept[tile.halo.contains(kept["xy"])]
 
@@ -559,7 +554,7 @@ def _spacing_task(reader, tile, source, lod, whole, path, progress=None) -> dict
     others' positions, coordinates (m), XY (file units) and nearest distance found so far
     (m). The significant points of the halo box are kept in ``path``'s file for the later
     passes."""
-    points = _significant(*_read(reader, tile), source, lod)
+    points = _significant(*_read(reader, tile, True), source, lod)
     np.save(_significant_file(path), points)
     core = tile.in_core(points["xy"])
     sums = {}
@@ -664,11 +659,11 @@ def stable_values_in_tiles(
     settings = settings or TiledSettings()
     progress = progress or Progress()
     cores = _cores_over(tiles, areas.parts)
-    with open_region_reader(
-        source.path, cores, True, temp_folder, progress.sub(0, 0.3), partial=True
-    ) as reader:
-        shared = readers_for_tasks([reader], settings)[0]
-        arguments = [(shared, tile, source, areas.parts) for tile in cores]
+    reading = task_reader(
+        source.path, cores, True, temp_folder, settings, progress.sub(0, 0.3), True
+    )
+    with reading as reader:
+        arguments = [(reader, tile, source, areas.parts) for tile in cores]
         parts = run_tasks(_stable_task, arguments, settings.execution, progress.sub(0.3, 1.0))
     count = sum(len(p[0]) for p in parts)
     if count * STABLE_POINT_BYTES > settings.memory_limit_gb * 1e9:
@@ -714,7 +709,7 @@ def _cores_over(tiles: list[Tile], polygons: list) -> list[Tile]:
 
 def _stable_task(reader, tile, source, polygons, progress=None):
     """The positions, distances and polygon part of the tile's core points in a polygon."""
-    cloud, positions = _read(reader, tile)
+    cloud, positions = _read(reader, tile, True)
     _check_field(cloud, source)
     core = np.flatnonzero(tile.in_core(cloud.xyz))
     polygon = points_in_polygons(cloud.xyz[core, :2], polygons, progress)
