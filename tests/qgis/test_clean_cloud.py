@@ -56,12 +56,13 @@ def planted(tmp_path_factory):
     return path, expected
 
 
-def box_layer():
+def box_layer(box=BOX):
+    """A memory layer of one rectangle ``box`` (x0, y0, x1, y1 in m from ORIGIN)."""
     from qgis.core import QgsFeature, QgsGeometry, QgsRectangle, QgsVectorLayer
 
     layer = QgsVectorLayer("Polygon?crs=EPSG:32633", "vegetation", "memory")
     feature = QgsFeature()
-    x0, y0, x1, y1 = BOX
+    x0, y0, x1, y1 = box
     rectangle = QgsRectangle(ORIGIN[0] + x0, ORIGIN[1] + y0, ORIGIN[0] + x1, ORIGIN[1] + y1)
     feature.setGeometry(QgsGeometry.fromRect(rectangle))
     layer.dataProvider().addFeatures([feature])

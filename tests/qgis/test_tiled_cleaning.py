@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from clouds import ORIGIN, read_las, write_las
 from point_checks import by_position
+from test_clean_cloud import box_layer
 from test_tiled_lod_zones import _hidden, _Log, _run, _tile_line, plugin_cluster
 
 SIDE = 40.0  # m; the outputs' tile borders are at multiples of 40 / 2^depth from ORIGIN
@@ -66,23 +67,11 @@ def survey(tmp_path_factory):
     return path
 
 
-def _exclusion_layer():
-    from qgis.core import QgsFeature, QgsGeometry, QgsRectangle, QgsVectorLayer
-
-    layer = QgsVectorLayer("Polygon?crs=EPSG:32633", "vegetation", "memory")
-    feature = QgsFeature()
-    x0, y0, x1, y1 = EXCLUDED
-    rectangle = QgsRectangle(ORIGIN[0] + x0, ORIGIN[1] + y0, ORIGIN[0] + x1, ORIGIN[1] + y1)
-    feature.setGeometry(QgsGeometry.fromRect(rectangle))
-    layer.dataProvider().addFeatures([feature])
-    return layer
-
-
 def _parameters(survey, folder, name, **more):
     return {
         "INPUT": survey,
         **COMMON,
-        "EXCLUDE_AREAS": _exclusion_layer(),
+        "EXCLUDE_AREAS": box_layer(EXCLUDED),
         "OUTPUT": str(folder / f"{name}.copc.laz"),
         "REMOVED": str(folder / f"{name}_removed.copc.laz"),
         **more,
