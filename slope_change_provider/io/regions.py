@@ -55,6 +55,8 @@ NODE_CACHE_BYTES = 64 * 2**20
 STORE_PREFIX = ".sc-tiles-"
 _STORE_NAME = re.compile(r"^\.sc-tiles-([0-9a-f]{6})-(\d+)-[0-9a-f]+$")
 _EVERYWHERE = (-np.inf, np.inf)
+#: the attributes a read keeps besides x, y, z: names, or None for every one
+Dimensions = tuple[str, ...] | None
 
 
 def _kind(path: str) -> str:
@@ -193,12 +195,16 @@ def _source(path: str, kind: str):
 class RegionReader:
     """Reads the points whose XY lie in a box; a context manager."""
 
-    def read(self, region: Box | Tile) -> PointCloud:
-        """Every dimension of the points in ``region`` (a box, or a tile: its halo box)."""
-        return self.read_with_index(region)[0]
+    def read(self, region: Box | Tile, dimensions: Dimensions = None) -> PointCloud:
+        """The points in ``region`` (a box, or a tile: its halo box) with every dimension,
+        or with x, y, z and those of ``dimensions`` the cloud has (names; fewer to copy)."""
+        return self.read_with_index(region, dimensions)[0]
 
-    def read_with_index(self, region: Box | Tile) -> tuple[PointCloud, np.ndarray]:
-        """The points of ``region`` and their positions (int64) in the whole cloud."""
+    def read_with_index(
+        self, region: Box | Tile, dimensions: Dimensions = None
+    ) -> tuple[PointCloud, np.ndarray]:
+        """The points of ``region`` (as :meth:`read`) and their positions (int64) in the
+        whole cloud."""
         raise NotImplementedError
 
     def close(self) -> None:
@@ -243,11 +249,41 @@ def _box(region: Box | Tile) -> Box:
     return region.halo if isinstance(region, Tile) else region
 
 
-def _subset(cloud: PointCloud, keep: np.ndarray) -> PointCloud:
-    """The points ``keep`` (mask or indices) of ``cloud``, same CRS, metadata and header."""
+def _wanted(name: str, dimensions: Dimensions) -> bool:
+    return dimensions is None or name in dimensions
+
+
+def _alone(region: Box | Tile) -> Box | None:
+    """The part of a tile's halo box no other tile of its plan reads: its core shrunk by
+    its halo's width (None for a box, which any other read may overlap)."""
+    if not isinstance(region, Tile):
+        return None
+    core, halo = region.core, region.halo
+    width = max(core.xmin - halo.xmin, core.ymin - halo.ymin, halo.xmax - core.xmax)
+    width = max(width, halo.ymax - core.ymax)
+    return Box(core.xmin + width, core.ymin + width, core.xmax - width, core.ymax - width)
+
+
+def _inside(bounds, box: Box) -> bool:
+    """Whether the XY of an octree node's ``bounds`` lie inside ``box``."""
+    return (
+        box.xmin <= bounds.mins[0]
+        and bounds.maxs[0] <= box.xmax
+        and box.ymin <= bounds.mins[1]
+        and bounds.maxs[1] <= box.ymax
+    )
+
+
+def _subset(cloud: PointCloud, keep: np.ndarray, dimensions: Dimensions = None) -> PointCloud:
+    """The points ``keep`` (mask or indices) of ``cloud`` with the attributes
+    ``dimensions``, same CRS, metadata and header."""
     return PointCloud(
         np.ascontiguousarray(cloud.xyz[keep]),
-        {name: values[keep] for name, values in cloud.attributes.items()},
+        {
+            name: values[keep]
+            for name, values in cloud.attributes.items()
+            if _wanted(name, dimensions)
+        },
         cloud.crs_wkt,
         cloud.metadata,
         cloud.source,
@@ -255,14 +291,15 @@ def _subset(cloud: PointCloud, keep: np.ndarray) -> PointCloud:
     )
 
 
-def _las_cloud(points: laspy.ScaleAwarePointRecord, header: laspy.LasHeader, path: str):
-    """Points of a LAS file as ``read_point_cloud`` gives them (same fields and types)."""
+def _las_cloud(points, header: laspy.LasHeader, path: str, dimensions: Dimensions = None):
+    """Points of a LAS file (a ``laspy.ScaleAwarePointRecord``) as ``read_point_cloud``
+    gives them (same fields and types), with the attributes ``dimensions``."""
     xyz = np.empty((len(points), 3), dtype=np.float64)
     for axis, name in enumerate("xyz"):
         xyz[:, axis] = points[name]
     attributes = {}
     for name in points.point_format.dimension_names:
-        if name not in ("X", "Y", "Z"):
+        if name not in ("X", "Y", "Z") and _wanted(name, dimensions):
             values = points[name]
             attributes[name] = np.empty((len(points), *values.shape[1:]), values.dtype)
             attributes[name][:] = values
@@ -314,13 +351,11 @@ class _CopcRegions(RegionReader):
         )
         return sorted(nodes, key=lambda node: node.offset)
 
-    def read_with_index(self, region):
+    def read_with_index(self, region, dimensions=None):
         box = _box(region)
         nodes = [node for node in self._nodes(box) if node.point_count > 0]
-        by_node = self._records(nodes)
         records = np.concatenate(
-            [by_node[node.offset] for node in nodes]
-            or [np.empty(0, self.header.point_format.dtype())]
+            self._records(nodes, _alone(region)) or [np.empty(0, self.header.point_format.dtype())]
         )
         index = np.concatenate(
             [np.arange(node.point_count) + self.first_point[node.offset] for node in nodes]
@@ -332,30 +367,35 @@ class _CopcRegions(RegionReader):
         points = laspy.ScaleAwarePointRecord(
             take_rows(records, keep), self.header.point_format, scales, offsets
         )
-        return _las_cloud(points, self.header, self.path), index[keep]
+        return _las_cloud(points, self.header, self.path, dimensions), index[keep]
 
-    def _records(self, nodes: list) -> dict[int, np.ndarray]:
-        """The point records of ``nodes`` (in file order) by node offset; decompressed
-        nodes are kept up to :data:`NODE_CACHE_BYTES`, as the coarse nodes of the octree
-        overlap many tiles."""
+    def _records(self, nodes: list, alone: Box | None) -> list[np.ndarray]:
+        """The point records of each of ``nodes`` (in file order). Decompressed nodes are
+        kept up to :data:`NODE_CACHE_BYTES` for the reads that follow (the coarse nodes of
+        the octree overlap many tiles), except those inside ``alone``, the part of the
+        region no other tile reads."""
         with self.lock:
             found = {
                 node.offset: self.cache[node.offset] for node in nodes if node.offset in self.cache
             }
         missing = [node for node in nodes if node.offset not in found]
+        shared = {}
         if missing:
             # the public query() decompresses the same nodes but hides which point is whose
             array = self.reader._fetch_and_decompress_points_of_nodes(missing).array
             starts = np.cumsum([0] + [node.point_count for node in missing])
             for node, start, stop in zip(missing, starts[:-1], starts[1:]):
-                found[node.offset] = array[start:stop].copy()
+                found[node.offset] = array[start:stop]
+                if alone is None or not _inside(node.bounds, alone):
+                    shared[node.offset] = found[node.offset] = array[start:stop].copy()
         with self.lock:
-            for offset, records in found.items():
-                self.cache[offset] = records
+            for offset in found.keys() & (self.cache.keys() | shared.keys()):
+                self.cache[offset] = found[offset]
                 self.cache.move_to_end(offset)
-            while self.cache and sum(v.nbytes for v in self.cache.values()) > NODE_CACHE_BYTES:
-                self.cache.popitem(last=False)
-        return found
+            total = sum(records.nbytes for records in self.cache.values())
+            while self.cache and total > NODE_CACHE_BYTES:
+                total -= self.cache.popitem(last=False)[1].nbytes
+        return [found[node.offset] for node in nodes]
 
     def close(self):
         with self.lock:
@@ -399,7 +439,7 @@ class _CollectionRegions(RegionReader):
         self.crs_wkt = wkt or header_crs_wkt(self.assets[0].header)
         self.metadata = header_metadata(self.assets[0].header, self.assets[0].path)
 
-    def read_with_index(self, region):
+    def read_with_index(self, region, dimensions=None):
         box = _box(region)
         parts, indices = [], []
         for asset in self.assets:
@@ -407,17 +447,18 @@ class _CollectionRegions(RegionReader):
                 continue
             if _is_copc(asset.header):
                 with _CopcRegions(asset.path) as copc:
-                    part, index = copc.read_with_index(box)
+                    part, index = copc.read_with_index(box, dimensions)
             else:
                 whole = read_las(asset.path, None)
                 index = np.flatnonzero(box.contains(whole.xyz))
-                part = _subset(whole, index)
+                part = _subset(whole, index, dimensions)
             parts.append(part)
             indices.append(index + asset.first_point)
         xyz = np.concatenate([p.xyz for p in parts] or [np.empty((0, 3))])
         attributes = {
             name: np.concatenate([p.attributes[name] for p in parts] or [empty])
             for name, empty in self.empty.items()
+            if _wanted(name, dimensions)
         }
         cloud = PointCloud(xyz, attributes, self.crs_wkt, self.metadata, self.path)
         return cloud, np.concatenate(indices or [np.empty(0, np.int64)])
@@ -479,13 +520,14 @@ class _LasSource:
         scales, offsets = self.header.scales, self.header.offsets
         return np.column_stack([records[n] * scales[i] + offsets[i] for i, n in enumerate("XY")])
 
-    def cloud(self, records: np.ndarray) -> PointCloud:
-        """The records as a cloud like ``read_point_cloud`` gives."""
+    def cloud(self, records: np.ndarray, dimensions: Dimensions = None) -> PointCloud:
+        """The records as a cloud like ``read_point_cloud`` gives, with the attributes
+        ``dimensions``."""
         header = self.header
         points = laspy.ScaleAwarePointRecord(
             records, header.point_format, header.scales, header.offsets
         )
-        return _las_cloud(points, header, self.path)
+        return _las_cloud(points, header, self.path, dimensions)
 
 
 class _TextSource:
@@ -553,13 +595,14 @@ class _TextSource:
         """X and Y of the rows."""
         return table[:, self.xyz_columns[:2]]
 
-    def cloud(self, table: np.ndarray) -> PointCloud:
-        """The rows as a cloud like ``read_point_cloud`` gives."""
+    def cloud(self, table: np.ndarray, dimensions: Dimensions = None) -> PointCloud:
+        """The rows as a cloud like ``read_point_cloud`` gives, with the attributes
+        ``dimensions``."""
         xyz = np.ascontiguousarray(table[:, self.xyz_columns])
         attributes = {
             name: np.ascontiguousarray(table[:, i])
             for i, name in enumerate(self.names)
-            if i not in self.xyz_columns
+            if i not in self.xyz_columns and _wanted(name, dimensions)
         }
         return PointCloud(xyz, attributes, None, {}, self.path)
 
@@ -590,17 +633,17 @@ class _StreamRegions(RegionReader):
     def _stored(self, region) -> bool:
         return self.store is not None and isinstance(region, Tile) and region in self.store
 
-    def read(self, region):
+    def read(self, region, dimensions=None):
         if self._stored(region):
-            return self.source.cloud(self.store.read(region)[0])
-        return super().read(region)
+            return self.source.cloud(self.store.read(region)[0], dimensions)
+        return super().read(region, dimensions)
 
-    def read_with_index(self, region):
+    def read_with_index(self, region, dimensions=None):
         if self._stored(region):
             records, index = self.store.read(region)
             if index is None:
                 raise ValueError("The tile store keeps the positions only with keep_index.")
-            return self.source.cloud(records), index
+            return self.source.cloud(records, dimensions), index
         box, parts, indices, first = _box(region), [], [], 0
         for records in self.source.chunks():
             keep = np.flatnonzero(box.contains(self.source.xy(records)))
@@ -608,7 +651,10 @@ class _StreamRegions(RegionReader):
             indices.append(keep + first)
             first += len(records)
         records = np.concatenate(parts or [np.empty(0, self.source.dtype)])
-        return self.source.cloud(records), np.concatenate(indices or [np.empty(0, np.int64)])
+        return (
+            self.source.cloud(records, dimensions),
+            np.concatenate(indices or [np.empty(0, np.int64)]),
+        )
 
     def close(self):
         if self.store is not None:

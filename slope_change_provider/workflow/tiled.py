@@ -30,6 +30,7 @@ from ..i18n import tr
 from ..io import PointCloud
 from ..io.atomic import temporary_folder
 from ..io.regions import (
+    Dimensions,
     RegionReader,
     cloud_extent,
     empty_cloud,
@@ -193,14 +194,17 @@ def subset(cloud: PointCloud, keep: np.ndarray) -> PointCloud:
     )
 
 
-def _read(reader, tile: Tile, positions: bool = False) -> tuple[PointCloud, np.ndarray | None]:
-    """The points of ``tile``'s halo, and their positions in the file when asked."""
+def _read(
+    reader, tile: Tile, positions: bool = False, dimensions: Dimensions = None
+) -> tuple[PointCloud, np.ndarray | None]:
+    """The points of ``tile``'s halo (with every attribute, or those of ``dimensions``),
+    and their positions in the file when asked."""
     if not isinstance(reader, RegionReader):  # a cluster worker opens the file or tiles
         with open_shared_reader(reader) as own:
-            return _read(own, tile, positions)
+            return _read(own, tile, positions, dimensions)
     if positions:
-        return reader.read_with_index(tile)
-    return reader.read(tile), None
+        return reader.read_with_index(tile, dimensions)
+    return reader.read(tile, dimensions), None
 
 
 def _uses_positions(step) -> bool:

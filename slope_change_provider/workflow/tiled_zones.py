@@ -100,6 +100,7 @@ from .tiled import (
     _read,
     budget_refusal,
     run_to_output,
+    subset,
     task_reader,
 )
 from .zones import check_lod, log_zones
@@ -127,6 +128,8 @@ _RECORD = np.dtype(
 #: one significant point of a tile's halo box kept by pass 1 for the later passes: XY in
 #: file units, then the fields of a record
 _SIGNIFICANT = np.dtype([("xy", "<f8", 2), *_RECORD.descr])
+#: the attributes Cluster Zones reads besides the distance field (those the cloud has)
+_ZONE_FIELDS = ("distance_x", "distance_y", "distance_z", "roughness", "density")
 
 
 @dataclass(frozen=True)
@@ -523,15 +526,23 @@ def _signed(values: np.ndarray, lod: float, sign: int) -> np.ndarray:
 def _significant(cloud, positions, source: DistanceInput, lod: float) -> np.ndarray:
     """The significant points (|d| > LoD) of ``cloud`` as :data:`_SIGNIFICANT` records, in
     the cloud's order."""
-    values = _distances(cloud, source)
+    _check_field(cloud, source)
     with np.errstate(invalid="ignore"):
-        keep = np.flatnonzero(np.abs(values["value"]) > lod)
-    records = np.empty(keep.size, _SIGNIFICANT)
-    records["xy"] = cloud.xyz[keep, :2]
+        keep = np.abs(cloud.attributes[source.field].astype(np.float64) - source.bias) > lod
+    cloud = subset(cloud, keep)
+    values = _distances(cloud, source)
+    records = np.empty(len(cloud.xyz), _SIGNIFICANT)
+    records["xy"] = cloud.xyz[:, :2]
     records["position"] = positions[keep]
     for name in ("xyz", "value", "components", "roughness", "density"):
-        records[name] = values[name][keep]
+        records[name] = values[name]
     return records
+
+
+def _read_distances(reader, tile: Tile, source: DistanceInput) -> tuple:
+    """The points of ``tile``'s halo with the attributes Cluster Zones uses, and their
+    positions in the file."""
+    return _read(reader, tile, True, (source.field, *_ZONE_FIELDS))
 
 
 def _significant_file(path: str) -> str:
@@ -543,7 +554,7 @@ def _significant_in(reader, tile, source: DistanceInput, lod: float, path: str) 
     None, those pass 1 kept in ``path``'s file (a box at least as wide), in the same
     order."""
     if reader is not None:
-        return _significant(*_read(reader, tile, True), source, lod)
+        return _significant(*_read_distances(reader, tile, source), source, lod)
     kept = np.load(_significant_file(path))
     return kept[tile.halo.contains(kept["xy"])]
 
@@ -554,7 +565,7 @@ def _spacing_task(reader, tile, source, lod, whole, path, progress=None) -> dict
     others' positions, coordinates (m), XY (file units) and nearest distance found so far
     (m). The significant points of the halo box are kept in ``path``'s file for the later
     passes."""
-    points = _significant(*_read(reader, tile, True), source, lod)
+    points = _significant(*_read_distances(reader, tile, source), source, lod)
     np.save(_significant_file(path), points)
     core = tile.in_core(points["xy"])
     sums = {}
@@ -709,7 +720,7 @@ def _cores_over(tiles: list[Tile], polygons: list) -> list[Tile]:
 
 def _stable_task(reader, tile, source, polygons, progress=None):
     """The positions, distances and polygon part of the tile's core points in a polygon."""
-    cloud, positions = _read(reader, tile, True)
+    cloud, positions = _read(reader, tile, True, (source.field,))
     _check_field(cloud, source)
     core = np.flatnonzero(tile.in_core(cloud.xyz))
     polygon = points_in_polygons(cloud.xyz[core, :2], polygons, progress)

@@ -2,6 +2,7 @@
 tile plans through the region readers, and the temporary tile store leaving nothing behind."""
 
 import datetime
+import itertools
 import json
 import os
 import subprocess
@@ -12,7 +13,7 @@ import numpy as np
 import pytest
 
 from slope_change_provider.engine.progress import Canceled, Progress
-from slope_change_provider.engine.tiles import Box, plan_tiles
+from slope_change_provider.engine.tiles import Box, Tile, plan_tiles
 from slope_change_provider.io import (
     PointCloud,
     PointCloudError,
@@ -275,6 +276,72 @@ def test_a_worker_reads_the_tiles_the_client_stored_without_streaming_the_file(
                 assert_same(cloud, whole, expected)
         assert bool(stores(tmp_path)) == stored  # the worker leaves the client's tiles
     assert not os.listdir(tmp_path)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_a_read_keeps_only_the_dimensions_asked(clouds, kind, tmp_path):
+    """Tiles (from the store for LAS/LAZ/text) and boxes read with a choice of dimensions
+    give the same points and the asked attributes equal to a full read; a name the cloud
+    lacks is left out."""
+    whole = read_point_cloud(clouds[kind])
+    wanted = (sorted(whole.attributes)[0], sorted(whole.attributes)[-1])
+    assert len(whole.attributes) > 2
+    tiles = many_tiles(clouds[kind])
+    kept = {name: whole.attributes[name] for name in wanted}
+    with open_region_reader(clouds[kind], tiles, True, str(tmp_path)) as reader:
+        for region in [tiles[0], tiles[7], BOXES[0]]:
+            expected = np.flatnonzero(_box(region).contains(whole.xyz))
+            for read in (
+                reader.read_with_index(region, (*wanted, "no_such_field")),
+                (reader.read(region, wanted), expected),
+            ):
+                cloud, index = read
+                assert np.array_equal(index, expected)
+                assert np.array_equal(cloud.xyz, whole.xyz[expected])
+                assert cloud.attributes.keys() == kept.keys()
+                for name, values in kept.items():
+                    assert cloud.attributes[name].dtype == values.dtype, name
+                    assert np.array_equal(cloud.attributes[name], values[expected]), name
+
+
+def _box(region):
+    return getattr(region, "halo", region)
+
+
+def test_reading_every_tile_of_a_plan_decompresses_each_copc_node_once(tmp_path, monkeypatch):
+    """The nodes a tile shares with other tiles stay decompressed for them, those only it
+    reads do not (the part of its core farther than its halo's width from the border):
+    with a cache large enough, the plan decompresses the file's points exactly once."""
+    path = str(tmp_path / "deep.copc.laz")
+    write_copc(path, read_point_cloud(surface_las(str(tmp_path / "deep.las"))), 100)
+    decompressed = []
+    fetch = laspy.CopcReader._fetch_and_decompress_points_of_nodes
+
+    def counting(self, nodes):
+        decompressed.extend(nodes)
+        return fetch(self, nodes)
+
+    monkeypatch.setattr(laspy.CopcReader, "_fetch_and_decompress_points_of_nodes", counting)
+    monkeypatch.setattr(regions, "NODE_CACHE_BYTES", 2**30)
+    xs, ys = [0.0, 100 / 3, 200 / 3, 100.0], [0.0, 30.0, 50.0]  # off the octree's grid
+    tiles = [
+        Tile(i, j, core, core.grown(1.0), i == 2, j == 1)
+        for i, j in itertools.product(range(3), range(2))
+        for core in [Box(*(ORIGIN[:2] + [xs[i], ys[j]]), *(ORIGIN[:2] + [xs[i + 1], ys[j + 1]]))]
+    ]
+    whole = read_point_cloud(path)
+    with open_region_reader(path) as reader:
+        for tile in tiles:
+            cloud, index = reader.read_with_index(tile)
+            assert_same(cloud, whole, np.flatnonzero(tile.in_halo(whole.xyz)))
+        cached = set(reader.cache)
+    assert sum(node.point_count for node in decompressed) == N
+    alone = [
+        n for n in decompressed if any(regions._inside(n.bounds, regions._alone(t)) for t in tiles)
+    ]
+    assert alone and not cached & {
+        node.offset for node in alone
+    }  # not kept: nobody else reads them
 
 
 def stores(folder):
