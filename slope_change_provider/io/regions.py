@@ -354,20 +354,17 @@ class _CopcRegions(RegionReader):
     def read_with_index(self, region, dimensions=None):
         box = _box(region)
         nodes = [node for node in self._nodes(box) if node.point_count > 0]
-        records = np.concatenate(
-            self._records(nodes, _alone(region)) or [np.empty(0, self.header.point_format.dtype())]
-        )
-        index = np.concatenate(
-            [np.arange(node.point_count) + self.first_point[node.offset] for node in nodes]
-            or [np.empty(0, np.int64)]
-        )
         scales, offsets = self.header.scales, self.header.offsets
-        xy = np.column_stack([records[n] * scales[i] + offsets[i] for i, n in enumerate("XY")])
-        keep = np.flatnonzero(box.contains(xy))
+        parts, index = [np.empty(0, self.header.point_format.dtype())], [np.empty(0, np.int64)]
+        for node, records in zip(nodes, self._records(nodes, _alone(region))):
+            xy = np.column_stack([records[n] * scales[i] + offsets[i] for i, n in enumerate("XY")])
+            keep = np.flatnonzero(box.contains(xy))
+            parts.append(records if keep.size == len(records) else take_rows(records, keep))
+            index.append(keep + self.first_point[node.offset])
         points = laspy.ScaleAwarePointRecord(
-            take_rows(records, keep), self.header.point_format, scales, offsets
+            np.concatenate(parts), self.header.point_format, scales, offsets
         )
-        return _las_cloud(points, self.header, self.path, dimensions), index[keep]
+        return _las_cloud(points, self.header, self.path, dimensions), np.concatenate(index)
 
     def _records(self, nodes: list, alone: Box | None) -> list[np.ndarray]:
         """The point records of each of ``nodes`` (in file order). Decompressed nodes are
