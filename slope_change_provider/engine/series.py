@@ -69,14 +69,38 @@ def _label(index: int) -> str:
     return letters[index] if index < 26 else _label(index // 26 - 1) + letters[index % 26]
 
 
+class _Footprint:
+    """A zone's points (n, 3, m), their bounding box and, once asked, their k-d tree."""
+
+    def __init__(self, sign: int, points: np.ndarray):
+        self.sign, self.points = sign, points
+        self.low = points.min(axis=0) if len(points) else np.full(3, np.inf)
+        self.high = points.max(axis=0) if len(points) else np.full(3, -np.inf)
+        self._tree = None
+
+    @property
+    def tree(self) -> cKDTree:
+        if self._tree is None:
+            self._tree = cKDTree(self.points)
+        return self._tree
+
+    def near_share(self, other: _Footprint, tolerance: float) -> float:
+        """The fraction of these points lying within ``tolerance`` (m) of ``other``'s."""
+        distances = other.tree.query(self.points, distance_upper_bound=tolerance)[0]
+        return float(np.isfinite(distances).mean())
+
+
 def zone_overlap(first: np.ndarray, second: np.ndarray, tolerance: float) -> float:
     """The larger of the fractions of each zone's points (n, 3) lying within ``tolerance``
     (m) of the other zone's points: 1 when one zone covers the other."""
-    if len(first) == 0 or len(second) == 0:
+    return _overlap(_Footprint(0, first), _Footprint(0, second), tolerance)
+
+
+def _overlap(first: _Footprint, second: _Footprint, tolerance: float) -> float:
+    """:func:`zone_overlap` of two footprints."""
+    if len(first.points) == 0 or len(second.points) == 0:
         return 0.0
-    near_second = np.isfinite(cKDTree(second).query(first, distance_upper_bound=tolerance)[0])
-    near_first = np.isfinite(cKDTree(first).query(second, distance_upper_bound=tolerance)[0])
-    return float(max(near_second.mean(), near_first.mean()))
+    return max(first.near_share(second, tolerance), second.near_share(first, tolerance))
 
 
 def track_zones(
@@ -85,29 +109,38 @@ def track_zones(
     """Follow zones across periods: for each period, the track id (1, 2, …) of each of its
     zones, given as ``(sign, points)``. A zone continues the track of the same sign whose
     latest zone it overlaps most (at least MIN_OVERLAP, see :func:`zone_overlap`); each
-    track takes at most one zone per period; the others start new tracks."""
-    tracks: list[tuple[int, np.ndarray]] = []  # sign and latest points of each track
+    track takes at most one zone per period; the others start new tracks. Only zones whose
+    boxes come within ``tolerance`` of each other are compared point by point."""
+    tracks: list[_Footprint] = []  # the latest zone of each track
     ids_per_period = []
     for zones in zones_per_period:
+        footprints = [_Footprint(sign, points) for sign, points in zones]
+        signs = np.array([track.sign for track in tracks], dtype=np.int64)
+        lows = np.array([track.low for track in tracks]).reshape(-1, 3)
+        highs = np.array([track.high for track in tracks]).reshape(-1, 3)
         candidates = []
-        for zone_index, (sign, points) in enumerate(zones):
-            for track_index, (track_sign, track_points) in enumerate(tracks):
-                if track_sign == sign:
-                    overlap = zone_overlap(points, track_points, tolerance)
-                    if overlap >= MIN_OVERLAP:
-                        candidates.append((-overlap, zone_index, track_index))
+        for zone_index, zone in enumerate(footprints):
+            near = (
+                (signs == zone.sign)
+                & (lows <= zone.high + tolerance).all(axis=1)
+                & (zone.low <= highs + tolerance).all(axis=1)
+            )
+            for track_index in np.flatnonzero(near):
+                overlap = _overlap(zone, tracks[track_index], tolerance)
+                if overlap >= MIN_OVERLAP:
+                    candidates.append((-overlap, zone_index, int(track_index)))
         ids = [0] * len(zones)
         taken = set()
         for _, zone_index, track_index in sorted(candidates):
             if ids[zone_index] == 0 and track_index not in taken:
                 ids[zone_index] = track_index + 1
                 taken.add(track_index)
-        for zone_index, (sign, points) in enumerate(zones):
+        for zone_index, zone in enumerate(footprints):
             if ids[zone_index] == 0:
-                tracks.append((sign, points))
+                tracks.append(zone)
                 ids[zone_index] = len(tracks)
             else:
-                tracks[ids[zone_index] - 1] = (sign, points)
+                tracks[ids[zone_index] - 1] = zone
         ids_per_period.append(ids)
     return ids_per_period
 

@@ -62,6 +62,69 @@ def test_track_zones_follows_by_overlap_and_sign():
     assert track_zones([period_a, period_b], tolerance=1.0) == [[1, 2], [2, 1, 3, 4]]
 
 
+def _overlap_by_brute_force(first, second, tolerance):
+    """Every distance between the two zones' points."""
+    apart = np.linalg.norm(first[:, None, :] - second[None, :, :], axis=2) <= tolerance
+    return max(apart.any(axis=1).mean(), apart.any(axis=0).mean())
+
+
+def _tracks_by_brute_force(zones_per_period, tolerance):
+    """The tracks of :func:`track_zones` with every pair of zones compared point by point."""
+    tracks, ids_per_period = [], []
+    for zones in zones_per_period:
+        candidates = sorted(
+            (-overlap, zone, track)
+            for zone, (sign, points) in enumerate(zones)
+            for track, (track_sign, latest) in enumerate(tracks)
+            if sign == track_sign
+            and (overlap := _overlap_by_brute_force(points, latest, tolerance)) >= 0.2
+        )
+        ids, taken = [0] * len(zones), set()
+        for _, zone, track in candidates:
+            if not ids[zone] and track not in taken:
+                ids[zone], _ = track + 1, taken.add(track)
+        for zone, item in enumerate(zones):
+            if ids[zone]:
+                tracks[ids[zone] - 1] = item
+            else:
+                tracks.append(item)
+                ids[zone] = len(tracks)
+        ids_per_period.append(ids)
+    return ids_per_period
+
+
+def test_zones_whose_boxes_are_apart_by_less_than_the_tolerance_still_overlap():
+    rng = np.random.default_rng(7)
+    strip = np.column_stack([rng.uniform(0, 10, 300), rng.uniform(0, 0.5, 300), np.zeros(300)])
+    beside = strip + [0.0, 0.9, 0.0]  # boxes 0.4 m apart
+    assert zone_overlap(strip, beside, 1.0) == pytest.approx(
+        _overlap_by_brute_force(strip, beside, 1.0)
+    )
+    assert zone_overlap(strip, beside, 1.0) > 0.2
+    assert track_zones([[(1, strip)], [(1, beside)]], 1.0) == [[1], [1]]
+    farther = beside + [0.0, 0.7, 0.0]
+    assert zone_overlap(strip, farther, 1.0) == 0.0
+    assert track_zones([[(1, strip)], [(1, farther)]], 1.0) == [[1], [2]]
+
+
+def test_track_zones_equals_comparing_every_pair_point_by_point():
+    """Many zones of both signs, some touching, over four periods: the same tracks as
+    comparing every pair of zones by every point distance."""
+    rng = np.random.default_rng(11)
+    periods = []
+    for period in range(4):
+        zones = []
+        for k in range(30):
+            centre = rng.uniform(0, 40, 2)
+            radius = rng.uniform(0.5, 3.0)
+            sign = int(rng.choice([-1, 1]))
+            zones.append((sign, _blob(centre, radius, int(rng.integers(5, 60)), period * 100 + k)))
+        periods.append(zones)
+    tracks = track_zones(periods, tolerance=0.8)
+    assert tracks == _tracks_by_brute_force(periods, 0.8)
+    assert max(max(ids) for ids in tracks) < 4 * 30  # some zones did join a track
+
+
 @pytest.mark.parametrize(
     "rate, expected", [(0.2, "ordinary"), (-0.7, "pre-alarm"), (1.5, "alarm"), (0.5, "ordinary")]
 )
