@@ -5,10 +5,24 @@ with the fit of the in-memory run (:func:`.registration.coregister`; issue 10).
    point without stable areas) are gathered tile by tile in file order. When they would
    take more than half the budget, every k-th is kept (said in the log).
 2. The reference points that can pair with them or be their paired point's plane
-   neighbours (within 2 d_max plus a margin for the motion of the driving points from
-   their start, after INITIAL_TRANSFORM) are gathered tile by tile with their normals:
-   Morphometry of the points around them inside the tile's R halo, or the reference's own
-   Morphometry attributes (as :func:`.registration.reference_normals` reuses them).
+   neighbours (within the *reach* 2 d_max plus a margin for the motion of the driving
+   points from their start, after INITIAL_TRANSFORM) are gathered tile by tile with their
+   normals: Morphometry of the points around them inside the tile's R halo, or the
+   reference's own Morphometry attributes (as :func:`.registration.reference_normals`
+   reuses them). When the reference could exceed the budget, it is first only counted,
+   tile by tile, so that what is gathered always fits:
+
+   * the driving points and the reference around them fit: all of them drive the fit;
+   * the reference fits with at least :data:`MIN_DRIVING_POINTS`: every k-th driving
+     point drives it (said in the log);
+   * the reference alone exceeds the budget (large stable areas, or none: every compared
+     point drives the fit, and the reference around them is the whole overlap): the
+     driving points are thinned in space instead. A grid of square patches
+     (:data:`PATCH_REACHES` reaches a side) covers them, and the driving points of an
+     evenly spread subset of its rows and columns (:func:`spread_lines`) drive the fit, so
+     the reference gathered shrinks in proportion; the fewest patches taken that fit the
+     budget (said in the log). Refused when even one patch with the reference around it
+     does not fit, naming the smallest budget that does.
 3. The engine's ICP runs on the gathered points. A driving point paired farther from its
    start than the margin (``RegistrationResult.largest_motion``) makes the reference
    gathered again with twice that margin, so that the fit is the in-memory fit.
@@ -23,13 +37,14 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+from contextlib import contextmanager
 
 import numpy as np
 
 from ..engine.progress import Progress
 from ..engine.registration import apply_transform
 from ..engine.stable_areas import points_in_polygons
-from ..engine.tiles import Box, Extent, Tile, plan_tiles
+from ..engine.tiles import Box, Extent, Tile, plan_tiles, round_up_gb
 from ..errors import ParameterError
 from ..execution import run_tasks
 from ..i18n import tr
@@ -80,6 +95,12 @@ GATHERINGS = 4
 #: the fewest driving points kept when they are thinned to fit the budget (ten times the
 #: engine's minimum for a rigid motion)
 MIN_DRIVING_POINTS = 600
+#: the side of the patches the driving points are thinned in, in reaches (2 d_max plus the
+#: margin, m): the reference gathered around a patch of side P spans P + 2 reaches, so for
+#: a patch inside the survey (1 + 2/8)² ≈ 1.56 times the patch's area and about two thirds
+#: of it under the patch itself; the taken patches lie at least one patch apart, more than
+#: 2 reaches, so no reference point is gathered for two of them
+PATCH_REACHES = 8.0
 
 
 @dataclasses.dataclass
@@ -100,6 +121,57 @@ class Gathered:
         extras = [part[2] for part in parts if part[2] is not None]
         extra = np.concatenate(extras)[order] if extras else None
         return cls(positions[order], np.ascontiguousarray(xyz), extra)
+
+    def subset(self, keep) -> Gathered:
+        """The points ``keep`` (a mask, indices or a slice) selects."""
+        extra = None if self.extra is None else self.extra[keep]
+        return Gathered(self.positions[keep], self.xyz[keep], extra)
+
+
+@dataclasses.dataclass(frozen=True)
+class PatchGrid:
+    """Square patches of ``side`` (m), ``columns`` × ``rows`` of them centred on the
+    driving points, and the patch of each driving point (``index``: row · columns +
+    column)."""
+
+    side: float
+    columns: int
+    rows: int
+    index: np.ndarray
+
+    @classmethod
+    def over(cls, xy: np.ndarray, side: float) -> PatchGrid:
+        """The patches of ``side`` (m) covering the points ``xy`` (n, 2; m)."""
+        lo, hi = xy.min(axis=0), xy.max(axis=0)
+        counts = np.maximum(1, np.ceil((hi - lo) / side)).astype(np.int64)
+        origin = lo - (counts * side - (hi - lo)) / 2.0
+        cell = np.clip(np.floor((xy - origin) / side).astype(np.int64), 0, counts - 1)
+        return cls(side, int(counts[0]), int(counts[1]), cell[:, 1] * counts[0] + cell[:, 0])
+
+    def parity(self) -> np.ndarray:
+        """Each driving point's patch's class 0-3 by the parity of its column and row:
+        patches of one class lie at least a patch apart."""
+        return (self.index % self.columns) % 2 + 2 * ((self.index // self.columns) % 2)
+
+    def taken(self, patches: np.ndarray, stride: int) -> np.ndarray:
+        """Which of ``patches`` (indices) a ``stride`` takes: those in the rows and columns
+        :func:`spread_lines` keeps."""
+        columns = spread_lines(self.columns, stride)
+        rows = spread_lines(self.rows, stride)
+        return columns[patches % self.columns] & rows[patches // self.columns]
+
+
+def spread_lines(count: int, stride: int) -> np.ndarray:
+    """Which of ``count`` rows (or columns) of patches a ``stride`` (≥ 2) keeps: ⌈count /
+    stride⌉ of them spaced evenly from the first to the last (the middle one when only one),
+    never two side by side."""
+    kept = math.ceil(count / stride)
+    lines = np.zeros(count, dtype=bool)
+    if kept == 1:
+        lines[(count - 1) // 2] = True
+    else:
+        lines[np.floor(np.arange(kept) * (count - 1) / (kept - 1) + 0.5).astype(np.int64)] = True
+    return lines
 
 
 def coregister_tiled(
@@ -134,21 +206,27 @@ def coregister_tiled(
     for _ in range(GATHERINGS):
         starts = driving.xyz if initial is None else apply_transform(initial, driving.xyz)
         reach = 2.0 * settings.max_distance + margin
-        gathered = _gather_reference(
-            reference, extents[0], starts, reach, normals, tiled, temp_folder, progress
-        )
-        driving = _thinned(driving, len(gathered.xyz), budget_points, tiled)
-        if len(driving.xyz) < total:
-            log.warning(
-                tr(
-                    "The stable points do not fit the memory limit of {limit:g} GB with the "
-                    "reference around them: the fit is driven by {kept:,} of them, taken "
-                    "regularly, of {total:,}. Raise MEMORY_LIMIT to fit on all of them."
-                ).format(limit=tiled.memory_limit_gb, kept=len(driving.xyz), total=total)
-            )
-        stable = StablePoints(driving.extra, list(areas.names) if areas is not None else [])
+        with _reference_pass(
+            reference, extents[0], reach, normals, tiled, temp_folder, progress
+        ) as around:
+            patches = _in_patches(starts, around, budget_points, total, tiled, log)
+            gathered = around.gather(starts if patches is None else starts[patches])
+        if patches is not None:
+            used = driving.subset(patches)
+        else:
+            used = _thinned(driving, len(gathered.xyz), budget_points)
+            if len(used.xyz) < total:
+                log.warning(
+                    tr(
+                        "The stable points do not fit the memory limit of {limit:g} GB with "
+                        "the reference around them: the fit is driven by {kept:,} of them, "
+                        "taken regularly, of {total:,}. Raise MEMORY_LIMIT to fit on all of "
+                        "them."
+                    ).format(limit=tiled.memory_limit_gb, kept=len(used.xyz), total=total)
+                )
+        stable = StablePoints(used.extra, list(areas.names) if areas is not None else [])
         fit = fit_motion(
-            gathered.xyz, gathered.extra, driving.xyz, engine, stable, log, progress.sub(0.5, 0.9)
+            gathered.xyz, gathered.extra, used.xyz, engine, stable, log, progress.sub(0.5, 0.9)
         )
         if fit.largest_motion <= margin:
             break
@@ -169,7 +247,7 @@ def coregister_tiled(
             ).format(motion=fit.largest_motion)
         )
     matrix_file = to_file_units(fit.matrix, compared)
-    names, before, after = residual_statistics(fit, stable, len(driving.xyz))
+    names, before, after = residual_statistics(fit, stable, len(used.xyz))
     log_fit(fit, log)
     return Coregistration(fit, matrix_file, compared, names, before, after)
 
@@ -224,16 +302,80 @@ def _gather_driving(compared, extent, areas, tiled, folder, cap, progress):
     return gathered, len(gathered.xyz) if total is None else total
 
 
-def _thinned(driving: Gathered, reference: int, budget_points: float, tiled) -> Gathered:
+def _thinned(driving: Gathered, reference: int, budget_points: float) -> Gathered:
     """``driving``, every k-th kept when it does not fit the budget with the ``reference``
-    points gathered around it; refused when the reference alone leaves no room."""
+    points gathered around it (which leave room for :data:`MIN_DRIVING_POINTS` of them:
+    :func:`_in_patches`)."""
     room = budget_points - reference
     if len(driving.xyz) <= room:
         return driving
-    if room < MIN_DRIVING_POINTS:
-        _refuse_budget(len(driving.xyz), reference, tiled)
-    keep = slice(None, None, math.ceil(len(driving.xyz) / room))
-    return Gathered(driving.positions[keep], driving.xyz[keep], driving.extra[keep])
+    return driving.subset(slice(None, None, math.ceil(len(driving.xyz) / room)))
+
+
+def _in_patches(starts, around, budget_points, total, tiled, log) -> np.ndarray | None:
+    """Which driving points (their starts ``starts``, m; ``total`` of them before any
+    thinning) drive the fit when the reference around all of them exceeds the budget
+    (``budget_points`` points): those of the fewest-thinned spread-out patches
+    (:class:`PatchGrid`) that fit it with their reference (counted by ``around``, a
+    :class:`_ReferencePass`), said in the ``log``; None when the reference fits (every
+    k-th then, :func:`_thinned`). Refused when not even one patch fits."""
+    if around.points + len(starts) <= budget_points:
+        return None
+    grid = PatchGrid.over(starts[:, :2], PATCH_REACHES * around.reach)
+    near, counted, counts = around.count(starts, grid.index, grid.parity())
+    if near <= budget_points - min(MIN_DRIVING_POINTS, len(starts)):
+        return None
+    patches, driving = np.unique(grid.index, return_counts=True)
+    reference = np.zeros(len(patches), dtype=np.int64)
+    reference[np.searchsorted(patches, counted)] = counts
+    smallest = near + MIN_DRIVING_POINTS  # every k-th: points the budget must hold
+    for stride in range(2, max(grid.columns, grid.rows) + 1):
+        taken = grid.taken(patches, stride)
+        kept = int(driving[taken].sum())
+        around_taken = int(reference[taken].sum())
+        if kept >= MIN_DRIVING_POINTS and kept + around_taken <= budget_points:
+            log.warning(
+                tr(
+                    "The reference points around all {total:,} points that drive the fit (the "
+                    "stable points, or every compared point without stable areas) do not fit "
+                    "the memory limit of {limit:g} GB: the fit is driven by the {kept:,} of "
+                    "them ({percent:.2g} %) inside {taken:,} of {patches:,} square patches of "
+                    "{side:.3g} m spread evenly over the survey. Raise MEMORY_LIMIT to fit on "
+                    "all of them."
+                ).format(
+                    total=total,
+                    limit=tiled.memory_limit_gb,
+                    kept=kept,
+                    percent=100.0 * kept / total,
+                    taken=int(taken.sum()),
+                    patches=len(patches),
+                    side=grid.side,
+                )
+            )
+            return np.isin(grid.index, patches[taken])
+        smallest = min(smallest, _patches_need(kept * total / len(starts), around_taken, total))
+    raise ParameterError(
+        tr(
+            "The reference points around the {total:,} points that drive the fit do not fit "
+            "the memory limit of {limit:g} GB, even around a few square patches of {side:.3g} "
+            "m of them. Set the memory limit (MEMORY_LIMIT) to at least {needed:g} GB."
+        ).format(
+            total=total,
+            limit=tiled.memory_limit_gb,
+            side=grid.side,
+            needed=round_up_gb(smallest * REGISTRATION_BYTES_PER_POINT / 1e9),
+        )
+    )
+
+
+def _patches_need(driving: float, reference: int, total: int) -> float:
+    """The points a budget must hold for patches with ``driving`` points (of ``total``,
+    before the thinning in file order: a budget B keeps B/2 of them) and the ``reference``
+    points around them to drive the fit: all of it, and enough that its thinning in file
+    order leaves them :data:`MIN_DRIVING_POINTS`."""
+    if driving < MIN_DRIVING_POINTS:
+        return math.inf
+    return max(reference + driving, 2.0 * MIN_DRIVING_POINTS * total / driving)
 
 
 def driving_tile(reader, tile, areas, factors, first, stride, progress=None):
@@ -273,33 +415,114 @@ def _normal_source(reference, settings, log):
     return MorphometryStep.of(settings.normal, reference)
 
 
-def _gather_reference(reference, extent, starts, reach, normals, tiled, folder, progress):
-    """The reference points within ``reach`` (m) of a driving point's start ``starts``
-    (m), with their normals (:func:`_normal_source`'s ``normals``)."""
+@contextmanager
+def _reference_pass(reference, extent, reach, normals, tiled, folder, progress):
+    """A :class:`_ReferencePass` over ``reference`` (its LAS/LAZ/text copied into tiles
+    once, removed at the end of the block)."""
     factors = np.asarray(reference.factors)
     cube = normals.cube_half_side if isinstance(normals, MorphometryStep) else 0.0
     tiles = _plan(extent, cube / factors[0], tiled)
-    support = reach + math.sqrt(3.0) * cube  # the cube of a kept point reaches that far
-    arguments = []
-    for tile in tiles:
-        box = tile.halo.grown(support / factors[0])
-        near = Box(
-            box.xmin * factors[0],
-            box.ymin * factors[1],
-            box.xmax * factors[0],
-            box.ymax * factors[1],
-        ).contains(starts)
-        arguments.append((tile, starts[near], reach, support, normals, factors))
     with task_reader(
         reference.cloud.source, tiles, True, folder, tiled, progress.sub(0.2, 0.25)
-    ) as r:
+    ) as reader:
+        yield _ReferencePass(
+            reader, tiles, factors, extent.point_count, reach, normals, tiled, progress
+        )
+
+
+@dataclasses.dataclass
+class _ReferencePass:
+    """The reference read tile by tile around driving points for one gathering: its
+    ``points``, the ``reach`` (m) gathered around a driving point's start, the normals'
+    source (:func:`_normal_source`)."""
+
+    reader: object
+    tiles: list
+    factors: np.ndarray
+    points: int
+    reach: float
+    normals: object
+    tiled: TiledSettings
+    progress: object
+
+    @property
+    def support(self) -> float:
+        """How far from a start the points of a gathered point's cube reach (m)."""
+        cube = self.normals.cube_half_side if isinstance(self.normals, MorphometryStep) else 0
+        return self.reach + math.sqrt(3.0) * cube
+
+    def _near(self, tile: Tile, starts: np.ndarray) -> np.ndarray:
+        """Which ``starts`` (m) lie within :attr:`support` of ``tile``'s halo."""
+        box = tile.halo.grown(self.support / self.factors[0])
+        f = self.factors
+        return Box(box.xmin * f[0], box.ymin * f[1], box.xmax * f[0], box.ymax * f[1]).contains(
+            starts
+        )
+
+    def count(self, starts, patch, parity):
+        """How many reference points lie within the reach of ``starts`` (m), and per patch
+        (``patch`` of each start, ``parity`` its :meth:`PatchGrid.parity`): the patches
+        reached (sorted) and their counts; nothing held but one tile per task."""
+        arguments = []
+        for tile in self.tiles:
+            near = self._near(tile, starts)
+            arguments.append((tile, starts[near], patch[near], parity[near]))
+        parts = run_tasks(
+            reference_count_tile,
+            [
+                (self.reader, *argument, self.reach, self.support, self.factors)
+                for argument in arguments
+            ],
+            self.tiled.execution,
+            self.progress.sub(0.25, 0.3),
+        )
+        reached = np.concatenate([part[1] for part in parts])
+        patches, inverse = np.unique(reached, return_inverse=True)
+        counts = np.bincount(inverse, np.concatenate([part[2] for part in parts]))
+        return sum(part[0] for part in parts), patches, counts.astype(np.int64)
+
+    def gather(self, starts) -> Gathered:
+        """The reference points within the reach of ``starts`` (m), with their normals."""
+        arguments = [
+            (tile, starts[self._near(tile, starts)], self.reach, self.support)
+            for tile in self.tiles
+        ]
         parts = run_tasks(
             reference_tile,
-            [(r, *argument) for argument in arguments],
-            tiled.execution,
-            progress.sub(0.25, 0.5),
+            [(self.reader, *argument, self.normals, self.factors) for argument in arguments],
+            self.tiled.execution,
+            self.progress.sub(0.3, 0.5),
         )
-    return Gathered.joined(parts)
+        return Gathered.joined(parts)
+
+
+def reference_count_tile(
+    reader, tile, starts, patch, parity, reach, support, factors, progress=None
+):
+    """One task: how many reference points of ``tile``'s core lie within ``reach`` (m) of
+    a point of ``starts`` (m), and per patch (``patch`` of each start) the patches reached
+    and how many points lie within ``reach`` of one of its starts (one search per
+    ``parity`` class: its patches lie a patch apart, more than two reaches; searched as
+    far as ``support``, as :func:`reference_tile` does, so that both find the same)."""
+    from scipy.spatial import cKDTree
+
+    if not len(starts):
+        return 0, np.empty(0, np.int64), np.empty(0, np.int64)
+    cloud = _read(reader, tile)[0]
+    xyz = cloud.xyz[tile.in_core(cloud.xyz)] * factors
+    del cloud
+    near = np.zeros(len(xyz), dtype=bool)
+    reached = []
+    for kind in range(4):
+        mine = parity == kind
+        if not mine.any():
+            continue
+        distance, nearest = cKDTree(starts[mine]).query(xyz, distance_upper_bound=support)
+        hit = distance <= reach
+        near |= hit
+        reached.append(patch[mine][nearest[hit]])
+    patches, counts = np.unique(np.concatenate(reached), return_counts=True)
+    return int(near.sum()), patches, counts
 
 
 def reference_tile(reader, tile, starts, reach, support, normals, factors, progress=None):
@@ -326,23 +549,6 @@ def reference_tile(reader, tile, starts, reach, support, normals, factors, progr
         attributes = normals([cloud], [xyz[around]], progress)
         unit = np.column_stack([attributes[f"normal_{axis}"] for axis in "xyz"])[near[around]]
     return positions[near], xyz[near], None if unit is None else unit.astype(float)
-
-
-def _refuse_budget(driving: int, reference: int, tiled: TiledSettings) -> None:
-    """Refuse a reference gathered around the stable points too large for the budget."""
-    needed = (MIN_DRIVING_POINTS + reference) * REGISTRATION_BYTES_PER_POINT / 1e9
-    raise ParameterError(
-        tr(
-            "The {count:,} reference points around the {driving:,} stable points do not fit "
-            "the memory limit of {limit:g} GB. Set the memory limit (MEMORY_LIMIT) to at least "
-            "{needed:.2f} GB, or draw smaller stable areas."
-        ).format(
-            count=reference,
-            driving=driving,
-            needed=math.ceil(needed * 100) / 100,
-            limit=tiled.memory_limit_gb,
-        )
-    )
 
 
 def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tiled, progress):

@@ -106,19 +106,26 @@ def test_registration_in_tiles_equals_the_run_in_memory(qgis_app, surveys, in_me
     assert _hidden(tmp_path) == []
 
 
-def test_beyond_the_budget_the_stable_points_are_thinned_regularly(
-    qgis_app, surveys, in_memory, tmp_path
-):
+def _warnings():
+    """A Processing feedback that keeps the run's warnings."""
     from qgis.core import QgsProcessingFeedback
 
     class Warnings(QgsProcessingFeedback):
-        lines = []
+        def __init__(self):
+            super().__init__()
+            self.lines = []
 
         def pushWarning(self, text):
             self.lines.append(text)
 
+    return Warnings()
+
+
+def test_beyond_the_budget_the_stable_points_are_thinned_regularly(
+    qgis_app, surveys, in_memory, tmp_path
+):
     expected, _ = in_memory
-    feedback = Warnings()
+    feedback = _warnings()
     result = _run(
         {**_common(surveys), **_outputs(tmp_path, "thin"), "MEMORY_LIMIT": 0.014}, feedback
     )
@@ -154,6 +161,83 @@ def test_a_budget_too_small_for_the_reference_and_a_cancel_leave_nothing(
     with pytest.raises(QgsProcessingException, match="tile by tile.*copc.laz"):
         _run({**common, "MEMORY_LIMIT": SMALL, "OUTPUT": str(tmp_path / "moved.las")})
     assert os.listdir(tmp_path) == []
+
+
+#: the motion is at most ~3 cm (3, −2, 4 cm and 0.05° at 22 m): 15 cm finds it and keeps
+#: the reach (2 d_max + margin = 0.45 m) small against the 31 m slope: patches of 3.6 m
+NEAR = {"MAX_DISTANCE": 0.15}
+PATCHED = 0.012  # GB: the reference around every compared point (60 000) does not fit
+
+
+@pytest.fixture(scope="module")
+def still(tmp_path_factory):
+    """The slope surveyed twice without change, the second survey moved by the known
+    motion about the reference's centre; no stable areas."""
+    from synthetic import rough_slope
+
+    folder = tmp_path_factory.mktemp("tiled_registration_still")
+    reference = rough_slope(COUNT, seed=0)
+    truth = known_motion(reference.mean(axis=0))
+    compared = write_las(folder / "compared.las", moved_by(truth, rough_slope(COUNT, seed=1)))
+    return {
+        "REFERENCE": write_las(folder / "reference.las", reference),
+        "COMPARED": compared,
+    }, truth
+
+
+def test_without_stable_areas_beyond_the_budget_the_fit_is_driven_by_patches(
+    qgis_app, still, tmp_path
+):
+    from qgis.core import QgsPointCloudLayer
+
+    from slope_change_provider.workflow.tiled_registration import (
+        MIN_DRIVING_POINTS,
+        REGISTRATION_BYTES_PER_POINT,
+    )
+
+    inputs, truth = still
+    # every compared point drives the fit: the reference around them, all of it, leaves
+    # no room in the budget for the fewest driving points every k-th thinning would keep
+    assert COUNT > PATCHED * 1e9 / REGISTRATION_BYTES_PER_POINT - MIN_DRIVING_POINTS
+    outputs = _outputs(tmp_path, "patched")
+    feedback = _warnings()
+    result = _run({**inputs, **outputs, **NEAR, "MEMORY_LIMIT": PATCHED}, feedback)
+    line = next(text for text in feedback.lines if "square patches" in text)
+    kept, taken, patches = (
+        int(v.replace(",", ""))
+        for v in re.search(
+            r"by the ([\d,]+) of .* inside ([\d,]+) of ([\d,]+) square", line
+        ).groups()
+    )
+    assert 1 < taken < patches and MIN_DRIVING_POINTS <= result["FITTED_POINTS"] <= kept
+    assert kept < COUNT / 4
+    # the motion undone: the slope's corners moved and registered back land within 1 cm of
+    # where they were: the surveys' noise, half the motion's smallest component (2 cm), so
+    # a fit that missed the motion fails (on these ~4 000 points it lands within 4 mm)
+    corners = CORNER + np.array([[0.0, 0.0, 0.0], [SIDE, SIDE, 0.0], [SIDE, 0.0, 10.0]])
+    back = moved_by(_matrix(outputs["TRANSFORM"]), moved_by(truth, corners))
+    assert np.abs(back - corners).max() < 0.01
+    layer = QgsPointCloudLayer(outputs["OUTPUT"], "moved", "copc")
+    assert layer.isValid() and layer.crs().authid() == "EPSG:32633"
+    assert layer.pointCount() == COUNT
+    assert _hidden(tmp_path) == []
+
+
+def test_without_stable_areas_a_budget_too_small_for_one_patch_names_the_minimum(
+    qgis_app, still, tmp_path
+):
+    from qgis.core import QgsProcessingException
+
+    inputs, _ = still
+    outputs = _outputs(tmp_path, "tiny")
+    with pytest.raises(QgsProcessingException, match="patches") as refused:
+        _run({**inputs, **outputs, **NEAR, "MEMORY_LIMIT": 0.002})
+    assert os.listdir(tmp_path) == []
+    needed = float(re.search(r"at least ([\d.]+) GB", str(refused.value)).group(1))
+    assert 0.002 < needed < PATCHED
+    feedback = _warnings()
+    _run({**inputs, **outputs, **NEAR, "MEMORY_LIMIT": needed}, feedback)
+    assert any("square patches" in text for text in feedback.lines)
 
 
 def test_on_a_dask_cluster_on_the_loopback(qgis_app, surveys, in_memory, tmp_path, monkeypatch):

@@ -164,3 +164,106 @@ def test_the_moved_cloud_written_in_columns_is_the_cloud_moved_in_memory(pair, t
         assert np.all(np.asarray(extent.mins) <= a.xyz.min(axis=0))
         assert np.all(np.asarray(extent.maxs) >= a.xyz.max(axis=0))
     assert not [name for name in os.listdir(tmp_path) if name.startswith(".sc")]
+
+
+#: the compared survey's motion is at most ~9 cm (4, 3, 5 cm and 0.08° at 15 m): a largest
+#: correspondence distance of 15 cm finds it and keeps the reach (2 d_max + margin = 0.45 m)
+#: small against the 22 m slope, so its patches (3.6 m) are many
+NEAR = CoregistrationSettings(
+    normal=NormalSettings(cube_half_side=1.0), max_distance=0.15, convergence=1e-5
+)
+PATCHED_GB = 0.01
+
+
+TRUTH = motion(CORNER + SIDE / 2, 0.08, (0.04, -0.03, 0.05))
+
+
+@pytest.fixture(scope="module")
+def still_pair(tmp_path_factory):
+    """The slope surveyed twice without change, the second survey moved by ``TRUTH``."""
+    folder = tmp_path_factory.mktemp("tiled_registration_still")
+    moved = apply(TRUTH, _slope(COUNT, 1))
+    return {
+        "reference": write_las(folder / "reference.las", _slope(COUNT, 0), epsg=None),
+        "compared": write_las(folder / "compared.las", moved, epsg=None),
+        "folder": folder,
+    }
+
+
+@pytest.fixture(scope="module")
+def patched(still_pair):
+    """Without stable areas, at a limit the reference around every compared point exceeds:
+    the fit in memory; the tiled fit, its log and the driving points it was given."""
+    from slope_change_provider.workflow import tiled_registration
+
+    given = []
+
+    def recording(reference_xyz, normals, compared_xyz, *arguments):
+        given.append(compared_xyz.copy())
+        return fit_motion(reference_xyz, normals, compared_xyz, *arguments)
+
+    fit_motion = tiled_registration.fit_motion
+    tiled_registration.fit_motion = recording
+    try:
+        whole, tiled, log = _both(still_pair, None, NEAR, PATCHED_GB)
+    finally:
+        tiled_registration.fit_motion = fit_motion
+    return whole, tiled, log, given[-1]
+
+
+def test_every_kth_point_would_not_fit_the_reference_around_them(still_pair):
+    """What the every-k-th thinning alone would gather (the reference within the reach of
+    every k-th compared point, as many as half the budget holds) leaves no room for the
+    fewest driving points: this limit needs the patches."""
+    from scipy.spatial import cKDTree
+
+    from slope_change_provider.workflow.tiled_registration import (
+        MIN_DRIVING_POINTS,
+        REGISTRATION_BYTES_PER_POINT,
+    )
+
+    budget = PATCHED_GB * 1e9 / REGISTRATION_BYTES_PER_POINT
+    compared = read_point_cloud(still_pair["compared"]).xyz
+    driving = compared[:: int(np.ceil(len(compared) / (budget / 2)))]
+    reach = 3 * NEAR.max_distance  # the first gathering's margin is d_max
+    distance = cKDTree(driving).query(read_point_cloud(still_pair["reference"]).xyz)[0]
+    assert np.count_nonzero(distance <= reach) > budget - MIN_DRIVING_POINTS
+
+
+def test_without_stable_areas_the_fit_is_driven_by_patches_and_recovers_the_motion(patched):
+    import re
+
+    from slope_change_provider.workflow.tiled_registration import PATCH_REACHES
+
+    whole, tiled, log, driving = patched
+    line = next(text for text in log.warnings if "square patches" in text)
+    kept, taken, patches, side = re.search(
+        r"by the ([\d,]+) of them .* inside ([\d,]+) of ([\d,]+) square patches of ([\d.]+) m",
+        line,
+    ).groups()
+    kept, taken, patches = (int(v.replace(",", "")) for v in (kept, taken, patches))
+    assert float(side) == pytest.approx(PATCH_REACHES * 3 * NEAR.max_distance)
+    assert 1 < taken < patches and kept == len(driving) < COUNT / 3
+    assert not any("taken regularly" in text for text in log.warnings)
+    # the fit undoes the known motion: the slope's corners, moved and registered back,
+    # land within 1 cm of where they were. The fit on every point in memory lands them
+    # within about 4 mm (two independent samplings of a rough slope, 1 cm noise); one on
+    # a tenth of them is up to √10 ≈ 3 times less certain in its random part, and 1 cm is
+    # a third of the motion's smallest component (3 cm), so a fit missing the motion fails
+    corners = CORNER + np.array([[0.0, 0.0, 0.0], [SIDE, 0.0, 10.0], [SIDE, SIDE, 0.0]])
+    for fit in (whole.fit, tiled.fit):
+        back = apply(fit.matrix, apply(TRUTH, corners))
+        assert np.abs(back - corners).max() < 0.01
+
+
+def test_the_patches_are_spread_over_the_whole_survey(patched):
+    """The driving points of the patches span the slope: their bounding box covers most
+    of it in both directions, and they are far fewer than the compared points."""
+    _, tiled, _, driving = patched
+    assert len(driving) < COUNT / 3
+    span = (driving[:, :2].max(axis=0) - driving[:, :2].min(axis=0)) / SIDE
+    assert np.all(span > 0.9), span
+
+
+def apply(matrix, xyz):
+    return xyz @ matrix[:3, :3].T + matrix[:3, 3]
