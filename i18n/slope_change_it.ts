@@ -1948,8 +1948,8 @@
       <translation>Il limite di memoria di {limit:g} GB è troppo basso per vicinati che arrivano a {halo:g} unità: un tassello con il suo bordo richiede {tile:.2g} GB, e si calcolano {share:g} tasselli alla volta. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:g} GB.</translation>
     </message>
     <message>
-      <source>The {count:,} reference points around the {driving:,} stable points do not fit the memory limit of {limit:g} GB. Set the memory limit (MEMORY_LIMIT) to at least {needed:.2f} GB, or draw smaller stable areas.</source>
-      <translation>I {count:,} punti del riferimento attorno ai {driving:,} punti stabili non stanno nel limite di memoria di {limit:g} GB. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:.2f} GB, oppure disegnate aree stabili più piccole.</translation>
+      <source>The reference points around the {total:,} points that drive the fit do not fit the memory limit of {limit:g} GB, even around a few square patches of {side:.3g} m of them. Set the memory limit (MEMORY_LIMIT) to at least {needed:g} GB.</source>
+      <translation>I punti del riferimento attorno ai {total:,} punti che guidano l'adattamento non stanno nel limite di memoria di {limit:g} GB, nemmeno attorno a pochi riquadri di {side:.3g} m di lato. Impostate il limite di memoria (MEMORY_LIMIT) ad almeno {needed:g} GB.</translation>
     </message>
     <message>
       <source>The fit moved stable points by up to {motion:.3f} m, farther than the margin the reference was gathered with: gathering it again with a margin of {margin:.3f} m</source>
@@ -1958,6 +1958,10 @@
     <message>
       <source>The fit kept moving the stable points farther than the reference gathered around them ({motion:.3f} m). Give a coarse INITIAL_TRANSFORM or a smaller largest correspondence distance.</source>
       <translation>L'adattamento ha continuato a spostare i punti stabili oltre il riferimento raccolto attorno a essi ({motion:.3f} m). Indicate una INITIAL_TRANSFORM approssimativa o una distanza massima di corrispondenza più piccola.</translation>
+    </message>
+    <message>
+      <source>The reference points around all {total:,} points that drive the fit (the stable points, or every compared point without stable areas) do not fit the memory limit of {limit:g} GB: the fit is driven by the {kept:,} of them ({percent:.2g} %) inside {taken:,} of {patches:,} square patches of {side:.3g} m spread evenly over the survey. Raise MEMORY_LIMIT to fit on all of them.</source>
+      <translation>I punti del riferimento attorno a tutti i {total:,} punti che guidano l'adattamento (i punti stabili, oppure tutti i punti del rilievo confrontato senza aree stabili) non stanno nel limite di memoria di {limit:g} GB: l'adattamento è guidato dai {kept:,} di essi ({percent:.2g} %) dentro {taken:,} dei {patches:,} riquadri di {side:.3g} m di lato, distribuiti uniformemente sul rilievo. Aumentate MEMORY_LIMIT per adattare su tutti.</translation>
     </message>
     <message>
       <source>The stable points do not fit the memory limit of {limit:g} GB with the reference around them: the fit is driven by {kept:,} of them, taken regularly, of {total:,}. Raise MEMORY_LIMIT to fit on all of them.</source>
