@@ -20,9 +20,11 @@ with the fit of the in-memory run (:func:`.registration.coregister`; issue 10).
      driving points are thinned in space instead. A grid of square patches
      (:data:`PATCH_REACHES` reaches a side) covers them, and the driving points of an
      evenly spread subset of its rows and columns (:func:`spread_lines`) drive the fit, so
-     the reference gathered shrinks in proportion; the fewest patches taken that fit the
-     budget (said in the log). Refused when even one patch with the reference around it
-     does not fit, naming the smallest budget that does.
+     the reference gathered shrinks in proportion: every s-th row and column of patches
+     (s ≥ 2, the smallest s whose patches fit the budget with the reference around them,
+     said in the log), so that only the reference around those is ever gathered. Refused
+     when even one patch with the reference around it does not fit, naming the smallest
+     budget that does.
 3. The engine's ICP runs on the gathered points. A driving point paired farther from its
    start than the margin (``RegistrationResult.largest_motion``) makes the reference
    gathered again with twice that margin, so that the fit is the in-memory fit.
