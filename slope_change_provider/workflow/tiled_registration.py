@@ -317,11 +317,12 @@ def _thinned(driving: Gathered, reference: int, budget_points: float) -> Gathere
 def _in_patches(starts, around, budget_points, total, tiled, log) -> np.ndarray | None:
     """Which driving points (their starts ``starts``, m; ``total`` of them before any
     thinning) drive the fit when the reference around all of them exceeds the budget
-    (``budget_points`` points): those of the fewest-thinned spread-out patches
-    (:class:`PatchGrid`) that fit it with their reference (counted by ``around``, a
-    :class:`_ReferencePass`), said in the ``log``; None when the reference fits (every
-    k-th then, :func:`_thinned`). Refused when not even one patch fits."""
-    if around.points + len(starts) <= budget_points:
+    (``budget_points`` points): a mask of those in the most spread-out patches
+    (:class:`PatchGrid`, the smallest stride) that fit it with the reference around them
+    (counted by ``around``, a :class:`_ReferencePass`), said in the ``log``; None when the
+    reference fits (every k-th then, :func:`_thinned`). Refused when not even one patch
+    fits, naming the smallest budget that does."""
+    if around.points + len(starts) <= budget_points or not len(starts):
         return None
     grid = PatchGrid.over(starts[:, :2], PATCH_REACHES * around.reach)
     near, counted, counts = around.count(starts, grid.index, grid.parity())
@@ -424,34 +425,31 @@ def _reference_pass(reference, extent, reach, normals, tiled, folder, progress):
     factors = np.asarray(reference.factors)
     cube = normals.cube_half_side if isinstance(normals, MorphometryStep) else 0.0
     tiles = _plan(extent, cube / factors[0], tiled)
+    support = reach + math.sqrt(3.0) * cube  # the cube of a kept point reaches that far
     with task_reader(
         reference.cloud.source, tiles, True, folder, tiled, progress.sub(0.2, 0.25)
     ) as reader:
         yield _ReferencePass(
-            reader, tiles, factors, extent.point_count, reach, normals, tiled, progress
+            reader, tiles, factors, extent.point_count, reach, support, normals, tiled, progress
         )
 
 
 @dataclasses.dataclass
 class _ReferencePass:
     """The reference read tile by tile around driving points for one gathering: its
-    ``points``, the ``reach`` (m) gathered around a driving point's start, the normals'
-    source (:func:`_normal_source`)."""
+    ``points``, the ``reach`` (m) gathered around a driving point's start, how far from it
+    the cubes of the gathered points reach (``support``, m), the normals' source
+    (:func:`_normal_source`)."""
 
     reader: object
     tiles: list
     factors: np.ndarray
     points: int
     reach: float
+    support: float
     normals: object
     tiled: TiledSettings
     progress: object
-
-    @property
-    def support(self) -> float:
-        """How far from a start the points of a gathered point's cube reach (m)."""
-        cube = self.normals.cube_half_side if isinstance(self.normals, MorphometryStep) else 0
-        return self.reach + math.sqrt(3.0) * cube
 
     def _near(self, tile: Tile, starts: np.ndarray) -> np.ndarray:
         """Which ``starts`` (m) lie within :attr:`support` of ``tile``'s halo."""
