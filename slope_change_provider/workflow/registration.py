@@ -28,6 +28,7 @@ from ..engine.stable_areas import stable_statistics
 from ..errors import InputError, ParameterError
 from ..i18n import tr
 from ..io import PointCloud
+from ..io.las import _text_scales_offsets
 from .change import fit_planes, reference_morphometry
 from .lod import StableAreas, StablePoints, stable_points
 from .log import Log
@@ -191,13 +192,16 @@ def coregister(
 
 
 def on_file_grid(xyz: np.ndarray, cloud: PointCloud) -> np.ndarray:
-    """``xyz`` (file units) as ``cloud``'s LAS grid stores them (its scales and offsets;
-    unchanged for a text cloud): the moved survey is the one its output file holds, so
-    that a Change Series measures a survey registered in memory or tile by tile alike."""
+    """``xyz`` (file units) as the output of ``cloud`` moved to ``xyz`` stores them: on
+    its LAS grid (scales and offsets), or for a text cloud on the grid its output gets
+    from the points' own bounds: the moved survey is the one its output file holds, so
+    that a Change Series measures a survey registered in memory or tile by tile alike
+    (:func:`.tiled_registration.write_moved_tiled` lays its output on the same grid)."""
     header = cloud._header
     if header is None:
-        return xyz
-    scales, offsets = np.asarray(header.scales), np.asarray(header.offsets)
+        scales, offsets = _text_scales_offsets(xyz)
+    else:
+        scales, offsets = np.asarray(header.scales), np.asarray(header.offsets)
     return np.round((xyz - offsets) / scales) * scales + offsets
 
 

@@ -557,14 +557,14 @@ def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tile
     :class:`.tiled.TiledSummary` of the run."""
     path = compared.cloud.source
     extent = cloud_extent(path)
-    moved = apply_transform(matrix_file, _corners(extent.mins, extent.maxs))
-    lo, hi = moved.min(axis=0), moved.max(axis=0)
+    template = empty_cloud(path)
+    lo, hi = _moved_bounds(template, extent, matrix_file, output_path, tiled, progress)
     moved_extent = Extent(extent.point_count, tuple(lo), tuple(hi))
     with budget_refusal(tiled, 0.0):
         depth = grid_depth(moved_extent, 0.0, tiled.task_budget_bytes(), TILE_BYTES_PER_POINT)
     with open_tiled_writer(
         output_path,
-        empty_cloud(path),
+        template,
         {},
         (lo, hi),
         crs_wkt=compared.crs_wkt,
@@ -577,7 +577,7 @@ def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tile
         tiles = _moved_back(grid.tiles(0.0), inverse, lo[2], hi[2], slack)
         with temporary_folder(output_path) as folder:
             encoder = writer.encoder()
-            with task_reader(path, tiles, False, folder, tiled, progress.sub(0, 0.1)) as reader:
+            with task_reader(path, tiles, False, folder, tiled, progress.sub(0.05, 0.1)) as reader:
                 results = run_tasks(
                     moved_tile,
                     [
@@ -591,6 +591,36 @@ def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tile
                 writer.add_encoded(result.encoded)
                 progress.sub(0.95, 1.0).step((number + 1) / len(results))
     return summarise(results, grid.side / (1 << grid.depth) * compared.factors[0])
+
+
+def _moved_bounds(template, extent, matrix_file, output_path, tiled, progress):
+    """The (min, max) corners (file units) of the compared cloud moved by ``matrix_file``
+    that its output's header is laid out on: the moved box of its header's for a LAS grid
+    (the output keeps that grid); the moved points' own bounds for a text cloud (read once
+    more, tile by tile), as the run in memory sets its output's grid on them (the offsets
+    the floor of their minimum), so that both store the same coordinates."""
+    if template._header is not None:
+        moved = apply_transform(matrix_file, _corners(extent.mins, extent.maxs))
+        return moved.min(axis=0), moved.max(axis=0)
+    tiles = _plan(extent, 0.0, tiled)
+    with temporary_folder(output_path) as folder:
+        with task_reader(template.source, tiles, False, folder, tiled, progress.sub(0, 0.02)) as r:
+            parts = run_tasks(
+                moved_bounds_tile,
+                [(r, tile, matrix_file) for tile in tiles],
+                tiled.execution,
+                progress.sub(0.02, 0.05),
+            )
+    parts = [part for part in parts if part is not None]
+    return np.min([lo for lo, _ in parts], axis=0), np.max([hi for _, hi in parts], axis=0)
+
+
+def moved_bounds_tile(reader, tile, matrix_file, progress=None):
+    """One task: the (min, max) corners of ``tile``'s core points moved by
+    ``matrix_file`` (None when it holds none)."""
+    cloud = _read(reader, tile)[0]
+    moved = apply_transform(matrix_file, cloud.xyz[tile.in_core(cloud.xyz)])
+    return (moved.min(axis=0), moved.max(axis=0)) if len(moved) else None
 
 
 def _moved_back(tiles: list[Tile], inverse, z_low, z_high, slack) -> list[Tile]:

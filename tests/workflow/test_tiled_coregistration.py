@@ -121,17 +121,25 @@ def test_the_tiled_fit_is_the_fit_in_memory(pair, stable):
                 assert b[key] == pytest.approx(a[key], rel=1e-9, nan_ok=True), key
 
 
-def test_the_moved_cloud_written_in_columns_is_the_cloud_moved_in_memory(pair, tmp_path):
+@pytest.mark.parametrize("text", [False, True])
+def test_the_moved_cloud_written_in_columns_is_the_cloud_moved_in_memory(pair, tmp_path, text):
     """A compared survey turned by 2° (INITIAL_TRANSFORM undoing most of it): its points
-    move across the output's columns, each written once where the in-memory run puts it."""
+    move across the output's columns, each written once where the in-memory run puts it,
+    from a LAS survey (on its grid) and from a text one (µm, off any grid: both outputs
+    are laid on the moved points' own bounds)."""
     from slope_change_provider.io.regions import cloud_extent
 
     truth = read_point_cloud(pair["compared"])
     turn = motion(CORNER + SIDE / 2, 2.0, (0.3, -0.2, 0.0))
     turned = truth.xyz @ turn[:3, :3].T + turn[:3, 3]
-    path = write_las(
-        tmp_path / "turned.las", turned, epsg=None, extra={"tag": truth.attributes["tag"]}
-    )
+    if text:
+        path = str(tmp_path / "turned.xyz")
+        table = np.column_stack([turned, truth.attributes["tag"]])
+        np.savetxt(path, table, fmt="%.6f %.6f %.6f %d", header="X Y Z tag", comments="")
+    else:
+        path = write_las(
+            tmp_path / "turned.las", turned, epsg=None, extra={"tag": truth.attributes["tag"]}
+        )
     coarse = np.linalg.inv(motion(CORNER + SIDE / 2, 1.97, (0.28, -0.21, 0.0)))
     settings = CoregistrationSettings(
         normal=NormalSettings(cube_half_side=1.0),
@@ -163,6 +171,14 @@ def test_the_moved_cloud_written_in_columns_is_the_cloud_moved_in_memory(pair, t
         extent = cloud_extent(output)
         assert np.all(np.asarray(extent.mins) <= a.xyz.min(axis=0))
         assert np.all(np.asarray(extent.maxs) >= a.xyz.max(axis=0))
+        if text:  # the same grid: the same header bounds, those of the points
+            assert (extent.mins, extent.maxs) == (
+                cloud_extent(in_memory).mins,
+                cloud_extent(in_memory).maxs,
+            )
+    # the survey moved in memory is the one its output holds (what a Change Series measures)
+    order = np.argsort(whole.moved.cloud.attributes["tag"])
+    np.testing.assert_array_equal(whole.moved.cloud.xyz[order], a.xyz[order_a])
     assert not [name for name in os.listdir(tmp_path) if name.startswith(".sc")]
 
 
