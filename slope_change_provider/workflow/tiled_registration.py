@@ -31,7 +31,9 @@ with the fit of the in-memory run (:func:`.registration.coregister`; issue 10).
 4. The moved compared cloud is written column by column of the output's octree: a moved
    point may fall in another column than where it was read, so each column reads the
    compared points of its box moved back (a little wider) and keeps those whose moved,
-   rounded position it holds (:meth:`.tiled.ColumnGrid.holds`).
+   rounded position it holds (:meth:`.tiled.ColumnGrid.holds`). The output keeps a LAS
+   survey's grid; a text survey's is set on its moved points' own bounds (read once more),
+   as in memory (:func:`.registration.on_file_grid`).
 """
 
 from __future__ import annotations
