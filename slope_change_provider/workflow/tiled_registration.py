@@ -330,14 +330,14 @@ def _in_patches(starts, around, budget_points, total, tiled, log) -> np.ndarray 
     near, counted, counts = around.count(starts, grid.index, grid.parity())
     if near <= budget_points - min(MIN_DRIVING_POINTS, len(starts)):
         return None
-    patches, driving = np.unique(grid.index, return_counts=True)
-    reference = np.zeros(len(patches), dtype=np.int64)
-    reference[np.searchsorted(patches, counted)] = counts
+    patches, driving_counts = np.unique(grid.index, return_counts=True)
+    reference_counts = np.zeros(len(patches), dtype=np.int64)
+    reference_counts[np.searchsorted(patches, counted)] = counts
     smallest = near + MIN_DRIVING_POINTS  # every k-th: points the budget must hold
     for stride in range(2, max(grid.columns, grid.rows) + 1):
         taken = grid.taken(patches, stride)
-        kept = int(driving[taken].sum())
-        around_taken = int(reference[taken].sum())
+        kept = int(driving_counts[taken].sum())
+        around_taken = int(reference_counts[taken].sum())
         if kept >= MIN_DRIVING_POINTS and kept + around_taken <= budget_points:
             log.warning(
                 tr(

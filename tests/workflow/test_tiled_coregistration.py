@@ -13,6 +13,7 @@ from clouds import write_las
 from test_tiled import DENSITY, _slope
 
 from slope_change_provider.engine.progress import Progress
+from slope_change_provider.engine.registration import apply_transform
 from slope_change_provider.io import read_point_cloud, write_point_cloud
 from slope_change_provider.workflow import StableAreas, coregister
 from slope_change_provider.workflow.log import SilentLog
@@ -189,8 +190,6 @@ NEAR = CoregistrationSettings(
     normal=NormalSettings(cube_half_side=1.0), max_distance=0.15, convergence=1e-5
 )
 PATCHED_GB = 0.01
-
-
 TRUTH = motion(CORNER + SIDE / 2, 0.08, (0.04, -0.03, 0.05))
 
 
@@ -198,7 +197,7 @@ TRUTH = motion(CORNER + SIDE / 2, 0.08, (0.04, -0.03, 0.05))
 def still_pair(tmp_path_factory):
     """The slope surveyed twice without change, the second survey moved by ``TRUTH``."""
     folder = tmp_path_factory.mktemp("tiled_registration_still")
-    moved = apply(TRUTH, _slope(COUNT, 1))
+    moved = apply_transform(TRUTH, _slope(COUNT, 1))
     return {
         "reference": write_las(folder / "reference.las", _slope(COUNT, 0), epsg=None),
         "compared": write_las(folder / "compared.las", moved, epsg=None),
@@ -268,7 +267,7 @@ def test_without_stable_areas_the_fit_is_driven_by_patches_and_recovers_the_moti
     # a third of the motion's smallest component (3 cm), so a fit missing the motion fails
     corners = CORNER + np.array([[0.0, 0.0, 0.0], [SIDE, 0.0, 10.0], [SIDE, SIDE, 0.0]])
     for fit in (whole.fit, tiled.fit):
-        back = apply(fit.matrix, apply(TRUTH, corners))
+        back = apply_transform(fit.matrix, apply_transform(TRUTH, corners))
         assert np.abs(back - corners).max() < 0.01
 
 
@@ -279,7 +278,3 @@ def test_the_patches_are_spread_over_the_whole_survey(patched):
     assert len(driving) < COUNT / 3
     span = (driving[:, :2].max(axis=0) - driving[:, :2].min(axis=0)) / SIDE
     assert np.all(span > 0.9), span
-
-
-def apply(matrix, xyz):
-    return xyz @ matrix[:3, :3].T + matrix[:3, 3]
