@@ -19,12 +19,14 @@ with the fit of the in-memory run (:func:`.registration.coregister`; issue 10).
      point drives the fit, and the reference around them is the whole overlap): the
      driving points are thinned in space instead. A grid of square patches
      (:data:`PATCH_REACHES` reaches a side) covers them, and the driving points of an
-     evenly spread subset of its rows and columns (:func:`spread_lines`) drive the fit, so
-     the reference gathered shrinks in proportion: every s-th row and column of patches
-     (s ≥ 2, the smallest s whose patches fit the budget with the reference around them,
-     said in the log), so that only the reference around those is ever gathered. Refused
-     when even one patch with the reference around it does not fit, naming the smallest
-     budget that does.
+     evenly spread subset of its rows and columns drive the fit, so the reference gathered
+     shrinks in proportion: ⌈n / s⌉ of its n columns and of its rows, spaced evenly from
+     the first to the last (:func:`spread_lines`), for the smallest stride s ≥ 2 whose
+     patches fit the budget with the reference counted around them (the points within
+     the reach of driving points that a patch's square grown by the reach holds), said in
+     the log; only the reference around those patches is ever gathered. Refused when even
+     one patch with the reference around it does not fit, naming the smallest budget that
+     does.
 3. The engine's ICP runs on the gathered points. A driving point paired farther from its
    start than the margin (``RegistrationResult.largest_motion``) makes the reference
    gathered again with twice that margin, so that the fit is the in-memory fit.
@@ -103,7 +105,8 @@ MIN_DRIVING_POINTS = 600
 #: margin, m): the reference gathered around a patch of side P spans P + 2 reaches, so for
 #: a patch inside the survey (1 + 2/8)² ≈ 1.56 times the patch's area and about two thirds
 #: of it under the patch itself; the taken patches lie at least one patch apart, more than
-#: 2 reaches, so no reference point is gathered for two of them
+#: 2 reaches, so no reference point is gathered for two of them (and the count of those
+#: around each, an upper bound, adds up to the points gathered around the patches taken)
 PATCH_REACHES = 8.0
 
 
@@ -134,28 +137,46 @@ class Gathered:
 
 @dataclasses.dataclass(frozen=True)
 class PatchGrid:
-    """Square patches of ``side`` (m), ``columns`` × ``rows`` of them centred on the
-    driving points, and the patch of each driving point (``index``: row · columns +
-    column)."""
+    """Square patches of ``side`` (m), ``columns`` × ``rows`` of them from the corner
+    ``origin`` (x, y; m); a patch's index is row · columns + column."""
 
     side: float
+    origin: tuple
     columns: int
     rows: int
-    index: np.ndarray
 
     @classmethod
     def over(cls, xy: np.ndarray, side: float) -> PatchGrid:
-        """The patches of ``side`` (m) covering the points ``xy`` (n, 2; m)."""
+        """The patches of ``side`` (m) covering the points ``xy`` (n, 2; m), centred, with
+        room to spare on every side."""
         lo, hi = xy.min(axis=0), xy.max(axis=0)
-        counts = np.maximum(1, np.ceil((hi - lo) / side)).astype(np.int64)
+        counts = np.floor((hi - lo) / side).astype(np.int64) + 1
         origin = lo - (counts * side - (hi - lo)) / 2.0
-        cell = np.clip(np.floor((xy - origin) / side).astype(np.int64), 0, counts - 1)
-        return cls(side, int(counts[0]), int(counts[1]), cell[:, 1] * counts[0] + cell[:, 0])
+        return cls(side, tuple(map(float, origin)), int(counts[0]), int(counts[1]))
 
-    def parity(self) -> np.ndarray:
-        """Each driving point's patch's class 0-3 by the parity of its column and row:
-        patches of one class lie at least a patch apart."""
-        return (self.index % self.columns) % 2 + 2 * ((self.index // self.columns) % 2)
+    def of(self, xy: np.ndarray) -> np.ndarray:
+        """The patch of each point ``xy`` (n, 2; m) inside the grid."""
+        cell = np.floor((xy - np.asarray(self.origin)) / self.side).astype(np.int64)
+        cell = np.clip(cell, 0, (self.columns - 1, self.rows - 1))
+        return cell[:, 1] * self.columns + cell[:, 0]
+
+    def around(self, xy: np.ndarray, reach: float) -> np.ndarray:
+        """The patches whose square grown by ``reach`` (m; less than half a side) holds a
+        point of ``xy`` (n, 2; m), once per point and patch: one to four per point."""
+        low = np.floor((xy - reach - np.asarray(self.origin)) / self.side).astype(np.int64)
+        high = np.floor((xy + reach - np.asarray(self.origin)) / self.side).astype(np.int64)
+        found = []
+        for column, row, twice in (
+            (low[:, 0], low[:, 1], None),
+            (high[:, 0], low[:, 1], high[:, 0] != low[:, 0]),
+            (low[:, 0], high[:, 1], high[:, 1] != low[:, 1]),
+            (high[:, 0], high[:, 1], (high != low).all(axis=1)),
+        ):
+            inside = (column >= 0) & (column < self.columns) & (row >= 0) & (row < self.rows)
+            if twice is not None:
+                inside &= twice
+            found.append(row[inside] * self.columns + column[inside])
+        return np.concatenate(found)
 
     def taken(self, patches: np.ndarray, stride: int) -> np.ndarray:
         """Which of ``patches`` (indices) a ``stride`` takes: those in the rows and columns
@@ -327,12 +348,14 @@ def _in_patches(starts, around, budget_points, total, tiled, log) -> np.ndarray 
     if around.points + len(starts) <= budget_points or not len(starts):
         return None
     grid = PatchGrid.over(starts[:, :2], PATCH_REACHES * around.reach)
-    near, counted, counts = around.count(starts, grid.index, grid.parity())
+    near, counted, counts = around.count(starts, grid)
     if near <= budget_points - min(MIN_DRIVING_POINTS, len(starts)):
         return None
-    patches, driving_counts = np.unique(grid.index, return_counts=True)
+    index = grid.of(starts[:, :2])
+    patches, driving_counts = np.unique(index, return_counts=True)
     reference_counts = np.zeros(len(patches), dtype=np.int64)
-    reference_counts[np.searchsorted(patches, counted)] = counts
+    counted_here = np.isin(counted, patches)  # patches reached that hold no driving point
+    reference_counts[np.searchsorted(patches, counted[counted_here])] = counts[counted_here]
     smallest = near + MIN_DRIVING_POINTS  # every k-th: points the budget must hold
     for stride in range(2, max(grid.columns, grid.rows) + 1):
         taken = grid.taken(patches, stride)
@@ -357,7 +380,7 @@ def _in_patches(starts, around, budget_points, total, tiled, log) -> np.ndarray 
                     side=grid.side,
                 )
             )
-            return np.isin(grid.index, patches[taken])
+            return np.isin(index, patches[taken])
         smallest = min(smallest, _patches_need(kept * total / len(starts), around_taken, total))
     raise ParameterError(
         tr(
@@ -461,20 +484,14 @@ class _ReferencePass:
             starts
         )
 
-    def count(self, starts, patch, parity):
+    def count(self, starts, grid: PatchGrid):
         """How many reference points lie within the reach of ``starts`` (m), and per patch
-        (``patch`` of each start, ``parity`` its :meth:`PatchGrid.parity`): the patches
-        reached (sorted) and their counts; nothing held but one tile per task."""
-        arguments = []
-        for tile in self.tiles:
-            near = self._near(tile, starts)
-            arguments.append((tile, starts[near], patch[near], parity[near]))
+        of ``grid`` (:func:`reference_count_tile`): the patches reached (sorted) and their
+        counts; nothing held but one tile per task."""
+        arguments = [(tile, starts[self._near(tile, starts)]) for tile in self.tiles]
         parts = run_tasks(
             reference_count_tile,
-            [
-                (self.reader, *argument, self.reach, self.support, self.factors)
-                for argument in arguments
-            ],
+            [(self.reader, *argument, grid, self.reach, self.factors) for argument in arguments],
             self.tiled.execution,
             self.progress.sub(0.25, 0.3),
         )
@@ -498,14 +515,11 @@ class _ReferencePass:
         return Gathered.joined(parts)
 
 
-def reference_count_tile(
-    reader, tile, starts, patch, parity, reach, support, factors, progress=None
-):
+def reference_count_tile(reader, tile, starts, grid, reach, factors, progress=None):
     """One task: how many reference points of ``tile``'s core lie within ``reach`` (m) of
-    a point of ``starts`` (m), and per patch (``patch`` of each start) the patches reached
-    and how many points lie within ``reach`` of one of its starts (one search per
-    ``parity`` class: its patches lie a patch apart, more than two reaches; searched as
-    far as ``support``, as :func:`reference_tile` does, so that both find the same)."""
+    a point of ``starts`` (m) (as :func:`reference_tile` finds them), and per patch of
+    ``grid`` how many of those its square grown by ``reach`` holds (at least those within
+    reach of its own driving points): the patches reached and their counts."""
     from scipy.spatial import cKDTree
 
     if not len(starts):
@@ -513,18 +527,10 @@ def reference_count_tile(
     cloud = _read(reader, tile)[0]
     xyz = cloud.xyz[tile.in_core(cloud.xyz)] * factors
     del cloud
-    near = np.zeros(len(xyz), dtype=bool)
-    reached = []
-    for kind in range(4):
-        mine = parity == kind
-        if not mine.any():
-            continue
-        distance, nearest = cKDTree(starts[mine]).query(xyz, distance_upper_bound=support)
-        hit = distance <= reach
-        near |= hit
-        reached.append(patch[mine][nearest[hit]])
-    patches, counts = np.unique(np.concatenate(reached), return_counts=True)
-    return int(near.sum()), patches, counts
+    distance = cKDTree(starts).query(xyz, distance_upper_bound=reach * (1 + 1e-9) + 1e-9)[0]
+    near = xyz[distance <= reach, :2]
+    patches, counts = np.unique(grid.around(near, reach), return_counts=True)
+    return len(near), patches, counts
 
 
 def reference_tile(reader, tile, starts, reach, support, normals, factors, progress=None):

@@ -278,3 +278,28 @@ def test_the_patches_are_spread_over_the_whole_survey(patched):
     assert len(driving) < COUNT / 3
     span = (driving[:, :2].max(axis=0) - driving[:, :2].min(axis=0)) / SIDE
     assert np.all(span > 0.9), span
+
+
+def test_the_patches_around_a_point_and_the_lines_kept_against_brute_force():
+    """Each point is counted for exactly the patches whose square grown by the reach holds
+    it; the rows (columns) kept never touch and run from the first to the last."""
+    from slope_change_provider.workflow.tiled_registration import PatchGrid, spread_lines
+
+    rng = np.random.default_rng(3)
+    grid = PatchGrid.over(rng.uniform(0.0, 50.0, (200, 2)), 4.0)
+    xy = rng.uniform(-2.0, 52.0, (3000, 2))
+    found = grid.around(xy, 1.5)
+    expected = []
+    for index in range(grid.columns * grid.rows):
+        lo = np.asarray(grid.origin) + grid.side * np.array(
+            [index % grid.columns, index // grid.columns]
+        )
+        inside = np.all((xy >= lo - 1.5) & (xy < lo + grid.side + 1.5), axis=1)
+        expected += [index] * int(inside.sum())
+    np.testing.assert_array_equal(np.sort(found), np.sort(expected))
+    for count in range(1, 30):
+        for stride in range(2, 12):
+            kept = np.flatnonzero(spread_lines(count, stride))
+            assert len(kept) == -(-count // stride) and np.all(np.diff(kept) >= 2)
+            if len(kept) > 1:
+                assert kept[0] == 0 and kept[-1] == count - 1
