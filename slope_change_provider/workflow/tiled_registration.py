@@ -5,17 +5,37 @@ with the fit of the in-memory run (:func:`.registration.coregister`; issue 10).
    point without stable areas) are gathered tile by tile in file order. When they would
    take more than half the budget, every k-th is kept (said in the log).
 2. The reference points that can pair with them or be their paired point's plane
-   neighbours (within 2 d_max plus a margin for the motion of the driving points from
-   their start, after INITIAL_TRANSFORM) are gathered tile by tile with their normals:
-   Morphometry of the points around them inside the tile's R halo, or the reference's own
-   Morphometry attributes (as :func:`.registration.reference_normals` reuses them).
+   neighbours (within the *reach* 2 d_max plus a margin for the motion of the driving
+   points from their start, after INITIAL_TRANSFORM) are gathered tile by tile with their
+   normals: Morphometry of the points around them inside the tile's R halo, or the
+   reference's own Morphometry attributes (as :func:`.registration.reference_normals`
+   reuses them). When the reference could exceed the budget, it is first only counted,
+   tile by tile, so that what is gathered always fits:
+
+   * the driving points and the reference around them fit: all of them drive the fit;
+   * the reference fits with at least :data:`MIN_DRIVING_POINTS`: every k-th driving
+     point drives it (said in the log);
+   * the reference alone exceeds the budget (large stable areas, or none: every compared
+     point drives the fit, and the reference around them is the whole overlap): the
+     driving points are thinned in space instead. A grid of square patches
+     (:data:`PATCH_REACHES` reaches a side) covers them, and the driving points of an
+     evenly spread subset of its rows and columns drive the fit, so the reference gathered
+     shrinks in proportion: ⌈n / s⌉ of its n columns and of its rows, spaced evenly from
+     the first to the last (:func:`spread_lines`), for the smallest stride s ≥ 2 whose
+     patches fit the budget with the reference counted around them (the points within
+     the reach of driving points that a patch's square grown by the reach holds), said in
+     the log; only the reference around those patches is ever gathered. Refused when even
+     one patch with the reference around it does not fit, naming the smallest budget that
+     does.
 3. The engine's ICP runs on the gathered points. A driving point paired farther from its
    start than the margin (``RegistrationResult.largest_motion``) makes the reference
    gathered again with twice that margin, so that the fit is the in-memory fit.
 4. The moved compared cloud is written column by column of the output's octree: a moved
    point may fall in another column than where it was read, so each column reads the
    compared points of its box moved back (a little wider) and keeps those whose moved,
-   rounded position it holds (:meth:`.tiled.ColumnGrid.holds`).
+   rounded position it holds (:meth:`.tiled.ColumnGrid.holds`). The output keeps a LAS
+   survey's grid; a text survey's is set on its moved points' own bounds (read once more),
+   as in memory (:func:`.registration.on_file_grid`).
 """
 
 from __future__ import annotations
@@ -23,13 +43,14 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+from contextlib import contextmanager
 
 import numpy as np
 
 from ..engine.progress import Progress
 from ..engine.registration import apply_transform
 from ..engine.stable_areas import points_in_polygons
-from ..engine.tiles import Box, Extent, Tile, plan_tiles
+from ..engine.tiles import Box, Extent, Tile, plan_tiles, round_up_gb
 from ..errors import ParameterError
 from ..execution import run_tasks
 from ..i18n import tr
@@ -80,6 +101,13 @@ GATHERINGS = 4
 #: the fewest driving points kept when they are thinned to fit the budget (ten times the
 #: engine's minimum for a rigid motion)
 MIN_DRIVING_POINTS = 600
+#: the side of the patches the driving points are thinned in, in reaches (2 d_max plus the
+#: margin, m): the reference gathered around a patch of side P spans P + 2 reaches, so for
+#: a patch inside the survey (1 + 2/8)² ≈ 1.56 times the patch's area and about two thirds
+#: of it under the patch itself; the taken patches lie at least one patch apart, more than
+#: 2 reaches, so no reference point is gathered for two of them (and the count of those
+#: around each, an upper bound, adds up to the points gathered around the patches taken)
+PATCH_REACHES = 8.0
 
 
 @dataclasses.dataclass
@@ -100,6 +128,75 @@ class Gathered:
         extras = [part[2] for part in parts if part[2] is not None]
         extra = np.concatenate(extras)[order] if extras else None
         return cls(positions[order], np.ascontiguousarray(xyz), extra)
+
+    def subset(self, keep) -> Gathered:
+        """The points ``keep`` (a mask, indices or a slice) selects."""
+        extra = None if self.extra is None else self.extra[keep]
+        return Gathered(self.positions[keep], self.xyz[keep], extra)
+
+
+@dataclasses.dataclass(frozen=True)
+class PatchGrid:
+    """Square patches of ``side`` (m), ``columns`` × ``rows`` of them from the corner
+    ``origin`` (x, y; m); a patch's index is row · columns + column."""
+
+    side: float
+    origin: tuple
+    columns: int
+    rows: int
+
+    @classmethod
+    def over(cls, xy: np.ndarray, side: float) -> PatchGrid:
+        """The patches of ``side`` (m) covering the points ``xy`` (n, 2; m), centred, with
+        room to spare on every side."""
+        lo, hi = xy.min(axis=0), xy.max(axis=0)
+        counts = np.floor((hi - lo) / side).astype(np.int64) + 1
+        origin = lo - (counts * side - (hi - lo)) / 2.0
+        return cls(side, tuple(map(float, origin)), int(counts[0]), int(counts[1]))
+
+    def of(self, xy: np.ndarray) -> np.ndarray:
+        """The patch of each point ``xy`` (n, 2; m) inside the grid."""
+        cell = np.floor((xy - np.asarray(self.origin)) / self.side).astype(np.int64)
+        cell = np.clip(cell, 0, (self.columns - 1, self.rows - 1))
+        return cell[:, 1] * self.columns + cell[:, 0]
+
+    def around(self, xy: np.ndarray, reach: float) -> np.ndarray:
+        """The patches whose square grown by ``reach`` (m; less than half a side) holds a
+        point of ``xy`` (n, 2; m), once per point and patch: one to four per point."""
+        low = np.floor((xy - reach - np.asarray(self.origin)) / self.side).astype(np.int64)
+        high = np.floor((xy + reach - np.asarray(self.origin)) / self.side).astype(np.int64)
+        found = []
+        for column, row, twice in (
+            (low[:, 0], low[:, 1], None),
+            (high[:, 0], low[:, 1], high[:, 0] != low[:, 0]),
+            (low[:, 0], high[:, 1], high[:, 1] != low[:, 1]),
+            (high[:, 0], high[:, 1], (high != low).all(axis=1)),
+        ):
+            inside = (column >= 0) & (column < self.columns) & (row >= 0) & (row < self.rows)
+            if twice is not None:
+                inside &= twice
+            found.append(row[inside] * self.columns + column[inside])
+        return np.concatenate(found)
+
+    def taken(self, patches: np.ndarray, stride: int) -> np.ndarray:
+        """Which of ``patches`` (indices) a ``stride`` takes: those in the rows and columns
+        :func:`spread_lines` keeps."""
+        columns = spread_lines(self.columns, stride)
+        rows = spread_lines(self.rows, stride)
+        return columns[patches % self.columns] & rows[patches // self.columns]
+
+
+def spread_lines(count: int, stride: int) -> np.ndarray:
+    """Which of ``count`` rows (or columns) of patches a ``stride`` (≥ 2) keeps: ⌈count /
+    stride⌉ of them spaced evenly from the first to the last (the middle one when only one),
+    never two side by side."""
+    kept = math.ceil(count / stride)
+    lines = np.zeros(count, dtype=bool)
+    if kept == 1:
+        lines[(count - 1) // 2] = True
+    else:
+        lines[np.floor(np.arange(kept) * (count - 1) / (kept - 1) + 0.5).astype(np.int64)] = True
+    return lines
 
 
 def coregister_tiled(
@@ -134,21 +231,27 @@ def coregister_tiled(
     for _ in range(GATHERINGS):
         starts = driving.xyz if initial is None else apply_transform(initial, driving.xyz)
         reach = 2.0 * settings.max_distance + margin
-        gathered = _gather_reference(
-            reference, extents[0], starts, reach, normals, tiled, temp_folder, progress
-        )
-        driving = _thinned(driving, len(gathered.xyz), budget_points, tiled)
-        if len(driving.xyz) < total:
-            log.warning(
-                tr(
-                    "The stable points do not fit the memory limit of {limit:g} GB with the "
-                    "reference around them: the fit is driven by {kept:,} of them, taken "
-                    "regularly, of {total:,}. Raise MEMORY_LIMIT to fit on all of them."
-                ).format(limit=tiled.memory_limit_gb, kept=len(driving.xyz), total=total)
-            )
-        stable = StablePoints(driving.extra, list(areas.names) if areas is not None else [])
+        with _reference_pass(
+            reference, extents[0], reach, normals, tiled, temp_folder, progress
+        ) as around:
+            patches = _in_patches(starts, around, budget_points, total, tiled, log)
+            gathered = around.gather(starts if patches is None else starts[patches])
+        if patches is not None:
+            used = driving.subset(patches)
+        else:
+            used = _thinned(driving, len(gathered.xyz), budget_points)
+            if len(used.xyz) < total:
+                log.warning(
+                    tr(
+                        "The stable points do not fit the memory limit of {limit:g} GB with "
+                        "the reference around them: the fit is driven by {kept:,} of them, "
+                        "taken regularly, of {total:,}. Raise MEMORY_LIMIT to fit on all of "
+                        "them."
+                    ).format(limit=tiled.memory_limit_gb, kept=len(used.xyz), total=total)
+                )
+        stable = StablePoints(used.extra, list(areas.names) if areas is not None else [])
         fit = fit_motion(
-            gathered.xyz, gathered.extra, driving.xyz, engine, stable, log, progress.sub(0.5, 0.9)
+            gathered.xyz, gathered.extra, used.xyz, engine, stable, log, progress.sub(0.5, 0.9)
         )
         if fit.largest_motion <= margin:
             break
@@ -169,7 +272,7 @@ def coregister_tiled(
             ).format(motion=fit.largest_motion)
         )
     matrix_file = to_file_units(fit.matrix, compared)
-    names, before, after = residual_statistics(fit, stable, len(driving.xyz))
+    names, before, after = residual_statistics(fit, stable, len(used.xyz))
     log_fit(fit, log)
     return Coregistration(fit, matrix_file, compared, names, before, after)
 
@@ -224,16 +327,83 @@ def _gather_driving(compared, extent, areas, tiled, folder, cap, progress):
     return gathered, len(gathered.xyz) if total is None else total
 
 
-def _thinned(driving: Gathered, reference: int, budget_points: float, tiled) -> Gathered:
+def _thinned(driving: Gathered, reference: int, budget_points: float) -> Gathered:
     """``driving``, every k-th kept when it does not fit the budget with the ``reference``
-    points gathered around it; refused when the reference alone leaves no room."""
+    points gathered around it (which leave room for :data:`MIN_DRIVING_POINTS` of them:
+    :func:`_in_patches`)."""
     room = budget_points - reference
     if len(driving.xyz) <= room:
         return driving
-    if room < MIN_DRIVING_POINTS:
-        _refuse_budget(len(driving.xyz), reference, tiled)
-    keep = slice(None, None, math.ceil(len(driving.xyz) / room))
-    return Gathered(driving.positions[keep], driving.xyz[keep], driving.extra[keep])
+    return driving.subset(slice(None, None, math.ceil(len(driving.xyz) / room)))
+
+
+def _in_patches(starts, around, budget_points, total, tiled, log) -> np.ndarray | None:
+    """Which driving points (their starts ``starts``, m; ``total`` of them before any
+    thinning) drive the fit when the reference around all of them exceeds the budget
+    (``budget_points`` points): a mask of those in the most spread-out patches
+    (:class:`PatchGrid`, the smallest stride) that fit it with the reference around them
+    (counted by ``around``, a :class:`_ReferencePass`), said in the ``log``; None when the
+    reference fits (every k-th then, :func:`_thinned`). Refused when not even one patch
+    fits, naming the smallest budget that does."""
+    if around.points + len(starts) <= budget_points or not len(starts):
+        return None
+    grid = PatchGrid.over(starts[:, :2], PATCH_REACHES * around.reach)
+    near, counted, counts = around.count(starts, grid)
+    if near <= budget_points - min(MIN_DRIVING_POINTS, len(starts)):
+        return None
+    index = grid.of(starts[:, :2])
+    patches, driving_counts = np.unique(index, return_counts=True)
+    reference_counts = np.zeros(len(patches), dtype=np.int64)
+    counted_here = np.isin(counted, patches)  # patches reached that hold no driving point
+    reference_counts[np.searchsorted(patches, counted[counted_here])] = counts[counted_here]
+    smallest = near + MIN_DRIVING_POINTS  # every k-th: points the budget must hold
+    for stride in range(2, max(grid.columns, grid.rows) + 1):
+        taken = grid.taken(patches, stride)
+        kept = int(driving_counts[taken].sum())
+        around_taken = int(reference_counts[taken].sum())
+        if kept >= MIN_DRIVING_POINTS and kept + around_taken <= budget_points:
+            log.warning(
+                tr(
+                    "The reference points around all {total:,} points that drive the fit (the "
+                    "stable points, or every compared point without stable areas) do not fit "
+                    "the memory limit of {limit:g} GB: the fit is driven by the {kept:,} of "
+                    "them ({percent:.2g} %) inside {taken:,} of {patches:,} square patches of "
+                    "{side:.3g} m spread evenly over the survey. Raise MEMORY_LIMIT to fit on "
+                    "all of them."
+                ).format(
+                    total=total,
+                    limit=tiled.memory_limit_gb,
+                    kept=kept,
+                    percent=100.0 * kept / total,
+                    taken=int(taken.sum()),
+                    patches=len(patches),
+                    side=grid.side,
+                )
+            )
+            return np.isin(index, patches[taken])
+        smallest = min(smallest, _patches_need(kept * total / len(starts), around_taken, total))
+    raise ParameterError(
+        tr(
+            "The reference points around the {total:,} points that drive the fit do not fit "
+            "the memory limit of {limit:g} GB, even around a few square patches of {side:.3g} "
+            "m of them. Set the memory limit (MEMORY_LIMIT) to at least {needed:g} GB."
+        ).format(
+            total=total,
+            limit=tiled.memory_limit_gb,
+            side=grid.side,
+            needed=round_up_gb(smallest * REGISTRATION_BYTES_PER_POINT / 1e9),
+        )
+    )
+
+
+def _patches_need(driving: float, reference: int, total: int) -> float:
+    """The points a budget must hold for patches with ``driving`` points (of ``total``,
+    before the thinning in file order: a budget B keeps B/2 of them) and the ``reference``
+    points around them to drive the fit: all of it, and enough that its thinning in file
+    order leaves them :data:`MIN_DRIVING_POINTS`."""
+    if driving < MIN_DRIVING_POINTS:
+        return math.inf
+    return max(reference + driving, 2.0 * MIN_DRIVING_POINTS * total / driving)
 
 
 def driving_tile(reader, tile, areas, factors, first, stride, progress=None):
@@ -273,33 +443,94 @@ def _normal_source(reference, settings, log):
     return MorphometryStep.of(settings.normal, reference)
 
 
-def _gather_reference(reference, extent, starts, reach, normals, tiled, folder, progress):
-    """The reference points within ``reach`` (m) of a driving point's start ``starts``
-    (m), with their normals (:func:`_normal_source`'s ``normals``)."""
+@contextmanager
+def _reference_pass(reference, extent, reach, normals, tiled, folder, progress):
+    """A :class:`_ReferencePass` over ``reference`` (its LAS/LAZ/text copied into tiles
+    once, removed at the end of the block)."""
     factors = np.asarray(reference.factors)
     cube = normals.cube_half_side if isinstance(normals, MorphometryStep) else 0.0
     tiles = _plan(extent, cube / factors[0], tiled)
     support = reach + math.sqrt(3.0) * cube  # the cube of a kept point reaches that far
-    arguments = []
-    for tile in tiles:
-        box = tile.halo.grown(support / factors[0])
-        near = Box(
-            box.xmin * factors[0],
-            box.ymin * factors[1],
-            box.xmax * factors[0],
-            box.ymax * factors[1],
-        ).contains(starts)
-        arguments.append((tile, starts[near], reach, support, normals, factors))
     with task_reader(
         reference.cloud.source, tiles, True, folder, tiled, progress.sub(0.2, 0.25)
-    ) as r:
+    ) as reader:
+        yield _ReferencePass(
+            reader, tiles, factors, extent.point_count, reach, support, normals, tiled, progress
+        )
+
+
+@dataclasses.dataclass
+class _ReferencePass:
+    """The reference read tile by tile around driving points for one gathering: its
+    ``points``, the ``reach`` (m) gathered around a driving point's start, how far from it
+    the cubes of the gathered points reach (``support``, m), the normals' source
+    (:func:`_normal_source`)."""
+
+    reader: object
+    tiles: list
+    factors: np.ndarray
+    points: int
+    reach: float
+    support: float
+    normals: object
+    tiled: TiledSettings
+    progress: object
+
+    def _near(self, tile: Tile, starts: np.ndarray) -> np.ndarray:
+        """Which ``starts`` (m) lie within :attr:`support` of ``tile``'s halo."""
+        box = tile.halo.grown(self.support / self.factors[0])
+        f = self.factors
+        return Box(box.xmin * f[0], box.ymin * f[1], box.xmax * f[0], box.ymax * f[1]).contains(
+            starts
+        )
+
+    def count(self, starts, grid: PatchGrid):
+        """How many reference points lie within the reach of ``starts`` (m), and per patch
+        of ``grid`` (:func:`reference_count_tile`): the patches reached (sorted) and their
+        counts; nothing held but one tile per task."""
+        arguments = [(tile, starts[self._near(tile, starts)]) for tile in self.tiles]
+        parts = run_tasks(
+            reference_count_tile,
+            [(self.reader, *argument, grid, self.reach, self.factors) for argument in arguments],
+            self.tiled.execution,
+            self.progress.sub(0.25, 0.3),
+        )
+        reached = np.concatenate([part[1] for part in parts])
+        patches, inverse = np.unique(reached, return_inverse=True)
+        counts = np.bincount(inverse, np.concatenate([part[2] for part in parts]))
+        return sum(part[0] for part in parts), patches, counts.astype(np.int64)
+
+    def gather(self, starts) -> Gathered:
+        """The reference points within the reach of ``starts`` (m), with their normals."""
+        arguments = [
+            (tile, starts[self._near(tile, starts)], self.reach, self.support)
+            for tile in self.tiles
+        ]
         parts = run_tasks(
             reference_tile,
-            [(r, *argument) for argument in arguments],
-            tiled.execution,
-            progress.sub(0.25, 0.5),
+            [(self.reader, *argument, self.normals, self.factors) for argument in arguments],
+            self.tiled.execution,
+            self.progress.sub(0.3, 0.5),
         )
-    return Gathered.joined(parts)
+        return Gathered.joined(parts)
+
+
+def reference_count_tile(reader, tile, starts, grid, reach, factors, progress=None):
+    """One task: how many reference points of ``tile``'s core lie within ``reach`` (m) of
+    a point of ``starts`` (m) (as :func:`reference_tile` finds them), and per patch of
+    ``grid`` how many of those its square grown by ``reach`` holds (at least those within
+    reach of its own driving points): the patches reached and their counts."""
+    from scipy.spatial import cKDTree
+
+    if not len(starts):
+        return 0, np.empty(0, np.int64), np.empty(0, np.int64)
+    cloud = _read(reader, tile)[0]
+    xyz = cloud.xyz[tile.in_core(cloud.xyz)] * factors
+    del cloud
+    distance = cKDTree(starts).query(xyz, distance_upper_bound=reach * (1 + 1e-9) + 1e-9)[0]
+    near = xyz[distance <= reach, :2]
+    patches, counts = np.unique(grid.around(near, reach), return_counts=True)
+    return len(near), patches, counts
 
 
 def reference_tile(reader, tile, starts, reach, support, normals, factors, progress=None):
@@ -328,37 +559,20 @@ def reference_tile(reader, tile, starts, reach, support, normals, factors, progr
     return positions[near], xyz[near], None if unit is None else unit.astype(float)
 
 
-def _refuse_budget(driving: int, reference: int, tiled: TiledSettings) -> None:
-    """Refuse a reference gathered around the stable points too large for the budget."""
-    needed = (MIN_DRIVING_POINTS + reference) * REGISTRATION_BYTES_PER_POINT / 1e9
-    raise ParameterError(
-        tr(
-            "The {count:,} reference points around the {driving:,} stable points do not fit "
-            "the memory limit of {limit:g} GB. Set the memory limit (MEMORY_LIMIT) to at least "
-            "{needed:.2f} GB, or draw smaller stable areas."
-        ).format(
-            count=reference,
-            driving=driving,
-            needed=math.ceil(needed * 100) / 100,
-            limit=tiled.memory_limit_gb,
-        )
-    )
-
-
 def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tiled, progress):
     """Write the compared cloud moved by ``matrix_file`` (file units) into ``output_path``
     (.copc.laz or .vpc) column by column of its octree (see the module's docstring); the
     :class:`.tiled.TiledSummary` of the run."""
     path = compared.cloud.source
     extent = cloud_extent(path)
-    moved = apply_transform(matrix_file, _corners(extent.mins, extent.maxs))
-    lo, hi = moved.min(axis=0), moved.max(axis=0)
+    template = empty_cloud(path)
+    lo, hi = _moved_bounds(template, extent, matrix_file, output_path, tiled, progress)
     moved_extent = Extent(extent.point_count, tuple(lo), tuple(hi))
     with budget_refusal(tiled, 0.0):
         depth = grid_depth(moved_extent, 0.0, tiled.task_budget_bytes(), TILE_BYTES_PER_POINT)
     with open_tiled_writer(
         output_path,
-        empty_cloud(path),
+        template,
         {},
         (lo, hi),
         crs_wkt=compared.crs_wkt,
@@ -371,7 +585,7 @@ def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tile
         tiles = _moved_back(grid.tiles(0.0), inverse, lo[2], hi[2], slack)
         with temporary_folder(output_path) as folder:
             encoder = writer.encoder()
-            with task_reader(path, tiles, False, folder, tiled, progress.sub(0, 0.1)) as reader:
+            with task_reader(path, tiles, False, folder, tiled, progress.sub(0.05, 0.1)) as reader:
                 results = run_tasks(
                     moved_tile,
                     [
@@ -385,6 +599,36 @@ def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tile
                 writer.add_encoded(result.encoded)
                 progress.sub(0.95, 1.0).step((number + 1) / len(results))
     return summarise(results, grid.side / (1 << grid.depth) * compared.factors[0])
+
+
+def _moved_bounds(template, extent, matrix_file, output_path, tiled, progress):
+    """The (min, max) corners (file units) of the compared cloud moved by ``matrix_file``
+    that its output's header is laid out on: the moved box of its header's for a LAS grid
+    (the output keeps that grid); the moved points' own bounds for a text cloud (read once
+    more, tile by tile), as the run in memory sets its output's grid on them (the offsets
+    the floor of their minimum), so that both store the same coordinates."""
+    if template._header is not None:
+        moved = apply_transform(matrix_file, _corners(extent.mins, extent.maxs))
+        return moved.min(axis=0), moved.max(axis=0)
+    tiles = _plan(extent, 0.0, tiled)
+    with temporary_folder(output_path) as folder:
+        with task_reader(template.source, tiles, False, folder, tiled, progress.sub(0, 0.02)) as r:
+            parts = run_tasks(
+                moved_bounds_tile,
+                [(r, tile, matrix_file) for tile in tiles],
+                tiled.execution,
+                progress.sub(0.02, 0.05),
+            )
+    parts = [part for part in parts if part is not None]
+    return np.min([lo for lo, _ in parts], axis=0), np.max([hi for _, hi in parts], axis=0)
+
+
+def moved_bounds_tile(reader, tile, matrix_file, progress=None):
+    """One task: the (min, max) corners of ``tile``'s core points moved by
+    ``matrix_file`` (None when it holds none)."""
+    cloud = _read(reader, tile)[0]
+    moved = apply_transform(matrix_file, cloud.xyz[tile.in_core(cloud.xyz)])
+    return (moved.min(axis=0), moved.max(axis=0)) if len(moved) else None
 
 
 def _moved_back(tiles: list[Tile], inverse, z_low, z_high, slack) -> list[Tile]:
