@@ -2,15 +2,20 @@
 against the run in memory, and whether both give the same fit and moved cloud.
 
 Usage: ``PYTHONPATH=. .venv/bin/python bench/bench_tiled_registration.py [millions] [memory
-limit GB]`` (default: 3 M + 3 M points, 1 GB: the surveys exceed it and run tile by tile,
-their stable points and the reference around them fit it). The synthetic rough slope
+limit GB] [strips|none]`` (default: 3 M + 3 M points, 1 GB: the surveys exceed it and run
+tile by tile, their stable points and the reference around them fit it; ``none``: no stable
+areas, so every compared point drives the fit and, tile by tile, the points of patches spread
+over the survey do when the reference around all of them exceeds the limit: the two fits
+then differ a little, and both are printed). The synthetic rough slope
 (bench/synthetic.py) as LAZ; the compared survey (scar and bulge) moved by 0.05° about the
 vertical through the slope's centre and 3, −2, 4 cm; two stable strips (the bottom and top
 15 % of the slope) drive the fit. Each case runs under ``/usr/bin/time -v`` (see
 bench_tiled.py) and prints its wall time, the maximum resident memory of the whole
 ``qgis_process`` and the tiled run's log line; then the largest difference of the TRANSFORM
-matrices, the iterations and driving points of both, and whether the moved clouds hold the
-same points (coordinates as stored, read back sorted).
+matrices (0 when the fits are the same; a matrix turns about the CRS origin, so rotations
+1e-6 rad apart differ by metres in its last column), each fit's rotation and the motion of
+the slope's centre, and whether the moved clouds hold the same points (coordinates as
+stored, read back sorted).
 """
 
 from __future__ import annotations
@@ -64,14 +69,15 @@ def _sorted_points(path: str) -> np.ndarray:
     return xyz[np.lexsort(xyz.T[::-1])]
 
 
-def main(millions: float, limit: float) -> None:
+def main(millions: float, limit: float, areas: str) -> None:
     with tempfile.TemporaryDirectory() as folder:
         count = int(millions * 1e6)
         reference, compared = (os.path.join(folder, f"{name}.laz") for name in "ab")
         write_laz(reference, rough_slope(count, 0))
         write_laz(compared, moved(rough_slope(count, 1, changed=True), 0.05, (0.03, -0.02, 0.04)))
         stable = os.path.join(folder, "stable.geojson")
-        stable_strips(stable, (count / DENSITY) ** 0.5)
+        side = (count / DENSITY) ** 0.5
+        stable_strips(stable, side)
         env = environment(os.path.join(folder, "profile"))
         runs = {}
         for label, memory in (("tiled", limit), ("in memory", 1000.0)):
@@ -83,7 +89,7 @@ def main(millions: float, limit: float) -> None:
                     "--",
                     f"REFERENCE={reference}",
                     f"COMPARED={compared}",
-                    f"STABLE_AREAS={stable}",
+                    *([f"STABLE_AREAS={stable}"] if areas == "strips" else []),
                     "MAX_DISTANCE=0.5",
                     f"OUTPUT={out}.copc.laz",
                     f"TRANSFORM={out}.txt",
@@ -102,6 +108,12 @@ def main(millions: float, limit: float) -> None:
                 _matrix(f"{runs['tiled']}.txt") - _matrix(f"{runs['in memory']}.txt")
             )
             print(f"largest difference of the matrices: {difference.max():.3g}")
+            centre = np.array([CORNER[0], CORNER[1], 0.0]) + side / 2 * np.array([1, 1, 0])
+            for label, out in runs.items():
+                matrix = _matrix(f"{out}.txt")
+                angle = np.degrees(np.arctan2(matrix[1, 0], matrix[0, 0]))
+                shift = matrix[:3, :3] @ centre + matrix[:3, 3] - centre
+                print(f"{label}: rotation {angle:.4f}°, the slope's centre moved by {shift} m")
             same = np.array_equal(
                 _sorted_points(f"{runs['tiled']}.copc.laz"),
                 _sorted_points(f"{runs['in memory']}.copc.laz"),
@@ -114,4 +126,5 @@ if __name__ == "__main__":
     main(
         float(arguments[0]) if arguments else 3.0,
         float(arguments[1]) if len(arguments) > 1 else 1.0,
+        arguments[2] if len(arguments) > 2 else "strips",
     )
