@@ -411,7 +411,7 @@ def driving_tile(reader, tile, areas, factors, first, stride, progress=None):
     coordinates in m and stable polygon; -1 without stable ``areas``), every ``stride``-th
     counting from ``first`` (the driving points of the tiles before); with ``stride`` None
     only their count."""
-    cloud, positions = _read(reader, tile, True)
+    cloud, positions = _read(reader, tile, True, ())
     core = tile.in_core(cloud.xyz)
     xyz, positions = cloud.xyz[core], positions[core]
     del cloud
@@ -524,7 +524,7 @@ def reference_count_tile(reader, tile, starts, grid, reach, factors, progress=No
 
     if not len(starts):
         return 0, np.empty(0, np.int64), np.empty(0, np.int64)
-    cloud = _read(reader, tile)[0]
+    cloud = _read(reader, tile, dimensions=())[0]
     xyz = cloud.xyz[tile.in_core(cloud.xyz)] * factors
     del cloud
     distance = cKDTree(starts).query(xyz, distance_upper_bound=reach * (1 + 1e-9) + 1e-9)[0]
@@ -543,7 +543,8 @@ def reference_tile(reader, tile, starts, reach, support, normals, factors, progr
     empty = (np.empty(0, np.int64), np.empty((0, 3)), None if normals is None else np.empty((0, 3)))
     if not len(starts):
         return empty
-    cloud, positions = _read(reader, tile, True)
+    reused = tuple(f"normal_{axis}" for axis in "xyz") if normals == "reuse" else ()
+    cloud, positions = _read(reader, tile, True, reused)
     xyz = cloud.xyz * factors
     distance = cKDTree(starts).query(xyz, distance_upper_bound=support)[0]
     near = tile.in_core(cloud.xyz) & (distance <= reach)
@@ -551,7 +552,7 @@ def reference_tile(reader, tile, starts, reach, support, normals, factors, progr
         return empty
     unit = None
     if normals == "reuse":
-        unit = np.column_stack([cloud.attributes[f"normal_{axis}"][near] for axis in "xyz"])
+        unit = np.column_stack([cloud.attributes[name][near] for name in reused])
     elif normals is not None:
         around = distance <= support
         attributes = normals([cloud], [xyz[around]], progress)
@@ -626,7 +627,7 @@ def _moved_bounds(template, extent, matrix_file, output_path, tiled, progress):
 def moved_bounds_tile(reader, tile, matrix_file, progress=None):
     """One task: the (min, max) corners of ``tile``'s core points moved by
     ``matrix_file`` (None when it holds none)."""
-    cloud = _read(reader, tile)[0]
+    cloud = _read(reader, tile, dimensions=())[0]
     moved = apply_transform(matrix_file, cloud.xyz[tile.in_core(cloud.xyz)])
     return (moved.min(axis=0), moved.max(axis=0)) if len(moved) else None
 
