@@ -61,7 +61,8 @@ def _stable_layer():
 
 
 class _Log:
-    """A Processing feedback that keeps the run's messages, and cancels past ``cancel_at`` %."""
+    """A Processing feedback that keeps the run's messages and warnings (``lines``), and
+    cancels past ``cancel_at`` %."""
 
     def __new__(cls, cancel_at=None):
         from qgis.core import QgsProcessingFeedback
@@ -74,6 +75,10 @@ class _Log:
             def pushInfo(self, text):
                 self.lines.append(text)
                 super().pushInfo(text)
+
+            def pushWarning(self, text):
+                self.lines.append(text)
+                super().pushWarning(text)
 
         feedback = Feedback()
         if cancel_at is not None:

@@ -106,26 +106,11 @@ def test_registration_in_tiles_equals_the_run_in_memory(qgis_app, surveys, in_me
     assert _hidden(tmp_path) == []
 
 
-def _warnings():
-    """A Processing feedback that keeps the run's warnings."""
-    from qgis.core import QgsProcessingFeedback
-
-    class Warnings(QgsProcessingFeedback):
-        def __init__(self):
-            super().__init__()
-            self.lines = []
-
-        def pushWarning(self, text):
-            self.lines.append(text)
-
-    return Warnings()
-
-
 def test_beyond_the_budget_the_stable_points_are_thinned_regularly(
     qgis_app, surveys, in_memory, tmp_path
 ):
     expected, _ = in_memory
-    feedback = _warnings()
+    feedback = _Log()
     result = _run(
         {**_common(surveys), **_outputs(tmp_path, "thin"), "MEMORY_LIMIT": 0.014}, feedback
     )
@@ -200,7 +185,7 @@ def test_without_stable_areas_beyond_the_budget_the_fit_is_driven_by_patches(
     # no room in the budget for the fewest driving points every k-th thinning would keep
     assert COUNT > PATCHED * 1e9 / REGISTRATION_BYTES_PER_POINT - MIN_DRIVING_POINTS
     outputs = _outputs(tmp_path, "patched")
-    feedback = _warnings()
+    feedback = _Log()
     result = _run({**inputs, **outputs, **NEAR, "MEMORY_LIMIT": PATCHED}, feedback)
     line = next(text for text in feedback.lines if "square patches" in text)
     kept, taken, patches = (
@@ -235,7 +220,7 @@ def test_without_stable_areas_a_budget_too_small_for_one_patch_names_the_minimum
     assert os.listdir(tmp_path) == []
     needed = float(re.search(r"at least ([\d.]+) GB", str(refused.value)).group(1))
     assert 0.002 < needed < PATCHED
-    feedback = _warnings()
+    feedback = _Log()
     _run({**inputs, **outputs, **NEAR, "MEMORY_LIMIT": needed}, feedback)
     assert any("square patches" in text for text in feedback.lines)
 
