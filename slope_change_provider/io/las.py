@@ -196,7 +196,7 @@ def _las_layout(
         ]
         header.vlrs.extend(kept)
     else:
-        header.scales, header.offsets = _text_scales_offsets(cloud.xyz)
+        header.scales, header.offsets = text_scales_offsets(cloud.xyz)
     if crs_wkt:
         header.vlrs.append(laspy.vlrs.known.WktCoordinateSystemVlr(crs_wkt))
     # LAS 1.4 point formats 6-10 must flag WKT even without a CRS
@@ -353,8 +353,10 @@ def _nan_no_data(dtype: np.dtype) -> list[float] | None:
     return [np.nan] * (dtype.shape[0] if dtype.shape else 1) if dtype.base.kind == "f" else None
 
 
-def _text_scales_offsets(xyz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """0.1 mm resolution (coarser if needed to fit the 32-bit LAS integers)."""
+def text_scales_offsets(xyz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The LAS scales and offsets a cloud without a LAS header (text) is written with, from
+    its points ``xyz`` (file units): offsets the floor of their minimum, 0.1 mm resolution
+    (coarser if needed to fit the 32-bit LAS integers)."""
     lo, hi = xyz.min(axis=0), xyz.max(axis=0)
     offsets = np.floor(lo)
     needed = (hi - offsets) / 2.0e9

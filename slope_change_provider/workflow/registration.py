@@ -28,7 +28,7 @@ from ..engine.stable_areas import stable_statistics
 from ..errors import InputError, ParameterError
 from ..i18n import tr
 from ..io import PointCloud
-from ..io.las import _text_scales_offsets
+from ..io.las import text_scales_offsets
 from .change import fit_planes, reference_morphometry
 from .lod import StableAreas, StablePoints, stable_points
 from .log import Log
@@ -199,7 +199,7 @@ def on_file_grid(xyz: np.ndarray, cloud: PointCloud) -> np.ndarray:
     (:func:`.tiled_registration.write_moved_tiled` lays its output on the same grid)."""
     header = cloud._header
     if header is None:
-        scales, offsets = _text_scales_offsets(xyz)
+        scales, offsets = text_scales_offsets(xyz)
     else:
         scales, offsets = np.asarray(header.scales), np.asarray(header.offsets)
     return np.round((xyz - offsets) / scales) * scales + offsets
