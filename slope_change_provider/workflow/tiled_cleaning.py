@@ -99,6 +99,9 @@ class PointFilters:
     settings: object
     parts: tuple = ()
 
+    #: the attributes the filters read (those the cloud has)
+    dimensions = ("classification", "return_number", "number_of_returns")
+
     def reasons(self, cloud) -> tuple[np.ndarray, np.ndarray]:
         """Each point's reason after these filters (0: kept so far) and whether it lies in
         an exclusion polygon."""
@@ -370,7 +373,7 @@ def _remaining_core(reader, tile, factors, filters, grid):
     """The tile's box read: its cloud, the positions in the file, the indices of the
     points the filters of one point at a time keep, which of those the tile owns, and
     their coordinates in metres."""
-    cloud, positions = _read(reader, tile, True)
+    cloud, positions = _read(reader, tile, True, filters.dimensions)
     alive = np.flatnonzero(filters.reasons(cloud)[0] == Reason.KEPT)
     owned = grid.holds(tile, cloud.xyz[alive])
     return cloud, positions, alive, owned, cloud.xyz[alive] * np.asarray(factors)
