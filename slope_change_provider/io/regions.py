@@ -382,9 +382,10 @@ class _CopcRegions(RegionReader):
             array = self.reader._fetch_and_decompress_points_of_nodes(missing).array
             starts = np.cumsum([0] + [node.point_count for node in missing])
             for node, start, stop in zip(missing, starts[:-1], starts[1:]):
-                found[node.offset] = array[start:stop]
+                records = array[start:stop]
                 if alone is None or not _inside(node.bounds, alone):
-                    shared[node.offset] = found[node.offset] = array[start:stop].copy()
+                    records = shared[node.offset] = records.copy()  # not a view of the rest
+                found[node.offset] = records
         with self.lock:
             for offset in found.keys() & (self.cache.keys() | shared.keys()):
                 self.cache[offset] = found[offset]
