@@ -41,9 +41,10 @@ from qgis.PyQt import sip
 from qgis.PyQt.QtCore import QCoreApplication, QMetaType, QVariant
 from qgis.PyQt.QtGui import QIcon
 
+from slopechange.engine.progress import Canceled, Progress
+from slopechange.errors import SlopeChangeError
+
 from ..slope_change_provider.dependencies import install_hint, missing_packages
-from ..slope_change_provider.engine.progress import Canceled, Progress
-from ..slope_change_provider.errors import SlopeChangeError
 from ..slope_change_provider.resources import HELP_DIR, ICON_PATH, STYLES_DIR
 from .compat import ADVANCED, DOUBLE, FAST_INSERT, INTEGER, POINT_CLOUDS, WKT_PREFERRED
 
@@ -123,7 +124,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         end, together, or none does. An error becomes one plain message; a traceback goes
         to the log (shown with ``--verbose``); in ``qgis_process`` SIGTERM cancels."""
         self.require_dependencies()
-        from ..slope_change_provider.io import OutputTransaction
+        from slopechange.io import OutputTransaction
 
         with _cancel_on_sigterm(feedback), OutputTransaction() as transaction:
             try:
@@ -365,7 +366,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         required output was left empty (as a model does with outputs nobody asked for).
         A path with an unknown extension is refused before any work (see also
         :meth:`check_outputs`)."""
-        from ..slope_change_provider.io import output_format
+        from slopechange.io import output_format
 
         path = self.parameterAsOutputLayer(parameters, name, context)
         if not path and required:
@@ -383,7 +384,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
     def crs_resolver(self, parameters, context):
         """A function giving a cloud's :class:`Crs`: the CRS parameter's when set, else the
         file's; None when neither is known."""
-        from ..slope_change_provider.workflow import Crs
+        from slopechange.workflow import Crs
 
         override = self.parameterAsCrs(parameters, "CRS", context)
 
@@ -407,7 +408,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def survey(self, path, label, parameters, context, feedback, progress):
         """The survey in the point cloud file ``path`` (see workflow.open_survey)."""
-        from ..slope_change_provider.workflow import open_survey
+        from slopechange.workflow import open_survey
 
         crs_of = self.crs_resolver(parameters, context)
         return open_survey(path, crs_of, label, FeedbackLog(feedback), progress)
@@ -415,8 +416,8 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
     def header_survey(self, path, label, parameters, context, feedback):
         """The survey in ``path`` from its headers only (no point read): its CRS and units,
         for a run tile by tile."""
-        from ..slope_change_provider.io.regions import empty_cloud
-        from ..slope_change_provider.workflow import make_survey
+        from slopechange.io.regions import empty_cloud
+        from slopechange.workflow import make_survey
 
         cloud = empty_cloud(path)
         crs = self.crs_resolver(parameters, context)(cloud)
@@ -427,9 +428,9 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         memory limit, a Dask scheduler given, or a .vpc output); says so in the log. A
         tiled run writes .copc.laz or .vpc only. ``output_path``: the cloud output, or a
         list of them."""
-        from ..slope_change_provider.io import output_format
-        from ..slope_change_provider.io.regions import cloud_extent
-        from ..slope_change_provider.workflow.tiled import needs_tiles
+        from slopechange.io import output_format
+        from slopechange.io.regions import cloud_extent
+        from slopechange.workflow.tiled import needs_tiles
 
         points = max(cloud_extent(path).point_count for path in paths)
         outputs = output_path if isinstance(output_path, list) else [output_path]
@@ -476,7 +477,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         at the end, on error and on cancel."""
         import tempfile
 
-        from ..slope_change_provider.io.atomic import temporary_folder
+        from slopechange.io.atomic import temporary_folder
 
         files = [path for path in near if path and _is_file_destination(path)]
         if files:
@@ -492,7 +493,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def file_error(self, error, path=None):
         """``error`` (an ``OSError``) on ``path`` in words: a full disk is said so."""
-        from ..slope_change_provider.io import current_transaction
+        from slopechange.io import current_transaction
 
         transaction = current_transaction()
         # a failed write without a file name is the one of the output that just failed
@@ -527,7 +528,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         file is written under a temporary name of the run's output transaction (renamed
         with the run's other outputs at the end); a failed write (a full disk) becomes one
         plain message naming the user's file."""
-        from ..slope_change_provider.io import current_transaction, output_extension
+        from slopechange.io import current_transaction, output_extension
 
         destination = self.parameterAsOutputLayer(parameters, name, context) or ""
         transaction = current_transaction()
@@ -635,7 +636,7 @@ def qgis_crs(survey):
 
 
 class FeedbackLog:
-    """The workflow's :class:`~slope_change_provider.workflow.Log` on a Processing feedback."""
+    """The workflow's :class:`~slopechange.workflow.Log` on a Processing feedback."""
 
     def __init__(self, feedback):
         self.feedback = feedback
@@ -852,7 +853,7 @@ def _is_file_destination(path):
 
 def _looks_like_path(value):
     """True when ``value`` reads as a file path rather than a layer name or id."""
-    from ..slope_change_provider.io import INPUT_FILE_ENDINGS
+    from slopechange.io import INPUT_FILE_ENDINGS
 
     return value.lower().endswith(INPUT_FILE_ENDINGS) or "/" in value or os.sep in value
 

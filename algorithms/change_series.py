@@ -60,8 +60,8 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from ..slope_change_provider.io import current_transaction
-        from ..slope_change_provider.workflow import EVOLUTION_FIELDS, series_report, survey_dates
+        from slopechange.io import current_transaction
+        from slopechange.workflow import EVOLUTION_FIELDS, series_report, survey_dates
 
         settings = p.read_series_parameters(self, parameters, context)
         folder = self.parameterAsString(parameters, p.OUTPUT_FOLDER, context)
@@ -138,10 +138,10 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
     def run_series(self, folder, paths, dates, settings, parameters, context, feedback):
         """The series in memory, or tile by tile when a survey exceeds the memory limit
         (or a Dask scheduler is given): the same numbers, period clouds and zones."""
-        from ..slope_change_provider.io.atomic import temporary_folder
-        from ..slope_change_provider.workflow import run_series
-        from ..slope_change_provider.workflow.tiled import DISTANCE_BYTES_PER_POINT
-        from ..slope_change_provider.workflow.tiled_series import run_series_tiled
+        from slopechange.io.atomic import temporary_folder
+        from slopechange.workflow import run_series
+        from slopechange.workflow.tiled import DISTANCE_BYTES_PER_POINT
+        from slopechange.workflow.tiled_series import run_series_tiled
 
         log, progress = FeedbackLog(feedback), self.progress(feedback)
         tiled = p.read_scaling_parameters(self, parameters, context)
@@ -162,8 +162,8 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         """The callbacks of a series run tile by tile: surveys from their headers, period
         clouds written into ``folder`` (in the run's output transaction), temporary tiles
         in ``scratch``."""
-        from ..slope_change_provider.io import current_transaction
-        from ..slope_change_provider.workflow.tiled_series import TiledSeriesIO
+        from slopechange.io import current_transaction
+        from slopechange.workflow.tiled_series import TiledSeriesIO
 
         stable_areas = self.series_io(folder, parameters, context, feedback).stable_areas
         return TiledSeriesIO(
@@ -178,8 +178,8 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         """The series' callbacks: surveys read with the CRS parameter, period clouds written
         into ``folder`` (in the run's output transaction) and read back, the stable areas
         in the surveys' CRS."""
-        from ..slope_change_provider.io import current_transaction, write_point_cloud
-        from ..slope_change_provider.workflow import SeriesIO, open_survey
+        from slopechange.io import current_transaction, write_point_cloud
+        from slopechange.workflow import SeriesIO, open_survey
 
         crs_of = self.crs_resolver(parameters, context)
         log = FeedbackLog(feedback)
@@ -213,7 +213,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
 
     def write_zones(self, parameters, context, series, factor):
         """All periods' zones in one layer, with their period and track."""
-        from ..slope_change_provider.workflow import PERIOD_FIELDS, ZONE_FIELDS, period_attributes
+        from slopechange.workflow import PERIOD_FIELDS, ZONE_FIELDS, period_attributes
 
         fields = fields_of({**PERIOD_FIELDS, **ZONE_FIELDS})
 

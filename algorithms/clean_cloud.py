@@ -43,9 +43,9 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from ..slope_change_provider.io import write_point_cloud
-        from ..slope_change_provider.workflow import clean_survey
-        from ..slope_change_provider.workflow.tiled_cleaning import cleaning_bytes_per_point
+        from slopechange.io import write_point_cloud
+        from slopechange.workflow import clean_survey
+        from slopechange.workflow.tiled_cleaning import cleaning_bytes_per_point
 
         settings = p.read_cleaning_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
@@ -95,7 +95,7 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
     def run_in_tiles(self, parameters, context, feedback, input_path, settings, tiled, outputs):
         """Clean Cloud of a survey too large for memory, tile by tile (see
         workflow.tiled_cleaning): the same points kept and removed, counts and report."""
-        from ..slope_change_provider.workflow.tiled_cleaning import clean_tiled
+        from slopechange.workflow.tiled_cleaning import clean_tiled
 
         survey = self.header_survey(input_path, "input", parameters, context, feedback)
         source = self.parameterAsSource(parameters, p.EXCLUDE_AREAS, context)
@@ -118,7 +118,7 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
 
     def results(self, parameters, context, feedback, input_path, settings, result, outputs):
         """The report (when asked) and the outputs of a run."""
-        from ..slope_change_provider.workflow import cleaning_report
+        from slopechange.workflow import cleaning_report
 
         report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
         if report_path:

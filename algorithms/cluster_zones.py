@@ -55,8 +55,8 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
-        from ..slope_change_provider.workflow import distance_values, find_zones
-        from ..slope_change_provider.workflow.tiled_zones import ZONES_BYTES_PER_POINT
+        from slopechange.workflow import distance_values, find_zones
+        from slopechange.workflow.tiled_zones import ZONES_BYTES_PER_POINT
 
         input_path = self.point_cloud_path(parameters, p.INPUT, context)
         self.check_outputs(parameters, context, [input_path], [p.OUTPUT, p.ZONES])
@@ -85,7 +85,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         )
         zones_id = self.write_zones(parameters, context, survey, result, job)
         if job.output_path:
-            from ..slope_change_provider.io import write_point_cloud
+            from slopechange.io import write_point_cloud
 
             write_point_cloud(
                 job.output_path,
@@ -101,8 +101,8 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
         """Cluster Zones of a cloud too large for memory, tile by tile (see
         workflow.tiled_zones): the same zones, zone ids, numbers and report; each zone is
         written to the layer as soon as it is described."""
-        from ..slope_change_provider.workflow import ZONE_FIELDS
-        from ..slope_change_provider.workflow.tiled_zones import zones_in_tiles
+        from slopechange.workflow import ZONE_FIELDS
+        from slopechange.workflow.tiled_zones import zones_in_tiles
 
         zones_path = self.parameterAsOutputLayer(parameters, p.ZONES, context) or ""
         progress = self.progress(feedback)
@@ -143,7 +143,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
 
     def write_zones(self, parameters, context, survey, result, job):
         """The zones layer (PolygonZ, the fields of ZONE_FIELDS), styled; its id."""
-        from ..slope_change_provider.workflow import ZONE_FIELDS
+        from slopechange.workflow import ZONE_FIELDS
 
         fields = fields_of(ZONE_FIELDS)
         features = (
@@ -164,7 +164,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
     def results(self, feedback, job, zones_id, survey, result, values):
         """The report (``values``: the distances the zones' ``member_index`` index) and
         the outputs of a run."""
-        from ..slope_change_provider.workflow import zone_totals, zones_report
+        from slopechange.workflow import zone_totals, zones_report
 
         totals = zone_totals(result.zones)
         if job.report_path:

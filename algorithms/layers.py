@@ -14,7 +14,8 @@ from qgis.core import (
     QgsWkbTypes,
 )
 
-from ..slope_change_provider.errors import InputError
+from slopechange.errors import InputError
+
 from ..slope_change_provider.resources import STYLES_DIR
 from .base import new_field, qgis_crs, style_on_load
 from .compat import POLYGON_GEOMETRY
@@ -38,7 +39,7 @@ def read_stable_areas(source, survey, context, feedback):
         )
     import numpy as np
 
-    from ..slope_change_provider.workflow import StableAreas
+    from slopechange.workflow import StableAreas
 
     request = QgsFeatureRequest()
     crs = qgis_crs(survey)
@@ -83,7 +84,7 @@ def fields_of(kinds):
 
 def zone_feature(fields, zone, survey, lod, factor, extra=None):
     """One zone as a PolygonZ feature of ``fields`` (in the cloud's file units)."""
-    from ..slope_change_provider.workflow import zone_attributes, zone_outline
+    from slopechange.workflow import zone_attributes, zone_outline
 
     feature = QgsFeature(fields)
     ring = zone_outline(zone, survey)
@@ -95,7 +96,7 @@ def zone_feature(fields, zone, survey, lod, factor, extra=None):
 
 def row_feature(fields, row):
     """A table row (a dict by field name) as a feature without geometry."""
-    from ..slope_change_provider.workflow.zones import attribute_value
+    from slopechange.workflow.zones import attribute_value
 
     feature = QgsFeature(fields)
     feature.setAttributes([attribute_value(row[name]) for name in fields.names()])
@@ -115,7 +116,7 @@ def style_zones(zones_id, context):
         elif layer.dataProvider().name() == "ogr":  # e.g. a shapefile: a .qml beside it
             path = layer.source().split("|")[0]
             layer.saveNamedStyle(os.path.splitext(path)[0] + ".qml")
-    from ..slope_change_provider.io import current_transaction
+    from slopechange.io import current_transaction
 
     transaction = current_transaction()  # QGIS loads the file under its final name
     final_id = transaction.final_text(zones_id) if transaction is not None else zones_id

@@ -32,8 +32,8 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from ..slope_change_provider.workflow import level_of_detection, lod_report
-        from ..slope_change_provider.workflow.tiled_zones import ZONES_BYTES_PER_POINT
+        from slopechange.workflow import level_of_detection, lod_report
+        from slopechange.workflow.tiled_zones import ZONES_BYTES_PER_POINT
 
         settings = p.read_lod_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context, required=False)
@@ -57,7 +57,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
             survey, areas, settings, FeedbackLog(feedback), progress.sub(0.3, 0.6)
         )
         if output_path:
-            from ..slope_change_provider.io import write_point_cloud
+            from slopechange.io import write_point_cloud
 
             write_point_cloud(
                 output_path,
@@ -74,8 +74,8 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
     def run_in_tiles(self, parameters, context, feedback, input_path, output_path, settings, tiled):
         """Level of Detection of a cloud too large for memory, tile by tile (see
         workflow.tiled_zones): the same numbers, flagged cloud and report."""
-        from ..slope_change_provider.workflow import lod_report
-        from ..slope_change_provider.workflow.tiled_zones import (
+        from slopechange.workflow import lod_report
+        from slopechange.workflow.tiled_zones import (
             level_of_detection_tiled,
             write_flags_tiled,
         )

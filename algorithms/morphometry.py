@@ -28,9 +28,9 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         import numpy as np
 
-        from ..slope_change_provider.io import write_point_cloud
-        from ..slope_change_provider.workflow import compute_morphometry, morphometry_report
-        from ..slope_change_provider.workflow.tiled import MORPHOMETRY_BYTES_PER_POINT
+        from slopechange.io import write_point_cloud
+        from slopechange.workflow import compute_morphometry, morphometry_report
+        from slopechange.workflow.tiled import MORPHOMETRY_BYTES_PER_POINT
 
         settings = p.read_normal_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
@@ -75,8 +75,8 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
 
     def run_in_tiles(self, parameters, context, feedback, input_path, output_path, settings, tiled):
         """Morphometry of a survey too large for memory, tile by tile (see workflow.tiled)."""
-        from ..slope_change_provider.workflow import check_planes, morphometry_report
-        from ..slope_change_provider.workflow.tiled import morphometry_tiled
+        from slopechange.workflow import check_planes, morphometry_report
+        from slopechange.workflow.tiled import morphometry_tiled
 
         report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
         survey = self.header_survey(input_path, "input", parameters, context, feedback)

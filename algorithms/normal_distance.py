@@ -32,13 +32,13 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from ..slope_change_provider.io import write_point_cloud
-        from ..slope_change_provider.workflow import (
+        from slopechange.io import write_point_cloud
+        from slopechange.workflow import (
             change_summary,
             distance_report,
             measure_change,
         )
-        from ..slope_change_provider.workflow.tiled import DISTANCE_BYTES_PER_POINT
+        from slopechange.workflow.tiled import DISTANCE_BYTES_PER_POINT
 
         settings = p.read_distance_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
@@ -92,8 +92,8 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         """Normal Distance of surveys too large for memory, tile by tile (workflow.tiled)."""
         import numpy as np
 
-        from ..slope_change_provider.workflow import check_same_crs, distance_report
-        from ..slope_change_provider.workflow.tiled import normal_distance_tiled
+        from slopechange.workflow import check_same_crs, distance_report
+        from slopechange.workflow.tiled import normal_distance_tiled
 
         report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
         reference, compared = (

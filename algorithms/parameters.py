@@ -2,7 +2,7 @@
 algorithm and read them back as the workflow's settings.
 
 A reader finds where a parameter goes in one hop: here it becomes a field of a settings
-dataclass (``slope_change_provider/workflow/settings.py``), which the workflow passes on to
+dataclass (``slopechange/workflow/settings.py``), which the workflow passes on to
 the engine.
 """
 
@@ -15,7 +15,7 @@ from qgis.core import (
     QgsProcessingParameterString,
 )
 
-from ..slope_change_provider.workflow import (
+from slopechange.workflow import (
     CLUSTER_METHODS,
     HULLS,
     LOD_METHODS,
@@ -34,6 +34,7 @@ from ..slope_change_provider.workflow import (
     ZoneSettings,
     parse_sensor_position,
 )
+
 from .base import LONGEST_LENGTH
 from .compat import ADVANCED, DOUBLE, INTEGER, POLYGON_LAYER
 
@@ -398,8 +399,8 @@ def add_scaling_parameters(algorithm):
 def read_scaling_parameters(algorithm, parameters, context):
     """The values of :func:`add_scaling_parameters`; an empty scheduler takes the provider
     setting's address."""
-    from ..slope_change_provider.execution import ExecutionSettings
-    from ..slope_change_provider.workflow.tiled import TiledSettings
+    from slopechange.execution import ExecutionSettings
+    from slopechange.workflow.tiled import TiledSettings
 
     address = algorithm.parameterAsString(parameters, DASK_SCHEDULER, context).strip()
     if not address:
@@ -472,8 +473,8 @@ def read_registration_parameters(
 ) -> CoregistrationSettings:
     """The values of :func:`add_registration_parameters` and INITIAL_TRANSFORM; ``normal``
     the planes' settings when the algorithm has its own (else R only)."""
-    from ..slope_change_provider.errors import InputError
-    from ..slope_change_provider.workflow import read_transform
+    from slopechange.errors import InputError
+    from slopechange.workflow import read_transform
 
     number = algorithm.parameterAsDouble
     initial = None
@@ -551,7 +552,7 @@ def add_cleaning_parameters(algorithm):
 
 def read_cleaning_parameters(algorithm, parameters, context) -> CleaningSettings:
     """The values of :func:`add_cleaning_parameters` but the polygons."""
-    from ..slope_change_provider.errors import ParameterError
+    from slopechange.errors import ParameterError
 
     text = algorithm.parameterAsString(parameters, CLASSES, context) or ""
     parts = text.replace(";", " ").replace(",", " ").split()

@@ -58,9 +58,9 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from ..slope_change_provider.io import write_point_cloud
-        from ..slope_change_provider.workflow import coregister, moved_metadata
-        from ..slope_change_provider.workflow.tiled_registration import (
+        from slopechange.io import write_point_cloud
+        from slopechange.workflow import coregister, moved_metadata
+        from slopechange.workflow.tiled_registration import (
             IN_MEMORY_BYTES_PER_POINT,
         )
 
@@ -105,8 +105,8 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
     def run_in_tiles(self, parameters, context, feedback, paths, settings, tiled):
         """Co-registration of surveys too large for memory, tile by tile (see
         workflow.tiled_registration)."""
-        from ..slope_change_provider.workflow import moved_metadata
-        from ..slope_change_provider.workflow.tiled_registration import (
+        from slopechange.workflow import moved_metadata
+        from slopechange.workflow.tiled_registration import (
             coregister_tiled,
             write_moved_tiled,
         )
@@ -133,8 +133,8 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
 
     def finish(self, parameters, context, feedback, paths, settings, result):
         """The TRANSFORM file, the report and the results of a run (in memory or tiled)."""
-        from ..slope_change_provider.io import atomic_destination
-        from ..slope_change_provider.workflow import registration_report, transform_text
+        from slopechange.io import atomic_destination
+        from slopechange.workflow import registration_report, transform_text
 
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
         transform_path = self.parameterAsFileOutput(parameters, p.TRANSFORM, context)

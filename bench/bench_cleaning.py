@@ -20,7 +20,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 from synthetic import rough_slope  # noqa: E402
 
-from slope_change_provider.engine.cleaning import (  # noqa: E402
+from slopechange.engine.cleaning import (  # noqa: E402
     CleaningSettings,
     clean,
     isolated_points,

@@ -19,7 +19,7 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
 
-from slope_change_provider.engine import zones  # noqa: E402
+from slopechange.engine import zones  # noqa: E402
 
 LOD = 0.06
 

@@ -21,7 +21,7 @@ def synthetic_cloud(n: int):
     import laspy
     import numpy as np
 
-    from slope_change_provider.io import PointCloud
+    from slopechange.io import PointCloud
 
     rng = np.random.default_rng(1)
     xy = rng.uniform(0.0, 500.0, size=(n, 2))
@@ -42,7 +42,7 @@ def run_one(task: str, n: int, folder: str) -> None:
     """Run one measurement in this process and print its line."""
     import numpy as np
 
-    from slope_change_provider.io import read_point_cloud, write_point_cloud
+    from slopechange.io import read_point_cloud, write_point_cloud
 
     extension = "copc.laz" if task.endswith("copc") else "laz"
     path = os.path.join(folder, f"bench_{n}.{extension}")

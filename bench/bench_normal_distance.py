@@ -22,8 +22,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 from synthetic import survey_pair  # noqa: E402
 
-from slope_change_provider.engine.morphometry import morphometry  # noqa: E402
-from slope_change_provider.engine.normal_distance import normal_distance  # noqa: E402
+from slopechange.engine.morphometry import morphometry  # noqa: E402
+from slopechange.engine.normal_distance import normal_distance  # noqa: E402
 
 
 def peak_gb() -> float:

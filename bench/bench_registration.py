@@ -33,8 +33,8 @@ import numpy as np  # noqa: E402
 from scipy.spatial import cKDTree  # noqa: E402
 from synthetic import DENSITY, rough_slope  # noqa: E402
 
-from slope_change_provider.engine.morphometry import morphometry  # noqa: E402
-from slope_change_provider.engine.registration import (  # noqa: E402
+from slopechange.engine.morphometry import morphometry  # noqa: E402
+from slopechange.engine.registration import (  # noqa: E402
     RegistrationSettings,
     apply_transform,
     register,

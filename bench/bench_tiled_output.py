@@ -54,7 +54,7 @@ def tile_points(n: int, tile: int):
 def cloud_of(xyz, attributes):
     import laspy
 
-    from slope_change_provider.io import PointCloud
+    from slopechange.io import PointCloud
 
     header = laspy.LasHeader(version="1.4", point_format=6)
     header.scales, header.offsets = np.full(3, 0.001), ORIGIN
@@ -68,7 +68,7 @@ def total_bounds(n: int):
 
 
 def write_whole(n: int, path: str) -> float:
-    from slope_change_provider.io import write_point_cloud
+    from slopechange.io import write_point_cloud
 
     parts = [tile_points(n, tile) for tile in range(TILES_PER_SIDE**2)]
     xyz = np.concatenate([p[0] for p in parts])
@@ -82,7 +82,7 @@ def write_whole(n: int, path: str) -> float:
 
 
 def write_tiles(n: int, path: str) -> float:
-    from slope_change_provider.io.tiled_output import open_tiled_writer
+    from slopechange.io.tiled_output import open_tiled_writer
 
     xyz, attributes, _ = tile_points(n, 0)
     template = cloud_of(xyz[:0], {name: values[:0] for name, values in attributes.items()})

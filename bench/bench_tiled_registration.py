@@ -63,7 +63,7 @@ def _matrix(path: str) -> np.ndarray:
 
 
 def _sorted_points(path: str) -> np.ndarray:
-    from slope_change_provider.io import read_point_cloud
+    from slopechange.io import read_point_cloud
 
     xyz = read_point_cloud(path).xyz
     return xyz[np.lexsort(xyz.T[::-1])]

@@ -40,7 +40,7 @@ def write_cloud(count: int, folder: str) -> str:
     """The synthetic Normal Distance output as LAS (and its COPC copy)."""
     import laspy
 
-    from slope_change_provider.io import read_point_cloud, write_point_cloud
+    from slopechange.io import read_point_cloud, write_point_cloud
 
     rng = np.random.default_rng(7)
     side = np.sqrt(count / DENSITY)
@@ -71,13 +71,13 @@ def write_cloud(count: int, folder: str) -> str:
 
 def run_one(task: str, folder: str, method: str) -> None:
     """One measurement in this process: prints its line, saves the zones for comparison."""
-    from slope_change_provider.engine.zones import cluster_zones
-    from slope_change_provider.execution import ExecutionSettings
-    from slope_change_provider.io import read_point_cloud
-    from slope_change_provider.io.regions import cloud_extent
-    from slope_change_provider.workflow.settings import ZoneSettings
-    from slope_change_provider.workflow.tiled import TiledSettings
-    from slope_change_provider.workflow.tiled_zones import (
+    from slopechange.engine.zones import cluster_zones
+    from slopechange.execution import ExecutionSettings
+    from slopechange.io import read_point_cloud
+    from slopechange.io.regions import cloud_extent
+    from slopechange.workflow.settings import ZoneSettings
+    from slopechange.workflow.tiled import TiledSettings
+    from slopechange.workflow.tiled_zones import (
         DistanceInput,
         TiledZones,
         plan_zone_tiles,

@@ -26,9 +26,9 @@ TASKS = ("read whole laz", "tile store laz", "read whole copc", "tiles from copc
 
 def run_one(task: str, n: int, folder: str) -> None:
     """Run one measurement in this process and print its line."""
-    from slope_change_provider.engine.tiles import plan_tiles
-    from slope_change_provider.io import read_point_cloud
-    from slope_change_provider.io.regions import cloud_extent, open_region_reader
+    from slopechange.engine.tiles import plan_tiles
+    from slopechange.io import read_point_cloud
+    from slopechange.io.regions import cloud_extent, open_region_reader
 
     path = os.path.join(folder, f"bench_{n}.{'copc.laz' if 'copc' in task else 'laz'}")
     start = time.perf_counter()
@@ -49,7 +49,7 @@ def run_one(task: str, n: int, folder: str) -> None:
 
 def write_inputs(n: int, folder: str) -> None:
     """The synthetic cloud as LAZ and COPC."""
-    from slope_change_provider.io import write_point_cloud
+    from slopechange.io import write_point_cloud
 
     cloud = synthetic_cloud(n)
     for extension in ("laz", "copc.laz"):

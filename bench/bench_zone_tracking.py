@@ -1,5 +1,5 @@
 """Time of following zones across the periods of a Change Series
-(:func:`slope_change_provider.engine.series.track_zones`) against comparing every pair of
+(:func:`slopechange.engine.series.track_zones`) against comparing every pair of
 zones of the same sign point by point (:func:`..series.zone_overlap` per pair, as the
 tracking did before it compared only zones whose boxes come within the tolerance), and
 whether both give the same tracks.
@@ -21,7 +21,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from slope_change_provider.engine.series import MIN_OVERLAP, track_zones, zone_overlap  # noqa: E402
+from slopechange.engine.series import MIN_OVERLAP, track_zones, zone_overlap  # noqa: E402
 
 TOLERANCE = 0.5
 

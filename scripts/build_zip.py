@@ -19,6 +19,7 @@ INCLUDED = [
     "README.md",
     "requirements.txt",
     "constraints.txt",
+    "slopechange",
     "slope_change_provider",
     "algorithms",
     "resources/icon.svg",

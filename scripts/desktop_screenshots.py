@@ -397,7 +397,7 @@ def run_every_algorithm_twice():
 
     # no "Unmatching CRS" question: it would wait for a click
     ProcessingConfig.setSettingValue(ProcessingConfig.WARN_UNMATCHING_CRS, False)
-    from slope_change.slope_change_provider.io import (
+    from slopechange.io import (
         read_point_cloud,
         write_point_cloud,
     )

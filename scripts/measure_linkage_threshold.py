@@ -23,7 +23,7 @@ from scipy.spatial import Delaunay
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from slope_change_provider.engine.clustering import (  # noqa: E402
+from slopechange.engine.clustering import (  # noqa: E402
     mean_nearest_neighbour_distance,
     single_linkage,
 )

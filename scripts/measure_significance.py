@@ -21,9 +21,9 @@ sys.path.insert(0, os.path.join(REPO, "tests"))
 
 from test_engine_lod95 import unchanged_pair  # noqa: E402
 
-from slope_change_provider.engine.morphometry import morphometry  # noqa: E402
-from slope_change_provider.engine.normal_distance import normal_distance  # noqa: E402
-from slope_change_provider.io import read_point_cloud  # noqa: E402
+from slopechange.engine.morphometry import morphometry  # noqa: E402
+from slopechange.engine.normal_distance import normal_distance  # noqa: E402
+from slopechange.io import read_point_cloud  # noqa: E402
 
 #: the sample's features: plan centre (m, EPSG:32642) and radius (m)
 FEATURES = (((393870.0, 3689170.0), 25.0), ((393975.0, 3689120.0), 20.0))

@@ -2,7 +2,7 @@
 
 Every text the plugin shows goes through ``tr`` / ``_tr`` / ``QCoreApplication.translate``
 in the one context ``SlopeChange`` (see algorithms/base.py); the core's texts (errors, log
-lines, reports) through ``slope_change_provider.i18n.tr``, which the adapter points at the
+lines, reports) through ``slopechange.i18n.tr``, which the adapter points at the
 same context; the help pages (resources/help/*.html) are messages too. New texts are added
 unfinished, translations of texts that still exist are kept, texts that are gone are dropped.
 Then ``lrelease`` (Debian: qttools5-dev-tools) compiles each .ts into the .qm the plugin loads.
@@ -19,7 +19,7 @@ import xml.etree.ElementTree as ElementTree
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 I18N = os.path.join(REPO, "i18n")
 CONTEXT = "SlopeChange"
-SOURCES = ("algorithms", "slope_change_provider")
+SOURCES = ("algorithms", "slope_change_provider", "slopechange")
 #: class attributes whose text the algorithms translate (SlopeChangeAlgorithm.displayName, tags)
 TRANSLATED_ATTRIBUTES = ("DISPLAY_NAME", "TAGS")
 
@@ -63,7 +63,7 @@ def built_texts():
     instead (a looked-up text, ``tr(KIND[sign])``, is marked ``translatable`` where defined)."""
     found = []
     for path in _python_files():
-        if not path.startswith(os.path.join(REPO, "slope_change_provider", "")):
+        if not path.startswith(os.path.join(REPO, "slopechange", "")):
             continue
         with open(path, encoding="utf-8") as source:
             tree = ast.parse(source.read())

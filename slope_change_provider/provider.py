@@ -16,7 +16,8 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 from qgis.PyQt.QtGui import QIcon
 
-from . import i18n
+from slopechange import i18n
+
 from .resources import ICON_PATH, PLUGIN_DIR, WORKFLOW_MODEL
 
 #: the translators installed, kept alive (Qt does not own them)

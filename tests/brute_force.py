@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from slope_change_provider.io import copc
-from slope_change_provider.io.tiled_output import _node_code, _node_index
+from slopechange.io import copc
+from slopechange.io.tiled_output import _node_code, _node_index
 
 
 def cube_members(xyz, p, half_side):

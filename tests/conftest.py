@@ -121,8 +121,8 @@ def scar_surveys():
     and two 5 m stable squares away from the scar, named "east" and "west"."""
     import numpy as np
 
-    from slope_change_provider.io import PointCloud
-    from slope_change_provider.workflow import StableAreas
+    from slopechange.io import PointCloud
+    from slopechange.workflow import StableAreas
 
     corner = np.array([500000.0, 4600000.0, 300.0])
 

@@ -16,9 +16,9 @@ import time
 import numpy as np
 import pytest
 
-from slope_change_provider.engine.morphometry import morphometry
-from slope_change_provider.engine.progress import Canceled, Progress
-from slope_change_provider.execution import ClusterError, ExecutionSettings, run_tasks
+from slopechange.engine.morphometry import morphometry
+from slopechange.engine.progress import Canceled, Progress
+from slopechange.execution import ClusterError, ExecutionSettings, run_tasks
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DASK = os.path.join(os.path.dirname(sys.executable), "dask")

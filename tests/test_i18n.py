@@ -7,10 +7,10 @@ import sys
 import pytest
 from locations import REPO
 
-from slope_change_provider import i18n
-from slope_change_provider.errors import ParameterError
-from slope_change_provider.report import Report
-from slope_change_provider.workflow.settings import ZoneSettings
+from slopechange import i18n
+from slopechange.errors import ParameterError
+from slopechange.report import Report
+from slopechange.workflow.settings import ZoneSettings
 
 
 @pytest.fixture
@@ -54,7 +54,7 @@ def test_uninstalling_gives_english_again(italian):
 def test_a_process_of_its_own_gets_english():
     """A script or a Dask worker process imports the core afresh: no translator, English."""
     code = (
-        "from slope_change_provider.workflow.settings import ZoneSettings\n"
+        "from slopechange.workflow.settings import ZoneSettings\n"
         "try:\n    ZoneSettings(factor=0)\nexcept Exception as error:\n    print(error)\n"
     )
     completed = subprocess.run(

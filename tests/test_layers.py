@@ -1,6 +1,6 @@
-"""The layers import one way: the core (everything under slope_change_provider/ but the
-plugin, the provider and the dependency check) never imports QGIS, Qt or the adapter; no
-algorithm module imports another algorithm module."""
+"""The layers import one way: the core (the ``slopechange`` package) never imports QGIS, Qt
+or the adapter (``slope_change_provider/``, ``algorithms/``); no algorithm module imports
+another algorithm module."""
 
 import ast
 import os
@@ -8,11 +8,9 @@ import os
 import pytest
 from locations import REPO
 
-CORE = os.path.join(REPO, "slope_change_provider")
+CORE = os.path.join(REPO, "slopechange")
+ADAPTER = os.path.join(REPO, "slope_change_provider")
 ALGORITHMS = os.path.join(REPO, "algorithms")
-#: the QGIS side inside slope_change_provider/ (dependencies.py finds the QGIS profile's
-#: packages folder, where the install command puts laspy, lazrs and numba)
-ADAPTER_IN_CORE = {"plugin.py", "provider.py", "dependencies.py"}
 #: the modules of algorithms/ that hold one Processing algorithm each
 ALGORITHM_MODULES = {
     "morphometry",
@@ -54,9 +52,7 @@ def _absolute(path, module, level):
     return ".".join([*package, module]).strip(".")
 
 
-CORE_FILES = [
-    path for path in _python_files(CORE) if os.path.relpath(path, CORE) not in ADAPTER_IN_CORE
-]
+CORE_FILES = list(_python_files(CORE))
 
 
 @pytest.mark.parametrize("path", CORE_FILES, ids=lambda path: os.path.relpath(path, REPO))
@@ -65,8 +61,7 @@ def test_the_core_imports_no_qgis_no_qt_and_nothing_of_the_adapter(path):
         name = _absolute(path, module, level)
         first = name.split(".")[0]
         assert first not in ("qgis", "PyQt5", "PyQt6", "processing"), (path, name)
-        assert first != "algorithms", (path, name)
-        assert name not in ("slope_change_provider.plugin", "slope_change_provider.provider")
+        assert first not in ("algorithms", "slope_change_provider", "slope_change"), (path, name)
 
 
 @pytest.mark.parametrize("name", sorted(ALGORITHM_MODULES))
@@ -83,7 +78,7 @@ def test_the_checks_see_the_imports():
     change_series = os.path.join(ALGORITHMS, "change_series.py")
     names = {_absolute(change_series, *found) for found in _imports(change_series)}
     assert "algorithms.parameters" in names and "algorithms.layers" in names
-    assert "slope_change_provider.workflow" in names
-    provider = os.path.join(CORE, "provider.py")
+    assert "slopechange.workflow" in names
+    provider = os.path.join(ADAPTER, "provider.py")
     assert any(name.startswith("qgis") for name, _ in _imports(provider))
     assert len(CORE_FILES) > 20

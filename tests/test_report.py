@@ -13,9 +13,9 @@ from html.parser import HTMLParser
 import numpy as np
 import pytest
 
-from slope_change_provider import report
-from slope_change_provider.io import atomic
-from slope_change_provider.report import Report
+from slopechange import report
+from slopechange.io import atomic
+from slopechange.report import Report
 
 _VOID = {"meta", "br", "hr", "img", "input", "link"}
 _SVG_LEAVES = {"line", "rect", "circle", "polyline", "path"}

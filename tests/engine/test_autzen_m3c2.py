@@ -18,9 +18,9 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from slope_change_provider.engine.morphometry import morphometry
-from slope_change_provider.engine.normal_distance import normal_distance
-from slope_change_provider.io import read_point_cloud
+from slopechange.engine.morphometry import morphometry
+from slopechange.engine.normal_distance import normal_distance
+from slopechange.io import read_point_cloud
 
 NORMAL_RADIUS, CYLINDER_RADIUS, HALF_LENGTH = 1.390432, 2.890432, 5.5
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from slope_change_provider.engine.cleaning import (
+from slopechange.engine.cleaning import (
     CleaningSettings,
     Reason,
     clean,
@@ -14,7 +14,7 @@ from slope_change_provider.engine.cleaning import (
     moments,
     statistical_outliers,
 )
-from slope_change_provider.engine.progress import Canceled, Progress
+from slopechange.engine.progress import Canceled, Progress
 
 from .planes import ORIGIN
 

@@ -6,12 +6,12 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial.distance import cdist
 
-from slope_change_provider.engine.clustering import (
+from slopechange.engine.clustering import (
     dbscan,
     mean_nearest_neighbour_distance,
     single_linkage,
 )
-from slope_change_provider.engine.progress import Canceled, Progress
+from slopechange.engine.progress import Canceled, Progress
 
 
 def blobs(rng, centers, n, spread):
@@ -138,7 +138,7 @@ def test_bad_distances_and_cancel():
 def test_whole_zone_factor_keeps_random_discs_whole():
     """Randomly sampled discs of 1,000 points: F = WHOLE_ZONE_FACTOR (4.3) leaves 95 % of them
     one cluster, F = 2 (the percolation regime) breaks every one into fragments."""
-    from slope_change_provider.engine.zones import WHOLE_ZONE_FACTOR
+    from slopechange.engine.zones import WHOLE_ZONE_FACTOR
 
     rng = np.random.default_rng(13)
     whole = {2.0: 0, WHOLE_ZONE_FACTOR: 0}

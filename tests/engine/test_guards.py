@@ -5,7 +5,7 @@ import time
 import numpy as np
 import pytest
 
-from slope_change_provider.engine.grid import (
+from slopechange.engine.grid import (
     MAX_CUBE_PAIRS,
     bounds,
     build_grid,
@@ -14,8 +14,8 @@ from slope_change_provider.engine.grid import (
     prism_scratch_rows,
     prism_search_work,
 )
-from slope_change_provider.engine.morphometry import morphometry
-from slope_change_provider.engine.normal_distance import cube_average, normal_distance
+from slopechange.engine.morphometry import morphometry
+from slopechange.engine.normal_distance import cube_average, normal_distance
 
 
 @pytest.fixture(scope="module")

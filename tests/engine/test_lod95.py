@@ -4,7 +4,7 @@
 import numpy as np
 import pytest
 
-from slope_change_provider.engine.normal_distance import (
+from slopechange.engine.normal_distance import (
     Z95,
     normal_distance,
     point_level_of_detection,
@@ -60,7 +60,7 @@ def test_five_percent_of_unchanged_points_are_significant(normal, density, noise
 
 def test_five_percent_with_normals_fitted_on_the_reference():
     """The same with the normals fitted by Morphometry (R = 1 m) instead of the true ones."""
-    from slope_change_provider.engine.morphometry import morphometry
+    from slopechange.engine.morphometry import morphometry
 
     (reference, plane), (compared, _), _ = unchanged_pair((1, 2, 2), 100, 0.02, 11)
     fit = morphometry(reference, 1.0)

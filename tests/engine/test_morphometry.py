@@ -6,12 +6,12 @@ import brute_force
 import numpy as np
 import pytest
 
-from slope_change_provider.engine.morphometry import (
+from slopechange.engine.morphometry import (
     azimuth_slope,
     morphometry,
     orient_normals,
 )
-from slope_change_provider.engine.progress import Canceled, Progress
+from slopechange.engine.progress import Canceled, Progress
 
 from .planes import interior, noisy_plane, plane_normal
 
@@ -115,10 +115,10 @@ def test_fast_path_equals_brute_force():
 
 
 def test_kernel_normals_equal_brute_force_in_double_precision():
-    from slope_change_provider.engine import grid
+    from slopechange.engine import grid
 
     # the module, not the public function of the same name
-    module = importlib.import_module("slope_change_provider.engine.morphometry")
+    module = importlib.import_module("slopechange.engine.morphometry")
 
     rng = np.random.default_rng(12)
     count = 2000
@@ -138,7 +138,7 @@ def test_kernel_normals_equal_brute_force_in_double_precision():
 
 
 def test_sparse_cloud_over_a_huge_extent_equals_brute_force():
-    from slope_change_provider.engine.grid import build_grid
+    from slopechange.engine.grid import build_grid
 
     # Two patches 5 km apart: too many columns for a dense index, so binary searches are used.
     first = noisy_plane(plane_normal(20.0, 10.0), side=2.0, spacing=0.1, noise=0.01, seed=1)
@@ -201,9 +201,9 @@ def test_concurrent_callers_get_correct_results():
 def _kernel_planes(xyz, half_side, cell_size):
     """The plane-fit kernel's float64 normals and roughness of every point of ``xyz``, in
     the input order."""
-    from slope_change_provider.engine import grid
+    from slopechange.engine import grid
 
-    module = importlib.import_module("slope_change_provider.engine.morphometry")
+    module = importlib.import_module("slopechange.engine.morphometry")
     cells = grid.build_grid(xyz, cell_size)
     count = len(xyz)
     normal, rough = np.empty((count, 3)), np.empty(count)

@@ -4,14 +4,14 @@ import brute_force
 import numpy as np
 import pytest
 
-from slope_change_provider.engine.morphometry import morphometry
-from slope_change_provider.engine.normal_distance import (
+from slopechange.engine.morphometry import morphometry
+from slopechange.engine.normal_distance import (
     cube_average,
     m3c2_level_of_detection,
     normal_distance,
     point_level_of_detection,
 )
-from slope_change_provider.engine.progress import Canceled, Progress
+from slopechange.engine.progress import Canceled, Progress
 
 from .planes import noisy_plane, plane_normal
 

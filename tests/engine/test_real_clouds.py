@@ -9,8 +9,8 @@ roughness is slightly larger.
 import numpy as np
 import pytest
 
-from slope_change_provider.engine.morphometry import morphometry
-from slope_change_provider.io import read_point_cloud
+from slopechange.engine.morphometry import morphometry
+from slopechange.io import read_point_cloud
 
 CASES = {
     # data set (tests/engine/conftest.py), R (m), README figures: median slope,

@@ -16,9 +16,9 @@ sys.path.insert(
 
 from synthetic import rough_slope  # noqa: E402
 
-from slope_change_provider.engine.morphometry import morphometry  # noqa: E402
-from slope_change_provider.engine.progress import Canceled, Progress  # noqa: E402
-from slope_change_provider.engine.registration import (  # noqa: E402
+from slopechange.engine.morphometry import morphometry  # noqa: E402
+from slopechange.engine.progress import Canceled, Progress  # noqa: E402
+from slopechange.engine.registration import (  # noqa: E402
     NotConvergedError,
     RegistrationError,
     RegistrationSettings,

@@ -6,7 +6,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from slope_change_provider.engine.series import (
+from slopechange.engine.series import (
     alert_level,
     epoch_order,
     evolution_rows,

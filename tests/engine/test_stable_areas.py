@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from matplotlib.path import Path
 
-from slope_change_provider.engine.progress import Canceled, Progress
-from slope_change_provider.engine.stable_areas import (
+from slopechange.engine.progress import Canceled, Progress
+from slopechange.engine.stable_areas import (
     lod_from_stable_values,
     points_in_polygons,
     stable_statistics,

@@ -5,7 +5,7 @@ import re
 import numpy as np
 import pytest
 
-from slope_change_provider.engine.tiles import (
+from slopechange.engine.tiles import (
     DENSITY_SAFETY,
     Box,
     Extent,

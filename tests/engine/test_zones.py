@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from scipy.spatial import Delaunay, cKDTree
 
-from slope_change_provider.engine.progress import Canceled, Progress
-from slope_change_provider.engine.zones import (
+from slopechange.engine.progress import Canceled, Progress
+from slopechange.engine.zones import (
     cluster_zones,
     concave_hull_2d,
     convex_hull_2d,

@@ -6,7 +6,7 @@ from io_checks import ORIGIN, UTM42
 from io_checks import computed_results as _computed_results
 from io_checks import textured_slope as _textured_slope
 
-from slope_change_provider.io import las, text
+from slopechange.io import las, text
 
 
 @pytest.fixture(scope="session")

@@ -6,8 +6,8 @@ from __future__ import annotations
 import laspy
 import numpy as np
 
-from slope_change_provider.io import PointCloud
-from slope_change_provider.io.tiled_output import open_tiled_writer
+from slopechange.io import PointCloud
+from slopechange.io.tiled_output import open_tiled_writer
 
 UTM42 = 'PROJCS["WGS 84 / UTM zone 42N",GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID["WGS 84",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433]],PROJECTION["Transverse_Mercator"],PARAMETER["central_meridian",69],PARAMETER["scale_factor",0.9996],PARAMETER["false_easting",500000],UNIT["metre",1],AUTHORITY["EPSG","32642"]]'  # noqa: E501
 ORIGIN = np.array([431000.0, 5210000.0, 1200.0])

@@ -1,5 +1,5 @@
 """Atomic writes: temporary names in the output's folder, removed after a killed run; a run's
-outputs committed together or not at all (``slope_change_provider.io.atomic``)."""
+outputs committed together or not at all (``slopechange.io.atomic``)."""
 
 import errno
 import os
@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from slope_change_provider.io import atomic
+from slopechange.io import atomic
 
 
 def test_stale_temporaries_of_dead_runs_are_removed_and_live_ones_kept(tmp_path):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from locations import SHARED_DATA, needs_shared_data
 
-from slope_change_provider.io import read_point_cloud, write_point_cloud
+from slopechange.io import read_point_cloud, write_point_cloud
 
 DATA = SHARED_DATA
 HEXBIN = os.path.join(DATA, "pdal_hexbin_crop_mountain_als", "hexbin-crop.las")

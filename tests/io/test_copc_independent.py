@@ -18,7 +18,7 @@ import pytest
 from io_checks import stored, wkt2, write_tiled
 from locations import REPO
 
-from slope_change_provider.io import PointCloud, copc, write_point_cloud
+from slopechange.io import PointCloud, copc, write_point_cloud
 
 
 @pytest.fixture(scope="module", params=["written whole", "streamed in tiles"])
@@ -215,7 +215,7 @@ FULL_DISK = textwrap.dedent(
     """
     import resource, signal, sys
     import numpy as np
-    from slope_change_provider.io import PointCloud, write_point_cloud
+    from slopechange.io import PointCloud, write_point_cloud
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
     resource.setrlimit(resource.RLIMIT_FSIZE, (200_000, 200_000))
     rng = np.random.default_rng(0)

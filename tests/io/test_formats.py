@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from locations import REPO
 
-from slope_change_provider.errors import InputError, SlopeChangeError
-from slope_change_provider.io import (
+from slopechange.errors import InputError, SlopeChangeError
+from slopechange.io import (
     FORMATS,
     INPUT_FILE_ENDINGS,
     PointCloudError,
@@ -98,7 +98,7 @@ def test_the_package_and_its_table_load_without_laspy():
     """The plugin must load (and name the install command) in a QGIS without laspy."""
     script = (
         "import sys; sys.modules['laspy'] = None; sys.modules['lazrs'] = None\n"
-        "from slope_change_provider import io\n"
+        "from slopechange import io\n"
         "print(io.output_format('a.copc.laz'), len(io.INPUT_FILE_ENDINGS))\n"
         "try:\n"
         "    io.read_point_cloud(sys.argv[1])\n"

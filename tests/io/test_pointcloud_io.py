@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 from locations import SHARED_DATA, needs_shared_data
 
-from slope_change_provider.engine.progress import Canceled, Progress
-from slope_change_provider.io import (
+from slopechange.engine.progress import Canceled, Progress
+from slopechange.io import (
     PointCloud,
     PointCloudError,
     copc,

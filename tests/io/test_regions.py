@@ -12,9 +12,9 @@ import laspy
 import numpy as np
 import pytest
 
-from slope_change_provider.engine.progress import Canceled, Progress
-from slope_change_provider.engine.tiles import Box, Tile, plan_tiles
-from slope_change_provider.io import (
+from slopechange.engine.progress import Canceled, Progress
+from slopechange.engine.tiles import Box, Tile, plan_tiles
+from slopechange.io import (
     PointCloud,
     PointCloudError,
     copc,
@@ -22,7 +22,7 @@ from slope_change_provider.io import (
     regions,
     write_point_cloud,
 )
-from slope_change_provider.io.regions import STORE_PREFIX, cloud_extent, open_region_reader
+from slopechange.io.regions import STORE_PREFIX, cloud_extent, open_region_reader
 
 WKT = 'PROJCS["WGS 84 / UTM zone 33N",GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID["WGS 84",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433]],PROJECTION["Transverse_Mercator"],UNIT["metre",1]]'  # noqa: E501
 N = 20_000
@@ -257,7 +257,7 @@ def test_a_worker_reads_the_tiles_the_client_stored_without_streaming_the_file(
     streaming the file again (one pass per tile per worker, before)."""
     import pickle
 
-    from slope_change_provider.io import regions
+    from slopechange.io import regions
 
     whole = read_point_cloud(clouds[kind])
     tiles = many_tiles(clouds[kind])

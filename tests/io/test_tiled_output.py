@@ -1,4 +1,4 @@
-"""Outputs written tile by tile (slope_change_provider/io/tiled_output.py).
+"""Outputs written tile by tile (slopechange/io/tiled_output.py).
 
 A ``.copc.laz`` streamed from 16 tiles passes the same independent checks as the in-memory
 writer's (copclib, laspy's CopcReader box queries, header counts and ranges:
@@ -27,10 +27,10 @@ from io_checks import (
     write_tiled,
 )
 
-from slope_change_provider.engine.progress import Canceled
-from slope_change_provider.io import read_point_cloud, write_point_cloud
-from slope_change_provider.io.atomic import OutputTransaction
-from slope_change_provider.io.tiled_output import (
+from slopechange.engine.progress import Canceled
+from slopechange.io import read_point_cloud, write_point_cloud
+from slopechange.io.atomic import OutputTransaction
+from slopechange.io.tiled_output import (
     _node_code,
     assign_nodes,
     open_tiled_writer,

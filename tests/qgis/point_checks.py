@@ -3,7 +3,7 @@ points in another order than the in-memory ones)."""
 
 import numpy as np
 
-from slope_change_provider.io import read_point_cloud
+from slopechange.io import read_point_cloud
 
 
 def by_position(path, names):

@@ -31,7 +31,7 @@ def _algorithm(name):
 @pytest.fixture(scope="module")
 def copc_2023(qgis_app, tmp_path_factory):
     """The 2023 sample as a COPC file, which this QGIS opens as a point cloud layer."""
-    from slope_change_provider.io import read_point_cloud, write_point_cloud
+    from slopechange.io import read_point_cloud, write_point_cloud
 
     path = str(tmp_path_factory.mktemp("copc") / "mountain_2023.copc.laz")
     cloud = read_point_cloud(EPOCH_2023)

@@ -507,7 +507,8 @@ def test_an_unexpected_error_is_one_message_and_its_traceback_goes_to_the_log(
     qgis_app, tmp_path, monkeypatch, feedback_recorder
 ):
     from qgis.core import QgsProcessingException
-    from slope_change.slope_change_provider.workflow import change as morphometry
+
+    from slopechange.workflow import change as morphometry
 
     def broken(*args, **kwargs):
         raise RuntimeError("a fault of the engine\nwith a second line")

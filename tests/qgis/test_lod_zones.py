@@ -400,7 +400,7 @@ def test_zones_report_maps_each_zone_and_gives_volume_uncertainty(
 
 def report_number(value):
     """``value`` as the reports write it."""
-    from slope_change.slope_change_provider.report import format_number
+    from slopechange.report import format_number
 
     return format_number(value)
 

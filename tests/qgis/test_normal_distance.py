@@ -31,7 +31,8 @@ def _run(parameters):
 
 def test_known_offset_along_the_normal(qgis_app, shifted_pair, tmp_path):
     from qgis.core import QgsPointCloudLayer
-    from slope_change.slope_change_provider.report import format_number
+
+    from slopechange.report import format_number
 
     reference, compared, _ = shifted_pair
     output = str(tmp_path / "nd.copc.laz")
@@ -101,7 +102,7 @@ def test_a_long_thin_prism_on_a_dense_cloud_is_not_refused(qgis_app, tmp_path, m
     with the work limit lowered to 1e9 so that the cloud can stay small: the old guard (a
     cube of half-side Za/2 = 5 m holds the whole cloud: 3.6e9 pairs) refuses it, the prism's
     own work (about 5,500 visits per point, 3.3e8) is accepted."""
-    from slope_change.slope_change_provider.engine import grid
+    from slopechange.engine import grid
 
     monkeypatch.setattr(grid, "MAX_CUBE_PAIRS", 1e9)
     flat = plane_points(0, 0, n=60_000, size=8.0, noise=0.005, seed=6)

@@ -50,6 +50,8 @@ def test_zip_has_one_top_folder_and_the_plugin_files(plugin_zip):
     for required in REQUIRED:
         assert f"slope_change/{required}" in names
     assert "slope_change/slope_change_provider/plugin.py" in names
+    assert "slope_change/slopechange/workflow/__init__.py" in names
+    assert "slope_change/slopechange/engine/grid.py" in names
     assert "slope_change/algorithms/__init__.py" in names
 
 

@@ -131,7 +131,7 @@ def test_a_vpc_output_and_no_removed_cloud(qgis_app, survey, in_memory, tmp_path
     result = _run("cleancloud", parameters)
     for name in NAMES:
         assert result[f"{name}_POINTS"] == expected[f"{name}_POINTS"], name
-    from slope_change_provider.io import read_point_cloud
+    from slopechange.io import read_point_cloud
 
     kept = read_point_cloud(parameters["OUTPUT"])
     whole_kept = read_point_cloud(whole["OUTPUT"])

@@ -12,7 +12,7 @@ import pytest
 from clouds import write_las
 from point_checks import assert_same_points, by_position
 
-from slope_change_provider.io import read_point_cloud
+from slopechange.io import read_point_cloud
 
 ORIGIN = np.array([500_000.0, 4_600_000.0, 300.0])
 SIDE = 40.0  # m

@@ -175,7 +175,7 @@ def test_without_stable_areas_beyond_the_budget_the_fit_is_driven_by_patches(
 ):
     from qgis.core import QgsPointCloudLayer
 
-    from slope_change_provider.workflow.tiled_registration import (
+    from slopechange.workflow.tiled_registration import (
         MIN_DRIVING_POINTS,
         REGISTRATION_BYTES_PER_POINT,
     )
@@ -250,7 +250,7 @@ def test_qgis_process_registers_in_tiles(qgis_process, surveys, tmp_path):
     )
     assert code == 0, stderr
     assert result["results"]["FITTED_POINTS"] > 0.8 * COUNT
-    from slope_change_provider.io.regions import cloud_extent
+    from slopechange.io.regions import cloud_extent
 
     assert cloud_extent(output).point_count == COUNT
     assert "tile by tile" in str(result)

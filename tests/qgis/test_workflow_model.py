@@ -86,7 +86,7 @@ def stable(data):
 
 
 def metadata(path):
-    from slope_change.slope_change_provider.io import read_point_cloud
+    from slopechange.io import read_point_cloud
 
     return read_point_cloud(path).metadata
 
@@ -221,7 +221,8 @@ def test_the_model_file_runs_as_the_model_designer_runs_it(qgis_app, moved_pair,
     surveys as COPC, which a QGIS without PDAL opens as layers (a plain model refuses LAS)."""
     import processing
     from qgis.core import QgsApplication, QgsProcessingModelAlgorithm
-    from slope_change.slope_change_provider.io import read_point_cloud, write_point_cloud
+
+    from slopechange.io import read_point_cloud, write_point_cloud
 
     model = QgsProcessingModelAlgorithm()
     registered = QgsApplication.processingRegistry().algorithmById("slopechange:workflow")

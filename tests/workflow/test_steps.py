@@ -6,10 +6,10 @@ import numpy as np
 import pyproj
 import pytest
 
-from slope_change_provider.engine.progress import Progress
-from slope_change_provider.errors import InputError, ParameterError
-from slope_change_provider.io import PointCloud
-from slope_change_provider.workflow import (
+from slopechange.engine.progress import Progress
+from slopechange.errors import InputError, ParameterError
+from slopechange.io import PointCloud
+from slopechange.workflow import (
     Crs,
     DistanceSettings,
     LodSettings,

@@ -11,12 +11,12 @@ import numpy as np
 import pytest
 from clouds import read_las, write_las
 
-from slope_change_provider.engine.morphometry import morphometry
-from slope_change_provider.engine.normal_distance import normal_distance
-from slope_change_provider.engine.progress import Canceled, Progress
-from slope_change_provider.execution import ExecutionSettings
-from slope_change_provider.io import read_point_cloud, write_point_cloud
-from slope_change_provider.workflow.tiled import (
+from slopechange.engine.morphometry import morphometry
+from slopechange.engine.normal_distance import normal_distance
+from slopechange.engine.progress import Canceled, Progress
+from slopechange.execution import ExecutionSettings
+from slopechange.io import read_point_cloud, write_point_cloud
+from slopechange.workflow.tiled import (
     MorphometryStep,
     NormalDistanceStep,
     TiledSettings,

@@ -3,7 +3,7 @@ reach of its queries: every point within reach is kept (brute force), far points
 
 import numpy as np
 
-from slope_change_provider.workflow.tiled_cleaning import _within_reach
+from slopechange.workflow.tiled_cleaning import _within_reach
 
 
 def test_points_within_reach_of_a_query_are_all_kept_and_far_ones_dropped():

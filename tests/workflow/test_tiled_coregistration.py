@@ -12,15 +12,15 @@ import pytest
 from clouds import write_las
 from test_tiled import DENSITY, _slope
 
-from slope_change_provider.engine.progress import Progress
-from slope_change_provider.engine.registration import apply_transform
-from slope_change_provider.io import read_point_cloud, write_point_cloud
-from slope_change_provider.workflow import StableAreas, coregister
-from slope_change_provider.workflow.log import SilentLog
-from slope_change_provider.workflow.settings import CoregistrationSettings, NormalSettings
-from slope_change_provider.workflow.survey import Survey
-from slope_change_provider.workflow.tiled import TiledSettings
-from slope_change_provider.workflow.tiled_registration import coregister_tiled, write_moved_tiled
+from slopechange.engine.progress import Progress
+from slopechange.engine.registration import apply_transform
+from slopechange.io import read_point_cloud, write_point_cloud
+from slopechange.workflow import StableAreas, coregister
+from slopechange.workflow.log import SilentLog
+from slopechange.workflow.settings import CoregistrationSettings, NormalSettings
+from slopechange.workflow.survey import Survey
+from slopechange.workflow.tiled import TiledSettings
+from slopechange.workflow.tiled_registration import coregister_tiled, write_moved_tiled
 
 CORNER = np.array([500_000.0, 4_600_000.0, 300.0])
 
@@ -57,7 +57,7 @@ def _survey(path, label, whole=True):
     if whole:
         cloud = read_point_cloud(path)
     else:
-        from slope_change_provider.io.regions import empty_cloud
+        from slopechange.io.regions import empty_cloud
 
         cloud = empty_cloud(path)
     return Survey(cloud, None, label=label)
@@ -128,7 +128,7 @@ def test_the_moved_cloud_written_in_columns_is_the_cloud_moved_in_memory(pair, t
     move across the output's columns, each written once where the in-memory run puts it,
     from a LAS survey (on its grid) and from a text one (µm, off any grid: both outputs
     are laid on the moved points' own bounds)."""
-    from slope_change_provider.io.regions import cloud_extent
+    from slopechange.io.regions import cloud_extent
 
     truth = read_point_cloud(pair["compared"])
     turn = motion(CORNER + SIDE / 2, 2.0, (0.3, -0.2, 0.0))
@@ -209,7 +209,7 @@ def still_pair(tmp_path_factory):
 def patched(still_pair):
     """Without stable areas, at a limit the reference around every compared point exceeds:
     the fit in memory; the tiled fit, its log and the driving points it was given."""
-    from slope_change_provider.workflow import tiled_registration
+    from slopechange.workflow import tiled_registration
 
     given = []
 
@@ -232,7 +232,7 @@ def test_every_kth_point_would_not_fit_the_reference_around_them(still_pair):
     fewest driving points: this limit needs the patches."""
     from scipy.spatial import cKDTree
 
-    from slope_change_provider.workflow.tiled_registration import (
+    from slopechange.workflow.tiled_registration import (
         MIN_DRIVING_POINTS,
         REGISTRATION_BYTES_PER_POINT,
     )
@@ -248,7 +248,7 @@ def test_every_kth_point_would_not_fit_the_reference_around_them(still_pair):
 def test_without_stable_areas_the_fit_is_driven_by_patches_and_recovers_the_motion(patched):
     import re
 
-    from slope_change_provider.workflow.tiled_registration import PATCH_REACHES
+    from slopechange.workflow.tiled_registration import PATCH_REACHES
 
     whole, tiled, log, driving = patched
     line = next(text for text in log.warnings if "square patches" in text)
@@ -283,7 +283,7 @@ def test_the_patches_are_spread_over_the_whole_survey(patched):
 def test_the_patches_around_a_point_and_the_lines_kept_against_brute_force():
     """Each point is counted for exactly the patches whose square grown by the reach holds
     it; the rows (columns) kept never touch and run from the first to the last."""
-    from slope_change_provider.workflow.tiled_registration import PatchGrid, spread_lines
+    from slopechange.workflow.tiled_registration import PatchGrid, spread_lines
 
     rng = np.random.default_rng(3)
     grid = PatchGrid.over(rng.uniform(0.0, 50.0, (200, 2)), 4.0)

@@ -9,24 +9,24 @@ import numpy as np
 import pytest
 from clouds import write_las
 
-from slope_change_provider.engine.stable_areas import LOD_METHODS
-from slope_change_provider.engine.tiles import plan_tiles
-from slope_change_provider.engine.zones import cluster_zones
-from slope_change_provider.errors import InputError
-from slope_change_provider.execution import ExecutionSettings
-from slope_change_provider.io import read_point_cloud, write_point_cloud
-from slope_change_provider.io.regions import cloud_extent
-from slope_change_provider.workflow import (
+from slopechange.engine.stable_areas import LOD_METHODS
+from slopechange.engine.tiles import plan_tiles
+from slopechange.engine.zones import cluster_zones
+from slopechange.errors import InputError
+from slopechange.execution import ExecutionSettings
+from slopechange.io import read_point_cloud, write_point_cloud
+from slopechange.io.regions import cloud_extent
+from slopechange.workflow import (
     SilentLog,
     StableAreas,
     StablePoints,
     compute_lod,
     stable_points,
 )
-from slope_change_provider.workflow.settings import LodSettings, ZoneSettings
-from slope_change_provider.workflow.survey import Survey
-from slope_change_provider.workflow.tiled import TiledSettings
-from slope_change_provider.workflow.tiled_zones import (
+from slopechange.workflow.settings import LodSettings, ZoneSettings
+from slopechange.workflow.survey import Survey
+from slopechange.workflow.tiled import TiledSettings
+from slopechange.workflow.tiled_zones import (
     SPACING_HALO,
     DistanceInput,
     TiledZones,
@@ -259,7 +259,7 @@ def test_level_of_detection_in_tiles_equals_the_whole_cloud(tmp_path, extension,
 
 
 def test_each_zone_is_given_out_as_soon_as_it_is_described(tmp_path, monkeypatch):
-    import slope_change_provider.workflow.tiled_zones as tiled_zones
+    import slopechange.workflow.tiled_zones as tiled_zones
 
     side = 60.0
     path = _distance_cloud(tmp_path / "d.las", 40_000, side, _scattered_zones(3, side, 40), 1)

@@ -1,5 +1,5 @@
 """The engine refuses a value with a ValueError in words: the workflow reports it as a
-:class:`~slope_change_provider.errors.ParameterError`."""
+:class:`~slopechange.errors.ParameterError`."""
 
 import contextlib
 

@@ -1,7 +1,7 @@
 """The numba engine of Slope Change: the method's computations on numpy arrays, free of QGIS.
 
 The public API is the names of ``__all__``, imported from here (``from
-slope_change_provider.engine import normal_distance``). Only :class:`Progress` and
+slopechange.engine import normal_distance``). Only :class:`Progress` and
 :class:`Canceled` are imported with the package; every other name loads its module (and
 numba, scipy) on first use, so that the I/O layer and the plugin load without them, and no
 kernel is compiled before it is called (``jit.py``: compiled kernels are cached on disk).
