@@ -140,7 +140,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
         (or a Dask scheduler is given): the same numbers, period clouds and zones."""
         from slopechange.io.atomic import temporary_folder
         from slopechange.workflow import run_series
-        from slopechange.workflow.tiled import DISTANCE_BYTES_PER_POINT
+        from slopechange.workflow.change import DISTANCE_BYTES_PER_POINT
         from slopechange.workflow.tiled_series import run_series_tiled
 
         log, progress = FeedbackLog(feedback), self.progress(feedback)

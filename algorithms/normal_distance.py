@@ -1,7 +1,5 @@
 """Processing algorithm ``slopechange:normaldistance`` (thesis 4.1.2.2, Routine 1 second half)."""
 
-from qgis.core import QgsProcessingException
-
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
 
@@ -32,101 +30,33 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from slopechange.io import write_point_cloud
-        from slopechange.workflow import (
-            change_summary,
-            distance_report,
-            measure_change,
-        )
-        from slopechange.workflow.tiled import DISTANCE_BYTES_PER_POINT
+        from slopechange.workflow.steps import Outputs, run_normal_distance
 
         settings = p.read_distance_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
         report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
-        reference_path = self.point_cloud_path(parameters, p.REFERENCE, context)
-        compared_path = self.point_cloud_path(parameters, p.COMPARED, context)
-        self.check_outputs(parameters, context, [reference_path, compared_path], [p.OUTPUT])
-        progress = self.progress(feedback)
-        tiled = p.read_scaling_parameters(self, parameters, context)
-        paths = [reference_path, compared_path]
-        if self.runs_in_tiles(paths, DISTANCE_BYTES_PER_POINT, tiled, output_path, feedback):
-            return self.run_in_tiles(
-                parameters, context, feedback, paths, output_path, settings, tiled
-            )
-
-        reference = self.survey(
-            reference_path, "reference", parameters, context, feedback, progress.sub(0.0, 0.05)
-        )
-        compared = self.survey(
-            compared_path, "compared", parameters, context, feedback, progress.sub(0.05, 0.1)
-        )
-        feedback.pushInfo(
-            self.tr("Reference: {:,} points; compared: {:,} points").format(
-                reference.cloud.n, compared.cloud.n
-            )
-        )
-        log = FeedbackLog(feedback)
-        attributes = measure_change(reference, compared, settings, log, progress.sub(0.1, 0.85))
-        summary = change_summary(attributes, reference.cloud.n)
-        self.log_summary(summary, feedback)
-        write_point_cloud(
-            output_path,
-            reference.cloud,
-            attributes,
-            metadata={
-                "algorithm": "normaldistance",
-                "compared": compared_path,
-                **settings.metadata(),
-            },
-            crs_wkt=reference.crs_wkt,
-            progress=progress.sub(0.85, 0.98),
-        )
-        style_on_load(context, output_path, "distance.qml")
-        if report_path:
-            source = f"{reference_path} → {compared_path}"
-            distance_report(source, settings, attributes).write(report_path)
-        feedback.setProgress(100)
-        return self.results(output_path, report_path, summary)
-
-    def run_in_tiles(self, parameters, context, feedback, paths, output_path, settings, tiled):
-        """Normal Distance of surveys too large for memory, tile by tile (workflow.tiled)."""
-        import numpy as np
-
-        from slopechange.workflow import check_same_crs, distance_report
-        from slopechange.workflow.tiled import normal_distance_tiled
-
-        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
+        paths = [
+            self.point_cloud_path(parameters, name, context) for name in (p.REFERENCE, p.COMPARED)
+        ]
+        self.check_outputs(parameters, context, paths, [p.OUTPUT])
+        run = p.read_scaling_parameters(self, parameters, context)
         reference, compared = (
             self.header_survey(path, label, parameters, context, feedback)
             for path, label in zip(paths, ("reference", "compared"))
         )
-        check_same_crs(reference, compared)
-        metadata = {"algorithm": "normaldistance", "compared": paths[1], **settings.metadata()}
-        result = normal_distance_tiled(
-            reference, compared, output_path, settings, tiled, metadata, self.progress(feedback)
+        result = run_normal_distance(
+            reference,
+            compared,
+            settings,
+            run,
+            Outputs(output_path, report_path),
+            FeedbackLog(feedback),
+            self.progress(feedback),
         )
-        self.log_tiles(result, feedback)
-        if result.points == result.counts.get("no_data", 0):
-            raise QgsProcessingException(
-                self.tr(
-                    "No reference point found any compared point in its prism: the clouds {} "
-                    "and {} do not overlap. Check that both clouds are in the same CRS and cover "
-                    "the same area, or lengthen the prism (Za)."
-                ).format(*paths)
-            )
-        distances = result.sample.get("distance", np.zeros(0))
-        summary = {
-            **result.counts,
-            "points": result.points,
-            "median": float(np.nanmedian(distances)) if np.isfinite(distances).any() else None,
-        }
-        self.log_summary(summary, feedback)
+        self.log_summary(result.counts, feedback)
         style_on_load(context, output_path, "distance.qml")
-        if report_path:
-            source = f"{paths[0]} → {paths[1]}"
-            distance_report(source, settings, result.sample).write(report_path)
         feedback.setProgress(100)
-        return self.results(output_path, report_path, summary)
+        return self.results(output_path, report_path, result.counts)
 
     def results(self, output_path, report_path, summary):
         """The algorithm's outputs from a run's summary (see workflow.change_summary)."""

@@ -320,18 +320,6 @@
       <translation>Punti con troppo pochi vicini</translation>
     </message>
     <message>
-      <source>Reading {}</source>
-      <translation>Lettura di {}</translation>
-    </message>
-    <message>
-      <source>{:,} points</source>
-      <translation>{:,} punti</translation>
-    </message>
-    <message>
-      <source>Writing {}</source>
-      <translation>Scrittura di {}</translation>
-    </message>
-    <message>
       <source>Normal Distance</source>
       <translation>Distanza normale</translation>
     </message>
@@ -372,16 +360,8 @@
       <translation>Distanza mediana</translation>
     </message>
     <message>
-      <source>Reference: {:,} points; compared: {:,} points</source>
-      <translation>Riferimento: {:,} punti; confrontata: {:,} punti</translation>
-    </message>
-    <message>
       <source>Median distance {:.3f} m; {:,} points significant (|distance| &gt; lod95, its 95 % uncertainty: {:.1%}; on unchanged ground under white noise 4.8–5.0 %) and {:,} beyond M3C2's mean-to-mean lod95_m3c2 ({:.1%}; for comparisons only: on the same unchanged ground it flags 61.7–89.1 %)</source>
       <translation>Distanza mediana {:.3f} m; {:,} punti significativi (|distanza| &gt; lod95, la sua incertezza al 95 %: {:.1%}; su terreno invariato con rumore bianco 4,8–5,0 %) e {:,} oltre lod95_m3c2, la soglia media-media di M3C2 ({:.1%}; solo per confronto: sullo stesso terreno invariato ne segnala il 61,7–89,1 %)</translation>
-    </message>
-    <message>
-      <source>No reference point found any compared point in its prism: the clouds {} and {} do not overlap. Check that both clouds are in the same CRS and cover the same area, or lengthen the prism (Za).</source>
-      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {} e {} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area, oppure allungate il prisma (Za).</translation>
     </message>
     <message>
       <source>{:,} of {:,} reference points found no compared point in their prism: their distance is no-data (a gap, an occlusion, or change beyond ±Za/2).</source>
@@ -702,6 +682,58 @@
     <message>
       <source>Text files (*.txt)</source>
       <translation>File di testo (*.txt)</translation>
+    </message>
+    <message>
+      <source>Installing the Python packages of Slope Change</source>
+      <translation>Installazione dei pacchetti Python di Slope Change</translation>
+    </message>
+    <message>
+      <source>Slope Change</source>
+      <translation>Slope Change</translation>
+    </message>
+    <message>
+      <source>Install</source>
+      <translation>Installa</translation>
+    </message>
+    <message>
+      <source>The packages are installed: the algorithms run now.</source>
+      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
+    </message>
+    <message>
+      <source>needs the Python packages {}, which this QGIS cannot import.</source>
+      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
+    </message>
+    <message>
+      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
+      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
+    </message>
+    <message>
+      <source>Slope change</source>
+      <translation>Variazioni dei versanti</translation>
+    </message>
+    <message>
+      <source>Negative zones (detachment)</source>
+      <translation>Zone negative (distacco)</translation>
+    </message>
+    <message>
+      <source>Positive zones (bulge, deposit)</source>
+      <translation>Zone positive (rigonfiamento, deposito)</translation>
+    </message>
+    <message>
+      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
+      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
+    </message>
+    <message>
+      <source>Slope change workflow (model)</source>
+      <translation>Flusso di lavoro Slope Change (modello)</translation>
+    </message>
+    <message>
+      <source>Slope change {}</source>
+      <translation>Variazioni dei versanti {}</translation>
+    </message>
+    <message>
+      <source>Dask scheduler address for large surveys (empty: this computer)</source>
+      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
     </message>
     <message>
       <source>k of outlier removal</source>
@@ -1040,58 +1072,6 @@
       <translation>'{name}' non può essere scritto a tasselli: come output usate un .copc.laz o un .vpc (nuvola di punti virtuale).</translation>
     </message>
     <message>
-      <source>Installing the Python packages of Slope Change</source>
-      <translation>Installazione dei pacchetti Python di Slope Change</translation>
-    </message>
-    <message>
-      <source>Slope Change</source>
-      <translation>Slope Change</translation>
-    </message>
-    <message>
-      <source>Install</source>
-      <translation>Installa</translation>
-    </message>
-    <message>
-      <source>The packages are installed: the algorithms run now.</source>
-      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
-    </message>
-    <message>
-      <source>needs the Python packages {}, which this QGIS cannot import.</source>
-      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
-    </message>
-    <message>
-      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
-      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
-    </message>
-    <message>
-      <source>Slope change</source>
-      <translation>Variazioni dei versanti</translation>
-    </message>
-    <message>
-      <source>Negative zones (detachment)</source>
-      <translation>Zone negative (distacco)</translation>
-    </message>
-    <message>
-      <source>Positive zones (bulge, deposit)</source>
-      <translation>Zone positive (rigonfiamento, deposito)</translation>
-    </message>
-    <message>
-      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
-      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
-    </message>
-    <message>
-      <source>Slope change workflow (model)</source>
-      <translation>Flusso di lavoro Slope Change (modello)</translation>
-    </message>
-    <message>
-      <source>Slope change {}</source>
-      <translation>Variazioni dei versanti {}</translation>
-    </message>
-    <message>
-      <source>Dask scheduler address for large surveys (empty: this computer)</source>
-      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
-    </message>
-    <message>
       <source>; blue: negative change, red: positive change, darker: larger area</source>
       <translation>; blu: variazione negativa, rosso: variazione positiva, più scuro: area maggiore</translation>
     </message>
@@ -1284,6 +1264,10 @@
       <translation>Adattamento dei piani locali del riferimento</translation>
     </message>
     <message>
+      <source>No reference point found any compared point in its prism: the clouds {} and {} do not overlap. Check that both clouds are in the same CRS and cover the same area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), or lengthen the prism (Za).</source>
+      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {} e {} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area (riferimento x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; confrontata x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), oppure allungate il prisma (Za).</translation>
+    </message>
+    <message>
       <source>No point has {min_points} neighbours within {size} m: the cloud is too sparse for this cube. Increase the cube half-side R or lower the minimum number of points.</source>
       <translation>Nessun punto ha {min_points} vicini entro {size} m: la nuvola è troppo rada per questo cubo. Aumentate il semilato R del cubo o riducete il numero minimo di punti.</translation>
     </message>
@@ -1294,10 +1278,6 @@
     <message>
       <source>{count:,} points have neighbours on one line or at one spot only: their attributes are no-data.</source>
       <translation>{count:,} punti hanno vicini solo su una retta o in un solo punto: i loro attributi sono nulli (no-data).</translation>
-    </message>
-    <message>
-      <source>No reference point found any compared point in its prism: the clouds {} and {} do not overlap. Check that both clouds are in the same CRS and cover the same area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), or lengthen the prism (Za).</source>
-      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {} e {} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area (riferimento x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; confrontata x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), oppure allungate il prisma (Za).</translation>
     </message>
     <message>
       <source>The prism is too long for its base: Za = {length:g} m on r = {base:g} m would need {size:.3g} GB of search buffers per thread. Shorten MAX_LENGTH (Za) or widen BASE_HALF_SIDE (r); Za up to about 5000 × r works.</source>
@@ -1944,8 +1924,36 @@
       <translation>L'SR della nuvola «{label}» ({crs}) ha x/y in unità di {horizontal:g} m e quote in unità di {vertical:g} m: per il calcolo le coordinate sono convertite in metri; tutte le lunghezze, distanze e aree dei risultati sono in metri.</translation>
     </message>
     <message>
+      <source>{count:,} points: processed tile by tile on {where} (memory limit {limit:g} GB)</source>
+      <translation>{count:,} punti: elaborati a tasselli su {where} (limite di memoria {limit:g} GB)</translation>
+    </message>
+    <message>
+      <source>Reading {path}</source>
+      <translation>Lettura di {path}</translation>
+    </message>
+    <message>
+      <source>{count:,} points in the {label} cloud</source>
+      <translation>{count:,} punti nella nuvola «{label}»</translation>
+    </message>
+    <message>
+      <source>{tiles} tiles with points, {side:.1f} m a side; peak memory of this process {peak:.2f} GB</source>
+      <translation>{tiles} tasselli con punti, di {side:.1f} m di lato; memoria di picco di questo processo {peak:.2f} GB</translation>
+    </message>
+    <message>
+      <source>{count:,} points do not fit the memory limit of {limit:g} GB: give an output file for the results, or raise MEMORY_LIMIT.</source>
+      <translation>{count:,} punti non stanno nel limite di memoria di {limit:g} GB: indicate un file di uscita per i risultati, oppure aumentate MEMORY_LIMIT.</translation>
+    </message>
+    <message>
+      <source>{count:,} points do not fit the memory limit of {limit:g} GB, so they are processed tile by tile, and a cloud written tile by tile must be a .copc.laz or a .vpc (virtual point cloud). Choose one of these for {path}, or raise MEMORY_LIMIT.</source>
+      <translation>{count:,} punti non stanno nel limite di memoria di {limit:g} GB, quindi sono elaborati a tasselli, e una nuvola scritta a tasselli deve essere un .copc.laz o un .vpc (nuvola di punti virtuale). Scegliete uno di questi formati per {path}, oppure aumentate MEMORY_LIMIT.</translation>
+    </message>
+    <message>
       <source>The memory limit of {limit:g} GB is too small for neighbourhoods reaching {halo:g} units: one tile with its halo needs {tile:.2g} GB, and {share:g} tiles are computed at a time. Set the memory limit (MEMORY_LIMIT) to at least {needed:g} GB.</source>
       <translation>Il limite di memoria di {limit:g} GB è troppo basso per vicinati che arrivano a {halo:g} unità: un tassello con il suo bordo richiede {tile:.2g} GB, e si calcolano {share:g} tasselli alla volta. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:g} GB.</translation>
+    </message>
+    <message>
+      <source>Writing {path}</source>
+      <translation>Scrittura di {path}</translation>
     </message>
     <message>
       <source>The reference points around the {total:,} points that drive the fit do not fit the memory limit of {limit:g} GB, even around a few square patches of {side:.3g} m of them. Set the memory limit (MEMORY_LIMIT) to at least {needed:g} GB.</source>
@@ -1966,10 +1974,6 @@
     <message>
       <source>The stable points do not fit the memory limit of {limit:g} GB with the reference around them: the fit is driven by {kept:,} of them, taken regularly, of {total:,}. Raise MEMORY_LIMIT to fit on all of them.</source>
       <translation>I punti stabili non stanno nel limite di memoria di {limit:g} GB insieme al riferimento attorno a essi: l'adattamento è guidato da {kept:,} di essi, presi a intervalli regolari, su {total:,}. Aumentate MEMORY_LIMIT per adattare su tutti.</translation>
-    </message>
-    <message>
-      <source>No reference point found any compared point in its prism: the clouds {reference} and {compared} do not overlap. Check that both clouds are in the same CRS and cover the same area, or lengthen the prism (Za).</source>
-      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {reference} e {compared} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area, oppure allungate il prisma (Za).</translation>
     </message>
     <message>
       <source>'{path}' has no field '{field}': choose the distance field of a Normal Distance output.</source>

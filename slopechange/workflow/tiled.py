@@ -20,14 +20,12 @@ from typing import Callable
 
 import numpy as np
 
-from ..engine.morphometry import morphometry
-from ..engine.normal_distance import normal_distance
 from ..engine.progress import Progress
 from ..engine.tiles import Box, MemoryBudgetError, Tile, plan_tiles, round_up_gb
 from ..errors import ParameterError
 from ..execution import ExecutionSettings, run_tasks
 from ..i18n import tr
-from ..io import PointCloud
+from ..io import PointCloud, output_format, read_point_cloud, write_point_cloud
 from ..io.atomic import temporary_folder
 from ..io.regions import (
     Dimensions,
@@ -38,8 +36,8 @@ from ..io.regions import (
     open_shared_reader,
 )
 from ..io.tiled_output import column_index, open_tiled_writer
-from .change import plane_counts
-from .settings import NormalSettings
+from .log import Log
+from .survey import Survey
 
 #: ``step(clouds, xyz_in_metres, progress) -> attributes`` of every point of ``clouds[0]``;
 #: a step whose ``uses_positions`` is true also gets ``positions=``, the position in the
@@ -341,104 +339,6 @@ def budget_refusal(settings: TiledSettings, halo: float):
         ) from None
 
 
-def prism_reach_m(base_half_side: float, full_length: float) -> float:
-    """The farthest a point of a square prism (half-base r, full length Za, any axis) can
-    be from its centre: √(2r² + (Za/2)²) m."""
-    return math.sqrt(2.0 * base_half_side**2 + (0.5 * full_length) ** 2)
-
-
-@dataclass(frozen=True)
-class MorphometryStep:
-    """Morphometry (thesis 4.1.2.1) of a tile's reference points: cube half-side R (m),
-    N_min, orientation ("up" or "sensor") and the sensor position (m) when oriented so."""
-
-    cube_half_side: float
-    min_points: int
-    orientation: str = "up"
-    sensor_position_m: tuple | None = None
-
-    @classmethod
-    def of(cls, settings: NormalSettings, survey) -> MorphometryStep:
-        """The step for ``settings`` on ``survey`` (the sensor position converted to metres
-        like the survey's coordinates)."""
-        sensor = survey.position_in_metres(settings.sensor_position)
-        sensor = None if sensor is None else tuple(sensor)
-        return cls(settings.cube_half_side, settings.min_points, settings.orientation, sensor)
-
-    @property
-    def halo_m(self) -> float:
-        return self.cube_half_side
-
-    def counts(self, attributes: dict) -> dict:
-        """Points without a plane and with too few neighbours (summed over the tiles)."""
-        return plane_counts(attributes, NormalSettings(self.cube_half_side, self.min_points))
-
-    def __call__(self, clouds, xyz_m, progress):
-        return morphometry(
-            xyz_m[0],
-            self.cube_half_side,
-            self.min_points,
-            self.orientation,
-            self.sensor_position_m,
-            progress,
-        )
-
-
-@dataclass(frozen=True)
-class NormalDistanceStep:
-    """Normal Distance (thesis 4.1.2.2) of a tile's reference points to the compared
-    cloud: normals from ``normals`` (None: vertical), prism half-base r (m) and full length
-    Za (m), averaging cube half-side Ra (m, 0: none), registration error (m)."""
-
-    normals: MorphometryStep | None
-    base_half_side: float
-    full_length: float
-    average_half_side: float
-    registration_error: float = 0.0
-
-    def counts(self, attributes: dict) -> dict:
-        """Points without distance, beyond lod95 and beyond lod95_m3c2 (summed over tiles)."""
-        return {
-            "no_data": int((~np.isfinite(attributes["distance"])).sum()),
-            "significant": int(attributes["significant"].sum()),
-            "significant_m3c2": int(attributes["significant_m3c2"].sum()),
-        }
-
-    def halos_m(self) -> tuple[float, float]:
-        """How far around a tile the reference and the compared points are needed: the
-        averaged distances of points up to Ra away need their own prisms (and planes)."""
-        reach = prism_reach_m(self.base_half_side, self.full_length)
-        planes = self.normals.cube_half_side if self.normals is not None else 0.0
-        return self.average_half_side + max(reach, planes), self.average_half_side + reach
-
-    def __call__(self, clouds, xyz_m, progress):
-        reference, compared = xyz_m
-        if self.normals is None:
-            attributes = {}
-            normals = np.zeros((len(reference), 3))
-            normals[:, 2] = 1.0
-        else:
-            attributes = self.normals(clouds[:1], xyz_m[:1], progress.sub(0.0, 0.4))
-            normals = np.column_stack([attributes[f"normal_{axis}"] for axis in "xyz"])
-        attributes.update(
-            normal_distance(
-                reference,
-                compared,
-                normals.astype(float),
-                self.base_half_side,
-                self.full_length,
-                self.average_half_side,
-                self.registration_error,
-                progress.sub(0.4, 1.0),
-            )
-        )
-        return attributes
-
-
-#: what one task holds per point of its halo box, measured with bench/bench_tiled.py (the
-#: whole process stays under the budget plus a fixed overhead for these figures)
-MORPHOMETRY_BYTES_PER_POINT = 400.0
-DISTANCE_BYTES_PER_POINT = 700.0  # per reference point, with the compared points around it
 #: points of each tile kept for the report's histograms
 REPORT_SAMPLE_PER_TILE = 20_000
 
@@ -475,80 +375,121 @@ def summarise(results: list[TileResult], tile_side_m: float = 0.0) -> TiledSumma
     return TiledSummary(points, counts, len(written), sample, tile_side_m)
 
 
-def morphometry_tiled(survey, output_path, settings, tiled, metadata, progress=None):
-    """Morphometry (thesis 4.1.2.1) of the survey's file tile by tile into ``output_path``
-    (.copc.laz or .vpc); ``survey`` gives the file, its CRS and units (its cloud may be
-    empty: only the headers are read here)."""
-    step = MorphometryStep.of(settings, survey)
-    inputs = [TileInput(survey.cloud.source, survey.factors, step.halo_m)]
-    return run_to_output(
-        step,
-        inputs,
-        output_path,
-        MORPHOMETRY_DTYPES,
-        {"metadata": metadata, "crs_wkt": survey.crs_wkt},
-        tiled,
-        MORPHOMETRY_BYTES_PER_POINT,
-        progress,
-    )
+def run_step(
+    step: Step,
+    surveys: list[Survey],
+    halos_m: list[float],
+    output_path: str | None,
+    new_dtypes: dict,
+    metadata: dict,
+    settings: TiledSettings,
+    bytes_per_point: float,
+    log: Log,
+    progress: Progress | None = None,
+    check: Callable[[TiledSummary], None] | None = None,
+) -> TiledSummary:
+    """Run ``step`` on ``surveys`` (the first gives the output's points; ``halos_m``: how
+    far around a tile each one's points are needed) and write ``output_path`` (any
+    format; None: nothing written), as the memory budget plans it:
 
+    * the largest cloud fits the budget (and the output is no .vpc): ONE tile, the whole
+      clouds (read here unless already read) — no halo, no scratch file, no extra pass;
+      the summary's ``sample`` holds every point's attributes;
+    * otherwise many tiles with halos (:func:`run_to_output`), on threads or on a Dask
+      cluster.
 
-def normal_distance_tiled(
-    reference, compared, output_path, settings, tiled, metadata, progress=None
-):
-    """Normal Distance (thesis 4.1.2.2) from the reference's file to the compared one's,
-    tile by tile into ``output_path`` (.copc.laz or .vpc)."""
-    normals = None
-    dtypes = dict(DISTANCE_DTYPES)
-    if settings.normal_mode != "vertical":
-        normals = MorphometryStep.of(settings.normal, reference)
-        dtypes.update(MORPHOMETRY_DTYPES)
-    step = NormalDistanceStep(
-        normals,
-        settings.base_half_side,
-        settings.prism_full_length,
-        settings.average_half_side,
-        settings.registration_error,
+    ``check(summary)`` refuses a result: before the output is written for one tile,
+    after it for many (the run's output transaction then removes it)."""
+    progress = Progress.optional(progress)
+    points = max(survey_points(survey) for survey in surveys)
+    vpc = bool(output_path) and output_format(output_path) == "vpc"
+    if not (vpc or needs_tiles(points, bytes_per_point, settings)):
+        share = 0.1 / len(surveys)
+        loaded = [
+            load_survey(survey, log, progress.sub(k * share, (k + 1) * share))
+            for k, survey in enumerate(surveys)
+        ]
+        attributes = step(
+            [survey.cloud for survey in loaded],
+            [survey.xyz_metres for survey in loaded],
+            progress.sub(0.1, 0.85),
+        )
+        summary = TiledSummary(loaded[0].cloud.n, step.counts(attributes), 1, attributes)
+        if check is not None:
+            check(summary)
+        if output_path:
+            log.info(tr("Writing {path}").format(path=output_path))
+            write_point_cloud(
+                output_path,
+                loaded[0].cloud,
+                attributes,
+                metadata=metadata,
+                crs_wkt=surveys[0].crs_wkt,
+                progress=progress.sub(0.85, 0.98),
+            )
+        return summary
+    if not output_path:
+        raise ParameterError(
+            tr(
+                "{count:,} points do not fit the memory limit of {limit:g} GB: give an output "
+                "file for the results, or raise MEMORY_LIMIT."
+            ).format(count=points, limit=settings.memory_limit_gb)
+        )
+    if output_format(output_path) not in ("copc", "vpc"):
+        raise ParameterError(
+            tr(
+                "{count:,} points do not fit the memory limit of {limit:g} GB, so they are "
+                "processed tile by tile, and a cloud written tile by tile must be a .copc.laz "
+                "or a .vpc (virtual point cloud). Choose one of these for {path}, or raise "
+                "MEMORY_LIMIT."
+            ).format(count=points, limit=settings.memory_limit_gb, path=output_path)
+        )
+    where = settings.execution.scheduler_address or tr("this computer")
+    log.info(
+        tr(
+            "{count:,} points: processed tile by tile on {where} (memory limit {limit:g} GB)"
+        ).format(count=points, where=where, limit=settings.memory_limit_gb)
     )
-    reference_halo, compared_halo = step.halos_m()
     inputs = [
-        TileInput(reference.cloud.source, reference.factors, reference_halo),
-        TileInput(compared.cloud.source, compared.factors, compared_halo),
+        TileInput(survey.cloud.source, survey.factors, halo)
+        for survey, halo in zip(surveys, halos_m)
     ]
-    return run_to_output(
-        step,
-        inputs,
-        output_path,
-        dtypes,
-        {"metadata": metadata, "crs_wkt": reference.crs_wkt},
-        tiled,
-        DISTANCE_BYTES_PER_POINT,
-        progress,
+    write_settings = {"metadata": metadata, "crs_wkt": surveys[0].crs_wkt}
+    summary = run_to_output(
+        step, inputs, output_path, new_dtypes, write_settings, settings, bytes_per_point, progress
     )
+    log_tiles(summary, log)
+    if check is not None:
+        check(summary)
+    return summary
 
 
-#: the attributes the steps add, with their types in the output (as write_point_cloud stores
-#: them after the engine: float32 angles and lengths, int32 counts, uint8 flags)
-MORPHOMETRY_DTYPES = {
-    **{f"normal_{axis}": np.dtype(np.float32) for axis in "xyz"},
-    "azimuth": np.dtype(np.float32),
-    "slope": np.dtype(np.float32),
-    "roughness": np.dtype(np.float32),
-    "density": np.dtype(np.float32),
-    "neighbours": np.dtype(np.int32),
-}
-DISTANCE_DTYPES = {
-    **{
-        name: np.dtype(np.float32)
-        for name in ("distance", "distance_x", "distance_y", "distance_z")
-    },
-    "avg_distance": np.dtype(np.float32),
-    "compared_points": np.dtype(np.int32),
-    "reference_points": np.dtype(np.int32),
-    "spread_reference": np.dtype(np.float32),
-    "spread_compared": np.dtype(np.float32),
-    "lod95": np.dtype(np.float32),
-    "lod95_m3c2": np.dtype(np.float32),
-    "significant": np.dtype(np.uint8),
-    "significant_m3c2": np.dtype(np.uint8),
-}
+def survey_points(survey: Survey) -> int:
+    """The number of points of ``survey``: its cloud's, or its file's when only the
+    header was read (a cloud of no point)."""
+    if survey.cloud.n or not survey.cloud.source:
+        return survey.cloud.n
+    return cloud_extent(survey.cloud.source).point_count
+
+
+def load_survey(survey: Survey, log: Log, progress: Progress | None = None) -> Survey:
+    """``survey`` with its points: read from its file when only its header was read."""
+    if survey.cloud.n or not survey.cloud.source:
+        return survey
+    log.info(tr("Reading {path}").format(path=survey.cloud.source))
+    cloud = read_point_cloud(survey.cloud.source, progress)
+    log.info(tr("{count:,} points in the {label} cloud").format(count=cloud.n, label=survey.label))
+    return dataclasses.replace(survey, cloud=cloud, _metres=None)
+
+
+def log_tiles(summary: TiledSummary, log: Log) -> None:
+    """The tile count and size and this process's peak memory, after a tiled run."""
+    import resource
+
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
+    log.info(
+        tr(
+            "{tiles} tiles with points, {side:.1f} m a side; peak memory of this process "
+            "{peak:.2f} GB"
+        ).format(tiles=summary.tiles, side=summary.tile_side_m, peak=peak)
+    )

@@ -57,7 +57,7 @@ from ..i18n import tr
 from ..io.atomic import temporary_folder
 from ..io.regions import cloud_extent, empty_cloud
 from ..io.tiled_output import open_tiled_writer
-from .change import reference_morphometry
+from .change import MORPHOMETRY_BYTES_PER_POINT, MorphometryStep, reference_morphometry
 from .lod import StableAreas, StablePoints, outside_the_cloud
 from .log import Log
 from .registration import (
@@ -73,9 +73,7 @@ from .registration import (
 from .settings import CoregistrationSettings
 from .survey import Survey, check_same_crs
 from .tiled import (
-    MORPHOMETRY_BYTES_PER_POINT,
     ColumnGrid,
-    MorphometryStep,
     TiledSettings,
     TileResult,
     _read,

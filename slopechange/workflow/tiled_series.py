@@ -1,7 +1,7 @@
 """Change Series on surveys larger than the memory limit, tile by tile, with the numbers of
 the in-memory series (:func:`.series.run_series`; issue 10).
 
-Pass 1 measures each period with :func:`.tiled.normal_distance_tiled` straight into its
+Pass 1 measures each period with :func:`.steps.run_normal_distance` straight into its
 ``.copc.laz`` and reads the distances inside the stable areas back from it tile by tile
 (:func:`.tiled_zones.stable_distances_tiled`): the same values in the same order as the
 in-memory run, so :func:`.series.period_lods` gives the same levels of detection. Pass 2
@@ -24,9 +24,9 @@ from dataclasses import dataclass
 from typing import Callable
 
 from ..engine import Period, Progress
-from ..errors import InputError
 from ..i18n import tr
 from ..io.atomic import current_transaction
+from .change import DISTANCE_BYTES_PER_POINT
 from .lod import StableAreas
 from .log import Log
 from .registration import moved_metadata
@@ -45,8 +45,9 @@ from .series import (
     series_periods,
 )
 from .settings import SeriesSettings
+from .steps import Outputs, run_normal_distance
 from .survey import Survey, check_same_crs
-from .tiled import DISTANCE_BYTES_PER_POINT, TiledSettings, TiledSummary, normal_distance_tiled
+from .tiled import TiledSettings, TiledSummary
 from .tiled_registration import coregister_tiled, write_moved_tiled
 from .tiled_zones import stable_distances_tiled, zones_in_tiles
 
@@ -161,17 +162,9 @@ def _run_series(series, settings, tiled, io, survey, log, progress):
             series.paths[period.compared],
         )
         metadata = period_metadata(period, series.paths, distance)
-        summary = normal_distance_tiled(
-            reference, compared, path, distance, tiled, metadata, step.sub(0, 0.8)
-        )
-        if summary.points == summary.counts.get("no_data", 0):
-            raise InputError(
-                tr(
-                    "No reference point found any compared point in its prism: the clouds "
-                    "{reference} and {compared} do not overlap. Check that both clouds are in "
-                    "the same CRS and cover the same area, or lengthen the prism (Za)."
-                ).format(reference=reference.cloud.source, compared=compared.cloud.source)
-            )
+        summary = run_normal_distance(
+            reference, compared, distance, tiled, Outputs(path), log, step.sub(0, 0.8), metadata
+        ).summary
         output = io.header(io.written(path), "period")
         check_distance_field(settings.lod.field, output.cloud.attributes)
         values, stable, _ = stable_distances_tiled(

@@ -16,9 +16,8 @@ from slopechange.engine.normal_distance import normal_distance
 from slopechange.engine.progress import Canceled, Progress
 from slopechange.execution import ExecutionSettings
 from slopechange.io import read_point_cloud, write_point_cloud
+from slopechange.workflow.change import MorphometryStep, NormalDistanceStep
 from slopechange.workflow.tiled import (
-    MorphometryStep,
-    NormalDistanceStep,
     TiledSettings,
     TileInput,
     plan_run,
