@@ -136,80 +136,29 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
             )
 
     def run_series(self, folder, paths, dates, settings, parameters, context, feedback):
-        """The series in memory, or tile by tile when a survey exceeds the memory limit
-        (or a Dask scheduler is given): the same numbers, period clouds and zones."""
-        from slopechange.io.atomic import temporary_folder
-        from slopechange.workflow import run_series
-        from slopechange.workflow.change import DISTANCE_BYTES_PER_POINT
-        from slopechange.workflow.tiled_series import run_series_tiled
-
-        log, progress = FeedbackLog(feedback), self.progress(feedback)
-        tiled = p.read_scaling_parameters(self, parameters, context)
-        if not self.runs_in_tiles(paths, DISTANCE_BYTES_PER_POINT, tiled, "", feedback):
-            io = self.series_io(folder, parameters, context, feedback)
-            return run_series(paths, dates, settings, io, log, progress)
-        with temporary_folder(self.period_path(folder, "tiles")) as scratch:
-            io = self.tiled_series_io(folder, scratch, parameters, context, feedback)
-            series, summary = run_series_tiled(paths, dates, settings, tiled, io, log, progress)
-        self.log_tiles(summary, feedback)
-        return series
-
-    def period_path(self, folder, label):
-        """The file of a period's distances in the output folder."""
-        return os.path.join(folder, f"distances_{label}.copc.laz")
-
-    def tiled_series_io(self, folder, scratch, parameters, context, feedback):
-        """The callbacks of a series run tile by tile: surveys from their headers, period
-        clouds written into ``folder`` (in the run's output transaction), temporary tiles
-        in ``scratch``."""
+        """The series (see workflow.steps.run_change_series), its period clouds written
+        into ``folder`` in the run's output transaction."""
         from slopechange.io import current_transaction
-        from slopechange.workflow.tiled_series import TiledSeriesIO
+        from slopechange.workflow.change_series import SeriesFiles, run_change_series
 
-        stable_areas = self.series_io(folder, parameters, context, feedback).stable_areas
-        return TiledSeriesIO(
-            lambda path, label: self.header_survey(path, label, parameters, context, feedback),
-            lambda period: self.period_path(folder, period.label),
-            lambda path: current_transaction().written_path(path),
-            stable_areas,
-            scratch,
-        )
-
-    def series_io(self, folder, parameters, context, feedback):
-        """The series' callbacks: surveys read with the CRS parameter, period clouds written
-        into ``folder`` (in the run's output transaction) and read back, the stable areas
-        in the surveys' CRS."""
-        from slopechange.io import current_transaction, write_point_cloud
-        from slopechange.workflow import SeriesIO, open_survey
-
-        crs_of = self.crs_resolver(parameters, context)
-        log = FeedbackLog(feedback)
         source = self.parameterAsSource(parameters, p.STABLE_AREAS, context)
         areas = {}
-
-        def load(path, label, progress):
-            return open_survey(path, crs_of, label, log, progress)
-
-        def write_period(period, survey, attributes, metadata, progress):
-            path = self.period_path(folder, period.label)
-            write_point_cloud(
-                path,
-                survey.cloud,
-                attributes,
-                metadata=metadata,
-                crs_wkt=survey.crs_wkt,
-                progress=progress,
-            )
-            return path
-
-        def read_period(path, progress):
-            return load(current_transaction().written_path(path), "period", progress)
 
         def stable_areas(survey):
             if survey.crs_wkt not in areas:
                 areas[survey.crs_wkt] = read_stable_areas(source, survey, context, feedback)
             return areas[survey.crs_wkt]
 
-        return SeriesIO(load, write_period, read_period, stable_areas)
+        files = SeriesFiles(
+            self.crs_resolver(parameters, context),
+            folder,
+            lambda path: current_transaction().written_path(path),
+            stable_areas,
+        )
+        run = p.read_scaling_parameters(self, parameters, context)
+        return run_change_series(
+            paths, dates, settings, run, files, FeedbackLog(feedback), self.progress(feedback)
+        )
 
     def write_zones(self, parameters, context, series, factor):
         """All periods' zones in one layer, with their period and track."""

@@ -262,3 +262,31 @@ def level_of_detection(
     values = lod_values(survey, settings, log)
     stable = stable_points(survey, areas, settings, progress)
     return values, stable, compute_lod(values, stable, settings, log)
+
+
+@dataclass(frozen=True)
+class FlagStep:
+    """Level of Detection's flagged cloud (:meth:`LodResult.flags`) of a tile's points (or
+    of a whole cloud, its one tile): the distances ``field`` corrected by ``result``,
+    inside the stable ``parts`` (rings in file units) or not, significant or not."""
+
+    field: str
+    parts: list
+    result: LodResult
+    halo_m: float = 0.0
+
+    @property
+    def new_dtypes(self) -> dict:
+        """The attributes the step writes, with their output types."""
+        empty = self.result.flags(self.field, np.empty(0), np.empty(0, bool))
+        return {name: values.dtype for name, values in empty.items()}
+
+    def counts(self, attributes: dict) -> dict:
+        """Stable and significant points (summed over the tiles)."""
+        return {name: int(attributes[name].sum()) for name in ("stable", "significant")}
+
+    def __call__(self, clouds, xyz_m, progress):
+        cloud = clouds[0]
+        values = cloud.attributes[self.field].astype(np.float64)
+        inside = points_in_polygons(cloud.xyz[:, :2], self.parts, progress) >= 0
+        return self.result.flags(self.field, values, inside)

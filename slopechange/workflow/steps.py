@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engine import Progress
+from ..io import write_point_cloud
 from .change import (
     DISTANCE_BYTES_PER_POINT,
     MORPHOMETRY_BYTES_PER_POINT,
@@ -23,11 +24,31 @@ from .change import (
     check_overlap,
     check_planes,
 )
+from .lod import (
+    FlagStep,
+    LodResult,
+    StableAreas,
+    distance_values,
+    level_of_detection,
+    lod_values,
+)
 from .log import Log
-from .reports import distance_report, morphometry_report
-from .settings import DistanceSettings, NormalSettings
+from .reports import distance_report, lod_report, morphometry_report, zones_report
+from .settings import DistanceSettings, LodSettings, NormalSettings, ZoneSettings
 from .survey import Survey
-from .tiled import TiledSettings, TiledSummary, run_step
+from .tiled import (
+    TiledSettings,
+    TiledSummary,
+    fits_one_tile,
+    load_survey,
+    log_plan,
+    log_tiles,
+    run_step,
+    scratch_folder,
+    survey_points,
+)
+from .tiled_zones import ZONES_BYTES_PER_POINT, level_of_detection_tiled, zones_in_tiles
+from .zones import find_zones, zone_totals
 
 
 @dataclass(frozen=True)
@@ -126,3 +147,147 @@ def run_normal_distance(
         source = f"{reference.cloud.source} → {compared.cloud.source}"
         distance_report(source, settings, summary.sample).write(outputs.report)
     return DistanceRun(summary, counts)
+
+
+@dataclass
+class LodRun:
+    """A Level of Detection run: the :class:`.lod.LodResult`, the distances of the stable
+    points (m, file order) and the :class:`.tiled.TiledSummary` of its last pass."""
+
+    result: LodResult
+    stable_values: np.ndarray
+    summary: TiledSummary
+
+
+def run_level_of_detection(
+    survey: Survey,
+    areas: StableAreas | None,
+    settings: LodSettings,
+    run: TiledSettings,
+    outputs: Outputs,
+    log: Log,
+    progress: Progress | None = None,
+) -> LodRun:
+    """Level of Detection (thesis 4.2) of a Normal Distance output: the threshold between
+    real change and noise from the distances ``settings.field`` inside the stable
+    ``areas`` (σ, 1.96σ or the 95th percentile of |d|, or the user's value), with
+    statistics per polygon; ``outputs.cloud`` gets the distances (corrected when
+    CORRECT_BIAS) flagged ``stable`` and ``significant``."""
+    progress = Progress.optional(progress)
+    if fits_one_tile([survey], ZONES_BYTES_PER_POINT, run, outputs.cloud):
+        survey = load_survey(survey, log, progress.sub(0, 0.3))
+        values, stable, result = level_of_detection(
+            survey, areas, settings, log, progress.sub(0.3, 0.6)
+        )
+        stable_values = values[stable.inside]
+        summary = TiledSummary(survey.cloud.n, {}, 1, {})
+    else:
+        log_plan(survey_points(survey), run, log)
+        lod_values(survey, settings, log)  # the header's dimensions: refused as in one tile
+        with scratch_folder([outputs.cloud, outputs.report]) as folder:
+            result, stable_values, summary = level_of_detection_tiled(
+                survey, areas, settings, run, log, folder, progress.sub(0, 0.5)
+            )
+    if outputs.cloud:
+        step = FlagStep(settings.field, areas.parts if areas is not None else [], result)
+        summary = run_step(
+            step,
+            [survey],
+            [0.0],
+            outputs.cloud,
+            step.new_dtypes,
+            {
+                **survey.cloud.metadata,
+                "level_of_detection": result.lod,
+                "lod_field": settings.field,
+            },
+            run,
+            ZONES_BYTES_PER_POINT,
+            log,
+            progress.sub(0.6, 0.98),
+            announced=True,
+        )
+    elif summary.tiles > 1:
+        log_tiles(summary, log)
+    if outputs.report:
+        lod_report(survey.cloud.source, settings, result, stable_values).write(outputs.report)
+    return LodRun(result, stable_values, summary)
+
+
+@dataclass
+class ZonesRun:
+    """A Cluster Zones run: what the clustering found (``result.zones``; an
+    :class:`..engine.ClusterResult` for one tile, a :class:`.tiled_zones.TiledZonesResult`
+    for many), the totals per sign (areas m², volumes m³) and the tiles."""
+
+    result: object
+    totals: dict
+    tiles: int
+
+
+def run_cluster_zones(
+    survey: Survey,
+    lod: float,
+    field: str,
+    settings: ZoneSettings,
+    run: TiledSettings,
+    outputs: Outputs,
+    log: Log,
+    progress: Progress | None = None,
+    on_zone=None,
+) -> ZonesRun:
+    """Cluster Zones (thesis 4.3): the points whose distance ``field`` exceeds ±``lod``
+    grouped into negative and positive zones, each with its best-fit plane, true area,
+    map area and volume; ``on_zone(zone)`` gets each zone as soon as it is described
+    (to write the zones layer), ``outputs.cloud`` every point's ``zone_id`` (0: none)."""
+    progress = Progress.optional(progress)
+    on_zone = on_zone or (lambda zone: None)
+    settings_metadata = {**settings.metadata(), "field": field, "lod": lod}
+    metadata = {**survey.cloud.metadata, "cluster_zones": settings_metadata}
+    if fits_one_tile([survey], ZONES_BYTES_PER_POINT, run, outputs.cloud):
+        survey = load_survey(survey, log, progress.sub(0, 0.2))
+        values = distance_values(survey, field)
+        result = find_zones(survey, values, lod, field, settings, log, progress.sub(0.2, 0.8))
+        for zone in result.zones:
+            on_zone(zone)
+        if outputs.cloud:
+            write_point_cloud(
+                outputs.cloud,
+                survey.cloud,
+                {"zone_id": result.point_zone_id.astype(np.int32)},
+                metadata=metadata,
+                crs_wkt=survey.crs_wkt,
+                progress=progress.sub(0.8, 0.95),
+            )
+        tiles = 1
+    else:
+        log_plan(survey_points(survey), run, log)
+        keep = bool(outputs.report)  # the report's distributions need the zones' values
+        with (
+            scratch_folder([outputs.cloud, outputs.report]) as folder,
+            zones_in_tiles(
+                survey,
+                lod,
+                field,
+                settings,
+                run,
+                log,
+                folder,
+                keep,
+                progress.sub(0, 0.7),
+                on_zone=on_zone,
+            ) as tiled_run,
+        ):
+            result = tiled_run.result
+            if outputs.cloud:
+                write_settings = {"metadata": metadata, "crs_wkt": survey.crs_wkt}
+                tiled_run.write_zone_ids(outputs.cloud, write_settings, progress.sub(0.7, 0.95))
+        values, tiles = result.zone_values, result.tiles
+        log_tiles(TiledSummary(0, {}, result.tiles, {}, result.tile_side_m), log)
+    totals = zone_totals(result.zones)
+    if outputs.report:
+        report = zones_report(
+            survey.cloud.source, settings, field, lod, result, totals, survey, values
+        )
+        report.write(outputs.report)
+    return ZonesRun(result, totals, tiles)

@@ -387,6 +387,7 @@ def run_step(
     log: Log,
     progress: Progress | None = None,
     check: Callable[[TiledSummary], None] | None = None,
+    announced: bool = False,
 ) -> TiledSummary:
     """Run ``step`` on ``surveys`` (the first gives the output's points; ``halos_m``: how
     far around a tile each one's points are needed) and write ``output_path`` (any
@@ -399,11 +400,10 @@ def run_step(
       cluster.
 
     ``check(summary)`` refuses a result: before the output is written for one tile,
-    after it for many (the run's output transaction then removes it)."""
+    after it for many (the run's output transaction then removes it). ``announced``: the
+    plan was already logged (by an earlier pass of the same run)."""
     progress = Progress.optional(progress)
-    points = max(survey_points(survey) for survey in surveys)
-    vpc = bool(output_path) and output_format(output_path) == "vpc"
-    if not (vpc or needs_tiles(points, bytes_per_point, settings)):
+    if fits_one_tile(surveys, bytes_per_point, settings, output_path):
         share = 0.1 / len(surveys)
         loaded = [
             load_survey(survey, log, progress.sub(k * share, (k + 1) * share))
@@ -428,6 +428,7 @@ def run_step(
                 progress=progress.sub(0.85, 0.98),
             )
         return summary
+    points = max(survey_points(survey) for survey in surveys)
     if not output_path:
         raise ParameterError(
             tr(
@@ -444,12 +445,8 @@ def run_step(
                 "MEMORY_LIMIT."
             ).format(count=points, limit=settings.memory_limit_gb, path=output_path)
         )
-    where = settings.execution.scheduler_address or tr("this computer")
-    log.info(
-        tr(
-            "{count:,} points: processed tile by tile on {where} (memory limit {limit:g} GB)"
-        ).format(count=points, where=where, limit=settings.memory_limit_gb)
-    )
+    if not announced:
+        log_plan(points, settings, log)
     inputs = [
         TileInput(survey.cloud.source, survey.factors, halo)
         for survey, halo in zip(surveys, halos_m)
@@ -462,6 +459,42 @@ def run_step(
     if check is not None:
         check(summary)
     return summary
+
+
+def fits_one_tile(surveys: list[Survey], bytes_per_point, settings, output_path) -> bool:
+    """True when ``surveys`` are one tile: the largest fits the memory budget in this
+    process and the output (None: none) is no .vpc, whose tiles are files of their own."""
+    points = max(survey_points(survey) for survey in surveys)
+    vpc = bool(output_path) and output_format(output_path) == "vpc"
+    return not (vpc or needs_tiles(points, bytes_per_point, settings))
+
+
+def log_plan(points: int, settings: TiledSettings, log: Log) -> None:
+    """Say that a run whose largest cloud has ``points`` points is processed tile by
+    tile, where, and under which budget."""
+    where = settings.execution.scheduler_address or tr("this computer")
+    log.info(
+        tr(
+            "{count:,} points: processed tile by tile on {where} (memory limit {limit:g} GB)"
+        ).format(count=points, where=where, limit=settings.memory_limit_gb)
+    )
+
+
+@contextlib.contextmanager
+def scratch_folder(near: list[str | None]):
+    """A hidden folder for a run's temporary tiles beside the first file of ``near``
+    (output paths; the system's temporary folder when none is given), removed at the end,
+    on error and on cancel (a cluster's workers read it: beside the outputs, it is on the
+    storage they share)."""
+    files = [path for path in near if path]
+    if files:
+        with temporary_folder(files[0]) as folder:
+            yield folder
+    else:
+        import tempfile
+
+        with tempfile.TemporaryDirectory(prefix="slope_change-") as folder:
+            yield folder
 
 
 def survey_points(survey: Survey) -> int:

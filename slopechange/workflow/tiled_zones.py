@@ -776,52 +776,6 @@ def stable_distances_tiled(
     return values, stable, TiledSummary(values.size, {}, len(tiles), {}, side_m)
 
 
-@dataclass(frozen=True)
-class FlagStep:
-    """The flagged cloud of Level of Detection for a tile (:meth:`.lod.LodResult.flags`):
-    the distances ``field`` corrected by ``result``, inside the stable ``parts`` or not,
-    significant or not."""
-
-    field: str
-    parts: list
-    result: LodResult
-    halo_m: float = 0.0
-
-    def counts(self, attributes: dict) -> dict:
-        """Stable and significant points (summed over the tiles)."""
-        return {name: int(attributes[name].sum()) for name in ("stable", "significant")}
-
-    def __call__(self, clouds, xyz_m, progress):
-        cloud = clouds[0]
-        values = cloud.attributes[self.field].astype(np.float64)
-        inside = points_in_polygons(cloud.xyz[:, :2], self.parts, progress) >= 0
-        return self.result.flags(self.field, values, inside)
-
-
-def write_flags_tiled(
-    survey,
-    areas: StableAreas | None,
-    settings: LodSettings,
-    result: LodResult,
-    path: str,
-    tiled: TiledSettings,
-    metadata: dict,
-    progress: Progress | None = None,
-) -> TiledSummary:
-    """Level of Detection's flagged cloud of the survey's file into ``path`` (.copc.laz or
-    .vpc), tile by tile."""
-    step = FlagStep(settings.field, areas.parts if areas is not None else [], result)
-    dtypes = {
-        name: values.dtype
-        for name, values in result.flags(settings.field, np.empty(0), np.empty(0, bool)).items()
-    }
-    inputs = [TileInput(survey.cloud.source, survey.factors, 0.0)]
-    write_settings = {"metadata": metadata, "crs_wkt": survey.crs_wkt}
-    return run_to_output(
-        step, inputs, path, dtypes, write_settings, tiled, ZONES_BYTES_PER_POINT, progress
-    )
-
-
 def zone_ids_file(folder: str, number: int, what: str) -> str:
     """The file of tile ``number``'s zone-point ``what`` ("positions" or "ids")."""
     return os.path.join(folder, f"zone_{what}_{number}.npy")
