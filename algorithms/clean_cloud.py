@@ -43,91 +43,37 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from slopechange.io import write_point_cloud
-        from slopechange.workflow import clean_survey
-        from slopechange.workflow.tiled_cleaning import cleaning_bytes_per_point
+        from slopechange.workflow.steps import Outputs, run_clean_cloud
 
         settings = p.read_cleaning_parameters(self, parameters, context)
         output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
         removed_path = self.point_cloud_output(parameters, p.REMOVED, context, required=False)
+        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
         input_path = self.point_cloud_path(parameters, p.INPUT, context)
         exclude_path = self.layer_path(parameters, p.EXCLUDE_AREAS, context)
         self.check_outputs(parameters, context, [input_path, exclude_path], [p.OUTPUT, p.REMOVED])
-        progress = self.progress(feedback)
-        tiled = p.read_scaling_parameters(self, parameters, context)
-        bytes_per_point = cleaning_bytes_per_point(settings)
-        outputs = [output_path, removed_path]
-        if self.runs_in_tiles([input_path], bytes_per_point, tiled, outputs, feedback):
-            return self.run_in_tiles(
-                parameters, context, feedback, input_path, settings, tiled, outputs
-            )
-
-        survey = self.survey(
-            input_path, "input", parameters, context, feedback, progress.sub(0.0, 0.2)
-        )
-        source = self.parameterAsSource(parameters, p.EXCLUDE_AREAS, context)
-        areas = read_stable_areas(source, survey, context, feedback)
-        cleaned = clean_survey(
-            survey, settings, areas, FeedbackLog(feedback), progress.sub(0.2, 0.7)
-        )
-        metadata = {**survey.cloud.metadata, "cleaning": settings.metadata()}
-        write_point_cloud(
-            output_path,
-            cleaned.kept,
-            {},
-            metadata=metadata,
-            crs_wkt=survey.crs_wkt,
-            progress=progress.sub(0.7, 0.9),
-        )
-        if removed_path:
-            write_point_cloud(
-                removed_path,
-                cleaned.removed,
-                {"reason": cleaned.removed_reason},
-                metadata=metadata,
-                crs_wkt=survey.crs_wkt,
-                progress=progress.sub(0.9, 0.98),
-            )
-        return self.results(
-            parameters, context, feedback, input_path, settings, cleaned.result, outputs
-        )
-
-    def run_in_tiles(self, parameters, context, feedback, input_path, settings, tiled, outputs):
-        """Clean Cloud of a survey too large for memory, tile by tile (see
-        workflow.tiled_cleaning): the same points kept and removed, counts and report."""
-        from slopechange.workflow.tiled_cleaning import clean_tiled
-
+        run = p.read_scaling_parameters(self, parameters, context)
         survey = self.header_survey(input_path, "input", parameters, context, feedback)
         source = self.parameterAsSource(parameters, p.EXCLUDE_AREAS, context)
         areas = read_stable_areas(source, survey, context, feedback)
-        metadata = {**survey.cloud.metadata, "cleaning": settings.metadata()}
-        cleaned = clean_tiled(
+        cleaned = run_clean_cloud(
             survey,
             settings,
             areas,
-            *outputs,
-            tiled,
-            metadata,
+            run,
+            Outputs(output_path, report_path, removed_path),
             FeedbackLog(feedback),
             self.progress(feedback),
         )
-        self.log_tiles(cleaned.summary, feedback)
-        return self.results(
-            parameters, context, feedback, input_path, settings, cleaned.result, outputs
-        )
+        return self.results(output_path, removed_path, report_path, cleaned.result, feedback)
 
-    def results(self, parameters, context, feedback, input_path, settings, result, outputs):
-        """The report (when asked) and the outputs of a run."""
-        from slopechange.workflow import cleaning_report
-
-        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
-        if report_path:
-            cleaning_report(input_path, settings, result).write(report_path)
+    def results(self, output_path, removed_path, report_path, result, feedback):
+        """The outputs of a run."""
         feedback.setProgress(100)
         counts = {why.name: count for why, count in result.counts.items()}
         return {
-            p.OUTPUT: outputs[0],
-            p.REMOVED: outputs[1],
+            p.OUTPUT: output_path,
+            p.REMOVED: removed_path,
             p.REPORT: report_path,
             **{f"{name}_POINTS": counts[name] for name in COUNT_OUTPUTS},
             # None when statistical outlier removal is off

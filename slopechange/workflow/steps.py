@@ -24,6 +24,7 @@ from .change import (
     check_overlap,
     check_planes,
 )
+from .cleaning import clean_survey
 from .lod import (
     FlagStep,
     LodResult,
@@ -33,8 +34,14 @@ from .lod import (
     lod_values,
 )
 from .log import Log
-from .reports import distance_report, lod_report, morphometry_report, zones_report
-from .settings import DistanceSettings, LodSettings, NormalSettings, ZoneSettings
+from .reports import (
+    cleaning_report,
+    distance_report,
+    lod_report,
+    morphometry_report,
+    zones_report,
+)
+from .settings import CleaningSettings, DistanceSettings, LodSettings, NormalSettings, ZoneSettings
 from .survey import Survey
 from .tiled import (
     TiledSettings,
@@ -47,6 +54,7 @@ from .tiled import (
     scratch_folder,
     survey_points,
 )
+from .tiled_cleaning import clean_tiled, cleaning_bytes_per_point
 from .tiled_zones import ZONES_BYTES_PER_POINT, level_of_detection_tiled, zones_in_tiles
 from .zones import find_zones, zone_totals
 
@@ -55,10 +63,12 @@ from .zones import find_zones, zone_totals
 class Outputs:
     """What a step writes: ``cloud``, the output point cloud (any format: .copc.laz,
     .las, .laz, text, .vpc; None: kept in memory only, for a cloud that fits the budget)
-    and ``report``, the HTML report (None: none)."""
+    and ``report``, the HTML report (None: none); Clean Cloud's ``removed``, the cloud of
+    the points it removed (None: not written)."""
 
     cloud: str | None = None
     report: str | None = None
+    removed: str | None = None
 
 
 @dataclass
@@ -291,3 +301,43 @@ def run_cluster_zones(
         )
         report.write(outputs.report)
     return ZonesRun(result, totals, tiles)
+
+
+def run_clean_cloud(
+    survey: Survey,
+    settings: CleaningSettings,
+    exclude_areas: StableAreas | None,
+    run: TiledSettings,
+    outputs: Outputs,
+    log: Log,
+    progress: Progress | None = None,
+):
+    """Clean Cloud: the points of ``survey`` kept by the filters of ``settings`` (LAS
+    classes, return numbers, exclusion areas, statistical outliers, isolated points) into
+    ``outputs.cloud``, and those removed with their ``reason`` into ``outputs.removed``;
+    the engine's counts and outlier limit (m) in the result's ``result``."""
+    progress = Progress.optional(progress)
+    metadata = {**survey.cloud.metadata, "cleaning": settings.metadata()}
+    paths = [outputs.cloud, outputs.removed]
+    bytes_per_point = cleaning_bytes_per_point(settings)
+    if all(fits_one_tile([survey], bytes_per_point, run, path) for path in paths):
+        survey = load_survey(survey, log, progress.sub(0.0, 0.2))
+        cleaned = clean_survey(survey, settings, exclude_areas, log, progress.sub(0.2, 0.7))
+        written = [(cleaned.kept, {}), (cleaned.removed, {"reason": cleaned.removed_reason})]
+        for path, (cloud, attributes), part in zip(paths, written, ((0.7, 0.9), (0.9, 0.98))):
+            if path:
+                write_point_cloud(
+                    path,
+                    cloud,
+                    attributes,
+                    metadata=metadata,
+                    crs_wkt=survey.crs_wkt,
+                    progress=progress.sub(*part),
+                )
+    else:
+        log_plan(survey_points(survey), run, log)
+        cleaned = clean_tiled(survey, settings, exclude_areas, *paths, run, metadata, log, progress)
+        log_tiles(cleaned.summary, log)
+    if outputs.report:
+        cleaning_report(survey.cloud.source, settings, cleaned.result).write(outputs.report)
+    return cleaned
