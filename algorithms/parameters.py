@@ -110,6 +110,12 @@ DASK_SCHEDULER = "DASK_SCHEDULER"
 #: DASK_SCHEDULER its default
 DASK_SCHEDULER_SETTING = "SLOPECHANGE_DASK_SCHEDULER"
 
+#: every parameter's default is its settings field's default, written once in
+#: slopechange/workflow/settings.py
+NORMAL_DEFAULTS = NormalSettings()
+DISTANCE_DEFAULTS = DistanceSettings()
+ZONE_DEFAULTS = ZoneSettings()
+
 #: the largest alert rate (mm/h) a parameter takes: 10 m/h is a collapse, not a rate to watch
 LARGEST_RATE = 10000.0
 
@@ -118,9 +124,14 @@ def add_normal_parameters(algorithm):
     """R, N_min and the normals' orientation (:class:`NormalSettings`)."""
     tr = algorithm.tr
     algorithm.add_length(
-        CUBE_HALF_SIDE, tr("Neighbourhood cube half-side R (m)"), 1.0, minimum=1e-6
+        CUBE_HALF_SIDE,
+        tr("Neighbourhood cube half-side R (m)"),
+        NORMAL_DEFAULTS.cube_half_side,
+        minimum=1e-6,
     )
-    algorithm.add_count(MIN_POINTS, tr("Minimum number of neighbours N_min"), 10, 3)
+    algorithm.add_count(
+        MIN_POINTS, tr("Minimum number of neighbours N_min"), NORMAL_DEFAULTS.min_points, 3
+    )
     algorithm.add_choice(
         NORMAL_ORIENTATION,
         tr("Orientation of the normals"),
@@ -155,12 +166,22 @@ def add_distance_parameters(algorithm):
     """The planes, r, Za, Ra, direction and registration error (:class:`DistanceSettings`)."""
     tr = algorithm.tr
     add_normal_parameters(algorithm)
-    algorithm.add_length(BASE_HALF_SIDE, tr("Prism base half-side r (m)"), 0.5, minimum=1e-6)
     algorithm.add_length(
-        MAX_LENGTH, tr("Prism length Za (m; change up to ±Za/2 is found)"), 5.0, minimum=1e-6
+        BASE_HALF_SIDE,
+        tr("Prism base half-side r (m)"),
+        DISTANCE_DEFAULTS.base_half_side,
+        minimum=1e-6,
     )
     algorithm.add_length(
-        AVERAGE_HALF_SIDE, tr("Averaging cube half-side Ra (m; 0 = no averaging)"), 1.0
+        MAX_LENGTH,
+        tr("Prism length Za (m; change up to ±Za/2 is found)"),
+        DISTANCE_DEFAULTS.prism_full_length,
+        minimum=1e-6,
+    )
+    algorithm.add_length(
+        AVERAGE_HALF_SIDE,
+        tr("Averaging cube half-side Ra (m; 0 = no averaging)"),
+        DISTANCE_DEFAULTS.average_half_side,
     )
     algorithm.add_choice(
         NORMAL_MODE,
@@ -282,12 +303,26 @@ def add_clustering_parameters(algorithm, method_name=METHOD):
             tr("DBSCAN: linkage plus a minimum number of neighbours (noisy slopes)"),
         ],
     )
-    algorithm.add_decimal(FACTOR, tr("Multiplication factor F"), 10.0, 0.0, LONGEST_LENGTH, 1)
-    algorithm.add_count(MIN_NEIGHBOURS, tr("DBSCAN: minimum neighbours of a core point"), 5, 1)
-    algorithm.add_count(MIN_ZONE_POINTS, tr("Minimum points per zone"), 10, 3)
+    algorithm.add_decimal(
+        FACTOR, tr("Multiplication factor F"), ZONE_DEFAULTS.factor, 0.0, LONGEST_LENGTH, 1
+    )
+    algorithm.add_count(
+        MIN_NEIGHBOURS,
+        tr("DBSCAN: minimum neighbours of a core point"),
+        ZONE_DEFAULTS.min_neighbours,
+        1,
+    )
+    algorithm.add_count(
+        MIN_ZONE_POINTS, tr("Minimum points per zone"), ZONE_DEFAULTS.min_zone_points, 3
+    )
     algorithm.add_choice(HULL, tr("Zone outline"), [tr("Convex hull (thesis)"), tr("Concave hull")])
     algorithm.add_decimal(
-        CONCAVE_RATIO, tr("Concave hull ratio (0 = tightest, 1 = convex)"), 0.3, 0.0, 1.0, 2
+        CONCAVE_RATIO,
+        tr("Concave hull ratio (0 = tightest, 1 = convex)"),
+        ZONE_DEFAULTS.concave_ratio,
+        0.0,
+        1.0,
+        2,
     )
     algorithm.mark_advanced(MIN_NEIGHBOURS, HULL, CONCAVE_RATIO)
 

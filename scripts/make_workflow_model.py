@@ -25,6 +25,7 @@ import sys
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODEL = os.path.join(REPO, "resources", "models", "slope_change_workflow.model3")
+sys.path.insert(0, REPO)
 
 from qgis.core import (  # noqa: E402 (QT_QPA_PLATFORM must be set first)
     QgsProcessing,
@@ -44,6 +45,8 @@ from qgis.core import (  # noqa: E402 (QT_QPA_PLATFORM must be set first)
 from qgis.PyQt.QtCore import QPointF  # noqa: E402
 from qgis.testing import start_app  # noqa: E402
 
+from slopechange.workflow.settings import DistanceSettings, ZoneSettings  # noqa: E402
+
 HELP = os.path.join(REPO, "resources", "help", "workflow.html")
 #: Normal Distance's compared survey: the registered one, or the model's input when the
 #: registration was skipped; its REGISTRATION_ERROR: the registration's, or 0
@@ -51,12 +54,14 @@ COMPARED_SURVEY = "coalesce(@Registration_REGISTERED_PATH, parameter('compared')
 REGISTRATION_ERROR = "coalesce(@Registration_REGISTRATION_ERROR, 0)"
 
 #: model input name -> (description, default)
+#: (the defaults are the settings', written once in slopechange/workflow/settings.py)
+DISTANCE, ZONES = DistanceSettings(), ZoneSettings()
 LENGTHS = {
-    "cube_half_side": ("Neighbourhood cube half-side R (m)", 1.0),
-    "base_half_side": ("Prism base half-side r (m)", 0.5),
-    "max_length": ("Prism length Za (m)", 5.0),
-    "average_half_side": ("Averaging cube half-side Ra (m)", 1.0),
-    "factor": ("Multiplication factor F", 10.0),
+    "cube_half_side": ("Neighbourhood cube half-side R (m)", DISTANCE.normal.cube_half_side),
+    "base_half_side": ("Prism base half-side r (m)", DISTANCE.base_half_side),
+    "max_length": ("Prism length Za (m)", DISTANCE.prism_full_length),
+    "average_half_side": ("Averaging cube half-side Ra (m)", DISTANCE.average_half_side),
+    "factor": ("Multiplication factor F", ZONES.factor),
 }
 
 
@@ -145,7 +150,7 @@ def build_model():
             "min_zone_points",
             "Minimum points per zone",
             QgsProcessingParameterNumber.Integer,
-            10,
+            ZONES.min_zone_points,
             minValue=3,
         )
     )

@@ -59,7 +59,7 @@ class LodResult:
 
     def corrected(self, values: np.ndarray) -> np.ndarray:
         """``values`` (m) with the bias removed."""
-        return values - self.bias
+        return bias_removed(values, self.bias)
 
     def flags(self, field: str, values: np.ndarray, stable: np.ndarray) -> dict:
         """The attributes of Level of Detection's flagged cloud: the distances ``values``
@@ -71,6 +71,12 @@ class LodResult:
             "stable": stable.astype(np.uint8),
             "significant": (np.abs(np.nan_to_num(corrected)) > self.lod).astype(np.uint8),
         }
+
+
+def bias_removed(values: np.ndarray, bias: float) -> np.ndarray:
+    """The distances ``values`` (m) as float64 with CORRECT_BIAS's ``bias`` (m, the mean
+    stable distance; 0 when off) subtracted: the one place the correction is made."""
+    return np.asarray(values, dtype=np.float64) - bias
 
 
 def distance_values(survey: Survey, name: str) -> np.ndarray:

@@ -63,13 +63,22 @@ class TiledSettings:
     memory_limit_gb: float = 2.0
     execution: ExecutionSettings = field(default_factory=ExecutionSettings)
 
+    @property
+    def budget_bytes(self) -> float:
+        """The whole run's memory budget in bytes (MEMORY_LIMIT)."""
+        return self.memory_limit_gb * 1e9
+
+    def holds(self, points: float, bytes_per_point: float) -> bool:
+        """True when ``points`` points of ``bytes_per_point`` bytes each fit the budget."""
+        return points * bytes_per_point <= self.budget_bytes
+
     def task_budget_bytes(self) -> float:
         """Bytes one task may use: the budget shared by the tasks running at once (in this
         process; a cluster worker gets the whole budget per task)."""
         if not self.execution.in_process:
-            return self.memory_limit_gb * 1e9
+            return self.budget_bytes
         threads = self.execution.threads or os.cpu_count() or 1
-        return self.memory_limit_gb * 1e9 / threads
+        return self.budget_bytes / threads
 
 
 @dataclass(frozen=True)
@@ -322,7 +331,7 @@ def budget_refusal(settings: TiledSettings, halo: float):
     try:
         yield
     except MemoryBudgetError as error:
-        share = settings.memory_limit_gb * 1e9 / settings.task_budget_bytes()
+        share = settings.budget_bytes / settings.task_budget_bytes()
         raise ParameterError(
             tr(
                 "The memory limit of {limit:g} GB is too small for neighbourhoods reaching "
@@ -345,8 +354,7 @@ REPORT_SAMPLE_PER_TILE = 20_000
 
 def needs_tiles(point_count: int, bytes_per_point: float, settings: TiledSettings) -> bool:
     """True when a run cannot be held whole within the budget, or must go to a cluster."""
-    budget = settings.memory_limit_gb * 1e9
-    return not settings.execution.in_process or point_count * bytes_per_point > budget
+    return not (settings.execution.in_process and settings.holds(point_count, bytes_per_point))
 
 
 @dataclass

@@ -85,6 +85,7 @@ from .lod import (
     LodResult,
     StableAreas,
     StablePoints,
+    bias_removed,
     compute_lod,
     distance_values,
     lod_values,
@@ -142,6 +143,10 @@ class DistanceInput:
     field: str
     factors: tuple[float, float, float] = (1.0, 1.0, 1.0)
     bias: float = 0.0
+
+    def corrected(self, values: np.ndarray) -> np.ndarray:
+        """The distances ``values`` (m) with the bias removed (:func:`.lod.bias_removed`)."""
+        return bias_removed(values, self.bias)
 
     @property
     def metres_per_unit(self) -> float:
@@ -491,7 +496,7 @@ def _distances(cloud, source: DistanceInput) -> dict:
     n = len(cloud.xyz)
     data = {
         "xyz": cloud.xyz * np.asarray(source.factors),
-        "value": attributes[source.field].astype(np.float64) - source.bias,
+        "value": source.corrected(attributes[source.field]),
         "components": np.full((n, 3), np.nan),
         "roughness": np.full(n, np.nan),
         "density": np.full(n, np.nan),
@@ -528,7 +533,7 @@ def _significant(cloud, positions, source: DistanceInput, lod: float) -> np.ndar
     the cloud's order."""
     _check_field(cloud, source)
     with np.errstate(invalid="ignore"):
-        keep = np.abs(cloud.attributes[source.field].astype(np.float64) - source.bias) > lod
+        keep = np.abs(source.corrected(cloud.attributes[source.field])) > lod
     cloud = subset(cloud, keep)
     values = _distances(cloud, source)
     records = np.empty(len(cloud.xyz), _SIGNIFICANT)
@@ -677,7 +682,7 @@ def stable_values_in_tiles(
         arguments = [(reader, tile, source, areas.parts) for tile in cores]
         parts = run_tasks(_stable_task, arguments, settings.execution, progress.sub(0.3, 1.0))
     count = sum(len(p[0]) for p in parts)
-    if count * STABLE_POINT_BYTES > settings.memory_limit_gb * 1e9:
+    if not settings.holds(count, STABLE_POINT_BYTES):
         raise ParameterError(
             tr(
                 "The stable areas hold {count:,} points, more than the memory limit of {limit:g} "
