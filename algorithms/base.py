@@ -43,6 +43,7 @@ from qgis.PyQt.QtGui import QIcon
 
 from slopechange.engine.progress import Canceled, Progress
 from slopechange.errors import SlopeChangeError
+from slopechange.i18n import translatable
 
 from ..slope_change_provider.dependencies import install_hint, missing_packages
 from ..slope_change_provider.resources import HELP_DIR, ICON_PATH, STYLES_DIR
@@ -54,6 +55,12 @@ FULL_DISK = (errno.ENOSPC, errno.EFBIG, getattr(errno, "EDQUOT", errno.ENOSPC))
 #: the largest length (m) and count a parameter takes: beyond them a slope survey's
 #: searches overflow, and no survey needs them
 LONGEST_LENGTH = 10000.0
+#: the toolbox groups, by id: preparing the surveys, measuring change, following it in time
+GROUPS = {
+    "preparation": translatable("Preparation"),
+    "change": translatable("Change"),
+    "timeseries": translatable("Time series"),
+}
 LARGEST_COUNT = 1000000
 
 
@@ -81,11 +88,12 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         self._point_cloud_lists = []
 
     # --- identity -------------------------------------------------------------------------
-    #: set by each algorithm: its id, the name shown, comma-separated search tags; the help
-    #: text is resources/help/<id>.html
+    #: set by each algorithm: its id, the name shown, comma-separated search tags, its
+    #: toolbox group (a key of GROUPS); the help text is resources/help/<id>.html
     ALGORITHM_ID = ""
     DISPLAY_NAME = ""
     TAGS = ""
+    GROUP = ""
 
     def tr(self, text):
         """``text`` in the language of QGIS (i18n/; one context for the whole plugin)."""
@@ -108,10 +116,10 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         return type(self)()
 
     def group(self):
-        return ""
+        return self.tr(GROUPS[self.GROUP])
 
     def groupId(self):
-        return ""
+        return self.GROUP
 
     def icon(self):
         return QIcon(ICON_PATH)

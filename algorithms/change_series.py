@@ -21,6 +21,7 @@ class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):
 
     ALGORITHM_ID = "changeseries"
     DISPLAY_NAME = "Change Series"
+    GROUP = "timeseries"
     TAGS = "epochs,series,monitoring,rate,velocity,early warning,alert,time,zones,landslide"
 
     def initAlgorithm(self, config=None):

@@ -23,6 +23,7 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
 
     ALGORITHM_ID = "cleancloud"
     DISPLAY_NAME = "Clean Cloud"
+    GROUP = "preparation"
     TAGS = "cleaning,filter,outlier,noise,sor,vegetation,classification,returns,point cloud"
 
     def initAlgorithm(self, config=None):

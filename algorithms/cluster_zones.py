@@ -11,6 +11,7 @@ class ClusterZonesAlgorithm(SlopeChangeAlgorithm):
 
     ALGORITHM_ID = "clusterzones"
     DISPLAY_NAME = "Cluster Zones"
+    GROUP = "change"
     TAGS = "cluster,zones,hazard map,detachment,deformation,area,volume,rockfall,landslide"
 
     def initAlgorithm(self, config=None):

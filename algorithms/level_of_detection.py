@@ -10,6 +10,7 @@ class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):
 
     ALGORITHM_ID = "levelofdetection"
     DISPLAY_NAME = "Level of Detection"
+    GROUP = "change"
     TAGS = "lod,level of detection,threshold,noise,stable areas,uncertainty,registration"
 
     def initAlgorithm(self, config=None):

@@ -9,6 +9,7 @@ class MorphometryAlgorithm(SlopeChangeAlgorithm):
 
     ALGORITHM_ID = "morphometry"
     DISPLAY_NAME = "Morphometry"
+    GROUP = "change"
     TAGS = "point cloud,lidar,normals,azimuth,dip direction,slope,roughness,density,svd,cliff"
 
     def initAlgorithm(self, config=None):

@@ -9,6 +9,7 @@ class NormalDistanceAlgorithm(SlopeChangeAlgorithm):
 
     ALGORITHM_ID = "normaldistance"
     DISPLAY_NAME = "Normal Distance"
+    GROUP = "change"
     TAGS = "point cloud,change detection,m3c2,distance,normal,prism,lidar,landslide,rockfall"
 
     def initAlgorithm(self, config=None):

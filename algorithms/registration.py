@@ -13,6 +13,7 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
 
     ALGORITHM_ID = "registration"
     DISPLAY_NAME = "Co-registration on Stable Areas"
+    GROUP = "preparation"
     TAGS = "registration,icp,alignment,co-registration,stable areas,point cloud,lidar,transform"
 
     def initAlgorithm(self, config=None):

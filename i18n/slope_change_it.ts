@@ -4,6 +4,18 @@
   <context>
     <name>SlopeChange</name>
     <message>
+      <source>Preparation</source>
+      <translation>Preparazione</translation>
+    </message>
+    <message>
+      <source>Change</source>
+      <translation>Cambiamento</translation>
+    </message>
+    <message>
+      <source>Time series</source>
+      <translation>Serie temporali</translation>
+    </message>
+    <message>
       <source>Two outputs have the same file name: give each output its own file.</source>
       <translation>Due output hanno lo stesso nome di file: date a ciascun output un file proprio.</translation>
     </message>

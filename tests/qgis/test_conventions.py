@@ -228,3 +228,22 @@ def test_the_dialog_with_a_las_file_input_takes_the_default_distance_attribute(q
         )
         zones[bool(field)] = result["ZONE_COUNT"]
     assert zones[False] == zones[True] > 0
+
+
+def test_the_toolbox_groups_the_algorithms_by_what_they_do(qgis_app):
+    """Preparation (Clean Cloud, Co-registration), Change (the thesis' four steps), Time
+    series (Change Series); the workflow model stands apart, as models do."""
+    from qgis.core import QgsApplication
+
+    provider = QgsApplication.processingRegistry().providerById("slopechange")
+    groups = {}
+    for algorithm in provider.algorithms():
+        groups.setdefault(algorithm.groupId(), set()).add(algorithm.name())
+    assert groups == {
+        "preparation": {"cleancloud", "registration"},
+        "change": {"morphometry", "normaldistance", "levelofdetection", "clusterzones"},
+        "timeseries": {"changeseries"},
+        "": {"workflow"},
+    }
+    names = {_algorithm(name).group() for name in ("cleancloud", "morphometry", "changeseries")}
+    assert names == {"Preparation", "Change", "Time series"}
