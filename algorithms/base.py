@@ -425,30 +425,16 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def runs_in_tiles(self, paths, bytes_per_point, tiled, output_path, feedback):
         """True when the clouds ``paths`` are processed tile by tile (too large for the
-        memory limit, a Dask scheduler given, or a .vpc output); says so in the log. A
-        tiled run writes .copc.laz or .vpc only. ``output_path``: the cloud output, or a
-        list of them."""
-        from slopechange.io import output_format
+        memory limit, a Dask scheduler given, or a .vpc output); says so in the log.
+        ``output_path``: the cloud output, or a list of them."""
         from slopechange.io.regions import cloud_extent
         from slopechange.workflow.tiled import needs_tiles
 
         points = max(cloud_extent(path).point_count for path in paths)
         outputs = output_path if isinstance(output_path, list) else [output_path]
-        outputs = [path for path in outputs if path]  # optional cloud outputs not asked for
         tiles = needs_tiles(points, bytes_per_point, tiled) or any(
-            path.lower().endswith(".vpc") for path in outputs
+            path.lower().endswith(".vpc") for path in outputs if path
         )
-        refused = [path for path in outputs if output_format(path) not in ("copc", "vpc")]
-        if tiles and refused:
-            output_path = refused[0]
-            raise QgsProcessingException(
-                self.tr(
-                    "{:,} points do not fit the memory limit of {:g} GB, so they are processed "
-                    "tile by tile, and a cloud written tile by tile must be a .copc.laz or a "
-                    ".vpc (virtual point cloud). Choose one of these for {}, or raise "
-                    "MEMORY_LIMIT."
-                ).format(points, tiled.memory_limit_gb, output_path)
-            )
         if tiles:
             where = tiled.execution.scheduler_address or self.tr("this computer")
             feedback.pushInfo(

@@ -7,6 +7,7 @@ from __future__ import annotations
 import itertools
 import os
 import re
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -100,24 +101,57 @@ def write_text(
     decimals as the input's LAS scale holds (at least 0.1 mm). Comma-separated when ``path``
     ends in ``.csv``, else space-separated. Text holds no metadata and no CRS: ``kind``,
     ``metadata`` and ``crs_wkt`` (the writers' common arguments) are not used."""
-    separator = "," if path.lower().endswith(".csv") else " "
-    columns = {**cloud.attributes, **new_attributes}
-    decimals = 4
-    if cloud._header is not None:
-        finest = float(np.min(cloud._header.scales))
-        decimals = int(min(max(np.ceil(-np.log10(finest) - 1e-9), 4), 8))
-    names, formats = ["x", "y", "z"], [f"%.{decimals}f"] * 3
-    for name, values in columns.items():
-        names.append(re.sub(r"\s+", "_", name))
-        formats.append(
-            {"f": "%.10g" if values.dtype.itemsize > 4 else "%.7g"}.get(values.dtype.kind, "%d")
-        )
+    layout = TextLayout.of(path, cloud, {name: v.dtype for name, v in new_attributes.items()})
     with open(path, "w", encoding="utf-8") as out:
-        out.write(separator.join(names) + "\n")
+        out.write(layout.header_line())
+        layout.write_rows(out, cloud, new_attributes, progress)
+
+
+@dataclass(frozen=True)
+class TextLayout:
+    """The columns of a text output: their names, number formats and separator."""
+
+    names: tuple[str, ...]
+    formats: tuple[str, ...]
+    separator: str
+
+    @classmethod
+    def of(cls, path: str, template: PointCloud, new_dtypes: dict[str, np.dtype]) -> TextLayout:
+        """The layout of the output ``path`` of the points of ``template`` (its dimensions and
+        LAS header; a new attribute replaces a dimension of the same name) with new
+        attributes of ``new_dtypes``."""
+        separator = "," if path.lower().endswith(".csv") else " "
+        dtypes = {name: values.dtype for name, values in template.attributes.items()}
+        dtypes.update({name: np.dtype(dtype) for name, dtype in new_dtypes.items()})
+        decimals = 4
+        if template._header is not None:
+            finest = float(np.min(template._header.scales))
+            decimals = int(min(max(np.ceil(-np.log10(finest) - 1e-9), 4), 8))
+        names, formats = ["x", "y", "z"], [f"%.{decimals}f"] * 3
+        for name, dtype in dtypes.items():
+            names.append(re.sub(r"\s+", "_", name))
+            formats.append({"f": "%.10g" if dtype.itemsize > 4 else "%.7g"}.get(dtype.kind, "%d"))
+        return cls(tuple(names), tuple(formats), separator)
+
+    def header_line(self) -> str:
+        """The first line: the column names."""
+        return self.separator.join(self.names) + "\n"
+
+    def write_rows(
+        self,
+        out,
+        cloud: PointCloud,
+        new_attributes: dict[str, np.ndarray],
+        progress: Progress | None = None,
+    ) -> None:
+        """Write one line per point of ``cloud`` with ``new_attributes`` to the text stream
+        ``out``, :data:`CHUNK_POINTS` at a time."""
+        columns = list({**cloud.attributes, **new_attributes}.values())
         for start in range(0, cloud.n, CHUNK_POINTS):
             part = slice(start, start + CHUNK_POINTS)
             table = np.column_stack(
-                [cloud.xyz[part]] + [v[part].astype(np.float64) for v in columns.values()]
+                [cloud.xyz[part]] + [v[part].astype(np.float64) for v in columns]
             )
-            np.savetxt(out, table, fmt=formats, delimiter=separator)
-            progress.step(min(start + CHUNK_POINTS, cloud.n) / cloud.n)
+            np.savetxt(out, table, fmt=list(self.formats), delimiter=self.separator)
+            if progress is not None:
+                progress.step(min(start + CHUNK_POINTS, cloud.n) / cloud.n)

@@ -67,7 +67,8 @@ def open_tiled_writer(
     metadata: dict | None = None,
     tile_depth: int = TILE_DEPTH,
 ):
-    """Yield a :class:`TiledWriter` for the output ``path`` (``.vpc`` or ``.copc.laz``).
+    """Yield a :class:`TiledWriter` for the output ``path`` (``.vpc``, ``.copc.laz``, or
+    ``.las``, ``.laz`` and text, see :mod:`.streamed`).
 
     ``template`` gives the input's dimensions and LAS header (its points are not used);
     ``attribute_dtypes`` the new attributes each tile brings; ``total_bounds`` the (min, max)
@@ -79,13 +80,6 @@ def open_tiled_writer(
     or cancel in the block leaves nothing.
     """
     kind = "vpc" if path.lower().endswith(".vpc") else output_format(path)
-    if kind not in ("vpc", "copc"):
-        raise PointCloudError(
-            tr(
-                "'{name}' cannot be written tile by tile: use a .copc.laz or a .vpc (virtual "
-                "point cloud) output."
-            ).format(name=os.path.basename(path))
-        )
     if os.path.abspath(path) == os.path.abspath(template.source):
         raise PointCloudError(
             tr(
@@ -94,10 +88,15 @@ def open_tiled_writer(
             ).format(path=path)
         )
     with plain_write_errors(path):
-        layout = _Layout(template, attribute_dtypes, total_bounds, crs_wkt, metadata)
+        layout = _Layout(template, attribute_dtypes, total_bounds, crs_wkt, metadata, kind)
     with atomic_destination(path) as temporary:
         if kind == "vpc":
             with _vpc_writer(path, temporary, layout, tile_depth) as writer:
+                yield writer
+        elif kind in ("las", "laz", "text"):
+            from .streamed import streamed_writer
+
+            with streamed_writer(path, temporary, layout, tile_depth) as writer:
                 yield writer
         else:
             with plain_write_errors(path):
@@ -131,7 +130,8 @@ def write_vpc(path, kind, cloud, new_attributes, metadata, crs_wkt, progress) ->
 class _Layout:
     """The output's LAS header and the point records of each tile in that layout."""
 
-    def __init__(self, template, attribute_dtypes, total_bounds, crs_wkt, metadata):
+    def __init__(self, template, attribute_dtypes, total_bounds, crs_wkt, metadata, kind):
+        self.kind = "copc" if kind == "vpc" else kind  # a VPC's tiles are COPC files
         lo, hi = (np.asarray(corner, dtype=np.float64) for corner in total_bounds)
         # two points at the corners: text inputs get their scales and offsets from them
         corners = np.vstack([lo, hi])
@@ -152,8 +152,10 @@ class _Layout:
         self.hi = self.stored(hi)
 
     def header(self) -> laspy.LasHeader:
-        """A new COPC header of the output (scales, offsets, VLRs, extra bytes)."""
-        return _las_layout(self._template, self._new, "copc", self.metadata, self.crs_wkt)[0]
+        """A new LAS header of the output (scales, offsets, VLRs, extra bytes); of a COPC
+        layout for a text output (its scales and offsets place the tiles)."""
+        kind = "copc" if self.kind == "text" else self.kind
+        return _las_layout(self._template, self._new, kind, self.metadata, self.crs_wkt)[0]
 
     def stored(self, xyz: np.ndarray) -> np.ndarray:
         """``xyz`` as a LAS reader gives them back from the stored integers."""
@@ -173,7 +175,7 @@ class _Layout:
         new = {
             name: values.astype(self._new[name].dtype) for name, values in new_attributes.items()
         }
-        return _las_layout(tile, new, "copc", {}, None)[1]
+        return _las_layout(tile, new, self.kind, {}, None)[1]
 
     def records(self, header, tile, columns, index=_ALL) -> laspy.ScaleAwarePointRecord:
         """The point records of the points ``index`` of ``tile`` in the layout of ``header``."""

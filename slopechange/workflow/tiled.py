@@ -287,7 +287,7 @@ def run_to_output(
     bytes_per_point: float,
     progress: Progress | None = None,
 ) -> TiledSummary:
-    """Run ``step`` tile by tile and write the output ``path`` (``.copc.laz`` or ``.vpc``)
+    """Run ``step`` tile by tile and write the output ``path`` (any output format)
     as the tiles finish, never holding more than the tasks' tiles in memory.
 
     The tasks encode their core points for the output (for a ``.copc.laz``: the octree
@@ -477,7 +477,7 @@ def summarise(results: list[TileResult], tile_side_m: float = 0.0) -> TiledSumma
 
 def morphometry_tiled(survey, output_path, settings, tiled, metadata, progress=None):
     """Morphometry (thesis 4.1.2.1) of the survey's file tile by tile into ``output_path``
-    (.copc.laz or .vpc); ``survey`` gives the file, its CRS and units (its cloud may be
+    (any output format); ``survey`` gives the file, its CRS and units (its cloud may be
     empty: only the headers are read here)."""
     step = MorphometryStep.of(settings, survey)
     inputs = [TileInput(survey.cloud.source, survey.factors, step.halo_m)]
@@ -497,7 +497,7 @@ def normal_distance_tiled(
     reference, compared, output_path, settings, tiled, metadata, progress=None
 ):
     """Normal Distance (thesis 4.1.2.2) from the reference's file to the compared one's,
-    tile by tile into ``output_path`` (.copc.laz or .vpc)."""
+    tile by tile into ``output_path`` (any output format)."""
     normals = None
     dtypes = dict(DISTANCE_DTYPES)
     if settings.normal_mode != "vertical":

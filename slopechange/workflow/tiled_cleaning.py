@@ -140,8 +140,8 @@ def clean_tiled(
 ) -> TiledCleaned:
     """Clean the survey's file (``survey``: its headers, see
     :func:`..io.regions.empty_cloud`) tile by tile into the kept cloud ``kept_path`` and,
-    when given, the removed cloud ``removed_path`` with its ``reason`` (.copc.laz or .vpc
-    each), with the checks and log of :func:`.cleaning.clean_survey`."""
+    when given, the removed cloud ``removed_path`` with its ``reason`` (in any output
+    format), with the checks and log of :func:`.cleaning.clean_survey`."""
     progress = progress or Progress()
     engine = engine_settings(settings)
     with engine_refusals():

@@ -562,7 +562,7 @@ def reference_tile(reader, tile, starts, reach, support, normals, factors, progr
 
 def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tiled, progress):
     """Write the compared cloud moved by ``matrix_file`` (file units) into ``output_path``
-    (.copc.laz or .vpc) column by column of its octree (see the module's docstring); the
+    (any output format) column by column of its octree (see the module's docstring); the
     :class:`.tiled.TiledSummary` of the run."""
     path = compared.cloud.source
     extent = cloud_extent(path)

@@ -287,7 +287,7 @@ class TiledZones:
         self, output_path: str, write_settings: dict, progress: Progress | None = None
     ) -> TiledSummary:
         """Write the cloud with every point's ``zone_id`` (0: none) into ``output_path``
-        (.copc.laz or .vpc) tile by tile (after :meth:`run`); ``write_settings``:
+        (any output format) tile by tile (after :meth:`run`); ``write_settings``:
         ``metadata`` and ``crs_wkt``."""
         for number in range(len(self.tiles)):
             positions, ids = self.zone_ids_of_tile(number)
@@ -808,8 +808,8 @@ def write_flags_tiled(
     metadata: dict,
     progress: Progress | None = None,
 ) -> TiledSummary:
-    """Level of Detection's flagged cloud of the survey's file into ``path`` (.copc.laz or
-    .vpc), tile by tile."""
+    """Level of Detection's flagged cloud of the survey's file into ``path`` (any output
+    format), tile by tile."""
     step = FlagStep(settings.field, areas.parts if areas is not None else [], result)
     dtypes = {
         name: values.dtype

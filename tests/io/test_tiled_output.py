@@ -3,7 +3,8 @@
 A ``.copc.laz`` streamed from 16 tiles passes the same independent checks as the in-memory
 writer's (copclib, laspy's CopcReader box queries, header counts and ranges:
 test_copc_independent runs its checks on a streamed file too) and holds the same points with
-the same attributes; a ``.vpc`` opens in QGIS 3.40 as one layer and reads back equal.
+the same attributes; a ``.vpc`` opens in QGIS 3.40 as one layer and reads back equal; a
+``.las``, ``.laz`` or text file streamed from tiles holds what the in-memory writer writes.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from io_checks import (
 )
 
 from slopechange.engine.progress import Canceled
-from slopechange.io import read_point_cloud, write_point_cloud
+from slopechange.io import PointCloudError, read_point_cloud, write_point_cloud
 from slopechange.io.atomic import OutputTransaction
 from slopechange.io.tiled_output import (
     _node_code,
@@ -111,6 +112,60 @@ def test_points_of_one_tile_in_two_calls_are_refused(tmp_path):
     assert os.listdir(tmp_path) == []
 
 
+@pytest.mark.parametrize("extension", ["las", "laz"])
+def test_streamed_las_and_laz_equal_the_in_memory_file(tmp_path, extension):
+    """Nine tiles of a 3 × 3 grid streamed into a .las or .laz: the in-memory writer's
+    points (in another order), header (bounds, counts by return, point format, VLRs with the
+    CRS and the metadata) and extra-bytes ranges."""
+    cloud = textured_slope(120_000, seed=9)
+    new = computed_results(cloud.n, seed=10)
+    in_memory, streamed = (str(tmp_path / f"{name}.{extension}") for name in ("whole", "tiled"))
+    options = {"crs_wkt": wkt2(UTM42), "metadata": {"run": "streamed"}}
+    write_point_cloud(in_memory, cloud, new, **options)
+    write_tiled(streamed, cloud, new, grid_tiles(cloud.xyz, 3), **options)
+    tiled, expected = sorted_points(streamed), sorted_points(in_memory)
+    assert list(tiled) == list(expected)
+    for name in expected:
+        np.testing.assert_array_equal(tiled[name], expected[name], err_msg=name)
+    with laspy.open(streamed) as reader, laspy.open(in_memory) as other:
+        header, whole = reader.header, other.header
+        assert header.are_points_compressed == (extension == "laz")
+        assert (header.point_format.id, header.version) == (whole.point_format.id, whole.version)
+        assert header.point_count == whole.point_count == cloud.n
+        np.testing.assert_array_equal(header.mins, whole.mins)
+        np.testing.assert_array_equal(header.maxs, whole.maxs)
+        np.testing.assert_array_equal(
+            header.number_of_points_by_return, whole.number_of_points_by_return
+        )
+        assert [(v.user_id, v.record_id, v.record_data_bytes()) for v in header.vlrs] == [
+            (v.user_id, v.record_id, v.record_data_bytes()) for v in whole.vlrs
+        ]
+    back = read_point_cloud(streamed)
+    assert back.metadata == {"run": "streamed"} and back.crs_wkt == UTM42
+
+
+@pytest.mark.parametrize("extension", ["txt", "csv", "xyz"])
+def test_streamed_text_holds_the_lines_of_the_in_memory_file(tmp_path, extension):
+    cloud = textured_slope(30_000, seed=11)
+    new = computed_results(cloud.n, seed=12)
+    in_memory, streamed = (str(tmp_path / f"{name}.{extension}") for name in ("whole", "tiled"))
+    write_point_cloud(in_memory, cloud, new)
+    write_tiled(streamed, cloud, new, grid_tiles(cloud.xyz, 2))
+    with open(in_memory, encoding="utf-8") as a, open(streamed, encoding="utf-8") as b:
+        whole, tiled = a.read().splitlines(), b.read().splitlines()
+    assert tiled[0] == whole[0] and len(tiled) == cloud.n + 1
+    assert tiled[1:] != whole[1:] and sorted(tiled) == sorted(whole)  # tile after tile
+
+
+def test_a_streamed_output_of_no_point_is_refused(tmp_path):
+    cloud = textured_slope(1_000, seed=13)
+    path = str(tmp_path / "out.laz")
+    with pytest.raises(PointCloudError, match="nothing to write"):
+        with open_tiled_writer(path, cloud, {}, bounds(cloud)):
+            pass
+    assert os.listdir(tmp_path) == []
+
+
 @pytest.fixture(scope="module")
 def slope_vpc(tmp_path_factory):
     """A 200 000-point cloud as a VPC of 9 COPC tiles (a 3 × 3 grid)."""
@@ -171,7 +226,7 @@ def test_vpc_reads_back_equal(slope_vpc):
         np.testing.assert_array_equal(back.attributes[name][order], values[expected], err_msg=name)
 
 
-@pytest.mark.parametrize("extension", ["vpc", "copc.laz"])
+@pytest.mark.parametrize("extension", ["vpc", "copc.laz", "las", "laz", "txt"])
 @pytest.mark.parametrize("failure", [Canceled, RuntimeError])
 def test_error_or_cancel_after_some_tiles_leaves_nothing(tmp_path, extension, failure):
     cloud = textured_slope(20_000, seed=7)

@@ -150,8 +150,9 @@ def test_a_failed_or_cancelled_tiled_run_leaves_nothing(qgis_app, survey, tmp_pa
     with pytest.raises(QgsProcessingException, match="needs more than 8 points; 0 are left"):
         _run("cleancloud", {**parameters, "CLASSES": "7"})
     assert os.listdir(tmp_path) == []
-    with pytest.raises(QgsProcessingException, match="tile by tile.*copc.laz"):
-        _run("cleancloud", {**parameters, "REMOVED": str(tmp_path / "removed.las")})
+    with pytest.raises(QgsProcessingException, match="[Cc]ancel"):  # a .las streamed
+        removed = {"REMOVED": str(tmp_path / "removed.las")}
+        _run("cleancloud", {**parameters, **removed}, _Log(cancel_at=70))
     assert os.listdir(tmp_path) == []
 
 

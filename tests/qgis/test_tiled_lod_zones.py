@@ -221,8 +221,8 @@ def test_a_failed_or_cancelled_tiled_run_leaves_nothing(qgis_app, distances, tmp
     with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
         _run("levelofdetection", {**lod, "OUTPUT": str(tmp_path / "f.copc.laz")}, _Log(80))
     assert os.listdir(tmp_path) == []
-    with pytest.raises(QgsProcessingException, match="tile by tile.*copc.laz"):
-        _run("levelofdetection", {**lod, "OUTPUT": str(tmp_path / "f.las")})
+    with pytest.raises(QgsProcessingException, match="[Cc]ancel"):  # a .las streamed
+        _run("levelofdetection", {**lod, "OUTPUT": str(tmp_path / "f.las")}, _Log(80))
     assert os.listdir(tmp_path) == []
 
 

@@ -143,8 +143,8 @@ def test_a_budget_too_small_for_the_reference_and_a_cancel_leave_nothing(
         with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
             _run({**common, "MEMORY_LIMIT": SMALL}, _Log(cancel_at=cancel_at))
         assert os.listdir(tmp_path) == []
-    with pytest.raises(QgsProcessingException, match="tile by tile.*copc.laz"):
-        _run({**common, "MEMORY_LIMIT": SMALL, "OUTPUT": str(tmp_path / "moved.las")})
+    with pytest.raises(QgsProcessingException, match="[Cc]ancel"):  # a .laz streamed
+        _run({**common, "MEMORY_LIMIT": SMALL, "OUTPUT": str(tmp_path / "moved.laz")}, _Log(80))
     assert os.listdir(tmp_path) == []
 
 

@@ -1,12 +1,14 @@
 """Surveys larger than the memory limit, in the real QGIS: Morphometry and Normal Distance
 forced into many tiles (MEMORY_LIMIT) give every point the value of the in-memory run, as
-one .copc.laz or .vpc that QGIS loads; a silent Dask scheduler, a too small budget and an
-output that cannot be written tile by tile are refused with a sentence and no file."""
+one .copc.laz or .vpc that QGIS loads, or one .las, .laz or text file written as the tiles
+finish (the same points, attributes and header as the in-memory run's); a silent Dask
+scheduler and a too small budget are refused with a sentence and no file."""
 
 import os
 import re
 import time
 
+import laspy
 import numpy as np
 import pytest
 from clouds import write_las
@@ -112,12 +114,102 @@ def test_a_budget_too_small_for_one_tile_names_the_minimum(qgis_app, tmp_path):
     assert sorted(os.listdir(tmp_path)) == ["slope.las"]
 
 
-def test_a_tiled_run_refuses_an_output_that_cannot_be_written_tile_by_tile(qgis_app, tmp_path):
-    source = _slope(tmp_path / "slope.las", 20_000, 6)
-    parameters = {"INPUT": source, "OUTPUT": str(tmp_path / "out.las"), "MEMORY_LIMIT": 0.005}
-    message = _refusal("morphometry", parameters)
-    assert ".copc.laz" in message and ".vpc" in message and "MEMORY_LIMIT" in message
-    assert sorted(os.listdir(tmp_path)) == ["slope.las"]
+def _las_file(path):
+    """Every point of the LAS/LAZ file ``path`` sorted by position (X, Y, Z as stored), as
+    {dimension: values}, and its header."""
+    data = laspy.read(path)
+    order = np.lexsort([data.Z, data.Y, data.X])
+    return {name: np.asarray(data[name])[order] for name in data.point_format.dimension_names}, (
+        data.header
+    )
+
+
+def _vlrs(header):
+    """The CRS (WKT) and Slope Change metadata VLRs of ``header``, by (user id, record)."""
+    return {
+        (vlr.user_id, vlr.record_id): vlr.record_data_bytes()
+        for vlr in header.vlrs
+        if vlr.user_id in ("LASF_Projection", "SlopeChange")
+    }
+
+
+def _assert_same_las(streamed, expected, names):
+    """``streamed`` holds the points of ``expected`` (LAS/LAZ/COPC) with the same values of
+    the dimensions ``names``, and the header's bounds, counts, CRS and metadata record."""
+    (points, header), (points_expected, header_expected) = _las_file(streamed), _las_file(expected)
+    for name in names:
+        np.testing.assert_array_equal(points[name], points_expected[name], err_msg=name)
+    assert header.point_count == header_expected.point_count
+    np.testing.assert_array_equal(header.mins, header_expected.mins)
+    np.testing.assert_array_equal(header.maxs, header_expected.maxs)
+    np.testing.assert_array_equal(
+        header.number_of_points_by_return, header_expected.number_of_points_by_return
+    )
+    assert header.parse_crs() == header_expected.parse_crs()
+    assert header.parse_crs().to_epsg() == 32633
+    return _vlrs(header), _vlrs(header_expected)
+
+
+MORPHOMETRY_NAMES = ["X", "Y", "Z", "classification", "normal_x", "normal_z", "azimuth"]
+MORPHOMETRY_NAMES += ["slope", "roughness", "neighbours", "density"]
+
+
+@pytest.mark.parametrize("extension", [".laz", ".las"])
+def test_morphometry_in_tiles_streams_las_and_laz_equal_to_copc_and_in_memory(
+    qgis_app, tmp_path, extension
+):
+    """A tiled run's .laz (or .las) holds the points and attributes of the same tiled run's
+    .copc.laz and of the in-memory run's .laz, with the in-memory header: bounds, point
+    counts, CRS and the metadata record."""
+    from test_tiled_lod_zones import _Log
+
+    source = _slope(tmp_path / "slope.las", 40_000, 1)
+    outputs = {
+        name: str(tmp_path / f"{name}{ending}")
+        for name, ending in (("whole", extension), ("tiled", extension), ("copc", ".copc.laz"))
+    }
+    tiles = {"MEMORY_LIMIT": 0.01, "CUBE_HALF_SIDE": 1.0}
+    _run("morphometry", {"INPUT": source, "OUTPUT": outputs["whole"], "CUBE_HALF_SIDE": 1.0})
+    feedback = _Log()
+    result = _run_with(
+        "morphometry", {"INPUT": source, "OUTPUT": outputs["tiled"], **tiles}, feedback
+    )
+    assert any("tile by tile" in line for line in feedback.lines)
+    assert int(re.search(r"(\d+) tiles with points", " ".join(feedback.lines)).group(1)) > 4
+    _run("morphometry", {"INPUT": source, "OUTPUT": outputs["copc"], **tiles})
+    assert result["POINTS"] == 40_000
+    streamed, whole = _assert_same_las(outputs["tiled"], outputs["whole"], MORPHOMETRY_NAMES)
+    assert streamed.keys() == whole.keys() and ("SlopeChange", 1) in streamed
+    streamed_copc = _assert_same_las(outputs["tiled"], outputs["copc"], MORPHOMETRY_NAMES)
+    assert streamed_copc[0] == streamed_copc[1]  # the same run's settings: the same record
+    with laspy.open(outputs["tiled"]) as reader:
+        assert reader.header.are_points_compressed == (extension == ".laz")
+        assert reader.header.point_format.id == 6 and str(reader.header.version) == "1.4"
+    assert not [name for name in os.listdir(tmp_path) if name.startswith(".")]
+
+
+def test_normal_distance_in_tiles_streams_laz_and_text_equal_to_copc_and_in_memory(
+    qgis_app, tmp_path
+):
+    reference = _slope(tmp_path / "a.las", 30_000, 2)
+    compared = _slope(tmp_path / "b.las", 30_000, 3, scar=True)
+    common = {"REFERENCE": reference, "COMPARED": compared, "MAX_LENGTH": 3.0}
+    tiles = {**common, "MEMORY_LIMIT": 0.04}
+    expected = _run("normaldistance", {**common, "OUTPUT": str(tmp_path / "whole.laz")})
+    _run("normaldistance", {**common, "OUTPUT": str(tmp_path / "whole.txt")})
+    for name in ("tiled.laz", "tiled.copc.laz", "tiled.txt", "tiled.csv"):
+        result = _run("normaldistance", {**tiles, "OUTPUT": str(tmp_path / name)})
+        assert result["SIGNIFICANT_POINTS"] == expected["SIGNIFICANT_POINTS"], name
+    names = ["X", "Y", "Z", "distance", "avg_distance", "lod95", "significant", "normal_z"]
+    _assert_same_las(str(tmp_path / "tiled.laz"), str(tmp_path / "whole.laz"), names)
+    _assert_same_las(str(tmp_path / "tiled.laz"), str(tmp_path / "tiled.copc.laz"), names)
+    whole, tiled, csv = (
+        (tmp_path / name).read_text(encoding="utf-8").splitlines()
+        for name in ("whole.txt", "tiled.txt", "tiled.csv")
+    )
+    assert tiled[0] == whole[0] and whole[0].startswith("x y z ") and "distance" in whole[0]
+    assert len(tiled) == 30_001 and sorted(tiled) == sorted(whole)  # the same lines
+    assert sorted(csv) == sorted(line.replace(" ", ",") for line in whole)
 
 
 def test_qgis_process_runs_in_tiles_and_says_so(qgis_process, tmp_path):
