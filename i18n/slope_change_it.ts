@@ -124,10 +124,6 @@
       <translation>al massimo {}</translation>
     </message>
     <message>
-      <source>{:,} points do not fit the memory limit of {:g} GB, so they are processed tile by tile, and a cloud written tile by tile must be a .copc.laz or a .vpc (virtual point cloud). Choose one of these for {}, or raise MEMORY_LIMIT.</source>
-      <translation>{:,} punti non stanno nel limite di memoria di {:g} GB, quindi sono elaborati a tasselli, e una nuvola scritta a tasselli deve essere un .copc.laz o un .vpc (nuvola di punti virtuale). Scegliete uno di questi formati per {}, oppure aumentate MEMORY_LIMIT.</translation>
-    </message>
-    <message>
       <source>{:,} points: processed tile by tile on {} (memory limit {:g} GB)</source>
       <translation>{:,} punti: elaborati a tasselli su {} (limite di memoria {:g} GB)</translation>
     </message>
@@ -704,6 +700,62 @@
       <translation>File di testo (*.txt)</translation>
     </message>
     <message>
+      <source>Installing the Python packages of Slope Change</source>
+      <translation>Installazione dei pacchetti Python di Slope Change</translation>
+    </message>
+    <message>
+      <source>Slope Change</source>
+      <translation>Slope Change</translation>
+    </message>
+    <message>
+      <source>Install</source>
+      <translation>Installa</translation>
+    </message>
+    <message>
+      <source>The packages are installed: the algorithms run now.</source>
+      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
+    </message>
+    <message>
+      <source>needs the Python packages {}, which this QGIS cannot import.</source>
+      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
+    </message>
+    <message>
+      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
+      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
+    </message>
+    <message>
+      <source>Slope change</source>
+      <translation>Variazioni dei versanti</translation>
+    </message>
+    <message>
+      <source>Negative zones (detachment)</source>
+      <translation>Zone negative (distacco)</translation>
+    </message>
+    <message>
+      <source>Positive zones (bulge, deposit)</source>
+      <translation>Zone positive (rigonfiamento, deposito)</translation>
+    </message>
+    <message>
+      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
+      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
+    </message>
+    <message>
+      <source>Slope change workflow (model)</source>
+      <translation>Flusso di lavoro Slope Change (modello)</translation>
+    </message>
+    <message>
+      <source>Slope change {}</source>
+      <translation>Variazioni dei versanti {}</translation>
+    </message>
+    <message>
+      <source>Dask scheduler address for large surveys (empty: this computer)</source>
+      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
+    </message>
+    <message>
+      <source>cluster_zones needs the level of detection: give lod in metres, or the result of level_of_detection.</source>
+      <translation>cluster_zones ha bisogno del livello di rilevabilità: indicare lod in metri, oppure il risultato di level_of_detection.</translation>
+    </message>
+    <message>
       <source>k of outlier removal</source>
       <translation>k della rimozione dei punti anomali</translation>
     </message>
@@ -1000,6 +1052,46 @@
       <translation>'{path}' ha un record di metadati Slope Change che non è un oggetto JSON; un altro programma l'ha modificato. Usate il file come l'ha scritto Slope Change, oppure riscrivetelo senza quel record (ad es. esportandolo da CloudCompare).</translation>
     </message>
     <message>
+      <source>The stable areas hold no polygon: give at least one.</source>
+      <translation>Le aree stabili non contengono alcun poligono: indicarne almeno uno.</translation>
+    </message>
+    <message>
+      <source>A stable-area geometry is not a GeoPackage geometry.</source>
+      <translation>Una geometria delle aree stabili non è una geometria GeoPackage.</translation>
+    </message>
+    <message>
+      <source>The stable areas must be polygons, but they hold {kind}. Draw them as polygons.</source>
+      <translation>Le aree stabili devono essere poligoni, ma contengono {kind}. Disegnarle come poligoni.</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a readable GeoPackage ({error}).</source>
+      <translation>'{path}' non è un GeoPackage leggibile ({error}).</translation>
+    </message>
+    <message>
+      <source>The stable areas must be polygons: shapely geometries, GeoJSON or a GeoPackage (got {kind}).</source>
+      <translation>Le aree stabili devono essere poligoni: geometrie shapely, GeoJSON o un GeoPackage (ricevuto {kind}).</translation>
+    </message>
+    <message>
+      <source>The stable-area file '{path}' does not exist. Check the path.</source>
+      <translation>Il file delle aree stabili '{path}' non esiste. Controllare il percorso.</translation>
+    </message>
+    <message>
+      <source>'{path}' holds {count} feature layers ({names}): name the stable areas' layer with layer=.</source>
+      <translation>'{path}' contiene {count} layer vettoriali ({names}): indicare il layer delle aree stabili con layer=.</translation>
+    </message>
+    <message>
+      <source>'{path}' has no layer '{layer}'; its layers: {names}.</source>
+      <translation>'{path}' non ha il layer '{layer}'; i suoi layer: {names}.</translation>
+    </message>
+    <message>
+      <source>none</source>
+      <translation>nessuno</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a GeoJSON file ({error}). Give the stable areas as GeoJSON or GeoPackage polygons.</source>
+      <translation>'{path}' non è un file GeoJSON ({error}). Fornire le aree stabili come poligoni GeoJSON o GeoPackage.</translation>
+    </message>
+    <message>
       <source>The folder '{folder}' for temporary tiles does not exist.</source>
       <translation>La cartella '{folder}' per i tasselli temporanei non esiste.</translation>
     </message>
@@ -1024,72 +1116,16 @@
       <translation>'{path}' non ha lo stesso numero di colonne su ogni riga. Salvate i punti come testo con un punto per riga.</translation>
     </message>
     <message>
+      <source>No tile holds any point: there is nothing to write.</source>
+      <translation>Nessun tassello contiene punti: non c'è nulla da scrivere.</translation>
+    </message>
+    <message>
       <source>'{path}' has {count:,} points whose x, y or z is not a number (nan, inf or empty), the first on line {line}. Remove those lines and run again.</source>
       <translation>'{path}' ha {count:,} punti la cui x, y o z non è un numero (nan, inf o vuoto), il primo alla riga {line}. Eliminate quelle righe ed eseguite di nuovo.</translation>
     </message>
     <message>
       <source>'{path}' has a line that is not numeric x y z ({error}). Every line after the optional header line must hold numbers only.</source>
       <translation>'{path}' ha una riga che non è x y z numerica ({error}). Ogni riga dopo l'eventuale riga di intestazione deve contenere solo numeri.</translation>
-    </message>
-    <message>
-      <source>No tile holds any point: there is nothing to write.</source>
-      <translation>Nessun tassello contiene punti: non c'è nulla da scrivere.</translation>
-    </message>
-    <message>
-      <source>'{name}' cannot be written tile by tile: use a .copc.laz or a .vpc (virtual point cloud) output.</source>
-      <translation>'{name}' non può essere scritto a tasselli: come output usate un .copc.laz o un .vpc (nuvola di punti virtuale).</translation>
-    </message>
-    <message>
-      <source>Installing the Python packages of Slope Change</source>
-      <translation>Installazione dei pacchetti Python di Slope Change</translation>
-    </message>
-    <message>
-      <source>Slope Change</source>
-      <translation>Slope Change</translation>
-    </message>
-    <message>
-      <source>Install</source>
-      <translation>Installa</translation>
-    </message>
-    <message>
-      <source>The packages are installed: the algorithms run now.</source>
-      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
-    </message>
-    <message>
-      <source>needs the Python packages {}, which this QGIS cannot import.</source>
-      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
-    </message>
-    <message>
-      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
-      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
-    </message>
-    <message>
-      <source>Slope change</source>
-      <translation>Variazioni dei versanti</translation>
-    </message>
-    <message>
-      <source>Negative zones (detachment)</source>
-      <translation>Zone negative (distacco)</translation>
-    </message>
-    <message>
-      <source>Positive zones (bulge, deposit)</source>
-      <translation>Zone positive (rigonfiamento, deposito)</translation>
-    </message>
-    <message>
-      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
-      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
-    </message>
-    <message>
-      <source>Slope change workflow (model)</source>
-      <translation>Flusso di lavoro Slope Change (modello)</translation>
-    </message>
-    <message>
-      <source>Slope change {}</source>
-      <translation>Variazioni dei versanti {}</translation>
-    </message>
-    <message>
-      <source>Dask scheduler address for large surveys (empty: this computer)</source>
-      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
     </message>
     <message>
       <source>; blue: negative change, red: positive change, darker: larger area</source>
@@ -1398,10 +1434,6 @@
     <message>
       <source>'{field}' is not one of Normal Distance's distances ({distances}): the level of detection is in the units of '{field}'.</source>
       <translation>'{field}' non è una delle distanze di Distanza normale ({distances}): il livello di rilevabilità è nelle unità di '{field}'.</translation>
-    </message>
-    <message>
-      <source>none</source>
-      <translation>nessuno</translation>
     </message>
     <message>
       <source>Registering on the whole overlap (the 10 % largest residuals left out)</source>
