@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import workflow
+from . import _API, workflow
 from .engine import Progress, Zone
 from .errors import ParameterError
 from .i18n import tr
@@ -43,22 +43,7 @@ from .workflow import (
     ZoneSettings,
 )
 
-__all__ = [
-    "ChangeSeries",
-    "LevelOfDetection",
-    "Morphometry",
-    "NormalDistance",
-    "Survey",
-    "Zones",
-    "change_series",
-    "cluster_zones",
-    "level_of_detection",
-    "morphometry",
-    "normal_distance",
-    "read_stable_areas",
-    "read_survey",
-    "write_survey",
-]
+__all__ = list(_API)  # the names the package re-exports
 
 
 def _log(log):
@@ -125,9 +110,9 @@ class Morphometry:
 
 def morphometry(
     survey: Survey,
-    cube_half_side: float = 1.0,
-    min_points: int = 10,
-    orientation: str = "up",
+    cube_half_side: float = NormalSettings.cube_half_side,
+    min_points: int = NormalSettings.min_points,
+    orientation: str = NormalSettings.orientation,
     sensor_position=None,
     log=None,
     progress: Progress | None = None,
@@ -179,13 +164,13 @@ class NormalDistance:
 def normal_distance(
     reference: Survey | Morphometry,
     compared: Survey,
-    base_half_side: float = 0.5,
-    max_length: float = 5.0,
-    average_half_side: float = 1.0,
-    cube_half_side: float = 1.0,
-    min_points: int = 10,
-    normal_mode: str = "local",
-    registration_error: float = 0.0,
+    base_half_side: float = DistanceSettings.base_half_side,
+    max_length: float = DistanceSettings.prism_full_length,
+    average_half_side: float = DistanceSettings.average_half_side,
+    cube_half_side: float = NormalSettings.cube_half_side,
+    min_points: int = NormalSettings.min_points,
+    normal_mode: str = DistanceSettings.normal_mode,
+    registration_error: float = DistanceSettings.registration_error,
     log=None,
     progress: Progress | None = None,
 ) -> NormalDistance:
@@ -198,13 +183,13 @@ def normal_distance(
     if isinstance(reference, Morphometry):
         reference = reference.survey
     settings = _distance_settings(
-        base_half_side,
-        max_length,
-        average_half_side,
-        cube_half_side,
-        min_points,
-        normal_mode,
-        registration_error,
+        base_half_side=base_half_side,
+        max_length=max_length,
+        average_half_side=average_half_side,
+        cube_half_side=cube_half_side,
+        min_points=min_points,
+        normal_mode=normal_mode,
+        registration_error=registration_error,
     )
     attributes = workflow.measure_change(
         reference, compared, settings, _log(log), progress or Progress()
@@ -244,24 +229,18 @@ def read_stable_areas(areas, layer: str | None = None) -> StableAreas:
     return stable
 
 
-@dataclass(frozen=True)
-class LevelOfDetection:
+@dataclass
+class LevelOfDetection(workflow.LodResult):
     """The level of detection (thesis 4.2): ``lod`` (m) and the stable points' ``mean``,
-    ``std``, ``rmse`` (m) and count; ``bias`` (m) subtracted with ``correct_bias`` (else
-    0); per point: ``values`` (m, the distances corrected), ``stable`` (inside a stable
-    area) and ``significant`` (|value| > lod); ``statistics`` per polygon; ``survey`` the
-    cloud with ``values`` as its ``field``, ``stable`` and ``significant``."""
+    ``std``, ``rmse`` (m) and count (``stable_points``); ``bias`` (m) subtracted with
+    ``correct_bias`` (else 0); ``statistics`` per polygon (``names``). Per point:
+    ``values`` (m, the distances corrected), ``stable`` (inside a stable area) and
+    ``significant`` (|value| > lod); ``survey`` the cloud with ``values`` as its
+    ``field``, ``stable`` and ``significant``."""
 
-    lod: float
-    mean: float
-    std: float
-    rmse: float
-    stable_points: int
-    bias: float
     values: np.ndarray
     stable: np.ndarray
     significant: np.ndarray
-    statistics: dict
     field: str
     survey: Survey
 
@@ -275,10 +254,10 @@ def _distance_survey(distances) -> Survey:
 def level_of_detection(
     distances: Survey | NormalDistance,
     stable_areas=None,
-    method: str = "std",
-    value: float | None = None,
-    field: str = "avg_distance",
-    correct_bias: bool = False,
+    method: str = LodSettings.method,
+    value: float | None = LodSettings.user_value,
+    field: str = LodSettings.field,
+    correct_bias: bool = LodSettings.correct_bias,
     layer: str | None = None,
     log=None,
     progress: Progress | None = None,
@@ -289,25 +268,20 @@ def level_of_detection(
     m); ``correct_bias`` subtracts the stable points' mean distance (m) first."""
     survey = _distance_survey(distances)
     areas = None if stable_areas is None else read_stable_areas(stable_areas, layer)
-    settings = _lod_settings(method, value, field, correct_bias)
+    settings = LodSettings(field, method, value, correct_bias)
     values, stable, result = workflow.level_of_detection(
         survey, areas, settings, _log(log), progress or Progress()
     )
     flags = result.flags(field, values, stable.inside)
     metadata = {**survey.cloud.metadata, "lod": result.lod, **settings.metadata()}
+    found = {item.name: getattr(result, item.name) for item in dataclasses.fields(result)}
     return LevelOfDetection(
-        result.lod,
-        result.mean,
-        result.std,
-        result.rmse,
-        result.stable_points,
-        result.bias,
-        result.corrected(values),
-        stable.inside,
-        flags["significant"].astype(bool),
-        result.statistics,
-        field,
-        _with(survey, flags, metadata),
+        **found,
+        values=result.corrected(values),
+        stable=stable.inside,
+        significant=flags["significant"].astype(bool),
+        field=field,
+        survey=_with(survey, flags, metadata),
     )
 
 
@@ -337,12 +311,12 @@ def cluster_zones(
     distances: Survey | NormalDistance | LevelOfDetection,
     lod: float | LevelOfDetection | None = None,
     field: str | None = None,
-    method: str = "linkage",
-    factor: float = 10.0,
-    min_neighbours: int = 5,
-    min_zone_points: int = 10,
-    hull: str = "convex",
-    concave_ratio: float = 0.3,
+    method: str = ZoneSettings.method,
+    factor: float = ZoneSettings.factor,
+    min_neighbours: int = ZoneSettings.min_neighbours,
+    min_zone_points: int = ZoneSettings.min_zone_points,
+    hull: str = ZoneSettings.hull,
+    concave_ratio: float = ZoneSettings.concave_ratio,
     log=None,
     progress: Progress | None = None,
 ) -> Zones:
@@ -391,11 +365,11 @@ def change_series(
     paths: list,
     dates: list | None = None,
     stable_areas=None,
-    mode: str = "reference",
+    mode: str = SeriesSettings.mode,
     distance: dict | None = None,
     lod: dict | None = None,
     zones: dict | None = None,
-    shared_lod: bool = False,
+    shared_lod: bool = SeriesSettings.shared_lod,
     pre_alarm: float | None = None,
     alarm: float | None = None,
     crs=None,
@@ -453,22 +427,18 @@ def _read(path, crs, label, log, progress=None) -> Survey:
     return workflow.make_survey(cloud, _crs(crs, cloud), label, log)
 
 
-def _distance_settings(
-    base_half_side=0.5,
-    max_length=5.0,
-    average_half_side=1.0,
-    cube_half_side=1.0,
-    min_points=10,
-    normal_mode="local",
-    registration_error=0.0,
-) -> DistanceSettings:
-    """The settings of :func:`normal_distance`'s keywords."""
-    normal = NormalSettings(cube_half_side, min_points)
-    return DistanceSettings(
-        normal, base_half_side, max_length, average_half_side, normal_mode, registration_error
-    )
+def _distance_settings(**keywords) -> DistanceSettings:
+    """The settings of :func:`normal_distance`'s keywords (those not given: the defaults)."""
+    normal = {
+        name: keywords.pop(name) for name in ("cube_half_side", "min_points") if name in keywords
+    }
+    if "max_length" in keywords:
+        keywords["prism_full_length"] = keywords.pop("max_length")
+    return DistanceSettings(NormalSettings(**normal), **keywords)
 
 
-def _lod_settings(method="std", value=None, field="avg_distance", correct_bias=False):
-    """The settings of :func:`level_of_detection`'s keywords."""
-    return LodSettings(field, method, value, correct_bias)
+def _lod_settings(**keywords) -> LodSettings:
+    """The settings of :func:`level_of_detection`'s keywords (``value``: the user's LoD)."""
+    if "value" in keywords:
+        keywords["user_value"] = keywords.pop("value")
+    return LodSettings(**keywords)
