@@ -2,8 +2,9 @@
 
 The same synthetic slope (bench/synthetic.py's surface, 62.5 points per m²) of N points is
 written (a) whole with write_point_cloud to .copc.laz, (b) streamed in 16 tiles to one
-.copc.laz, (c) in 16 tiles to a .vpc of COPC tiles. In (b) and (c) each tile is made just
-before it is written, so the cloud is never whole in memory. Each case runs in a fresh
+.copc.laz, (c) in 16 tiles to a .vpc of COPC tiles, (d) whole to .laz, (e) in 16 tiles to
+one .laz, (f) in 16 tiles to one .las. In the tiled cases each tile is made just before it
+is written, so the cloud is never whole in memory. Each case runs in a fresh
 process so its peak memory (resource.getrusage) is its own; the time is the writing only.
 Usage: .venv/bin/python bench/bench_tiled_output.py [millions of points]   (default: 10)
 """
@@ -106,15 +107,25 @@ def size_mb(path: str) -> float:
     return sum(os.path.getsize(f) for f in files) / 1024**2
 
 
+#: each case: its label, whether the cloud is written whole, the output's extension
+CASES = {
+    "whole": ("(a) whole, .copc.laz", True, "copc.laz"),
+    "copc": ("(b) 16 tiles, .copc.laz", False, "copc.laz"),
+    "vpc": ("(c) 16 tiles, .vpc", False, "vpc"),
+    "whole-laz": ("(d) whole, .laz", True, "laz"),
+    "laz": ("(e) 16 tiles, .laz", False, "laz"),
+    "las": ("(f) 16 tiles, .las", False, "las"),
+}
+
+
 def run_one(case: str, n: int, folder: str) -> None:
     """Run one case in this process and print its line."""
-    extension = "vpc" if case == "vpc" else "copc.laz"
+    label, whole, extension = CASES[case]
     path = os.path.join(folder, f"{case}.{extension}")
-    seconds = (write_whole if case == "whole" else write_tiles)(n, path)
+    seconds = (write_whole if whole else write_tiles)(n, path)
     peak_gb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
-    label = {"whole": "(a) whole, .copc.laz", "copc": "(b) 16 tiles, .copc.laz"}
     print(
-        f"{label.get(case, '(c) 16 tiles, .vpc'):<24} {n / 1e6:>5.1f} M points  "
+        f"{label:<24} {n / 1e6:>5.1f} M points  "
         f"{seconds:7.1f} s  peak {peak_gb:5.2f} GB  output {size_mb(path):7.1f} MB",
         flush=True,
     )
@@ -129,7 +140,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         environment = {**os.environ, "BENCH_FOLDER": folder}
         environment["PYTHONPATH"] = os.pathsep.join([ROOT, os.path.join(ROOT, "bench")])
-        for case in ("whole", "copc", "vpc"):
+        for case in CASES:
             subprocess.run(
                 [sys.executable, __file__, "--one", case, str(n)], env=environment, check=True
             )
