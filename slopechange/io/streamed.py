@@ -119,9 +119,7 @@ class _TextWriter(TiledWriter):
 
     def __init__(self, path: str, temporary: str, layout: _Layout, depth: int):
         super().__init__(path, layout, depth, f"{temporary}.tile")
-        self.text = TextLayout.of(
-            path, layout._template, {n: v.dtype for n, v in layout._new.items()}
-        )
+        self.text = TextLayout.of(path, layout.template, layout.new_dtypes)
         self.points = 0
         self.out = open(temporary, "wb")  # closed by close()
         # the tiles' lines are written as text files: with the system's line ends

@@ -43,7 +43,7 @@ from .atomic import atomic_destination, current_transaction, output_extension, r
 from .cloud import PointCloud, PointCloudError, plain_write_errors, take_rows
 from .crs import stored_wkt
 from .formats import output_format
-from .las import _ExtraBytesRanges, _las_layout, _point_records
+from .las import _ExtraBytesRanges, _las_layout, _point_records, text_scales_offsets
 
 #: depth of the octree nodes whose columns are the tiles of a ``.copc.laz`` (4^2 = 16 tiles)
 TILE_DEPTH = 2
@@ -146,16 +146,28 @@ class _Layout:
         self._new = {name: np.zeros(2, dtype) for name, dtype in attribute_dtypes.items()}
         self.metadata = template.metadata if metadata is None else metadata
         self.crs_wkt = stored_wkt(crs_wkt, template.crs_wkt)
-        header = self.header()
-        self.scales, self.offsets = header.scales, header.offsets
+        if self.kind == "text":  # no LAS header: a grid to place the tiles on
+            self.scales, self.offsets = text_scales_offsets(corners)
+        else:
+            header = self.header()
+            self.scales, self.offsets = header.scales, header.offsets
         self.lo = self.stored(lo)
         self.hi = self.stored(hi)
 
+    @property
+    def template(self) -> PointCloud:
+        """The output's points at the two corners of the total bounds, with the template's
+        dimensions (zeros), header, CRS and metadata."""
+        return self._template
+
+    @property
+    def new_dtypes(self) -> dict[str, np.dtype]:
+        """The dtype of each new attribute, by name."""
+        return {name: values.dtype for name, values in self._new.items()}
+
     def header(self) -> laspy.LasHeader:
-        """A new LAS header of the output (scales, offsets, VLRs, extra bytes); of a COPC
-        layout for a text output (its scales and offsets place the tiles)."""
-        kind = "copc" if self.kind == "text" else self.kind
-        return _las_layout(self._template, self._new, kind, self.metadata, self.crs_wkt)[0]
+        """A new LAS header of the output (scales, offsets, VLRs, extra bytes)."""
+        return _las_layout(self._template, self._new, self.kind, self.metadata, self.crs_wkt)[0]
 
     def stored(self, xyz: np.ndarray) -> np.ndarray:
         """``xyz`` as a LAS reader gives them back from the stored integers."""

@@ -179,7 +179,7 @@ def test_morphometry_in_tiles_streams_las_and_laz_equal_to_copc_and_in_memory(
     _run("morphometry", {"INPUT": source, "OUTPUT": outputs["copc"], **tiles})
     assert result["POINTS"] == 40_000
     streamed, whole = _assert_same_las(outputs["tiled"], outputs["whole"], MORPHOMETRY_NAMES)
-    assert streamed.keys() == whole.keys() and ("SlopeChange", 1) in streamed
+    assert streamed == whole and ("SlopeChange", 1) in streamed  # the CRS and metadata
     streamed_copc = _assert_same_las(outputs["tiled"], outputs["copc"], MORPHOMETRY_NAMES)
     assert streamed_copc[0] == streamed_copc[1]  # the same run's settings: the same record
     with laspy.open(outputs["tiled"]) as reader:
@@ -201,7 +201,10 @@ def test_normal_distance_in_tiles_streams_laz_and_text_equal_to_copc_and_in_memo
         result = _run("normaldistance", {**tiles, "OUTPUT": str(tmp_path / name)})
         assert result["SIGNIFICANT_POINTS"] == expected["SIGNIFICANT_POINTS"], name
     names = ["X", "Y", "Z", "distance", "avg_distance", "lod95", "significant", "normal_z"]
-    _assert_same_las(str(tmp_path / "tiled.laz"), str(tmp_path / "whole.laz"), names)
+    streamed, whole = _assert_same_las(
+        str(tmp_path / "tiled.laz"), str(tmp_path / "whole.laz"), names
+    )
+    assert streamed == whole and ("SlopeChange", 1) in streamed
     _assert_same_las(str(tmp_path / "tiled.laz"), str(tmp_path / "tiled.copc.laz"), names)
     whole, tiled, csv = (
         (tmp_path / name).read_text(encoding="utf-8").splitlines()
