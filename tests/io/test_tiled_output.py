@@ -157,6 +157,16 @@ def test_streamed_text_holds_the_lines_of_the_in_memory_file(tmp_path, extension
     assert tiled[1:] != whole[1:] and sorted(tiled) == sorted(whole)  # tile after tile
 
 
+def test_streamed_text_takes_a_name_longer_than_las_allows(tmp_path):
+    cloud = textured_slope(5_000, seed=14, las_header=False)
+    new = {"distance_to_the_nearest_reference_point_m": np.linspace(0.0, 1.0, cloud.n)}
+    in_memory, streamed = (str(tmp_path / f"{name}.txt") for name in ("whole", "tiled"))
+    write_point_cloud(in_memory, cloud, new)
+    write_tiled(streamed, cloud, new, grid_tiles(cloud.xyz, 2))
+    with open(in_memory, encoding="utf-8") as a, open(streamed, encoding="utf-8") as b:
+        assert sorted(a.read().splitlines()) == sorted(b.read().splitlines())
+
+
 def test_a_streamed_output_of_no_point_is_refused(tmp_path):
     cloud = textured_slope(1_000, seed=13)
     path = str(tmp_path / "out.laz")
