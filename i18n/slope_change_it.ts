@@ -2155,8 +2155,8 @@ survey needs more than the memory limit, or a Dask scheduler is given, the cloud
 tile by tile with the same result as in memory: the same points kept, the same points removed
 with the same reason. The k nearest neighbours of each point are searched in its tile grown
 until they are certain (a sparse area makes its tiles look farther), the limit mean + n·σ is
-computed over all the tiles, and both clouds are written as the tiles finish, each as a
-.copc.laz or a .vpc (virtual point cloud).&lt;/p&gt;
+computed over all the tiles, and both clouds are written as the tiles finish, in any output
+format (.copc.laz, .vpc, .las, .laz or text).&lt;/p&gt;
 </source>
       <translation>&lt;p&gt;Pulisce un rilievo prima del confronto: conserva le classi LAS e i ritorni scelti, rimuove i punti
 dentro poligoni di esclusione disegnati a mano (vegetazione, come la tesi pulì a mano San Leo e
@@ -2184,8 +2184,8 @@ rilievo richiede più del limite di memoria, o è indicato uno scheduler Dask, l
 a tasselli con lo stesso risultato che in memoria: gli stessi punti conservati, gli stessi punti rimossi
 con lo stesso motivo. I k vicini più prossimi di ogni punto sono cercati nel suo tassello allargato
 finché sono certi (in un'area rada i tasselli cercano più lontano), il limite media + n·σ è
-calcolato su tutti i tasselli, ed entrambe le nuvole sono scritte man mano che i tasselli finiscono, ciascuna come
-.copc.laz o .vpc (nuvola di punti virtuale).&lt;/p&gt;
+calcolato su tutti i tasselli, ed entrambe le nuvole sono scritte man mano che i tasselli finiscono, in qualsiasi
+formato di uscita (.copc.laz, .vpc, .las, .laz o testo).&lt;/p&gt;
 </translation>
     </message>
     <message>
@@ -2530,7 +2530,7 @@ it is applied before the fit and is part of the result.&lt;/p&gt;
 survey needs more than the memory limit, a Dask scheduler is given or the output is a .vpc,
 the registration runs tile by tile with the fit of the run in memory: the stable points and
 the reference points within their reach (with their normals, fitted with their R halo) are
-gathered tile by tile, and the moved cloud (a .copc.laz or a .vpc) is written tile by tile.
+gathered tile by tile, and the moved cloud (in any output format) is written tile by tile.
 When the stable points and the reference around them do not fit the memory limit, the fit is
 driven by a regular subset of the stable points, said in the log with the count kept.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: the moved compared cloud, every input dimension kept; TRANSFORM, the 4×4
@@ -2572,8 +2572,8 @@ spazi (es. un allineamento grossolano salvato da CloudCompare), nelle coordinate
 rilievo richiede più del limite di memoria, è indicato uno scheduler Dask o il risultato è un
 .vpc, la registrazione è eseguita a tasselli con l'adattamento dell'esecuzione in memoria: i
 punti stabili e i punti del riferimento alla loro portata (con le loro normali, calcolate con il
-bordo R) sono raccolti a tasselli, e la nuvola spostata (un .copc.laz o un .vpc) è scritta a
-tasselli. Quando i punti stabili e il riferimento attorno a essi non stanno nel limite di
+bordo R) sono raccolti a tasselli, e la nuvola spostata (in qualsiasi formato di uscita) è
+scritta a tasselli. Quando i punti stabili e il riferimento attorno a essi non stanno nel limite di
 memoria, l'adattamento è guidato da un sottoinsieme regolare dei punti stabili, indicato nel
 log con il numero di punti conservati.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Risultati&lt;/b&gt;: la nuvola confrontata spostata, con ogni dimensione conservata; TRANSFORM, la matrice 4×4
