@@ -101,3 +101,17 @@ def test_a_change_series_of_three_surveys_with_dates_given():
     assert series.periods == ["A", "B"] and series.lods == [0.3, 0.3]
     assert series.tracks > 0 and all(series.zones)
     assert {row["period"] for row in series.rows} == {"A", "B"}
+
+
+def test_a_result_written_with_write_survey_reads_back_with_its_attributes(tmp_path):
+    survey = sc.read_survey(os.path.join(SAMPLE, "mountain_2021.laz"))
+    planes = sc.morphometry(survey, cube_half_side=3.0)
+    path = tmp_path / "planes.laz"
+    sc.write_survey(path, planes.survey)
+    back = sc.read_survey(path)
+    assert back.crs.name == survey.crs.name and back.cloud.n == survey.cloud.n
+    np.testing.assert_array_equal(back.cloud.attributes["slope"], planes.slope)
+    assert back.cloud.metadata["algorithm"] == "morphometry"
+    again = sc.normal_distance(back, survey, cube_half_side=3.0, **{"max_length": 8.0})
+    assert again.no_data == int(np.isnan(planes.slope).sum())  # only where no plane fits
+    assert again.median == 0.0  # a survey against itself
