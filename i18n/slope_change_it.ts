@@ -752,6 +752,10 @@
       <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
     </message>
     <message>
+      <source>a CRS without a name</source>
+      <translation>un SR senza nome</translation>
+    </message>
+    <message>
       <source>cluster_zones needs the level of detection: give lod in metres, or the result of level_of_detection.</source>
       <translation>cluster_zones ha bisogno del livello di rilevabilità: indicare lod in metri, oppure il risultato di level_of_detection.</translation>
     </message>

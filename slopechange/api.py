@@ -67,7 +67,8 @@ def _crs(crs, cloud: PointCloud) -> workflow.Crs | None:
     if not wkt:
         return None
     name = re.search(r'"([^"]*)"', wkt)
-    return workflow.Crs(wkt, name.group(1) if name else "custom CRS", is_geographic(wkt), wkt)
+    label = name.group(1) if name else tr("a CRS without a name")
+    return workflow.Crs(wkt, label, is_geographic(wkt), wkt)
 
 
 def write_survey(path, survey: Survey, attributes: dict | None = None, metadata=None) -> None:
