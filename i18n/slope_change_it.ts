@@ -136,10 +136,6 @@
       <translation>al massimo {}</translation>
     </message>
     <message>
-      <source>{:,} points do not fit the memory limit of {:g} GB, so they are processed tile by tile, and a cloud written tile by tile must be a .copc.laz or a .vpc (virtual point cloud). Choose one of these for {}, or raise MEMORY_LIMIT.</source>
-      <translation>{:,} punti non stanno nel limite di memoria di {:g} GB, quindi sono elaborati a tasselli, e una nuvola scritta a tasselli deve essere un .copc.laz o un .vpc (nuvola di punti virtuale). Scegliete uno di questi formati per {}, oppure aumentate MEMORY_LIMIT.</translation>
-    </message>
-    <message>
       <source>{:,} points: processed tile by tile on {} (memory limit {:g} GB)</source>
       <translation>{:,} punti: elaborati a tasselli su {} (limite di memoria {:g} GB)</translation>
     </message>
@@ -748,6 +744,14 @@
       <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
     </message>
     <message>
+      <source>a CRS without a name</source>
+      <translation>un SR senza nome</translation>
+    </message>
+    <message>
+      <source>cluster_zones needs the level of detection: give lod in metres, or the result of level_of_detection.</source>
+      <translation>cluster_zones ha bisogno del livello di rilevabilità: indicare lod in metri, oppure il risultato di level_of_detection.</translation>
+    </message>
+    <message>
       <source>k of outlier removal</source>
       <translation>k della rimozione dei punti anomali</translation>
     </message>
@@ -1044,6 +1048,46 @@
       <translation>'{path}' ha un record di metadati Slope Change che non è un oggetto JSON; un altro programma l'ha modificato. Usate il file come l'ha scritto Slope Change, oppure riscrivetelo senza quel record (ad es. esportandolo da CloudCompare).</translation>
     </message>
     <message>
+      <source>The stable areas hold no polygon: give at least one.</source>
+      <translation>Le aree stabili non contengono alcun poligono: indicarne almeno uno.</translation>
+    </message>
+    <message>
+      <source>A stable-area geometry is not a GeoPackage geometry.</source>
+      <translation>Una geometria delle aree stabili non è una geometria GeoPackage.</translation>
+    </message>
+    <message>
+      <source>The stable areas must be polygons, but they hold {kind}. Draw them as polygons.</source>
+      <translation>Le aree stabili devono essere poligoni, ma contengono {kind}. Disegnarle come poligoni.</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a readable GeoPackage ({error}).</source>
+      <translation>'{path}' non è un GeoPackage leggibile ({error}).</translation>
+    </message>
+    <message>
+      <source>The stable areas must be polygons: shapely geometries, GeoJSON or a GeoPackage (got {kind}).</source>
+      <translation>Le aree stabili devono essere poligoni: geometrie shapely, GeoJSON o un GeoPackage (ricevuto {kind}).</translation>
+    </message>
+    <message>
+      <source>The stable-area file '{path}' does not exist. Check the path.</source>
+      <translation>Il file delle aree stabili '{path}' non esiste. Controllare il percorso.</translation>
+    </message>
+    <message>
+      <source>'{path}' holds {count} feature layers ({names}): name the stable areas' layer with layer=.</source>
+      <translation>'{path}' contiene {count} layer vettoriali ({names}): indicare il layer delle aree stabili con layer=.</translation>
+    </message>
+    <message>
+      <source>'{path}' has no layer '{layer}'; its layers: {names}.</source>
+      <translation>'{path}' non ha il layer '{layer}'; i suoi layer: {names}.</translation>
+    </message>
+    <message>
+      <source>none</source>
+      <translation>nessuno</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a GeoJSON file ({error}). Give the stable areas as GeoJSON or GeoPackage polygons.</source>
+      <translation>'{path}' non è un file GeoJSON ({error}). Fornire le aree stabili come poligoni GeoJSON o GeoPackage.</translation>
+    </message>
+    <message>
       <source>The folder '{folder}' for temporary tiles does not exist.</source>
       <translation>La cartella '{folder}' per i tasselli temporanei non esiste.</translation>
     </message>
@@ -1068,20 +1112,16 @@
       <translation>'{path}' non ha lo stesso numero di colonne su ogni riga. Salvate i punti come testo con un punto per riga.</translation>
     </message>
     <message>
+      <source>No tile holds any point: there is nothing to write.</source>
+      <translation>Nessun tassello contiene punti: non c'è nulla da scrivere.</translation>
+    </message>
+    <message>
       <source>'{path}' has {count:,} points whose x, y or z is not a number (nan, inf or empty), the first on line {line}. Remove those lines and run again.</source>
       <translation>'{path}' ha {count:,} punti la cui x, y o z non è un numero (nan, inf o vuoto), il primo alla riga {line}. Eliminate quelle righe ed eseguite di nuovo.</translation>
     </message>
     <message>
       <source>'{path}' has a line that is not numeric x y z ({error}). Every line after the optional header line must hold numbers only.</source>
       <translation>'{path}' ha una riga che non è x y z numerica ({error}). Ogni riga dopo l'eventuale riga di intestazione deve contenere solo numeri.</translation>
-    </message>
-    <message>
-      <source>No tile holds any point: there is nothing to write.</source>
-      <translation>Nessun tassello contiene punti: non c'è nulla da scrivere.</translation>
-    </message>
-    <message>
-      <source>'{name}' cannot be written tile by tile: use a .copc.laz or a .vpc (virtual point cloud) output.</source>
-      <translation>'{name}' non può essere scritto a tasselli: come output usate un .copc.laz o un .vpc (nuvola di punti virtuale).</translation>
     </message>
     <message>
       <source>; blue: negative change, red: positive change, darker: larger area</source>
@@ -1390,10 +1430,6 @@
     <message>
       <source>'{field}' is not one of Normal Distance's distances ({distances}): the level of detection is in the units of '{field}'.</source>
       <translation>'{field}' non è una delle distanze di Distanza normale ({distances}): il livello di rilevabilità è nelle unità di '{field}'.</translation>
-    </message>
-    <message>
-      <source>none</source>
-      <translation>nessuno</translation>
     </message>
     <message>
       <source>Registering on the whole overlap (the 10 % largest residuals left out)</source>
@@ -1956,10 +1992,6 @@
       <translation>{count:,} punti non stanno nel limite di memoria di {limit:g} GB: indicate un file di uscita per i risultati, oppure aumentate MEMORY_LIMIT.</translation>
     </message>
     <message>
-      <source>{count:,} points do not fit the memory limit of {limit:g} GB, so they are processed tile by tile, and a cloud written tile by tile must be a .copc.laz or a .vpc (virtual point cloud). Choose one of these for {path}, or raise MEMORY_LIMIT.</source>
-      <translation>{count:,} punti non stanno nel limite di memoria di {limit:g} GB, quindi sono elaborati a tasselli, e una nuvola scritta a tasselli deve essere un .copc.laz o un .vpc (nuvola di punti virtuale). Scegliete uno di questi formati per {path}, oppure aumentate MEMORY_LIMIT.</translation>
-    </message>
-    <message>
       <source>The memory limit of {limit:g} GB is too small for neighbourhoods reaching {halo:g} units: one tile with its halo needs {tile:.2g} GB, and {share:g} tiles are computed at a time. Set the memory limit (MEMORY_LIMIT) to at least {needed:g} GB.</source>
       <translation>Il limite di memoria di {limit:g} GB è troppo basso per vicinati che arrivano a {halo:g} unità: un tassello con il suo bordo richiede {tile:.2g} GB, e si calcolano {share:g} tasselli alla volta. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:g} GB.</translation>
     </message>
@@ -2139,8 +2171,8 @@ survey needs more than the memory limit, or a Dask scheduler is given, the cloud
 tile by tile with the same result as in memory: the same points kept, the same points removed
 with the same reason. The k nearest neighbours of each point are searched in its tile grown
 until they are certain (a sparse area makes its tiles look farther), the limit mean + n·σ is
-computed over all the tiles, and both clouds are written as the tiles finish, each as a
-.copc.laz or a .vpc (virtual point cloud).&lt;/p&gt;
+computed over all the tiles, and both clouds are written as the tiles finish, in any output
+format (.copc.laz, .vpc, .las, .laz or text).&lt;/p&gt;
 </source>
       <translation>&lt;p&gt;Pulisce un rilievo prima del confronto: conserva le classi LAS e i ritorni scelti, rimuove i punti
 dentro poligoni di esclusione disegnati a mano (vegetazione, come la tesi pulì a mano San Leo e
@@ -2168,8 +2200,8 @@ rilievo richiede più del limite di memoria, o è indicato uno scheduler Dask, l
 a tasselli con lo stesso risultato che in memoria: gli stessi punti conservati, gli stessi punti rimossi
 con lo stesso motivo. I k vicini più prossimi di ogni punto sono cercati nel suo tassello allargato
 finché sono certi (in un'area rada i tasselli cercano più lontano), il limite media + n·σ è
-calcolato su tutti i tasselli, ed entrambe le nuvole sono scritte man mano che i tasselli finiscono, ciascuna come
-.copc.laz o .vpc (nuvola di punti virtuale).&lt;/p&gt;
+calcolato su tutti i tasselli, ed entrambe le nuvole sono scritte man mano che i tasselli finiscono, in qualsiasi
+formato di uscita (.copc.laz, .vpc, .las, .laz o testo).&lt;/p&gt;
 </translation>
     </message>
     <message>
@@ -2514,7 +2546,7 @@ it is applied before the fit and is part of the result.&lt;/p&gt;
 survey needs more than the memory limit, a Dask scheduler is given or the output is a .vpc,
 the registration runs tile by tile with the fit of the run in memory: the stable points and
 the reference points within their reach (with their normals, fitted with their R halo) are
-gathered tile by tile, and the moved cloud (a .copc.laz or a .vpc) is written tile by tile.
+gathered tile by tile, and the moved cloud (in any output format) is written tile by tile.
 When the stable points and the reference around them do not fit the memory limit, the fit is
 driven by a regular subset of the stable points, said in the log with the count kept.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: the moved compared cloud, every input dimension kept; TRANSFORM, the 4×4
@@ -2556,8 +2588,8 @@ spazi (es. un allineamento grossolano salvato da CloudCompare), nelle coordinate
 rilievo richiede più del limite di memoria, è indicato uno scheduler Dask o il risultato è un
 .vpc, la registrazione è eseguita a tasselli con l'adattamento dell'esecuzione in memoria: i
 punti stabili e i punti del riferimento alla loro portata (con le loro normali, calcolate con il
-bordo R) sono raccolti a tasselli, e la nuvola spostata (un .copc.laz o un .vpc) è scritta a
-tasselli. Quando i punti stabili e il riferimento attorno a essi non stanno nel limite di
+bordo R) sono raccolti a tasselli, e la nuvola spostata (in qualsiasi formato di uscita) è
+scritta a tasselli. Quando i punti stabili e il riferimento attorno a essi non stanno nel limite di
 memoria, l'adattamento è guidato da un sottoinsieme regolare dei punti stabili, indicato nel
 log con il numero di punti conservati.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Risultati&lt;/b&gt;: la nuvola confrontata spostata, con ogni dimensione conservata; TRANSFORM, la matrice 4×4

@@ -294,7 +294,7 @@ def run_to_output(
     bytes_per_point: float,
     progress: Progress | None = None,
 ) -> TiledSummary:
-    """Run ``step`` tile by tile and write the output ``path`` (``.copc.laz`` or ``.vpc``)
+    """Run ``step`` tile by tile and write the output ``path`` (any output format)
     as the tiles finish, never holding more than the tasks' tiles in memory.
 
     The tasks encode their core points for the output (for a ``.copc.laz``: the octree
@@ -443,15 +443,6 @@ def run_step(
                 "{count:,} points do not fit the memory limit of {limit:g} GB: give an output "
                 "file for the results, or raise MEMORY_LIMIT."
             ).format(count=points, limit=settings.memory_limit_gb)
-        )
-    if output_format(output_path) not in ("copc", "vpc"):
-        raise ParameterError(
-            tr(
-                "{count:,} points do not fit the memory limit of {limit:g} GB, so they are "
-                "processed tile by tile, and a cloud written tile by tile must be a .copc.laz "
-                "or a .vpc (virtual point cloud). Choose one of these for {path}, or raise "
-                "MEMORY_LIMIT."
-            ).format(count=points, limit=settings.memory_limit_gb, path=output_path)
         )
     if not announced:
         log_plan(points, settings, log)
