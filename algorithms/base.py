@@ -55,13 +55,14 @@ FULL_DISK = (errno.ENOSPC, errno.EFBIG, getattr(errno, "EDQUOT", errno.ENOSPC))
 #: the largest length (m) and count a parameter takes: beyond them a slope survey's
 #: searches overflow, and no survey needs them
 LONGEST_LENGTH = 10000.0
+LARGEST_COUNT = 1000000
+
 #: the toolbox groups, by id: preparing the surveys, measuring change, following it in time
 GROUPS = {
     "preparation": translatable("Preparation"),
     "change": translatable("Change"),
     "timeseries": translatable("Time series"),
 }
-LARGEST_COUNT = 1000000
 
 
 def new_field(name, kind):
