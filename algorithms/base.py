@@ -667,13 +667,15 @@ def destinations_problem(algorithm, parameters, context, names, inputs=()):
             path = QgsProcessingParameters.parameterAsOutputLayer(definition, value, context)
         if _is_file_destination(path or ""):
             written[name] = os.path.realpath(path.split("|")[0])
+    from .inputs import input_files, written_inputs_problem
+
     sources = {os.path.realpath(path) for path in inputs if path}
+    sources |= input_files(algorithm, parameters, context)
     for name, path in written.items():
         description = algorithm.parameterDefinition(name).description()
-        if path in sources:
-            return _tr(
-                "The output {} would write over the input {}. Choose another file name for {}."
-            ).format(name, path, description)
+        problem = written_inputs_problem(path, description, sources)
+        if problem:
+            return problem
         if os.path.isdir(path):
             return _tr("The output {} ({}) is a folder: give a file name in that folder.").format(
                 description, path

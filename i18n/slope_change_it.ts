@@ -100,10 +100,6 @@
       <translation>Impossibile scrivere {}: il disco potrebbe essere pieno, o il file non può crescere. Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
     </message>
     <message>
-      <source>The output {} would write over the input {}. Choose another file name for {}.</source>
-      <translation>L'output {} sovrascriverebbe il dato in ingresso {}. Scegliete un altro nome di file per {}.</translation>
-    </message>
-    <message>
       <source>The output {} ({}) is a folder: give a file name in that folder.</source>
       <translation>L'output {} ({}) è una cartella: indicate un nome di file in quella cartella.</translation>
     </message>
@@ -270,6 +266,10 @@
     <message>
       <source>Total volume of the positive zones (m³)</source>
       <translation>Volume totale delle zone positive (m³)</translation>
+    </message>
+    <message>
+      <source>The output {} would write over the input {}. Choose another file name for {}.</source>
+      <translation>L'output {} sovrascriverebbe il dato in ingresso {}. Scegliete un altro nome di file per {}.</translation>
     </message>
     <message>
       <source>Level of Detection</source>
@@ -704,6 +704,58 @@
       <translation>File di testo (*.txt)</translation>
     </message>
     <message>
+      <source>Installing the Python packages of Slope Change</source>
+      <translation>Installazione dei pacchetti Python di Slope Change</translation>
+    </message>
+    <message>
+      <source>Slope Change</source>
+      <translation>Slope Change</translation>
+    </message>
+    <message>
+      <source>Install</source>
+      <translation>Installa</translation>
+    </message>
+    <message>
+      <source>The packages are installed: the algorithms run now.</source>
+      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
+    </message>
+    <message>
+      <source>needs the Python packages {}, which this QGIS cannot import.</source>
+      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
+    </message>
+    <message>
+      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
+      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
+    </message>
+    <message>
+      <source>Slope change</source>
+      <translation>Variazioni dei versanti</translation>
+    </message>
+    <message>
+      <source>Negative zones (detachment)</source>
+      <translation>Zone negative (distacco)</translation>
+    </message>
+    <message>
+      <source>Positive zones (bulge, deposit)</source>
+      <translation>Zone positive (rigonfiamento, deposito)</translation>
+    </message>
+    <message>
+      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
+      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
+    </message>
+    <message>
+      <source>Slope change workflow (model)</source>
+      <translation>Flusso di lavoro Slope Change (modello)</translation>
+    </message>
+    <message>
+      <source>Slope change {}</source>
+      <translation>Variazioni dei versanti {}</translation>
+    </message>
+    <message>
+      <source>Dask scheduler address for large surveys (empty: this computer)</source>
+      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
+    </message>
+    <message>
       <source>k of outlier removal</source>
       <translation>k della rimozione dei punti anomali</translation>
     </message>
@@ -900,6 +952,10 @@
       <translation>Una cartella ha il nome dell'output</translation>
     </message>
     <message>
+      <source>A file or folder is in the way of an output</source>
+      <translation>Un file o una cartella è d'intralcio a un output</translation>
+    </message>
+    <message>
       <source>Could not write {path} ({reason}): the disk is probably full, or the file is larger than this folder allows. Free some space or choose another folder.</source>
       <translation>Impossibile scrivere {path} ({reason}): probabilmente il disco è pieno, o il file è più grande di quanto questa cartella consenta. Liberate spazio o scegliete un'altra cartella.</translation>
     </message>
@@ -1040,56 +1096,12 @@
       <translation>'{name}' non può essere scritto a tasselli: come output usate un .copc.laz o un .vpc (nuvola di punti virtuale).</translation>
     </message>
     <message>
-      <source>Installing the Python packages of Slope Change</source>
-      <translation>Installazione dei pacchetti Python di Slope Change</translation>
+      <source>The folder {folder} holds files that are not the tiles of {path}, and a virtual point cloud keeps its tiles in the folder of its name. Move or rename {folder}, or choose another output name; nothing was written.</source>
+      <translation>La cartella {folder} contiene file che non sono i tasselli di {path}, e una nuvola di punti virtuale tiene i suoi tasselli nella cartella con il suo nome. Spostate o rinominate {folder}, o scegliete un altro nome di output; non è stato scritto nulla.</translation>
     </message>
     <message>
-      <source>Slope Change</source>
-      <translation>Slope Change</translation>
-    </message>
-    <message>
-      <source>Install</source>
-      <translation>Installa</translation>
-    </message>
-    <message>
-      <source>The packages are installed: the algorithms run now.</source>
-      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
-    </message>
-    <message>
-      <source>needs the Python packages {}, which this QGIS cannot import.</source>
-      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
-    </message>
-    <message>
-      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
-      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
-    </message>
-    <message>
-      <source>Slope change</source>
-      <translation>Variazioni dei versanti</translation>
-    </message>
-    <message>
-      <source>Negative zones (detachment)</source>
-      <translation>Zone negative (distacco)</translation>
-    </message>
-    <message>
-      <source>Positive zones (bulge, deposit)</source>
-      <translation>Zone positive (rigonfiamento, deposito)</translation>
-    </message>
-    <message>
-      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
-      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
-    </message>
-    <message>
-      <source>Slope change workflow (model)</source>
-      <translation>Flusso di lavoro Slope Change (modello)</translation>
-    </message>
-    <message>
-      <source>Slope change {}</source>
-      <translation>Variazioni dei versanti {}</translation>
-    </message>
-    <message>
-      <source>Dask scheduler address for large surveys (empty: this computer)</source>
-      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
+      <source>{folder} is in the way of the output {path}: a virtual point cloud keeps its tiles in the folder of its name. Rename or move {folder}, or choose another output name; nothing was written.</source>
+      <translation>{folder} è d'intralcio all'output {path}: una nuvola di punti virtuale tiene i suoi tasselli nella cartella con il suo nome. Rinominate o spostate {folder}, o scegliete un altro nome di output; non è stato scritto nulla.</translation>
     </message>
     <message>
       <source>; blue: negative change, red: positive change, darker: larger area</source>

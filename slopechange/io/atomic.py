@@ -119,13 +119,33 @@ def _remove_path(path):
 def replace_path(temporary, final):
     """Give the file or folder ``temporary`` the name ``final``, replacing what has that
     name (a folder is moved aside first and removed once the new one is in place)."""
-    if not (os.path.isdir(temporary) and os.path.isdir(final)):
-        os.replace(temporary, final)
-        return
-    old = f"{temporary}.old"
-    os.replace(final, old)
-    os.replace(temporary, final)
-    _remove_path(old)
+    _rename_together([(temporary, final)])
+
+
+def _rename_together(renames):
+    """Rename each ``(temporary, final)`` of ``renames``, replacing what the final names
+    hold, all or none: what a final name held is kept aside until every rename is done, and
+    put back when one fails."""
+    done = []  # (temporary, final, where the final name's old content is kept, or None)
+    try:
+        for temporary, final in renames:
+            kept = None
+            if os.path.lexists(final):
+                kept = f"{_new_temporary(final)}.old"
+                os.replace(final, kept)
+            done.append((temporary, final, kept))
+            os.replace(temporary, final)
+    except BaseException:
+        for temporary, final, kept in reversed(done):
+            with contextlib.suppress(OSError):
+                if not os.path.lexists(temporary):
+                    os.replace(final, temporary)
+                if kept is not None:
+                    os.replace(kept, final)
+        raise
+    for _, _, kept in done:
+        if kept is not None:
+            _remove_path(kept)
 
 
 def _remove_output(temporary):
@@ -145,6 +165,7 @@ class OutputTransaction:
         self._outputs = {}  # final path -> temporary path, in the order written
         self._finals = {}  # every temporary path of the run -> its final path
         self._previous = None
+        self._checks = []
         #: the output whose writing failed last (for messages), None before any failure
         self.failed = None
 
@@ -189,17 +210,28 @@ class OutputTransaction:
         """The temporary paths of this run's outputs."""
         return list(self._outputs.values())
 
+    def before_commit(self, check):
+        """Run ``check()`` (which raises to refuse) at the commit, before any output is
+        renamed: a condition that may have changed during the run."""
+        self._checks.append(check)
+
     def commit(self):
-        """Give every output its final name (the report, written last, appears last)."""
-        for final in self._outputs:
+        """Give every output its final name (the report, written last, appears last), all
+        of them or none: every check runs and every name is checked first, and a rename
+        that fails puts back what the names held before."""
+        for check in self._checks:
+            check()
+        renames = []
+        for final, temporary in self._outputs.items():
             if os.path.isdir(final):
                 raise IsADirectoryError(21, tr("A folder has the output's name"), final)
-        while self._outputs:
-            final, temporary = next(iter(self._outputs.items()))
             stem = final[: len(final) - len(output_extension(final))]
-            for path, rest in _companions(temporary):
-                replace_path(path, stem + rest)
-            del self._outputs[final]
+            renames += [(path, stem + rest) for path, rest in _companions(temporary)]
+        for path, final in renames:
+            if os.path.lexists(final) and os.path.isdir(path) != os.path.isdir(final):
+                raise FileExistsError(17, tr("A file or folder is in the way of an output"), final)
+        _rename_together(renames)
+        self._outputs.clear()
 
     def rollback(self):
         """Remove every temporary file of this run; files that existed before are untouched."""

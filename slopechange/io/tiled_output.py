@@ -44,6 +44,7 @@ from .cloud import PointCloud, PointCloudError, plain_write_errors, take_rows
 from .crs import stored_wkt
 from .formats import output_format
 from .las import _ExtraBytesRanges, _las_layout, _point_records
+from .vpc_folder import check_tile_folder
 
 #: depth of the octree nodes whose columns are the tiles of a ``.copc.laz`` (4^2 = 16 tiles)
 TILE_DEPTH = 2
@@ -276,14 +277,19 @@ def _vpc_writer(path: str, temporary: str, layout: _Layout, depth: int):
     """The VPC writer into ``temporary``; its tiles go to the folder of ``temporary`` (a
     companion that the transaction renames with it) and their links to the final folder."""
     folder = vpc_tile_folder(temporary)
+    check_tile_folder(path)
     with plain_write_errors(path):
         os.mkdir(folder)
     try:
         writer = _VpcWriter(path, layout, depth, folder)
         yield writer
+        transaction = current_transaction()
+        if transaction is not None:
+            transaction.before_commit(lambda: check_tile_folder(path))
         with plain_write_errors(path):
             writer.write_collection(temporary)
-            if current_transaction() is None:  # alone, the folder goes in place before the file
+            if transaction is None:  # alone, the folder goes in place before the file
+                check_tile_folder(path)
                 replace_path(folder, vpc_tile_folder(path))
     except BaseException:
         shutil.rmtree(folder, ignore_errors=True)
