@@ -558,8 +558,10 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             sink, sink_id = self.parameterAsSink(
                 parameters, name, context, fields, geometry_type, crs
             )
-        except QgsProcessingException:
-            raise failed from None
+        except QgsProcessingException as error:
+            from .outputs import creation_failure
+
+            raise creation_failure(destination, error) from None
         if sink is None:
             raise failed
         if added_name and sink_id.endswith(added_name):

@@ -5,7 +5,7 @@ import math
 
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm
-from .layers import read_stable_areas
+from .layers import read_exclusion_areas
 
 #: the count output of each removal reason (engine.cleaning.Reason names)
 COUNT_OUTPUTS = {
@@ -44,7 +44,9 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
 
     def run_algorithm(self, parameters, context, feedback):
         from slopechange.io import write_point_cloud
+        from slopechange.io.regions import cloud_extent
         from slopechange.workflow import clean_survey
+        from slopechange.workflow.cleaning import check_neighbour_counts
         from slopechange.workflow.tiled_cleaning import cleaning_bytes_per_point
 
         settings = p.read_cleaning_parameters(self, parameters, context)
@@ -53,6 +55,7 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
         input_path = self.point_cloud_path(parameters, p.INPUT, context)
         exclude_path = self.layer_path(parameters, p.EXCLUDE_AREAS, context)
         self.check_outputs(parameters, context, [input_path, exclude_path], [p.OUTPUT, p.REMOVED])
+        check_neighbour_counts(settings, cloud_extent(input_path).point_count)
         progress = self.progress(feedback)
         tiled = p.read_scaling_parameters(self, parameters, context)
         bytes_per_point = cleaning_bytes_per_point(settings)
@@ -66,7 +69,7 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
             input_path, "input", parameters, context, feedback, progress.sub(0.0, 0.2)
         )
         source = self.parameterAsSource(parameters, p.EXCLUDE_AREAS, context)
-        areas = read_stable_areas(source, survey, context, feedback)
+        areas = read_exclusion_areas(source, survey, context, feedback)
         cleaned = clean_survey(
             survey, settings, areas, FeedbackLog(feedback), progress.sub(0.2, 0.7)
         )
@@ -99,7 +102,7 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
 
         survey = self.header_survey(input_path, "input", parameters, context, feedback)
         source = self.parameterAsSource(parameters, p.EXCLUDE_AREAS, context)
-        areas = read_stable_areas(source, survey, context, feedback)
+        areas = read_exclusion_areas(source, survey, context, feedback)
         metadata = {**survey.cloud.metadata, "cleaning": settings.metadata()}
         cleaned = clean_tiled(
             survey,

@@ -6,6 +6,7 @@ from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsFeatureSink,
     QgsProcessing,
+    QgsProcessingFeatureSource,
     QgsProcessingParameterDefinition,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
@@ -24,6 +25,7 @@ if Qgis.versionInt() >= 33600:
     FAST_INSERT = QgsFeatureSink.Flag.FastInsert
     WKT_PREFERRED = Qgis.CrsWktVariant.Preferred
     ADVANCED = Qgis.ProcessingParameterFlag.Advanced
+    SKIP_VALIDITY_CHECKS = Qgis.ProcessingFeatureSourceFlag.SkipGeometryValidityChecks
 else:
     DOUBLE = QgsProcessingParameterNumber.Double
     INTEGER = QgsProcessingParameterNumber.Integer
@@ -37,3 +39,4 @@ else:
     FAST_INSERT = QgsFeatureSink.FastInsert
     WKT_PREFERRED = QgsCoordinateReferenceSystem.WKT_PREFERRED
     ADVANCED = QgsProcessingParameterDefinition.FlagAdvanced
+    SKIP_VALIDITY_CHECKS = QgsProcessingFeatureSource.FlagSkipGeometryValidityChecks

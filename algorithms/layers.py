@@ -10,15 +10,17 @@ from qgis.core import (
     QgsGeometry,
     QgsLineString,
     QgsPolygon,
+    QgsProcessingFeatureSource,
     QgsVectorLayer,
     QgsWkbTypes,
 )
 
 from slopechange.errors import InputError
+from slopechange.i18n import tr
 
 from ..slope_change_provider.resources import STYLES_DIR
 from .base import new_field, qgis_crs, style_on_load
-from .compat import POLYGON_GEOMETRY
+from .compat import POLYGON_GEOMETRY, SKIP_VALIDITY_CHECKS
 from .styles import add_3d_renderer
 
 ZONES_STYLE = os.path.join(STYLES_DIR, "zones.qml")
@@ -26,16 +28,42 @@ ZONES_STYLE = os.path.join(STYLES_DIR, "zones.qml")
 
 def read_stable_areas(source, survey, context, feedback):
     """The polygons of the feature source ``source`` in the CRS of ``survey`` (selected
-    features only when the user asked so; None without a source), with their names."""
+    features only when the user asked so; None without a source), with their names; a
+    self-intersecting polygon is repaired, with a warning."""
     if source is None:
         return None
     if source.featureCount() == 0:
-        raise InputError("The stable-area layer has no feature: draw at least one polygon.")
+        raise InputError(tr("The stable-area layer has no feature: draw at least one polygon."))
+    areas = _read_polygons(source, survey, context, feedback, tr("stable areas"))
+    if not areas.names:
+        raise InputError(tr("The stable-area layer has no polygon: draw at least one."))
+    return areas
+
+
+def read_exclusion_areas(source, survey, context, feedback):
+    """Clean Cloud's EXCLUDE_AREAS as :func:`read_stable_areas` reads stable areas, but an
+    empty layer (or one without a polygon) excludes nothing: None, said in the log."""
+    if source is None:
+        return None
+    areas = None
+    if source.featureCount() != 0:
+        areas = _read_polygons(source, survey, context, feedback, tr("exclusion areas"))
+    if areas is None or not areas.names:
+        feedback.pushInfo(tr("The exclusion-area layer has no polygon: no point is excluded."))
+        return None
+    return areas
+
+
+def _read_polygons(source, survey, context, feedback, role):
+    """The polygons of ``source`` as :class:`StableAreas` in the CRS of ``survey``; ``role``
+    (the parameter's name in words) names the layer in messages."""
     if QgsWkbTypes.geometryType(source.wkbType()) != POLYGON_GEOMETRY:
         holds = QgsWkbTypes.displayString(source.wkbType())
         raise InputError(
-            f"The stable areas must be polygons, but the layer holds {holds}. Draw the "
-            "stable areas as polygons."
+            tr(
+                "The {role} must be polygons, but the layer holds {holds}. Draw the {role} as "
+                "polygons."
+            ).format(role=role, holds=holds)
         )
     import numpy as np
 
@@ -46,24 +74,48 @@ def read_stable_areas(source, survey, context, feedback):
     if crs.isValid():
         request.setDestinationCrs(crs, context.transformContext())
     elif source.sourceCrs().isValid():
-        feedback.pushWarning("The cloud has no CRS: the polygons are used in their own CRS.")
+        feedback.pushWarning(tr("The cloud has no CRS: the polygons are used in their own CRS."))
     areas = StableAreas([], [], [])
-    for feature in source.getFeatures(request):
+    # QGIS's own check stops at a self-intersecting polygon, drops it or lets it through, as
+    # Processing's options say: every run repairs it the same way instead
+    features = (
+        source.getFeatures(request, SKIP_VALIDITY_CHECKS)
+        if isinstance(source, QgsProcessingFeatureSource)
+        else source.getFeatures(request)
+    )
+    for feature in features:
         geometry = feature.geometry()
         if geometry.isEmpty():
             continue
         geometry = QgsGeometry(geometry.constGet().segmentize())
+        name = _polygon_name(feature)
+        if not geometry.isGeosValid():
+            geometry = _repaired(geometry)
+            feedback.pushWarning(
+                tr(
+                    "The {role} polygon {name} crosses itself: it is repaired (as QGIS's Fix "
+                    "geometries does), and the points inside the repaired polygon are used. "
+                    "Check it and correct it if the repair is not what you meant."
+                ).format(role=role, name=name)
+            )
         geometry.convertToMultiType()
         index = len(areas.names)
-        areas.names.append(_polygon_name(feature))
+        areas.names.append(name)
         for part in geometry.asMultiPolygon():
             areas.parts.append(
                 [np.array([(p.x(), p.y()) for p in ring], dtype=float) for ring in part]
             )
             areas.part_owner.append(index)
-    if not areas.names:
-        raise InputError("The stable-area layer has no polygon: draw at least one.")
     return areas
+
+
+def _repaired(geometry):
+    """``geometry`` made valid (GEOS's make-valid), keeping its polygon parts only (a
+    repair may add the lines or points where a ring touched itself)."""
+    repaired = geometry.makeValid()
+    if repaired.type() != POLYGON_GEOMETRY:
+        repaired.convertGeometryCollectionToSubclass(POLYGON_GEOMETRY)
+    return repaired
 
 
 def _polygon_name(feature):

@@ -398,13 +398,15 @@ def add_scaling_parameters(algorithm):
 
 def read_scaling_parameters(algorithm, parameters, context):
     """The values of :func:`add_scaling_parameters`; an empty scheduler takes the provider
-    setting's address."""
-    from slopechange.execution import ExecutionSettings
+    setting's address; a malformed address is refused."""
+    from slopechange.execution import ExecutionSettings, check_address
     from slopechange.workflow.tiled import TiledSettings
 
     address = algorithm.parameterAsString(parameters, DASK_SCHEDULER, context).strip()
     if not address:
-        address = provider_setting(DASK_SCHEDULER_SETTING)
+        address = provider_setting(DASK_SCHEDULER_SETTING).strip()
+    if address:
+        check_address(address)  # a malformed address is refused before any work
     return TiledSettings(
         memory_limit_gb=algorithm.parameterAsDouble(parameters, MEMORY_LIMIT, context),
         execution=ExecutionSettings(scheduler_address=address),

@@ -272,6 +272,38 @@
       <translation>L'output {} sovrascriverebbe il dato in ingresso {}. Scegliete un altro nome di file per {}.</translation>
     </message>
     <message>
+      <source>stable areas</source>
+      <translation>aree stabili</translation>
+    </message>
+    <message>
+      <source>The stable-area layer has no feature: draw at least one polygon.</source>
+      <translation>Il layer delle aree stabili non ha elementi: disegnate almeno un poligono.</translation>
+    </message>
+    <message>
+      <source>The stable-area layer has no polygon: draw at least one.</source>
+      <translation>Il layer delle aree stabili non ha poligoni: disegnatene almeno uno.</translation>
+    </message>
+    <message>
+      <source>exclusion areas</source>
+      <translation>aree di esclusione</translation>
+    </message>
+    <message>
+      <source>The exclusion-area layer has no polygon: no point is excluded.</source>
+      <translation>Il layer delle aree di esclusione non ha poligoni: nessun punto è escluso.</translation>
+    </message>
+    <message>
+      <source>The cloud has no CRS: the polygons are used in their own CRS.</source>
+      <translation>La nuvola non ha un SR: i poligoni sono usati nel loro SR.</translation>
+    </message>
+    <message>
+      <source>The {role} must be polygons, but the layer holds {holds}. Draw the {role} as polygons.</source>
+      <translation>Le {role} devono essere poligoni, ma il layer contiene {holds}. Disegnate le {role} come poligoni.</translation>
+    </message>
+    <message>
+      <source>The {role} polygon {name} crosses itself: it is repaired (as QGIS's Fix geometries does), and the points inside the repaired polygon are used. Check it and correct it if the repair is not what you meant.</source>
+      <translation>Il poligono {name} delle {role} interseca se stesso: viene riparato (come fa Correggi geometrie di QGIS) e si usano i punti dentro il poligono riparato. Controllatelo e correggetelo se la riparazione non è ciò che intendevate.</translation>
+    </message>
+    <message>
       <source>Level of Detection</source>
       <translation>Livello di rilevabilità</translation>
     </message>
@@ -386,6 +418,14 @@
     <message>
       <source>{:,} of {:,} reference points found no compared point in their prism: their distance is no-data (a gap, an occlusion, or change beyond ±Za/2).</source>
       <translation>{:,} di {:,} punti di riferimento non hanno trovato punti confrontati nel loro prisma: la loro distanza è nulla (no-data: una lacuna, un'occlusione o una variazione oltre ±Za/2).</translation>
+    </message>
+    <message>
+      <source>QGIS gave no reason</source>
+      <translation>QGIS non ha indicato il motivo</translation>
+    </message>
+    <message>
+      <source>Could not write {path}: {reason}. Choose another file name or format; no output was written.</source>
+      <translation>Impossibile scrivere {path}: {reason}. Scegliete un altro nome di file o un altro formato; nessun output è stato scritto.</translation>
     </message>
     <message>
       <source>Neighbourhood cube half-side R (m)</source>
@@ -936,12 +976,36 @@
       <translation>Il fattore moltiplicativo F della spaziatura media fra i punti deve essere positivo (indicato: {factor}).</translation>
     </message>
     <message>
+      <source>Every worker and the scheduler must be able to import Slope Change: start them with PYTHONPATH={path} (the plugin's folder and its parent, at the same paths or a copy of the same version) in a Python with laspy, lazrs, numba, scipy and dask (pip install laspy lazrs numba scipy dask distributed), then run again.</source>
+      <translation>Ogni worker e lo scheduler devono poter importare Slope Change: avviateli con PYTHONPATH={path} (la cartella del plugin e la sua cartella superiore, agli stessi percorsi o una copia della stessa versione) in un Python con laspy, lazrs, numba, scipy e dask (pip install laspy lazrs numba scipy dask distributed), poi eseguite di nuovo.</translation>
+    </message>
+    <message>
       <source>The Dask scheduler at {address} does not answer ({error}). Start it with 'dask scheduler' and its workers with 'dask worker {address}', check the address and the firewall, or leave the Dask scheduler empty to compute in this process.</source>
       <translation>Lo scheduler Dask all'indirizzo {address} non risponde ({error}). Avviatelo con 'dask scheduler' e i suoi worker con 'dask worker {address}', controllate l'indirizzo e il firewall, oppure lasciate vuoto lo scheduler Dask per calcolare in questo processo.</translation>
     </message>
     <message>
+      <source>The Dask cluster at {address} cannot run Slope Change's tasks ({error}). {install}</source>
+      <translation>Il cluster Dask su {address} non può eseguire i compiti di Slope Change ({error}). {install}</translation>
+    </message>
+    <message>
+      <source>The workers of the Dask cluster at {address} died while running a tile ({error}): they may lack memory (lower MEMORY_LIMIT), or cannot import Slope Change. {install}</source>
+      <translation>I worker del cluster Dask su {address} si sono fermati durante un tassello ({error}): potrebbero non avere abbastanza memoria (riducete MEMORY_LIMIT) o non riuscire a importare Slope Change. {install}</translation>
+    </message>
+    <message>
+      <source>The Dask scheduler address '{address}' is malformed: give it as tcp://host:port (e.g. tcp://192.168.1.20:8786), or leave it empty to compute in this process.</source>
+      <translation>L'indirizzo dello scheduler Dask '{address}' non è valido: indicatelo come tcp://host:porta (ad es. tcp://192.168.1.20:8786), oppure lasciatelo vuoto per calcolare in questo processo.</translation>
+    </message>
+    <message>
+      <source>The Dask cluster at {address} lost all its workers and none came back within {seconds:g} s. {install}</source>
+      <translation>Il cluster Dask su {address} ha perso tutti i suoi worker e nessuno è tornato entro {seconds:g} s. {install}</translation>
+    </message>
+    <message>
       <source>The Dask scheduler at {address} has no worker ({error}). Start one with 'dask worker {address}' on a machine that can import Slope Change and read the input files at the same paths.</source>
       <translation>Lo scheduler Dask all'indirizzo {address} non ha worker ({error}). Avviatene uno con 'dask worker {address}' su una macchina che possa importare Slope Change e leggere i file in ingresso agli stessi percorsi.</translation>
+    </message>
+    <message>
+      <source>no answer within {seconds:g} s</source>
+      <translation>nessuna risposta entro {seconds:g} s</translation>
     </message>
     <message>
       <source>The output folder '{folder}' does not exist. Create it first.</source>
@@ -978,6 +1042,14 @@
     <message>
       <source>'{path}' is not a virtual point cloud: it must be a GeoJSON FeatureCollection with a list of features (as written by PDAL's build_vpc or QGIS).</source>
       <translation>'{path}' non è una nuvola di punti virtuale: deve essere una FeatureCollection GeoJSON con un elenco di feature (come la scrivono build_vpc di PDAL o QGIS).</translation>
+    </message>
+    <message>
+      <source>'{path}' lists the remote asset {href}: only local files next to the VPC or below its folder can be read (nothing is downloaded). Download the files, then build the VPC again from them.</source>
+      <translation>'{path}' elenca la risorsa remota {href}: si possono leggere solo file locali accanto al VPC o sotto la sua cartella (non si scarica nulla). Scaricate i file, poi ricreate il VPC a partire da essi.</translation>
+    </message>
+    <message>
+      <source>'{path}' lists the file {href}, outside the VPC's folder: an asset must be a path relative to the folder of the .vpc, in it or below it. Move the .vpc next to its files, or build it again there.</source>
+      <translation>'{path}' elenca il file {href}, fuori dalla cartella del VPC: una risorsa deve essere un percorso relativo alla cartella del .vpc, in essa o sotto di essa. Spostate il .vpc accanto ai suoi file, o ricreatelo lì.</translation>
     </message>
     <message>
       <source>'{path}' lists no point data file.</source>
@@ -1052,8 +1124,8 @@
       <translation>Impossibile leggere completamente '{path}' ({error}). Probabilmente il file è troncato o danneggiato; copiatelo o esportatelo di nuovo.</translation>
     </message>
     <message>
-      <source>'{path}' has a Slope Change metadata record that is not a JSON object; another program changed it. Use the file as Slope Change wrote it, or write it again without that record (e.g. export it from CloudCompare).</source>
-      <translation>'{path}' ha un record di metadati Slope Change che non è un oggetto JSON; un altro programma l'ha modificato. Usate il file come l'ha scritto Slope Change, oppure riscrivetelo senza quel record (ad es. esportandolo da CloudCompare).</translation>
+      <source>'{path}' has a Slope Change metadata record that is not a JSON object (another program changed it): the record is ignored and the cloud is read as one without Slope Change metadata.</source>
+      <translation>'{path}' ha un record di metadati di Slope Change che non è un oggetto JSON (un altro programma lo ha modificato): il record è ignorato e la nuvola è letta come una nuvola senza metadati di Slope Change.</translation>
     </message>
     <message>
       <source>The folder '{folder}' for temporary tiles does not exist.</source>
@@ -1348,6 +1420,14 @@
       <translation>conservare le classi scelte</translation>
     </message>
     <message>
+      <source>Statistical outlier removal's k</source>
+      <translation>Il k della rimozione statistica dei punti anomali</translation>
+    </message>
+    <message>
+      <source>The isolated points' minimum neighbours</source>
+      <translation>Il numero minimo di vicini dei punti isolati</translation>
+    </message>
+    <message>
       <source>Kept {kept:,} of {count:,} points; removed: {removed}</source>
       <translation>Conservati {kept:,} di {count:,} punti; rimossi: {removed}</translation>
     </message>
@@ -1358,6 +1438,10 @@
     <message>
       <source>The cloud {cloud} has no '{name}' dimension, needed to {purpose}: leave that filter off for this cloud.</source>
       <translation>La nuvola {cloud} non ha la dimensione '{name}', necessaria per {purpose}: disattivate quel filtro per questa nuvola.</translation>
+    </message>
+    <message>
+      <source>{name} ({count:,}) is not less than the number of points of the survey ({points:,}): each point needs that many other points. Give a number well below the point count (6 to 24 neighbours are usual).</source>
+      <translation>{name} ({count:,}) non è minore del numero di punti del rilievo ({points:,}): ogni punto ha bisogno di altrettanti altri punti. Indicate un numero ben al di sotto del numero di punti (di solito da 6 a 24 vicini).</translation>
     </message>
     <message>
       <source>keep the {returns} returns</source>

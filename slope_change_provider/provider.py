@@ -216,8 +216,14 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):
         """Run the steps; the results add the level of detection, the zone counts, the
-        total areas of the zones of each sign and the registration error used."""
-        results = super().processAlgorithm(parameters, context, feedback)
+        total areas of the zones of each sign and the registration error used. The steps'
+        outputs are one output transaction: when a step fails, the outputs of the steps
+        before it are removed and the files they replaced are put back."""
+        from slopechange.io import OutputTransaction
+
+        with OutputTransaction() as transaction:
+            results = super().processAlgorithm(parameters, context, feedback)
+            transaction.commit()
         steps = context.modelResult().childResults()
         for name, (step, output, _) in NUMBER_RESULTS.items():
             if step in steps:

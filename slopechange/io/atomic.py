@@ -119,13 +119,14 @@ def _remove_path(path):
 def replace_path(temporary, final):
     """Give the file or folder ``temporary`` the name ``final``, replacing what has that
     name (a folder is moved aside first and removed once the new one is in place)."""
-    _rename_together([(temporary, final)])
+    _drop_kept(_rename_together([(temporary, final)]))
 
 
 def _rename_together(renames):
     """Rename each ``(temporary, final)`` of ``renames``, replacing what the final names
     hold, all or none: what a final name held is kept aside until every rename is done, and
-    put back when one fails."""
+    put back when one fails. Returns ``(final, where its old content is kept or None)`` for
+    each rename (see :func:`_drop_kept`, :func:`_undo`)."""
     done = []  # (temporary, final, where the final name's old content is kept, or None)
     try:
         for temporary, final in renames:
@@ -143,9 +144,24 @@ def _rename_together(renames):
                 if kept is not None:
                     os.replace(kept, final)
         raise
-    for _, _, kept in done:
+    return [(final, kept) for _, final, kept in done]
+
+
+def _drop_kept(committed):
+    """Remove the old contents that the renames ``committed`` kept aside: they are final."""
+    for _, kept in committed:
         if kept is not None:
             _remove_path(kept)
+
+
+def _undo(committed):
+    """Undo the renames ``committed`` (the latest first): remove what they put in place and
+    give back what the names held before."""
+    for final, kept in reversed(committed):
+        _remove_path(final)
+        if kept is not None:
+            with contextlib.suppress(OSError):
+                os.replace(kept, final)
 
 
 def _remove_output(temporary):
@@ -159,6 +175,11 @@ class OutputTransaction:
     ``with OutputTransaction() as transaction:`` makes it the current transaction of the
     thread (see :func:`atomic_destination`); :meth:`commit` renames every output to its
     final name; leaving the block without a commit removes every temporary file.
+
+    Inside another transaction of the thread (a model's, whose steps each have their own),
+    a commit renames its outputs (the next steps read them) but keeps what they replaced
+    until the outer transaction ends: an outer commit makes them final, leaving the outer
+    block without one puts the replaced files back and removes the new ones.
     """
 
     def __init__(self):
@@ -166,6 +187,7 @@ class OutputTransaction:
         self._finals = {}  # every temporary path of the run -> its final path
         self._previous = None
         self._checks = []
+        self._inner = []  # (final, kept old content or None) of inner transactions' commits
         #: the output whose writing failed last (for messages), None before any failure
         self.failed = None
 
@@ -230,13 +252,21 @@ class OutputTransaction:
         for path, final in renames:
             if os.path.lexists(final) and os.path.isdir(path) != os.path.isdir(final):
                 raise FileExistsError(17, tr("A file or folder is in the way of an output"), final)
-        _rename_together(renames)
+        committed = self._inner + _rename_together(renames)
         self._outputs.clear()
+        self._inner = []
+        if self._previous is not None:
+            self._previous._inner += committed
+        else:
+            _drop_kept(committed)
 
     def rollback(self):
-        """Remove every temporary file of this run; files that existed before are untouched."""
+        """Remove every temporary file of this run and undo the commits of the transactions
+        inside it; files that existed before are as they were."""
         while self._outputs:
             _remove_output(self._outputs.popitem()[1])
+        _undo(self._inner)
+        self._inner = []
 
 
 def current_transaction():

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 
 import numpy as np
 
@@ -88,10 +89,41 @@ def _vpc_files(path: str, description: dict, folder: str) -> tuple[list[str], st
                     "'href' (the path of its point cloud file). Build the VPC again."
                 ).format(number=number, path=path)
             )
-        files += [os.path.join(folder, asset["href"]) for asset in assets.values()]
+        files += [_asset_file(path, folder, asset["href"]) for asset in assets.values()]
         properties = feature.get("properties")
         wkt = wkt or (properties.get("proj:wkt2") if isinstance(properties, dict) else None)
     return files, wkt
+
+
+#: an href with a scheme (http://, s3://, file://...): a URL, not a path
+_URL = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*://")
+
+
+def _asset_file(path: str, folder: str, href: str) -> str:
+    """The file of the asset ``href`` of the virtual point cloud ``path`` (in ``folder``).
+
+    The rule: an href is a path relative to the VPC's folder (as the STAC and VPC
+    specifications intend, and as PDAL and QGIS write it) that stays inside that folder or
+    below it; a URL (nothing is ever fetched), an absolute path and a path that climbs out of
+    the folder (``../``) are refused."""
+    if _URL.match(href):
+        raise PointCloudError(
+            tr(
+                "'{path}' lists the remote asset {href}: only local files next to the VPC or "
+                "below its folder can be read (nothing is downloaded). Download the files, "
+                "then build the VPC again from them."
+            ).format(path=path, href=href)
+        )
+    relative = os.path.normpath(href)
+    if os.path.isabs(href) or relative == os.pardir or relative.startswith(os.pardir + os.sep):
+        raise PointCloudError(
+            tr(
+                "'{path}' lists the file {href}, outside the VPC's folder: an asset must be a "
+                "path relative to the folder of the .vpc, in it or below it. Move the .vpc "
+                "next to its files, or build it again there."
+            ).format(path=path, href=href)
+        )
+    return os.path.join(folder, relative)
 
 
 def read_collection(path: str, progress: Progress | None) -> PointCloud:

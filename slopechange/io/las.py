@@ -112,8 +112,19 @@ def header_crs_wkt(header: laspy.LasHeader) -> str | None:
     return crs.to_wkt() if crs is not None else None
 
 
+class IgnoredMetadata(dict):
+    """No Slope Change metadata (an empty dict) because the record found could not be read;
+    ``warning`` says so, for the survey's log (see ``workflow.make_survey``)."""
+
+    def __init__(self, warning: str):
+        super().__init__()
+        self.warning = warning
+
+
 def header_metadata(header: laspy.LasHeader, path: str) -> dict:
-    """The Slope Change metadata (JSON VLR) of the header of ``path``, {} if it has none."""
+    """The Slope Change metadata (JSON VLR) of the header of ``path``, {} if it has none; a
+    record that is not a JSON object is ignored (an :class:`IgnoredMetadata`): the points are
+    fine, only what an earlier run noted is lost."""
     for vlr in _all_vlrs(header):
         if vlr.user_id == METADATA_USER_ID and vlr.record_id == METADATA_RECORD_ID:
             try:
@@ -121,11 +132,11 @@ def header_metadata(header: laspy.LasHeader, path: str) -> dict:
             except (UnicodeDecodeError, json.JSONDecodeError):
                 metadata = None
             if not isinstance(metadata, dict):
-                raise PointCloudError(
+                return IgnoredMetadata(
                     tr(
-                        "'{path}' has a Slope Change metadata record that is not a JSON object; "
-                        "another program changed it. Use the file as Slope Change wrote it, or "
-                        "write it again without that record (e.g. export it from CloudCompare)."
+                        "'{path}' has a Slope Change metadata record that is not a JSON object "
+                        "(another program changed it): the record is ignored and the cloud is "
+                        "read as one without Slope Change metadata."
                     ).format(path=path)
                 )
             return metadata

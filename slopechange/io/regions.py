@@ -21,6 +21,7 @@ file units.
 from __future__ import annotations
 
 import collections
+import contextlib
 import hashlib
 import itertools
 import json
@@ -114,9 +115,9 @@ def cloud_extent(path: str) -> Extent:
             count += len(xyz)
             lo, hi = np.minimum(lo, xyz.min(axis=0)), np.maximum(hi, xyz.max(axis=0))
         return Extent(count, tuple(lo), tuple(hi), None)
+    files, wkt = collection_files(path)  # first: it checks the description's structure
     description = _description(path)
     counts_and_bounds = _ept_summary(description) if kind == "ept" else _vpc_summary(description)
-    files, wkt = collection_files(path)
     if not files:
         raise PointCloudError(tr("'{path}' lists no point data file.").format(path=path))
     if counts_and_bounds is None:  # not declared: from the data files' headers
@@ -143,19 +144,30 @@ def _description(path: str) -> dict:
 
 def _ept_summary(description: dict):
     bounds = description.get("boundsConforming") or description.get("bounds")
-    if "points" not in description or not bounds or len(bounds) != 6:
-        return None
-    return description["points"], bounds[:3], bounds[3:]
+    return _declared([description.get("points")], [bounds])
 
 
 def _vpc_summary(description: dict):
-    properties = [f.get("properties", {}) for f in description.get("features", [])]
-    if not properties or any(
-        "pc:count" not in p or len(p.get("proj:bbox", ())) != 6 for p in properties
-    ):
+    properties = [f.get("properties") for f in description.get("features", [])]
+    if not properties or not all(isinstance(p, dict) for p in properties):
         return None
-    boxes = np.array([p["proj:bbox"] for p in properties], dtype=float)
-    return sum(p["pc:count"] for p in properties), boxes[:, :3].min(0), boxes[:, 3:].max(0)
+    return _declared(
+        [p.get("pc:count") for p in properties], [p.get("proj:bbox") for p in properties]
+    )
+
+
+def _declared(counts: list, boxes: list):
+    """The point count and (min, max) corners that a description declares, from each part's
+    count and 6-number box; None when one is missing or not numbers (read from the files)."""
+    try:
+        if not counts or not all(isinstance(c, int) and c >= 0 for c in counts):
+            return None
+        corners = np.array(boxes, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if corners.shape != (len(boxes), 6) or not np.isfinite(corners).all():
+        return None
+    return sum(counts), corners[:, :3].min(0), corners[:, 3:].max(0)
 
 
 # ----------------------------------------------------------------------------- readers
@@ -483,12 +495,15 @@ def _vpc_boxes(description: dict) -> list[Box | None]:
     the STAC ``bbox`` is in WGS 84 degrees, so it is not used."""
     boxes = []
     for feature in description["features"]:
-        values = feature.get("properties", {}).get("proj:bbox")
+        properties = feature.get("properties")
+        values = properties.get("proj:bbox") if isinstance(properties, dict) else None
         box = None
-        if values and len(values) in (4, 6):
-            half = len(values) // 2
-            box = Box(values[0], values[1], values[half], values[half + 1])
-        boxes.extend([box] * len(feature.get("assets", {})))
+        with contextlib.suppress(TypeError, ValueError):  # not numbers: the file's header
+            numbers = [float(value) for value in values] if isinstance(values, list) else []
+            if len(numbers) in (4, 6):
+                half = len(numbers) // 2
+                box = Box(numbers[0], numbers[1], numbers[half], numbers[half + 1])
+        boxes.extend([box] * len(feature["assets"]))
     return boxes
 
 

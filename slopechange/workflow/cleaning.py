@@ -11,7 +11,7 @@ import numpy as np
 from ..engine.cleaning import CleaningResult, Reason, clean
 from ..engine.cleaning import CleaningSettings as EngineSettings
 from ..engine.progress import Progress
-from ..errors import InputError
+from ..errors import InputError, ParameterError
 from ..i18n import tr, translatable
 from ..io import PointCloud
 from .guard import engine_refusals
@@ -74,6 +74,23 @@ def clean_survey(
     return Cleaned(
         result, subset(cloud, result.keep), subset(cloud, removed), result.reason[removed]
     )
+
+
+def check_neighbour_counts(settings: CleaningSettings, point_count: int) -> None:
+    """Refuse a neighbour count (SOR's k, the isolated points' minimum) that is not below
+    the survey's ``point_count``: every point needs that many other points."""
+    for count, name in (
+        (settings.sor_neighbours, tr("Statistical outlier removal's k")),
+        (settings.min_neighbours, tr("The isolated points' minimum neighbours")),
+    ):
+        if count and count >= point_count:
+            raise ParameterError(
+                tr(
+                    "{name} ({count:,}) is not less than the number of points of the survey "
+                    "({points:,}): each point needs that many other points. Give a number "
+                    "well below the point count (6 to 24 neighbours are usual)."
+                ).format(name=name, count=count, points=point_count)
+            )
 
 
 def engine_settings(settings: CleaningSettings) -> EngineSettings:

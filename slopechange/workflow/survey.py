@@ -78,7 +78,10 @@ class Survey:
 
 def make_survey(cloud: PointCloud, crs: Crs | None, label: str, log: Log) -> Survey:
     """The survey of ``cloud`` in ``crs``; a geographic CRS (degrees) is refused, a cloud
-    without CRS is taken in metres (with a warning)."""
+    without CRS is taken in metres (with a warning), as is a metadata record ignored."""
+    ignored = getattr(cloud.metadata, "warning", None)
+    if ignored:
+        log.warning(ignored)
     if crs is None:
         log.warning(
             tr(

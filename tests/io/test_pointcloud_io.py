@@ -517,8 +517,9 @@ def test_structures_read_from_files_are_checked(tmp_path):
     for payload in (b"[1, 2]", b"not json {"):
         data.header.vlrs = [laspy.VLR("SlopeChange", 1, "Slope Change metadata", payload)]
         data.write(str(tmp_path / "listed.las"))
-        with pytest.raises(PointCloudError, match="listed.las.*metadata record.*JSON object"):
-            read_point_cloud(str(tmp_path / "listed.las"))
+        cloud = read_point_cloud(str(tmp_path / "listed.las"))  # the points are fine
+        assert cloud.metadata == {} and cloud.n == 100
+        assert "listed.las" in cloud.metadata.warning and "is ignored" in cloud.metadata.warning
     names = _write_tiles(tmp_path / "ept" / "ept-data", source, 1)
     cases = {
         "ept/ept.json": ('[{"dataType": "laszip"}]', "ept.json' holds a JSON list"),

@@ -372,3 +372,58 @@ def test_an_earlier_vpc_written_by_pdal_wrench_is_replaced_with_its_tiles(qgis_a
         },
     )
     assert not os.path.exists(tile) and os.listdir(tmp_path / "m")
+
+
+# ---------------------------------------------------------------- item 7: the model
+
+
+def _far_survey(folder):
+    """The 2022 sample moved 1 km east: it overlaps nothing."""
+    from slopechange.io import read_point_cloud, write_point_cloud
+
+    cloud = read_point_cloud(EPOCH_2022)
+    cloud.xyz = cloud.xyz + (1000.0, 0.0, 0.0)
+    path = str(folder / "far.copc.laz")
+    write_point_cloud(path, cloud, {})
+    return path
+
+
+def test_a_model_whose_registration_fails_leaves_no_step_output(qgis_app, tmp_path):
+    """Co-registration fails after Morphometry wrote morph.copc.laz: the model's outputs are
+    committed together, so the new morph.copc.laz goes and the earlier one is back."""
+    far = _far_survey(tmp_path)
+    out = tmp_path / "out"
+    before = _users_things(out)
+    (out / "morph.copc.laz").write_bytes(b"the previous run's cloud")
+    before = _tree(out)
+    message = _refusal(
+        "workflow",
+        {
+            **WORKFLOW,
+            "compared": far,
+            "register": True,
+            "morphometry_cloud": str(out / "morph.copc.laz"),
+            "normal_distances_cloud": str(out / "nd.copc.laz"),
+            "zones": str(out / "zones.gpkg"),
+        },
+    )
+    assert "Unexpected" not in message
+    assert _tree(out) == before
+
+
+def test_a_zones_name_that_gdal_cannot_write_names_the_cause_and_leaves_nothing(qgis_app, tmp_path):
+    out = tmp_path / "out"
+    before = _users_things(out)
+    zones = str(out / "$(touch x).gpkg")
+    message = _refusal(
+        "workflow",
+        {
+            **WORKFLOW,
+            "morphometry_cloud": str(out / "morph.copc.laz"),
+            "normal_distances_cloud": str(out / "nd.copc.laz"),
+            "zones": zones,
+        },
+    )
+    assert "disk may be full" not in message, message
+    assert "$(touch x)" in message and "special characters" in message  # GDAL's reason
+    assert _tree(out) == before
