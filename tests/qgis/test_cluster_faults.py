@@ -88,21 +88,27 @@ def source(tmp_path):
 PLUGIN_PATH = os.pathsep.join([REPO, os.path.dirname(REPO), os.path.join(REPO, "build")])
 
 
-def test_workers_without_the_plugin_end_the_run_within_a_minute_saying_how_to_install(
-    qgis_process_env, source, tmp_path
-):
+def _run_on_cluster(env, source, tmp_path, scheduler_path, worker_path):
+    """Morphometry on a cluster whose scheduler and worker import what their PYTHONPATH
+    holds; (the finished run, its stderr, seconds it took, the output folder)."""
     out = tmp_path / "out"
     out.mkdir()
     with open(tmp_path / "cluster.log", "w") as log:
-        address, cluster = _start_cluster(PLUGIN_PATH, "", log)
+        address, cluster = _start_cluster(scheduler_path, worker_path, log)
         try:
             time.sleep(3.0)
             start = time.monotonic()
-            run = _morphometry(qgis_process_env, source, out, address)
+            run = _morphometry(env, source, out, address)
             stderr = _finish(run, 120)
-            elapsed = time.monotonic() - start
+            return run, stderr, time.monotonic() - start, out
         finally:
             _stop(cluster)
+
+
+def test_workers_without_the_plugin_end_the_run_within_a_minute_saying_how_to_install(
+    qgis_process_env, source, tmp_path
+):
+    run, stderr, elapsed, out = _run_on_cluster(qgis_process_env, source, tmp_path, PLUGIN_PATH, "")
     assert run.returncode != 0
     assert elapsed < 90, elapsed
     assert "PYTHONPATH=" in stderr and "pip install" in stderr, stderr[-2000:]
@@ -111,16 +117,7 @@ def test_workers_without_the_plugin_end_the_run_within_a_minute_saying_how_to_in
 
 
 def test_a_scheduler_without_the_plugin_is_a_cluster_error(qgis_process_env, source, tmp_path):
-    out = tmp_path / "out"
-    out.mkdir()
-    with open(tmp_path / "cluster.log", "w") as log:
-        address, cluster = _start_cluster("", "", log)
-        try:
-            time.sleep(3.0)
-            run = _morphometry(qgis_process_env, source, out, address)
-            stderr = _finish(run, 120)
-        finally:
-            _stop(cluster)
+    run, stderr, _, out = _run_on_cluster(qgis_process_env, source, tmp_path, "", "")
     assert run.returncode != 0
     assert "cannot run Slope Change's tasks" in stderr and "PYTHONPATH=" in stderr, stderr[-2000:]
     assert "Unexpected" not in stderr

@@ -31,6 +31,22 @@ SERIES = {
 }
 
 
+#: the workflow model's inputs on the mountain sample, without its outputs
+WORKFLOW = {
+    "reference": EPOCH_2021,
+    "compared": EPOCH_2022,
+    "stable_areas": STABLE,
+    "cube_half_side": 3,
+    "base_half_side": 2,
+    "max_length": 8,
+    "average_half_side": 3,
+    "factor": 2,
+    "lod_method": 3,
+    "lod_value": 0.3,
+    "min_zone_points": 50,
+}
+
+
 def _run(algorithm, parameters):
     import processing
 
@@ -297,17 +313,7 @@ def test_a_series_folder_below_a_file_is_refused(qgis_app, tmp_path):
 
 def test_the_workflow_checks_every_destination_before_step_1(qgis_app, tmp_path):
     parameters = {
-        "reference": EPOCH_2021,
-        "compared": EPOCH_2022,
-        "stable_areas": STABLE,
-        "cube_half_side": 3,
-        "base_half_side": 2,
-        "max_length": 8,
-        "average_half_side": 3,
-        "factor": 2,
-        "lod_method": 3,
-        "lod_value": 0.3,
-        "min_zone_points": 50,
+        **WORKFLOW,
         "morphometry_cloud": str(tmp_path / "m.copc.laz"),
         "normal_distances_cloud": str(tmp_path / "nd.copc.laz"),
         "zones": str(tmp_path / "missing" / "zones.gpkg"),

@@ -12,42 +12,23 @@ import sys
 import numpy as np
 import pytest
 from clouds import plane_points, write_las
-from locations import REPO, SAMPLE
+from locations import REPO
+from test_faults import (
+    DISTANCES,
+    EPOCH_2021,
+    EPOCH_2022,
+    SERIES,
+    STABLE,
+    WORKFLOW,
+    _refusal,
+    _run,
+)
+from test_faults import distances as _distances
+
+distances = _distances  # test_faults' Normal Distance output: a fixture here too
 
 sys.path.insert(0, os.path.join(REPO, "bench"))
 from synthetic import rough_slope  # noqa: E402
-
-EPOCH_2021 = os.path.join(SAMPLE, "mountain_2021.laz")
-EPOCH_2022 = os.path.join(SAMPLE, "mountain_2022.laz")
-STABLE = os.path.join(SAMPLE, "stable_areas.geojson")
-DISTANCES = {"CUBE_HALF_SIDE": 3, "BASE_HALF_SIDE": 2, "MAX_LENGTH": 8, "AVERAGE_HALF_SIDE": 3}
-WORKFLOW = {
-    "reference": EPOCH_2021,
-    "compared": EPOCH_2022,
-    "stable_areas": STABLE,
-    "cube_half_side": 3,
-    "base_half_side": 2,
-    "max_length": 8,
-    "average_half_side": 3,
-    "factor": 2,
-    "lod_method": 3,
-    "lod_value": 0.3,
-    "min_zone_points": 50,
-}
-
-
-def _run(algorithm, parameters):
-    import processing
-
-    return processing.run(f"slopechange:{algorithm}", parameters)
-
-
-def _refusal(algorithm, parameters):
-    from qgis.core import QgsProcessingException
-
-    with pytest.raises(QgsProcessingException) as refused:
-        _run(algorithm, parameters)
-    return str(refused.value)
 
 
 def _tree(folder):
@@ -86,13 +67,8 @@ def _small_cloud(folder):
 # ---------------------------------------------------------------- item 1: a user's folder
 
 
-def test_a_vpc_output_never_replaces_a_users_folder_of_its_name(qgis_process, tmp_path):
-    source = _small_cloud(tmp_path)
-    out = tmp_path / "out"
-    out.mkdir()
-    (out / "m").mkdir()
-    (out / "m" / "notes.txt").write_text("my notes\n")
-    before = _tree(out)
+def _vpc_in_qgis_process(qgis_process, source, out):
+    """Morphometry of ``source`` tile by tile into ``out``/m.vpc; (exit code, stderr)."""
     code, _, stderr = qgis_process(
         "slopechange:morphometry",
         INPUT=source,
@@ -100,6 +76,17 @@ def test_a_vpc_output_never_replaces_a_users_folder_of_its_name(qgis_process, tm
         OUTPUT=str(out / "m.vpc"),
         MEMORY_LIMIT=0.002,
     )
+    return code, stderr
+
+
+def test_a_vpc_output_never_replaces_a_users_folder_of_its_name(qgis_process, tmp_path):
+    source = _small_cloud(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "m").mkdir()
+    (out / "m" / "notes.txt").write_text("my notes\n")
+    before = _tree(out)
+    code, stderr = _vpc_in_qgis_process(qgis_process, source, out)
     assert code != 0
     assert "holds files that are not the tiles of" in stderr and str(out / "m") in stderr, stderr
     assert "Traceback" not in stderr
@@ -139,13 +126,7 @@ def test_a_file_with_the_tile_folders_name_is_refused_and_no_vpc_is_left(qgis_pr
     (out / "m").write_text("a file of the user's, without extension\n")
     before = _tree(out)
     for _ in range(3):  # the old failure depended on the folder listing's order
-        code, _, stderr = qgis_process(
-            "slopechange:morphometry",
-            INPUT=source,
-            CUBE_HALF_SIDE=1,
-            OUTPUT=str(out / "m.vpc"),
-            MEMORY_LIMIT=0.002,
-        )
+        code, stderr = _vpc_in_qgis_process(qgis_process, source, out)
         assert code != 0
         assert "is in the way of the output" in stderr and ".sc" not in stderr, stderr
         assert _tree(out) == before
@@ -227,17 +208,6 @@ def test_a_vpc_output_whose_tile_folder_holds_the_input_is_refused(qgis_app, tmp
 
 # ---------------------------------------------------------------- the general test
 
-SERIES = {
-    **DISTANCES,
-    "REFERENCE": EPOCH_2021,
-    "EPOCHS": [EPOCH_2022],
-    "DATES": "2021-06-01,2022-06-01",
-    "FACTOR": 2,
-    "MIN_ZONE_POINTS": 50,
-    "LOD_METHOD": 3,
-    "LOD_VALUE": 0.3,
-}
-
 #: algorithm, its parameters without outputs, and its outputs {parameter: file name}
 EVERY_ALGORITHM = {
     "morphometry": (
@@ -281,16 +251,6 @@ EVERY_ALGORITHM = {
         {"OUTPUT": "c.copc.laz", "REMOVED": "removed.las", "REPORT": "c.html"},
     ),
 }
-
-
-@pytest.fixture(scope="module")
-def distances(qgis_app, tmp_path_factory):
-    path = str(tmp_path_factory.mktemp("distances") / "nd.copc.laz")
-    _run(
-        "normaldistance",
-        {**DISTANCES, "REFERENCE": EPOCH_2021, "COMPARED": EPOCH_2022, "OUTPUT": path},
-    )
-    return path
 
 
 @pytest.fixture(scope="module")

@@ -190,22 +190,25 @@ def _in_bow_tie(xyz):
     return (np.abs(x) < 6) & (np.abs(y) < np.abs(x))
 
 
+def _with_a_bow_tie(feedback_recorder, algorithm, parameters, layer_parameter):
+    """Run ``algorithm`` with the bow tie as ``layer_parameter``; (results, warnings)."""
+    feedback = feedback_recorder()
+    parameters = {**parameters, layer_parameter: _layer("Polygon", [BOW_TIE])}
+    return _run(algorithm, parameters, feedback), feedback.warnings
+
+
 def test_a_self_intersecting_exclusion_polygon_is_repaired_with_a_warning(
     qgis_app, plane, tmp_path, feedback_recorder
 ):
     from slopechange.io import read_point_cloud
 
-    feedback = feedback_recorder()
-    result = _run(
+    result, warnings = _with_a_bow_tie(
+        feedback_recorder,
         "cleancloud",
-        {
-            "INPUT": plane,
-            "EXCLUDE_AREAS": _layer("Polygon", [BOW_TIE]),
-            "OUTPUT": str(tmp_path / "c.las"),
-        },
-        feedback,
+        {"INPUT": plane, "OUTPUT": str(tmp_path / "c.las")},
+        "EXCLUDE_AREAS",
     )
-    assert any("crosses itself" in text and "repaired" in text for text in feedback.warnings)
+    assert any("crosses itself" in text and "repaired" in text for text in warnings)
     expected = int(_in_bow_tie(read_point_cloud(plane).xyz).sum())
     assert expected > 500
     assert abs(result["EXCLUDED_AREA_POINTS"] - expected) <= 2  # points on the edges
@@ -214,6 +217,8 @@ def test_a_self_intersecting_exclusion_polygon_is_repaired_with_a_warning(
 def test_a_self_intersecting_stable_polygon_is_repaired_with_a_warning(
     qgis_app, tmp_path, feedback_recorder
 ):
+    from slopechange.io import read_point_cloud
+
     reference = write_las(tmp_path / "a.las", plane_points(20, 120, n=4000, noise=0.01, seed=1))
     compared = write_las(tmp_path / "b.las", plane_points(20, 120, n=4000, noise=0.01, seed=2))
     distances = str(tmp_path / "nd.copc.laz")
@@ -221,15 +226,15 @@ def test_a_self_intersecting_stable_polygon_is_repaired_with_a_warning(
         "normaldistance",
         {"REFERENCE": reference, "COMPARED": compared, "CUBE_HALF_SIDE": 1, "OUTPUT": distances},
     )
-    feedback = feedback_recorder()
-    result = _run(
+    result, warnings = _with_a_bow_tie(
+        feedback_recorder,
         "levelofdetection",
-        {
-            "INPUT": distances,
-            "STABLE_AREAS": _layer("Polygon", [BOW_TIE]),
-            "OUTPUT": str(tmp_path / "lod.copc.laz"),
-        },
-        feedback,
+        {"INPUT": distances, "OUTPUT": str(tmp_path / "lod.copc.laz")},
+        "STABLE_AREAS",
     )
-    assert any("crosses itself" in text for text in feedback.warnings)
-    assert result["STABLE_POINTS"] > 0
+    assert any("crosses itself" in text for text in warnings)
+    cloud = read_point_cloud(distances)
+    measured = np.isfinite(cloud.attributes["distance"])
+    expected = int((_in_bow_tie(cloud.xyz) & measured).sum())
+    assert expected > 500
+    assert abs(result["STABLE_POINTS"] - expected) <= 2  # points on the edges
