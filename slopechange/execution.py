@@ -123,7 +123,8 @@ def _run_on_cluster(function, arguments, settings, progress):
             with client.as_current():
                 _wait_for_tasks(client, futures, settings.scheduler_address.strip(), progress)
         except BaseException:
-            client.cancel(futures)
+            with contextlib.suppress(Exception):  # a scheduler gone silent: stop anyway
+                _within(CONNECT_TIMEOUT_S, Progress(), lambda: client.cancel(futures))
             raise
         return client.gather(futures)
     finally:
