@@ -561,7 +561,7 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         except QgsProcessingException as error:
             from .outputs import creation_failure
 
-            raise creation_failure(destination, error) from None
+            raise creation_failure(destination, error, failed) from None
         if sink is None:
             raise failed
         if added_name and sink_id.endswith(added_name):
