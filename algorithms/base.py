@@ -553,8 +553,10 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
             sink, sink_id = self.parameterAsSink(
                 parameters, name, context, fields, geometry_type, crs
             )
-        except QgsProcessingException:
-            raise failed from None
+        except QgsProcessingException as error:
+            from .outputs import creation_failure
+
+            raise creation_failure(destination, error, failed) from None
         if sink is None:
             raise failed
         if added_name and sink_id.endswith(added_name):
@@ -662,13 +664,15 @@ def destinations_problem(algorithm, parameters, context, names, inputs=()):
             path = QgsProcessingParameters.parameterAsOutputLayer(definition, value, context)
         if _is_file_destination(path or ""):
             written[name] = os.path.realpath(path.split("|")[0])
+    from .inputs import input_files, written_inputs_problem
+
     sources = {os.path.realpath(path) for path in inputs if path}
+    sources |= input_files(algorithm, parameters, context)
     for name, path in written.items():
         description = algorithm.parameterDefinition(name).description()
-        if path in sources:
-            return _tr(
-                "The output {} would write over the input {}. Choose another file name for {}."
-            ).format(name, path, description)
+        problem = written_inputs_problem(path, description, sources)
+        if problem:
+            return problem
         if os.path.isdir(path):
             return _tr("The output {} ({}) is a folder: give a file name in that folder.").format(
                 description, path

@@ -5,7 +5,7 @@ import math
 
 from . import parameters as p
 from .base import FeedbackLog, SlopeChangeAlgorithm
-from .layers import read_stable_areas
+from .layers import read_exclusion_areas
 
 #: the count output of each removal reason (engine.cleaning.Reason names)
 COUNT_OUTPUTS = {
@@ -44,6 +44,8 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
+        from slopechange.io.regions import cloud_extent
+        from slopechange.workflow.cleaning import check_neighbour_counts
         from slopechange.workflow.steps import Outputs, run_clean_cloud
 
         settings = p.read_cleaning_parameters(self, parameters, context)
@@ -53,10 +55,11 @@ class CleanCloudAlgorithm(SlopeChangeAlgorithm):
         input_path = self.point_cloud_path(parameters, p.INPUT, context)
         exclude_path = self.layer_path(parameters, p.EXCLUDE_AREAS, context)
         self.check_outputs(parameters, context, [input_path, exclude_path], [p.OUTPUT, p.REMOVED])
+        check_neighbour_counts(settings, cloud_extent(input_path).point_count)
         run = p.read_scaling_parameters(self, parameters, context)
         survey = self.header_survey(input_path, "input", parameters, context, feedback)
         source = self.parameterAsSource(parameters, p.EXCLUDE_AREAS, context)
-        areas = read_stable_areas(source, survey, context, feedback)
+        areas = read_exclusion_areas(source, survey, context, feedback)
         cleaned = run_clean_cloud(
             survey,
             settings,
