@@ -89,6 +89,8 @@ MAX_DISTANCE = "MAX_DISTANCE"
 MAX_ITERATIONS = "MAX_ITERATIONS"
 CONVERGENCE = "CONVERGENCE"
 INITIAL_TRANSFORM = "INITIAL_TRANSFORM"
+UNDETERMINED = "UNDETERMINED"  # directions of the motion the stable areas do not fix
+UNDETERMINED_CHOICES = ("leave", "refuse")
 TRANSFORM = "TRANSFORM"
 RMS_BEFORE = "RMS_BEFORE"
 RMS_AFTER = "RMS_AFTER"
@@ -431,6 +433,11 @@ def add_registration_parameters(algorithm, method_name=METHOD, with_normals=True
         [tr("Rigid (rotation and translation, 6 DOF)"), tr("Translation only")],
     )
     algorithm.add_choice(
+        UNDETERMINED,
+        tr("Directions of the motion the stable areas do not determine"),
+        [tr("Leave them unmoved, with a warning"), tr("Refuse the registration")],
+    )
+    algorithm.add_choice(
         method_name,
         tr("Registration method"),
         [tr("Point-to-plane ICP (default)"), tr("Point-to-point ICP")],
@@ -461,7 +468,10 @@ def add_initial_transform_parameter(algorithm):
     algorithm.addParameter(
         QgsProcessingParameterFile(
             INITIAL_TRANSFORM,
-            algorithm.tr("Initial transformation (4×4 text file, e.g. from CloudCompare)"),
+            algorithm.tr(
+                "Initial transformation (4×4 text file, e.g. from CloudCompare, or its 16 "
+                "numbers typed row by row)"
+            ),
             optional=True,
             fileFilter=algorithm.tr("Text files (*.txt *.mat *.csv);;All files (*)"),
         )
@@ -473,24 +483,15 @@ def read_registration_parameters(
 ) -> CoregistrationSettings:
     """The values of :func:`add_registration_parameters` and INITIAL_TRANSFORM; ``normal``
     the planes' settings when the algorithm has its own (else R only)."""
-    from slopechange.errors import InputError
-    from slopechange.workflow import read_transform
+    from slopechange.workflow import read_initial_transform
 
     number = algorithm.parameterAsDouble
     initial = None
-    path = ""
+    value = ""
     if algorithm.parameterDefinition(INITIAL_TRANSFORM) is not None:
-        path = algorithm.parameterAsFile(parameters, INITIAL_TRANSFORM, context)
-    if path:
-        try:
-            with open(path, encoding="utf-8") as handle:
-                text = handle.read()
-        except (OSError, UnicodeDecodeError) as error:
-            raise InputError(
-                f"The transformation file {path} cannot be read ({error}): give a text file "
-                "of 4 lines of 4 numbers."
-            ) from None
-        initial = read_transform(text, path)
+        value = algorithm.parameterAsFile(parameters, INITIAL_TRANSFORM, context).strip()
+    if value:
+        initial = read_initial_transform(value)
     if normal is None:
         normal = NormalSettings(cube_half_side=number(parameters, CUBE_HALF_SIDE, context))
     return CoregistrationSettings(
@@ -501,6 +502,9 @@ def read_registration_parameters(
         max_iterations=algorithm.parameterAsInt(parameters, MAX_ITERATIONS, context),
         convergence=number(parameters, CONVERGENCE, context),
         initial_transform=initial,
+        undetermined=UNDETERMINED_CHOICES[
+            algorithm.parameterAsEnum(parameters, UNDETERMINED, context)
+        ],
     )
 
 

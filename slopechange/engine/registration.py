@@ -29,11 +29,14 @@ import numpy as np
 
 from ..i18n import tr
 from .grid import build_grid
+from .motion_uncertainty import Linearised, MotionUncertainty, uncertainty
 from .neighbours import nearest_neighbours, neighbour_grid
 from .progress import Progress
 
 MOTIONS = ("rigid", "translation")
 METHODS = ("point_to_plane", "point_to_point")
+#: what to do with the directions of the motion the stable areas do not determine
+UNDETERMINED = ("leave", "refuse")
 
 #: Driving points needed per unknown of the motion (6 for a rigid motion, 3 for a
 #: translation): fewer pairs fit the noise, not the motion.
@@ -52,6 +55,11 @@ class NotConvergedError(RegistrationError):
         super().__init__(message)
         self.last_rms = last_rms
         self.iterations = iterations
+
+
+class UndeterminedError(RegistrationError):
+    """The stable areas leave directions of the motion undetermined and the user chose to
+    refuse such a fit."""
 
 
 class TooFewPointsError(RegistrationError):
@@ -74,6 +82,8 @@ class RegistrationSettings:
     convergence: float = 1e-4  # stop when no driving point moved more by the last step (m)
     trim_fraction: float = 0.1  # largest residuals left out at each step, without stable mask
     initial_transform: np.ndarray | None = None  # 4×4, e.g. from a coarse alignment
+    #: directions the stable areas do not determine: "leave" them unmoved, or "refuse"
+    undetermined: str = "leave"
 
 
 @dataclass
@@ -88,7 +98,7 @@ class RegistrationResult:
     rms_curve: np.ndarray  # RMS of the fitted residuals before each increment, and after
     rms_before: float  # on the driving points as surveyed (no motion)
     rms_after: float  # on the driving points moved by ``matrix``
-    registration_error: float  # see :func:`register`
+    registration_error: float  # m, see :func:`register`
     driving_points: int  # pairs used in the last fit (after trimming)
     residuals_before: np.ndarray = field(repr=False)  # per driving point, NaN when unpaired
     residuals_after: np.ndarray = field(repr=False)
@@ -96,6 +106,11 @@ class RegistrationResult:
     #: the farthest a driving point was moved from its start (after the initial
     #: transformation) where it was paired, over every iteration (m)
     largest_motion: float = 0.0
+    #: the motion's covariance, its 95 % displacement bound and significance test
+    uncertainty: MotionUncertainty | None = field(default=None, repr=False)
+    #: False when the fitted motion did not improve the fit significantly and the initial
+    #: transformation (the identity without one) was kept
+    applied: bool = True
 
 
 def apply_transform(matrix: np.ndarray, xyz: np.ndarray) -> np.ndarray:
@@ -155,11 +170,12 @@ class _Step:
 
 def _point_to_plane_step(p, n, residual, rigid: bool) -> _Step:
     """Linearised least-squares increment minimising Σ (residual + (ω × (p − c) + t) · n)²,
-    i.e. the distances of R p + t to the planes of normals ``n`` (c: centroid of ``p``)."""
-    centre = p.mean(axis=0)
-    jacobian = np.hstack([np.cross(p - centre, n), n]) if rigid else n
-    solution = np.linalg.lstsq(jacobian.T @ jacobian, -(jacobian.T @ residual), rcond=None)[0]
-    return _Step(solution[:3] if rigid else np.zeros(3), centre, solution[-3:])
+    i.e. the distances of R p + t to the planes of normals ``n`` (c: centroid of ``p``),
+    along the directions the pairs determine only (the others left unmoved)."""
+    problem = Linearised.of(p, residual, n, rigid)
+    solution = problem.solve()
+    omega = solution[:3] / problem.lever if rigid else np.zeros(3)
+    return _Step(omega, problem.centre, solution[-3:])
 
 
 def _point_to_point_step(p, q, rigid: bool) -> _Step:
@@ -207,7 +223,8 @@ class _Pairs:
     def match(self, points, progress=None):
         """Paired reference points and normals, residual vectors (to the local plane along
         n, or p − q) and scalar residuals (signed distance to the local plane of the paired
-        reference point, or |p − q| point to point):
+        reference point, or |p − q| point to point; 0 for a point that coincides with its
+        reference point, which lies on the reference):
         NaN where no reference point lies within the largest correspondence distance."""
         distance, index = nearest_neighbours(self.grid, points, 1, self.max_distance, progress)
         paired = index[:, 0] >= 0
@@ -217,6 +234,7 @@ class _Pairs:
         if self.plane:
             n = self.normals[j]
             residual = np.einsum("ij,ij->i", points, n) - self.offsets[j]
+            residual[distance[:, 0] == 0.0] = 0.0
             vectors = residual[:, None] * n
         else:
             n = None
@@ -231,6 +249,10 @@ def _check(settings: RegistrationSettings, reference_normals, compared_count, ma
         raise RegistrationError(f"Unknown motion {settings.motion!r}; use one of {MOTIONS}.")
     if settings.method not in METHODS:
         raise RegistrationError(f"Unknown method {settings.method!r}; use one of {METHODS}.")
+    if settings.undetermined not in UNDETERMINED:
+        raise RegistrationError(
+            f"Unknown choice {settings.undetermined!r}; use one of {UNDETERMINED}."
+        )
     if not (np.isfinite(settings.max_correspondence_distance)):
         raise RegistrationError(tr("The largest correspondence distance must be a number."))
     if settings.max_correspondence_distance <= 0:
@@ -261,13 +283,6 @@ def _check(settings: RegistrationSettings, reference_normals, compared_count, ma
 
 def _rms(values: np.ndarray) -> float:
     return float(np.sqrt(np.mean(values * values))) if values.size else float("nan")
-
-
-def _independent_cells(xyz: np.ndarray, side: float) -> int:
-    """Number of cubes of ``side`` (m) holding points of ``xyz``."""
-    cells = np.floor((xyz - xyz.min(axis=0)) / side).astype(np.int64)
-    dims = cells.max(axis=0) + 1
-    return int(np.unique((cells[:, 0] * dims[1] + cells[:, 1]) * dims[2] + cells[:, 2]).size)
 
 
 def _driving_points(compared_xyz, stable_mask, needed, where, settings):
@@ -369,6 +384,7 @@ def register(
     settings: RegistrationSettings | None = None,
     stable_mask: np.ndarray | None = None,
     progress: Progress | None = None,
+    survey_box: tuple | None = None,
 ) -> RegistrationResult:
     """Motion bringing ``compared_xyz`` (n, 3, m) onto ``reference_xyz`` (m, 3) by ICP.
 
@@ -380,19 +396,25 @@ def register(
 
     Residuals are signed distances to the local plane of the paired (nearest) reference
     point: its normal, through the centroid of it and its 8 nearest neighbours
-    (point-to-plane), or distances to the nearest reference point (point-to-point); RMS
-    values are over the fitted (paired, trimmed) driving points.
+    (point-to-plane), or distances to the nearest reference point (point-to-point); a
+    compared point that coincides with its reference point has none (it lies on the
+    reference), so a survey registered onto itself has no residual and keeps its place.
+    RMS values are over the fitted (paired, trimmed) driving points.
 
-    ``registration_error`` (m), the uncertainty the alignment leaves in a distance measured
-    along a normal, for Normal Distance's REGISTRATION_ERROR: sqrt(b² + s²/n_eff), with b the
-    length of the mean residual vector after the fit (a systematic offset the motion could
-    not remove), s = RMS_after, and n_eff the number of cubes of side the largest
-    correspondence distance holding fitted points: residuals closer together than that are
-    counted as one independent measure (they share reference points and local surface
-    error), so s/sqrt(n_eff) is the standard error of the mean misfit.
+    The fit moves the survey only along the directions the stable areas determine (see
+    :mod:`.motion_uncertainty`); the others are reported in ``uncertainty.undetermined``
+    and refused when ``settings.undetermined`` is "refuse". A motion whose Wald statistic
+    (its parameters against their covariance) stays below the 95 % quantile of χ² does not
+    improve the fit significantly: the start (the initial transformation, or the identity)
+    is kept and ``applied`` is False.
+
+    ``registration_error`` (m), for Normal Distance's REGISTRATION_ERROR: the 95 % bound
+    of the displacement error the fitted motion leaves at any point of the survey's
+    ``survey_box`` (low, high corners in metres, default the bounds of ``compared_xyz``).
 
     Raises :class:`TooFewPointsError` when fewer than 10 paired driving points per unknown
-    are found, :class:`NotConvergedError` when ``max_iterations`` steps do not converge.
+    are found, :class:`NotConvergedError` when ``max_iterations`` steps do not converge,
+    :class:`UndeterminedError` (see above).
     """
     settings = settings or RegistrationSettings()
     progress = Progress.optional(progress)
@@ -402,7 +424,7 @@ def register(
         reference_normals = np.asarray(reference_normals, dtype=np.float64)
         if reference_normals.shape != reference_xyz.shape:
             raise RegistrationError(tr("There must be one normal (x, y, z) per reference point."))
-    matrix = _check(settings, reference_normals, compared_xyz.shape[0], stable_mask)
+    start = matrix = _check(settings, reference_normals, compared_xyz.shape[0], stable_mask)
     rigid = settings.motion == "rigid"
     needed = POINTS_PER_UNKNOWN * (6 if rigid else 3)
     where = (
@@ -425,12 +447,33 @@ def register(
         pairs, points, matrix, surveyed, fitted, settings, progress.sub(0.1, 0.95), motion
     )
     moved = motion(apply_transform(matrix, points))
-    _, _, vectors, residuals_after = pairs.match(moved)
+    q, n, vectors, residuals_after = pairs.match(moved)
     keep = fitted(residuals_after)
+    problem = Linearised.of(
+        moved[keep],
+        residuals_after[keep] if n is not None else vectors[keep],
+        None if n is None else n[keep],
+        rigid,
+    )
+    box = survey_box or (compared_xyz.min(axis=0), compared_xyz.max(axis=0))
+    box = tuple(apply_transform(matrix, np.asarray(box, dtype=float)))
+    motion_uncertainty = uncertainty(
+        problem,
+        moved[keep],
+        matrix @ np.linalg.inv(start),
+        settings.max_correspondence_distance,
+        box,
+        settings.trim_fraction if stable_mask is None else 0.0,
+    )
+    _refuse_undetermined(motion_uncertainty, settings)
+    applied = motion_uncertainty.significant
+    if not applied:  # no better than the start: the start is kept
+        matrix = start
+        moved = apply_transform(matrix, points)
+        _, _, vectors, residuals_after = pairs.match(moved)
+        keep = fitted(residuals_after)
     rms_after = _rms(residuals_after[keep])
     curve.append(rms_after)
-    n_eff = _independent_cells(moved[keep], settings.max_correspondence_distance)
-    bias = float(np.linalg.norm(vectors[keep].mean(axis=0)))
     progress.step(1.0)
     return RegistrationResult(
         matrix=matrix,
@@ -441,12 +484,27 @@ def register(
         rms_curve=np.asarray(curve),
         rms_before=rms_before,
         rms_after=rms_after,
-        registration_error=float(np.sqrt(bias * bias + rms_after * rms_after / n_eff)),
+        registration_error=motion_uncertainty.displacement_95,
         driving_points=int(np.count_nonzero(keep)),
         residuals_before=residuals_before,
         residuals_after=residuals_after,
         driving_index=driving,
         largest_motion=motion.largest,
+        uncertainty=motion_uncertainty,
+        applied=applied,
+    )
+
+
+def _refuse_undetermined(motion_uncertainty: MotionUncertainty, settings) -> None:
+    """Refuse a fit with undetermined directions when the user chose so."""
+    if not motion_uncertainty.undetermined or settings.undetermined != "refuse":
+        return
+    raise UndeterminedError(
+        tr(
+            "The stable areas do not determine the motion fully: {directions}. Add stable "
+            "areas that face other directions (ground sloping another way, a rock face across "
+            "the first one), or choose to leave these directions unmoved."
+        ).format(directions="; ".join(motion_uncertainty.undetermined))
     )
 
 

@@ -37,6 +37,7 @@ _MODULES = {
     "coregister": "registration",
     "moved_metadata": "registration",
     "read_transform": "registration",
+    "read_initial_transform": "registration",
     "transform_text": "registration",
     "series_report": "reports",
     "zones_report": "reports",

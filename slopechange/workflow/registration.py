@@ -10,6 +10,7 @@ metre factors (x, y, z, 1).
 from __future__ import annotations
 
 import dataclasses
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -68,20 +69,65 @@ def to_metres(matrix_file: np.ndarray, survey: Survey) -> np.ndarray:
     return scale @ matrix_file @ np.linalg.inv(scale)
 
 
+#: the largest INITIAL_TRANSFORM file read (bytes): 16 numbers take a few hundred
+TRANSFORM_FILE_LIMIT = 4096
+#: largest |RᵀR − I| of an initial transformation's rotation part taken as a rotation:
+#: 12 decimals (CloudCompare's files) give 1e-12, 6 typed decimals about 1e-6
+ORTHONORMAL_TOLERANCE = 1e-4
+
+
+def read_initial_transform(value: str) -> tuple[tuple[float, ...], ...]:
+    """INITIAL_TRANSFORM's 4×4 matrix: from the text file ``value`` (at most
+    :data:`TRANSFORM_FILE_LIMIT` bytes read), or from its 16 numbers typed row by row, as
+    CloudCompare users paste them; refuses anything else."""
+    if os.path.exists(value):
+        try:
+            with open(value, "rb") as handle:
+                data = handle.read(TRANSFORM_FILE_LIMIT + 1)
+            if len(data) > TRANSFORM_FILE_LIMIT:
+                raise ParameterError(
+                    tr(
+                        "The transformation file {file} holds more than {limit:,} bytes: a 4×4 "
+                        "matrix takes a few hundred. Give the text file of the matrix (4 lines "
+                        "of 4 numbers)."
+                    ).format(file=value, limit=TRANSFORM_FILE_LIMIT)
+                )
+            text = data.decode("utf-8")
+        except (OSError, UnicodeDecodeError) as error:
+            raise InputError(
+                tr(
+                    "The transformation file {file} cannot be read ({error}): give a text file "
+                    "of 4 lines of 4 numbers."
+                ).format(file=value, error=error)
+            ) from None
+        return read_transform(text, value)
+    if len(_numbers(value)) != 16:
+        raise ParameterError(
+            tr(
+                "INITIAL_TRANSFORM '{value}' is neither a file nor 16 numbers: give the text "
+                "file of a 4×4 matrix, or type its 16 numbers row by row separated by spaces, "
+                "as CloudCompare shows them."
+            ).format(value=value[:80])
+        )
+    return read_transform(value, tr("typed in INITIAL_TRANSFORM"))
+
+
+def _numbers(text: str) -> list[str]:
+    """The words of ``text`` split at spaces, tabs, line ends, commas and semicolons."""
+    return text.replace(",", " ").replace(";", " ").split()
+
+
 def read_transform(text: str, source: str) -> tuple[tuple[float, ...], ...]:
-    """The 4×4 matrix of a transformation file (CloudCompare's layout: 4 lines of 4 numbers
-    separated by spaces, tabs, commas or semicolons); refuses anything else."""
-    rows = [
-        line.replace(",", " ").replace(";", " ").split()
-        for line in text.splitlines()
-        if line.strip()
-    ]
+    """The 4×4 matrix of a transformation (CloudCompare's layout: 16 numbers, row by row,
+    on 4 lines or one, separated by spaces, tabs, commas or semicolons); refuses anything
+    else, and a rotation part that is not a rotation (|RᵀR − I| above
+    :data:`ORTHONORMAL_TOLERANCE`, or a mirror)."""
+    words = _numbers(text)
     try:
-        matrix = np.array([[float(value) for value in row] for row in rows], dtype=float)
+        matrix = np.array([float(value) for value in words], dtype=float)
     except ValueError:
         matrix = np.empty(0)
-    shape_ok = len(rows) == 4 and all(len(row) == 4 for row in rows)
-    if not shape_ok or matrix.shape != (4, 4) or not np.all(np.isfinite(matrix)):
+    if matrix.size != 16 or not np.all(np.isfinite(matrix)):
         raise ParameterError(
             tr(
                 "The transformation file {file} is not a 4×4 matrix of numbers: it must hold 4 "
@@ -89,12 +135,25 @@ def read_transform(text: str, source: str) -> tuple[tuple[float, ...], ...]:
                 "writes them."
             ).format(file=source)
         )
+    matrix = matrix.reshape(4, 4)
     if not np.allclose(matrix[3], (0.0, 0.0, 0.0, 1.0)):
         raise ParameterError(
             tr(
                 "The last line of the transformation file {file} must be 0 0 0 1 (a rigid "
                 "motion); it is {line}."
             ).format(file=source, line=" ".join(f"{v:g}" for v in matrix[3]))
+        )
+    rotation = matrix[:3, :3]
+    deviation = float(np.max(np.abs(rotation.T @ rotation - np.eye(3))))
+    if deviation > ORTHONORMAL_TOLERANCE or np.linalg.det(rotation) < 0:
+        raise ParameterError(
+            tr(
+                "The first 3 rows and columns of the transformation {file} are not a rotation "
+                "(RᵀR differs from the identity by up to {deviation:.2g}, tolerance {tolerance:g}, "
+                "or it mirrors): it would scale, shear or mirror the survey, which a rigid "
+                "co-registration cannot. Give a rigid transformation, with enough decimals "
+                "(CloudCompare writes 12)."
+            ).format(file=source, deviation=deviation, tolerance=ORTHONORMAL_TOLERANCE)
         )
     return tuple(tuple(float(v) for v in row) for row in matrix)
 
@@ -221,13 +280,15 @@ def engine_settings(settings: CoregistrationSettings, initial) -> EngineSettings
         max_iterations=settings.max_iterations,
         convergence=settings.convergence,
         initial_transform=initial,
+        undetermined=settings.undetermined,
     )
 
 
-def fit_motion(reference_xyz, normals, compared_xyz, engine, stable, log, progress):
+def fit_motion(reference_xyz, normals, compared_xyz, engine, stable, log, progress, box=None):
     """The engine's ICP of ``compared_xyz`` (m) onto ``reference_xyz`` (m, with its
     ``normals`` or None), driven by the ``stable`` points (every point without stable
-    areas); its refusals as the workflow's errors."""
+    areas), its registration error over the survey's ``box`` (low, high corners in m;
+    default the bounds of ``compared_xyz``); its refusals as the workflow's errors."""
     log.info(
         tr("Registering on {count:,} stable points").format(count=int(stable.inside.sum()))
         if stable.names
@@ -241,6 +302,7 @@ def fit_motion(reference_xyz, normals, compared_xyz, engine, stable, log, progre
             engine,
             stable.inside if stable.names else None,
             progress,
+            box,
         )
     except TooFewPointsError as error:
         raise InputError(f"{error}{_counts(stable)}") from None
@@ -248,6 +310,12 @@ def fit_motion(reference_xyz, normals, compared_xyz, engine, stable, log, progre
         raise InputError(f"{error} {tr('Nothing was written.')}") from None
     except RegistrationError as error:
         raise ParameterError(str(error)) from None
+
+
+def survey_box(extent, survey: Survey) -> tuple[np.ndarray, np.ndarray]:
+    """The low and high corners (m) of the survey's header ``extent`` (file units)."""
+    factors = np.asarray(survey.factors, dtype=float)
+    return np.asarray(extent.mins) * factors, np.asarray(extent.maxs) * factors
 
 
 def _stable(compared: Survey, areas: StableAreas | None, progress) -> StablePoints:
@@ -280,13 +348,18 @@ def residual_statistics(fit: RegistrationResult, stable: StablePoints, n: int):
 
 
 def log_fit(fit: RegistrationResult, log: Log) -> None:
+    """The fit in the log: the motion, the RMS, the registration error, and warnings for
+    the directions the stable areas do not determine and for a motion not applied."""
+    for text in fit_warnings(fit):
+        log.warning(text)
     rx, ry, rz = fit.rotation_deg
     tx, ty, tz = fit.centroid_shift
     log.info(
         tr(
             "Converged in {iterations} iterations on {count:,} points: rotation {rx:.4f}°, "
             "{ry:.4f}°, {rz:.4f}° about x, y, z; stable points moved by {tx:.4f}, {ty:.4f}, "
-            "{tz:.4f} m; RMS {before:.4f} m → {after:.4f} m; registration error {error:.4f} m"
+            "{tz:.4f} m; RMS {before:.4f} m → {after:.4f} m; registration error (95 % bound of the "
+            "motion's error over the survey) {error:.4f} m"
         ).format(
             iterations=fit.iterations,
             count=fit.driving_points,
@@ -303,6 +376,28 @@ def log_fit(fit: RegistrationResult, log: Log) -> None:
     )
 
 
+def fit_warnings(fit: RegistrationResult) -> list[str]:
+    """Sentences on what the fit left unmoved (for the log and the report)."""
+    texts = []
+    if fit.uncertainty is not None and fit.uncertainty.undetermined:
+        texts.append(
+            tr(
+                "The stable areas do not determine these directions of the motion, left "
+                "unmoved: {directions}. Add stable areas facing other directions to fix them."
+            ).format(directions="; ".join(fit.uncertainty.undetermined))
+        )
+    if not fit.applied:
+        texts.append(
+            tr(
+                "The fitted motion does not improve the fit significantly (test statistic "
+                "{statistic:.3g}, 95 % limit {limit:.3g}): it is within what the residuals' "
+                "noise allows, so the survey is left where it was (the initial "
+                "transformation, or unmoved)."
+            ).format(statistic=fit.uncertainty.statistic, limit=fit.uncertainty.limit)
+        )
+    return texts
+
+
 def moved_metadata(cloud: PointCloud, reference_path: str, settings, fit) -> dict:
     """The metadata stored in the moved survey: its own, and the registration's."""
     return {
@@ -314,5 +409,7 @@ def moved_metadata(cloud: PointCloud, reference_path: str, settings, fit) -> dic
             "rms_before": fit.rms_before,
             "rms_after": fit.rms_after,
             "registration_error": fit.registration_error,
+            "motion_applied": fit.applied,
+            "undetermined_directions": fit.uncertainty.undetermined if fit.uncertainty else [],
         },
     }

@@ -129,8 +129,9 @@ class CoregistrationSettings:
     """Co-registration of a survey onto the reference by ICP (thesis 2, 5.1.2): the
     reference's planes (for point-to-plane), the motion ("rigid" or "translation"), the
     method ("point_to_plane" or "point_to_point"), the largest correspondence distance (m),
-    the iterations, the convergence distance (m) and an initial 4×4 transformation (rows,
-    in the compared cloud's file units; None: identity)."""
+    the iterations, the convergence distance (m), an initial 4×4 transformation (rows,
+    in the compared cloud's file units; None: identity) and what to do with directions of
+    the motion the stable areas do not determine ("leave" them unmoved, or "refuse")."""
 
     normal: NormalSettings = field(default_factory=NormalSettings)
     motion: str = "rigid"
@@ -139,6 +140,7 @@ class CoregistrationSettings:
     max_iterations: int = 50
     convergence: float = 1e-4
     initial_transform: tuple[tuple[float, ...], ...] | None = None
+    undetermined: str = "leave"
 
     def metadata(self) -> dict:
         return {
@@ -151,6 +153,7 @@ class CoregistrationSettings:
             "initial_transform": None
             if self.initial_transform is None
             else [list(row) for row in self.initial_transform],
+            "undetermined_directions": self.undetermined,
         }
 
 

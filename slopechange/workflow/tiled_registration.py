@@ -68,6 +68,7 @@ from .registration import (
     initial_metres,
     log_fit,
     residual_statistics,
+    survey_box,
     to_file_units,
 )
 from .settings import CoregistrationSettings
@@ -250,8 +251,9 @@ def coregister_tiled(
                     ).format(limit=tiled.memory_limit_gb, kept=len(used.xyz), total=total)
                 )
         stable = StablePoints(used.extra, list(areas.names) if areas is not None else [])
+        box = survey_box(extents[1], compared)
         fit = fit_motion(
-            gathered.xyz, gathered.extra, used.xyz, engine, stable, log, progress.sub(0.5, 0.9)
+            gathered.xyz, gathered.extra, used.xyz, engine, stable, log, progress.sub(0.5, 0.9), box
         )
         if fit.largest_motion <= margin:
             break
