@@ -30,7 +30,7 @@ import numpy as np
 from ..i18n import tr
 from .grid import build_grid
 from .motion_uncertainty import Linearised, MotionUncertainty, uncertainty
-from .neighbours import nearest_neighbours, neighbour_grid
+from .neighbours import nearest_neighbours, neighbour_grid, typical_spacing
 from .progress import Progress
 
 MOTIONS = ("rigid", "translation")
@@ -190,11 +190,6 @@ def _point_to_point_step(p, q, rigid: bool) -> _Step:
     return _Step(_rotation_vector(rotation), p_mean, q_mean - p_mean)
 
 
-#: Reference points (the point and its nearest neighbours) whose centroid places the local
-#: plane of a reference point: the plane then carries 1/9 of a point's noise, not all of it.
-PLANE_POINTS = 9
-
-
 class _Pairs:
     """Nearest reference point of moved driving points, and their residuals."""
 
@@ -203,28 +198,17 @@ class _Pairs:
         self.grid = neighbour_grid(reference_xyz, 1, progress=progress.sub(0.0, 0.3))
         self.max_distance = float(settings.max_correspondence_distance)
         self.plane = settings.method == "point_to_plane"
+        #: typical spacing of the reference points (m), and the driving points last paired
+        #: with a reference point that has no normal
+        self.spacing = typical_spacing(reference_xyz)
+        self.without_normal = 0
         if self.plane:
             self.normals = reference_normals[self.grid.order]
-            self.offsets = self._plane_offsets(progress.sub(0.3, 1.0))
-
-    def _plane_offsets(self, progress):
-        """n · centroid of each reference point's local plane (the point and its nearest
-        neighbours within the largest correspondence distance)."""
-        _, index = nearest_neighbours(
-            self.grid, None, PLANE_POINTS - 1, self.max_distance, progress
-        )
-        found = index >= 0
-        total = self.grid.xyz.copy()
-        for column in range(index.shape[1]):
-            total[found[:, column]] += self.grid.xyz[index[found[:, column], column]]
-        centroid = total / (1 + found.sum(axis=1))[:, None]
-        return np.einsum("ij,ij->i", centroid, self.normals)
 
     def match(self, points, progress=None):
-        """Paired reference points and normals, residual vectors (to the local plane along
-        n, or p − q) and scalar residuals (signed distance to the local plane of the paired
-        reference point, or |p − q| point to point; 0 for a point that coincides with its
-        reference point, which lies on the reference):
+        """Paired reference points and normals, residual vectors (to the tangent plane along
+        n, or p − q) and scalar residuals (signed distance (p − q) · n to the tangent plane
+        of the paired reference point q, or |p − q| point to point):
         NaN where no reference point lies within the largest correspondence distance."""
         distance, index = nearest_neighbours(self.grid, points, 1, self.max_distance, progress)
         paired = index[:, 0] >= 0
@@ -233,8 +217,8 @@ class _Pairs:
         gap = points - q
         if self.plane:
             n = self.normals[j]
-            residual = np.einsum("ij,ij->i", points, n) - self.offsets[j]
-            residual[distance[:, 0] == 0.0] = 0.0
+            residual = np.einsum("ij,ij->i", gap, n)
+            self.without_normal = int(np.count_nonzero(paired & np.isnan(residual)))
             vectors = residual[:, None] * n
         else:
             n = None
@@ -306,13 +290,32 @@ def _driving_points(compared_xyz, stable_mask, needed, where, settings):
     return driving[spatial.order], spatial.xyz
 
 
-def _fitted(residual, needed, where, settings, trim, strict=True):
+def _fitted(residual, needed, where, settings, trim, pairs, strict=True):
     """Paired driving points kept for the fit (the largest |residual| trimmed when ``trim``);
     too few are refused when ``strict``, else none is kept."""
     keep = np.isfinite(residual)
     found = int(np.count_nonzero(keep))
     if found < needed and not strict:
         return np.zeros_like(keep)
+    if found < needed and pairs.without_normal:
+        raise TooFewPointsError(
+            tr(
+                "Only {count} compared points {where} have a reference point with a normal "
+                "within {distance:g} m; {missing:,} more are paired with reference points "
+                "that have no normal: the normals' cube holds too few reference points at "
+                "their spacing of about {spacing:.2g} m. Give a larger cube half-side R "
+                "(about {suggested:g} m here) and run again."
+            ).format(
+                count=found,
+                where=where,
+                distance=settings.max_correspondence_distance,
+                missing=pairs.without_normal,
+                spacing=pairs.spacing,
+                suggested=np.ceil(2.0 * np.sqrt(5.0) * pairs.spacing) / 2.0,
+            ),
+            found,
+            needed,
+        )
     if found < needed:
         raise TooFewPointsError(
             tr(
@@ -394,12 +397,12 @@ def register(
     point drives it and, at each step, the ``trim_fraction`` with the largest |residual| is
     left out (robust to real change in the overlap).
 
-    Residuals are signed distances to the local plane of the paired (nearest) reference
-    point: its normal, through the centroid of it and its 8 nearest neighbours
-    (point-to-plane), or distances to the nearest reference point (point-to-point); a
-    compared point that coincides with its reference point has none (it lies on the
-    reference), so a survey registered onto itself has no residual and keeps its place.
-    RMS values are over the fitted (paired, trimmed) driving points.
+    Residuals are signed distances to the tangent plane of the paired (nearest) reference
+    point q, (p − q) · n (point-to-plane), or distances to the nearest reference point
+    (point-to-point): unbiased where the surface is curved (a plane through the centroid
+    of q's neighbours is not, and on the mountain sample that bias alone made a 6 cm
+    motion look significant), and none for a survey registered onto itself. RMS values
+    are over the fitted (paired, trimmed) driving points.
 
     The fit moves the survey only along the directions the stable areas determine (see
     :mod:`.motion_uncertainty`); the others are reported in ``uncertainty.undetermined``
@@ -438,6 +441,7 @@ def register(
         where=where,
         settings=settings,
         trim=stable_mask is None and settings.trim_fraction > 0,
+        pairs=pairs,
     )
     surveyed = pairs.match(points)
     residuals_before = surveyed[3]
