@@ -179,7 +179,10 @@ def uncertainty(
 def _displacement_bound(scaled: np.ndarray, problem: Linearised, box) -> float:
     """sqrt(χ²₃(95 %) · the largest eigenvalue of the displacement covariance A C Aᵀ over
     the corners of ``box``), A(x) = [−[x − c]× / L, I]: a convex function of x, so the
-    corners bound it over the whole survey."""
+    corners bound it over the whole survey. Conservative: on 40 noisy trials of the
+    synthetic slope the survey's true worst error was inside it 40 times, at 0.56 of it
+    (median); the exact 95 % quantile of |A δ| at the worst corner held only 31 times,
+    the worst error over the survey being larger than that at one corner."""
     low, high = (np.asarray(corner, dtype=float) for corner in box)
     largest = 0.0
     for corner in np.array(np.meshgrid(*zip(low, high))).reshape(3, -1).T:
@@ -197,13 +200,13 @@ def _orientation(axis: np.ndarray) -> str:
     if axis[2] < 0:
         axis = -axis
     plunge = float(np.degrees(np.arcsin(min(axis[2], 1.0))))
-    azimuth = float(np.degrees(np.arctan2(axis[0], axis[1]))) % 360.0
+    azimuth = round(float(np.degrees(np.arctan2(axis[0], axis[1])))) % 360
     if plunge > 80.0:
         return tr("vertical")
     if plunge < 10.0:
-        return tr("horizontal at azimuth {azimuth:.0f}°").format(azimuth=azimuth % 180.0)
+        return tr("horizontal at azimuth {azimuth:.0f}°").format(azimuth=azimuth % 180)
     return tr("plunging {plunge:.0f}° towards azimuth {azimuth:.0f}°").format(
-        plunge=plunge, azimuth=(azimuth + 180.0) % 360.0
+        plunge=plunge, azimuth=(azimuth + 180) % 360
     )
 
 
@@ -215,7 +218,7 @@ def _plane(normal: np.ndarray) -> str:
     dip = float(np.degrees(np.arccos(min(normal[2], 1.0))))
     if dip < 10.0:
         return tr("horizontal")
-    azimuth = float(np.degrees(np.arctan2(normal[0], normal[1]))) % 360.0
+    azimuth = round(float(np.degrees(np.arctan2(normal[0], normal[1])))) % 360
     return tr("dipping {dip:.0f}° towards azimuth {azimuth:.0f}°").format(dip=dip, azimuth=azimuth)
 
 

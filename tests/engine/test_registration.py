@@ -1,5 +1,7 @@
 """Registration engine: ICP on stable areas recovers known motions (issue 11)."""
 
+import contextlib
+import dataclasses
 import functools
 import os
 import sys
@@ -23,6 +25,7 @@ from slopechange.engine.registration import (  # noqa: E402
     RegistrationError,
     RegistrationSettings,
     TooFewPointsError,
+    UndeterminedError,
     apply_transform,
     register,
     rotation_angles,
@@ -107,7 +110,10 @@ def test_known_motion_recovered_in_every_quadrant_and_on_a_vertical_face(dip_dir
     assert abs(result.rms_after / noise_only - 1.0) < 0.1
     assert result.rms_curve[0] > result.rms_curve[-1] == pytest.approx(result.rms_after)
     assert result.rms_curve.size == result.iterations + 1
-    assert 0 < result.registration_error < 0.001
+    # REGISTRATION_ERROR bounds the error the fit left at 95 %: above the true worst error,
+    # and of its order (a few mm on 250,000 points with 1 cm of noise).
+    assert worst_error(result, moved, compared) < result.registration_error < 0.005
+    assert result.applied and not result.uncertainty.undetermined
     stable_count = int(np.count_nonzero(stable))
     assert result.residuals_after.shape == (stable_count,)
     assert set(result.driving_index) == set(np.flatnonzero(stable))
@@ -241,3 +247,83 @@ def test_cancel_stops_the_registration():
     reference, normals, compared, stable = surveys(45.0)
     with pytest.raises(Canceled):
         register(reference, normals, compared, SETTINGS, stable, Progress(is_canceled=lambda: True))
+
+
+def planes(count, normals_of_planes, seed, noise=0.005):
+    """``count`` points on each plane through the origin with the given normals (squares
+    of 20 m about (10, 10, 0) in the plane), 5 mm of noise along the normal, with their
+    exact unit normals."""
+    rng = np.random.default_rng(seed)
+    points, normals = [], []
+    for normal in normals_of_planes:
+        normal = np.asarray(normal, dtype=float) / np.linalg.norm(normal)
+        u = np.cross(normal, [0.0, 0.0, 1.0] if abs(normal[2]) < 0.9 else [1.0, 0.0, 0.0])
+        u /= np.linalg.norm(u)
+        v = np.cross(normal, u)
+        a, b = rng.uniform(-10.0, 10.0, (2, count))
+        xyz = np.outer(a, u) + np.outer(b, v) + np.outer(rng.normal(0.0, noise, count), normal)
+        points.append(xyz + (10.0, 10.0, 0.0))
+        normals.append(np.tile(normal, (count, 1)))
+    return np.vstack(points), np.vstack(normals)
+
+
+ROAD = [(0.0, 0.3, 1.0)]  # one plane, dipping 17° towards the north
+CORNER = [(0.0, 0.3, 1.0), (1.0, 0.0, 0.2), (0.2, 1.0, 0.0)]  # three orthogonal-ish planes
+
+
+def test_one_plane_leaves_its_in_plane_motion_unmoved_and_three_planes_fix_everything():
+    shift = np.array([0.03, -0.02, 0.01])
+    for normals_of_planes, undetermined in ((ROAD, 2), (CORNER, 0)):
+        reference, normals = planes(20_000, normals_of_planes, seed=0)
+        compared = planes(20_000, normals_of_planes, seed=1)[0] + shift
+        result = register(reference, normals, compared, SETTINGS)
+        moved = apply_transform(result.matrix, compared)
+        assert len(result.uncertainty.undetermined) == undetermined
+        if undetermined:
+            # the in-plane shifts and the rotation about the normal stay as surveyed: the
+            # motion is along the plane's normal only, and removes the shift's part on it
+            normal = np.asarray(ROAD[0]) / np.linalg.norm(ROAD[0])
+            displacement = moved - compared
+            assert np.allclose(displacement, np.outer(displacement @ normal, normal), atol=2e-4)
+            assert np.abs(displacement @ normal + shift @ normal).max() < 5e-4
+            assert "shift within a plane dipping 17° towards azimuth 0°" in (
+                result.uncertainty.undetermined
+            )
+        else:
+            assert np.abs(moved - (compared - shift)).max() < 1e-3
+        refusal = pytest.raises(UndeterminedError, match="do not determine")
+        with refusal if undetermined else contextlib.nullcontext():
+            register(
+                reference, normals, compared, dataclasses.replace(SETTINGS, undetermined="refuse")
+            )
+
+
+def test_a_survey_registered_onto_itself_or_onto_an_aligned_survey_is_not_moved():
+    reference, normals, compared, stable = surveys(225.0)
+    itself = register(reference, normals, reference, SETTINGS, stable)
+    assert np.array_equal(itself.matrix, np.eye(4)) and not itself.applied
+    assert itself.rms_after == 0.0
+    # an aligned, independently sampled survey: kept, or moved by less than its noise allows
+    aligned = register(reference, normals, compared, SETTINGS, stable)
+    assert worst_error(aligned, compared, compared) < 0.002
+
+
+def test_the_95_percent_registration_error_covers_the_true_error_in_about_95_percent():
+    """40 noisy copies of a 20,000-point slope moved by the known motion, registered on the
+    whole overlap (10 % trimmed): the true worst error of the survey's points is inside
+    REGISTRATION_ERROR in 34 or more (38 expected), and the bound is not many times it."""
+    count = 20_000
+    reference = rough_slope(count, seed=0)
+    attributes = morphometry(reference, 1.0)
+    normals = np.c_[attributes["normal_x"], attributes["normal_y"], attributes["normal_z"]]
+    ratios = []
+    for trial in range(40):
+        truth = rough_slope(count, seed=100 + trial)
+        moved = apply_transform(motion(reference.mean(axis=0)), truth)
+        result = register(
+            reference, normals, moved, RegistrationSettings(max_correspondence_distance=0.5)
+        )
+        ratios.append(worst_error(result, moved, truth) / result.registration_error)
+    inside = int(np.count_nonzero(np.asarray(ratios) <= 1.0))
+    assert 34 <= inside
+    assert np.median(ratios) > 0.3
