@@ -468,6 +468,10 @@
       <translation>Movimento</translation>
     </message>
     <message>
+      <source>Directions of the motion the stable areas do not determine</source>
+      <translation>Direzioni del moto che le aree stabili non determinano</translation>
+    </message>
+    <message>
       <source>Registration method</source>
       <translation>Metodo di registrazione</translation>
     </message>
@@ -592,6 +596,14 @@
       <translation>Solo traslazione</translation>
     </message>
     <message>
+      <source>Leave them unmoved, with a warning</source>
+      <translation>Lasciarle ferme, con un avviso</translation>
+    </message>
+    <message>
+      <source>Refuse the registration</source>
+      <translation>Rifiutare la registrazione</translation>
+    </message>
+    <message>
       <source>Point-to-plane ICP (default)</source>
       <translation>ICP punto-piano (predefinito)</translation>
     </message>
@@ -604,8 +616,8 @@
       <translation>Semilato R del cubo per le normali del riferimento (m)</translation>
     </message>
     <message>
-      <source>Initial transformation (4×4 text file, e.g. from CloudCompare)</source>
-      <translation>Trasformazione iniziale (file di testo 4×4, es. da CloudCompare)</translation>
+      <source>Initial transformation (4×4 text file, e.g. from CloudCompare, or its 16 numbers typed row by row)</source>
+      <translation>Trasformazione iniziale (file di testo 4×4, es. da CloudCompare, o i suoi 16 numeri digitati riga per riga)</translation>
     </message>
     <message>
       <source>LAS classes kept, e.g. 2 or 2, 3 (empty: every class)</source>
@@ -704,6 +716,58 @@
       <translation>File di testo (*.txt)</translation>
     </message>
     <message>
+      <source>Installing the Python packages of Slope Change</source>
+      <translation>Installazione dei pacchetti Python di Slope Change</translation>
+    </message>
+    <message>
+      <source>Slope Change</source>
+      <translation>Slope Change</translation>
+    </message>
+    <message>
+      <source>Install</source>
+      <translation>Installa</translation>
+    </message>
+    <message>
+      <source>The packages are installed: the algorithms run now.</source>
+      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
+    </message>
+    <message>
+      <source>needs the Python packages {}, which this QGIS cannot import.</source>
+      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
+    </message>
+    <message>
+      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
+      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
+    </message>
+    <message>
+      <source>Slope change</source>
+      <translation>Variazioni dei versanti</translation>
+    </message>
+    <message>
+      <source>Negative zones (detachment)</source>
+      <translation>Zone negative (distacco)</translation>
+    </message>
+    <message>
+      <source>Positive zones (bulge, deposit)</source>
+      <translation>Zone positive (rigonfiamento, deposito)</translation>
+    </message>
+    <message>
+      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
+      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
+    </message>
+    <message>
+      <source>Slope change workflow (model)</source>
+      <translation>Flusso di lavoro Slope Change (modello)</translation>
+    </message>
+    <message>
+      <source>Slope change {}</source>
+      <translation>Variazioni dei versanti {}</translation>
+    </message>
+    <message>
+      <source>Dask scheduler address for large surveys (empty: this computer)</source>
+      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
+    </message>
+    <message>
       <source>k of outlier removal</source>
       <translation>k della rimozione dei punti anomali</translation>
     </message>
@@ -772,6 +836,50 @@
       <translation>Il semilato del cubo deve essere positivo.</translation>
     </message>
     <message>
+      <source>vertical</source>
+      <translation>verticale</translation>
+    </message>
+    <message>
+      <source>horizontal</source>
+      <translation>orizzontale</translation>
+    </message>
+    <message>
+      <source>plunging {plunge:.0f}° towards azimuth {azimuth:.0f}°</source>
+      <translation>inclinato di {plunge:.0f}° verso l'azimut {azimuth:.0f}°</translation>
+    </message>
+    <message>
+      <source>dipping {dip:.0f}° towards azimuth {azimuth:.0f}°</source>
+      <translation>inclinato di {dip:.0f}° verso l'azimut {azimuth:.0f}°</translation>
+    </message>
+    <message>
+      <source>horizontal at azimuth {azimuth:.0f}°</source>
+      <translation>orizzontale all'azimut {azimuth:.0f}°</translation>
+    </message>
+    <message>
+      <source>shift along a line {orientation}</source>
+      <translation>traslazione lungo una retta {orientation}</translation>
+    </message>
+    <message>
+      <source>shift within a plane {plane}</source>
+      <translation>traslazione entro un piano {plane}</translation>
+    </message>
+    <message>
+      <source>any shift</source>
+      <translation>qualsiasi traslazione</translation>
+    </message>
+    <message>
+      <source>rotation about an axis {orientation}</source>
+      <translation>rotazione attorno a un asse {orientation}</translation>
+    </message>
+    <message>
+      <source>rotation about any axis in a plane {plane}</source>
+      <translation>rotazione attorno a qualsiasi asse in un piano {plane}</translation>
+    </message>
+    <message>
+      <source>any rotation</source>
+      <translation>qualsiasi rotazione</translation>
+    </message>
+    <message>
       <source>The number of neighbours must be at least 1.</source>
       <translation>Il numero di vicini deve essere almeno 1.</translation>
     </message>
@@ -832,8 +940,16 @@
       <translation>La registrazione non è arrivata a convergenza in {steps} iterazioni: l'ultimo passo ha ancora spostato punti di {largest:.2g} m (convergenza {convergence:g} m), con un RMS di {rms:.4g} m. Consentite più iterazioni o una distanza di convergenza maggiore, oppure indicate una trasformazione iniziale approssimata.</translation>
     </message>
     <message>
+      <source>The stable areas do not determine the motion fully: {directions}. Add stable areas that face other directions (ground sloping another way, a rock face across the first one), or choose to leave these directions unmoved.</source>
+      <translation>Le aree stabili non determinano del tutto il moto: {directions}. Aggiungete aree stabili rivolte in altre direzioni (terreno inclinato in un altro verso, una parete di roccia di traverso alla prima), oppure scegliete di lasciare ferme queste direzioni.</translation>
+    </message>
+    <message>
       <source>Only {count} compared points lie {where}; the registration needs at least {needed}. Draw larger or more stable areas.</source>
       <translation>Solo {count} punti confrontati si trovano {where}; la registrazione ne richiede almeno {needed}. Disegnate aree stabili più grandi o più numerose.</translation>
+    </message>
+    <message>
+      <source>Only {count} compared points {where} have a reference point with a normal within {distance:g} m; {missing:,} more are paired with reference points that have no normal: the normals' cube holds too few reference points at their spacing of about {spacing:.2g} m. Give a larger cube half-side R (about {suggested:g} m here) and run again.</source>
+      <translation>Solo {count} punti confrontati {where} hanno un punto di riferimento con una normale entro {distance:g} m; altri {missing:,} sono accoppiati a punti di riferimento senza normale: il cubo delle normali contiene troppo pochi punti di riferimento alla loro spaziatura di circa {spacing:.2g} m. Indicate un semilato del cubo R maggiore (qui circa {suggested:g} m) e rieseguite.</translation>
     </message>
     <message>
       <source>Only {count} compared points {where} have a reference point within {distance:g} m; the registration needs at least {needed}. Check that the surveys overlap, give a coarse initial transformation or a larger correspondence distance.</source>
@@ -1038,58 +1154,6 @@
     <message>
       <source>'{name}' cannot be written tile by tile: use a .copc.laz or a .vpc (virtual point cloud) output.</source>
       <translation>'{name}' non può essere scritto a tasselli: come output usate un .copc.laz o un .vpc (nuvola di punti virtuale).</translation>
-    </message>
-    <message>
-      <source>Installing the Python packages of Slope Change</source>
-      <translation>Installazione dei pacchetti Python di Slope Change</translation>
-    </message>
-    <message>
-      <source>Slope Change</source>
-      <translation>Slope Change</translation>
-    </message>
-    <message>
-      <source>Install</source>
-      <translation>Installa</translation>
-    </message>
-    <message>
-      <source>The packages are installed: the algorithms run now.</source>
-      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
-    </message>
-    <message>
-      <source>needs the Python packages {}, which this QGIS cannot import.</source>
-      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
-    </message>
-    <message>
-      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
-      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
-    </message>
-    <message>
-      <source>Slope change</source>
-      <translation>Variazioni dei versanti</translation>
-    </message>
-    <message>
-      <source>Negative zones (detachment)</source>
-      <translation>Zone negative (distacco)</translation>
-    </message>
-    <message>
-      <source>Positive zones (bulge, deposit)</source>
-      <translation>Zone positive (rigonfiamento, deposito)</translation>
-    </message>
-    <message>
-      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
-      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
-    </message>
-    <message>
-      <source>Slope change workflow (model)</source>
-      <translation>Flusso di lavoro Slope Change (modello)</translation>
-    </message>
-    <message>
-      <source>Slope change {}</source>
-      <translation>Variazioni dei versanti {}</translation>
-    </message>
-    <message>
-      <source>Dask scheduler address for large surveys (empty: this computer)</source>
-      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
     </message>
     <message>
       <source>; blue: negative change, red: positive change, darker: larger area</source>
@@ -1404,6 +1468,10 @@
       <translation>nessuno</translation>
     </message>
     <message>
+      <source>typed in INITIAL_TRANSFORM</source>
+      <translation>digitata in INITIAL_TRANSFORM</translation>
+    </message>
+    <message>
       <source>Registering on the whole overlap (the 10 % largest residuals left out)</source>
       <translation>Registrazione su tutta la sovrapposizione (escluso il 10 % dei residui più grandi)</translation>
     </message>
@@ -1420,8 +1488,12 @@
       <translation>Punti per poligono stabile: {counts}.</translation>
     </message>
     <message>
-      <source>Converged in {iterations} iterations on {count:,} points: rotation {rx:.4f}°, {ry:.4f}°, {rz:.4f}° about x, y, z; stable points moved by {tx:.4f}, {ty:.4f}, {tz:.4f} m; RMS {before:.4f} m → {after:.4f} m; registration error {error:.4f} m</source>
-      <translation>Convergenza in {iterations} iterazioni su {count:,} punti: rotazione {rx:.4f}°, {ry:.4f}°, {rz:.4f}° attorno a x, y, z; punti stabili spostati di {tx:.4f}, {ty:.4f}, {tz:.4f} m; RMS {before:.4f} m → {after:.4f} m; errore di registrazione {error:.4f} m</translation>
+      <source>Converged in {iterations} iterations on {count:,} points: rotation {rx:.4f}°, {ry:.4f}°, {rz:.4f}° about x, y, z; stable points moved by {tx:.4f}, {ty:.4f}, {tz:.4f} m; RMS {before:.4f} m → {after:.4f} m; registration error (95 % bound of the motion's error over the survey) {error:.4f} m</source>
+      <translation>Convergenza in {iterations} iterazioni su {count:,} punti: rotazione {rx:.4f}°, {ry:.4f}°, {rz:.4f}° attorno a x, y, z; punti stabili spostati di {tx:.4f}, {ty:.4f}, {tz:.4f} m; RMS {before:.4f} m → {after:.4f} m; errore di registrazione (limite al 95 % dell'errore del moto sul rilievo) {error:.4f} m</translation>
+    </message>
+    <message>
+      <source>INITIAL_TRANSFORM '{value}' is neither a file nor 16 numbers: give the text file of a 4×4 matrix, or type its 16 numbers row by row separated by spaces, as CloudCompare shows them.</source>
+      <translation>INITIAL_TRANSFORM '{value}' non è né un file né 16 numeri: indicate il file di testo di una matrice 4×4, o digitatene i 16 numeri riga per riga separati da spazi, come li mostra CloudCompare.</translation>
     </message>
     <message>
       <source>The transformation file {file} is not a 4×4 matrix of numbers: it must hold 4 lines of 4 numbers separated by spaces (the last line 0 0 0 1), as CloudCompare writes them.</source>
@@ -1432,6 +1504,10 @@
       <translation>L'ultima riga del file di trasformazione {file} deve essere 0 0 0 1 (un movimento rigido); è {line}.</translation>
     </message>
     <message>
+      <source>The first 3 rows and columns of the transformation {file} are not a rotation (RᵀR differs from the identity by up to {deviation:.2g}, tolerance {tolerance:g}, or it mirrors): it would scale, shear or mirror the survey, which a rigid co-registration cannot. Give a rigid transformation, with enough decimals (CloudCompare writes 12).</source>
+      <translation>Le prime 3 righe e colonne della trasformazione {file} non sono una rotazione (RᵀR differisce dall'identità fino a {deviation:.2g}, tolleranza {tolerance:g}, oppure specchia): scalerebbe, deformerebbe o specchierebbe il rilievo, cosa che una coregistrazione rigida non può fare. Indicate una trasformazione rigida, con abbastanza decimali (CloudCompare ne scrive 12).</translation>
+    </message>
+    <message>
       <source>Fitting the reference's local planes (R = {size} m)</source>
       <translation>Adattamento dei piani locali del riferimento (R = {size} m)</translation>
     </message>
@@ -1440,8 +1516,24 @@
       <translation>Registrazione su {count:,} punti stabili</translation>
     </message>
     <message>
+      <source>The stable areas do not determine these directions of the motion, left unmoved: {directions}. Add stable areas facing other directions to fix them.</source>
+      <translation>Le aree stabili non determinano queste direzioni del moto, lasciate ferme: {directions}. Aggiungete aree stabili rivolte in altre direzioni per fissarle.</translation>
+    </message>
+    <message>
+      <source>The fitted motion does not improve the fit significantly (test statistic {statistic:.3g}, 95 % limit {limit:.3g}): it is within what the residuals' noise allows, so the survey is left where it was (the initial transformation, or unmoved).</source>
+      <translation>Il moto adattato non migliora l'adattamento in modo significativo (statistica del test {statistic:.3g}, limite al 95 % {limit:.3g}): rientra in ciò che il rumore dei residui consente, quindi il rilievo resta dov'era (la trasformazione iniziale, o fermo).</translation>
+    </message>
+    <message>
       <source>Nothing was written.</source>
       <translation>Non è stato scritto nulla.</translation>
+    </message>
+    <message>
+      <source>The transformation file {file} holds more than {limit:,} bytes: a 4×4 matrix takes a few hundred. Give the text file of the matrix (4 lines of 4 numbers).</source>
+      <translation>Il file di trasformazione {file} contiene più di {limit:,} byte: una matrice 4×4 ne occupa qualche centinaio. Indicate il file di testo della matrice (4 righe di 4 numeri).</translation>
+    </message>
+    <message>
+      <source>The transformation file {file} cannot be read ({error}): give a text file of 4 lines of 4 numbers.</source>
+      <translation>Il file di trasformazione {file} non si può leggere ({error}): indicate un file di testo di 4 righe di 4 numeri.</translation>
     </message>
     <message>
       <source>the point's own 95 % level of detection</source>
@@ -1664,8 +1756,12 @@
       <translation>RMS dopo (m)</translation>
     </message>
     <message>
-      <source>registration error (m)</source>
-      <translation>errore di registrazione (m)</translation>
+      <source>registration error (m, 95 % bound over the survey)</source>
+      <translation>errore di registrazione (m, limite al 95 % sul rilievo)</translation>
+    </message>
+    <message>
+      <source>motion applied</source>
+      <translation>moto applicato</translation>
     </message>
     <message>
       <source>iterations</source>
@@ -1732,6 +1828,10 @@
       <translation>Convergenza: RMS dei residui adattati prima di ogni passo e dopo l'ultimo</translation>
     </message>
     <message>
+      <source>shift of the fitted points' centroid (m)</source>
+      <translation>traslazione del baricentro dei punti adattati (m)</translation>
+    </message>
+    <message>
       <source>outlier limit (m)</source>
       <translation>limite dei punti anomali (m)</translation>
     </message>
@@ -1788,6 +1888,10 @@
       <translation>mediana (m)</translation>
     </message>
     <message>
+      <source>registration error (m)</source>
+      <translation>errore di registrazione (m)</translation>
+    </message>
+    <message>
       <source>Each later survey registered onto the reference on the stable areas first</source>
       <translation>Ogni rilievo successivo registrato prima sul riferimento, sulle aree stabili</translation>
     </message>
@@ -1842,6 +1946,10 @@
     <message>
       <source>alert</source>
       <translation>allerta</translation>
+    </message>
+    <message>
+      <source>Standard errors of the motion (from the fit's normal equations, residuals correlated within {effect:.2g} points counted once; 0 for directions the stable areas do not determine). Test of the motion: {statistic:.3g} against {limit:.3g} at 95 % — the motion is applied only above it, when it improves the fit significantly.</source>
+      <translation>Errori standard del moto (dalle equazioni normali dell'adattamento, residui correlati entro {effect:.2g} punti contati una volta; 0 per le direzioni che le aree stabili non determinano). Test del moto: {statistic:.3g} contro {limit:.3g} al 95 % — il moto è applicato solo sopra il limite, quando migliora l'adattamento in modo significativo.</translation>
     </message>
     <message>
       <source>no thresholds given</source>
@@ -2484,16 +2592,33 @@ largest residuals are left out (robust to moderate change in the overlap). Fewer
 points per unknown (60 for a rigid motion, 30 for a translation) are refused, with the count
 per polygon.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Motion&lt;/b&gt;: rigid (rotation and translation, 6 degrees of freedom) or translation only.
-&lt;b&gt;Method&lt;/b&gt;: point-to-plane ICP (default: distance of each point to the reference's local
-plane, from the reference's normals of cube half-side R; a Morphometry output made with the
-same R is reused) or point-to-point ICP (distance to the nearest reference point).
-&lt;b&gt;Largest correspondence distance&lt;/b&gt; (m): a compared point farther than this from every
+&lt;b&gt;Method&lt;/b&gt;: point-to-plane ICP (default: distance of each point to the tangent plane of its
+nearest reference point, from the reference's normals of cube half-side R; a Morphometry
+output made with the same R is reused) or point-to-point ICP (distance to the nearest
+reference point). On sparse airborne lidar (under 1 point/m²) R must hold about 20 points:
+a run whose stable points find no reference normal says so and suggests an R from the point
+spacing.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;What the stable areas cannot determine&lt;/b&gt;: one planar stable area (a road, a quarry
+floor, one rock face) fixes only the motion along its normal and the two tilts; the shifts
+within it and the rotation about its normal are free. The fit finds such directions in its
+normal equations (an eigenvalue under 0.001 of the largest) and says which in the log and the
+report, e.g. "shift within a plane dipping 17° towards azimuth 0°". &lt;b&gt;Directions the stable
+areas do not determine&lt;/b&gt;: leave them unmoved, with a warning (default), or refuse the
+registration, naming the stable areas to add.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;A motion that does not improve the fit is not applied&lt;/b&gt;: the fitted motion is tested
+against its own uncertainty (Wald test, its parameters against their covariance, χ² at 95 %);
+below the limit it is what the noise and the resampling of the surveys allow, and the survey
+is left where it was (the initial transformation, or unmoved), said in the log and the
+report. A survey registered onto itself has no residual and is not moved.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Largest correspondence distance&lt;/b&gt; (m): a compared point farther than this from every
 reference point is not paired; it must exceed the misalignment. &lt;b&gt;Convergence&lt;/b&gt; (m): the
 fit stops when the last step moved no point more than this; a fit that does not converge in
 the largest number of iterations stops with its last RMS, and nothing is written.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Initial transformation&lt;/b&gt;: an optional text file of 4 lines of 4 numbers separated by
-spaces (e.g. a coarse alignment saved by CloudCompare), in the compared cloud's coordinates;
-it is applied before the fit and is part of the result.&lt;/p&gt;
+spaces (e.g. a coarse alignment saved by CloudCompare; at most 4 KB are read), or its 16
+numbers typed row by row as CloudCompare shows them, in the compared cloud's coordinates; it
+is applied before the fit and is part of the result. Its first 3 rows and columns must be a
+rotation (|RᵀR − I| at most 0.0001, no mirror): a scale or a shear is refused.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Large surveys&lt;/b&gt; (advanced &lt;b&gt;MEMORY_LIMIT&lt;/b&gt;, GB, and &lt;b&gt;DASK_SCHEDULER&lt;/b&gt;): when a
 survey needs more than the memory limit, a Dask scheduler is given or the output is a .vpc,
 the registration runs tile by tile with the fit of the run in memory: the stable points and
@@ -2505,15 +2630,15 @@ driven by a regular subset of the stable points, said in the log with the count 
 matrix (moved point = matrix × (x, y, z, 1), in the compared file's units) as 4 lines of 4
 numbers separated by spaces, the layout CloudCompare reads with &lt;i&gt;-APPLY_TRANS&lt;/i&gt; and
 writes; RMS_BEFORE and RMS_AFTER (m), the RMS of the residuals of the fitted stable points
-(distance to the reference's local plane, or to the nearest point) before and after;
-&lt;b&gt;REGISTRATION_ERROR&lt;/b&gt; (m), the uncertainty the alignment leaves in a distance measured
-along a normal, to give to Normal Distance's REGISTRATION_ERROR: sqrt(b² + s²/n), with b the
-length of the mean residual vector after the fit (an offset the motion could not remove),
-s = RMS_AFTER and n the number of cubes, of side the largest correspondence distance, that
-hold fitted points (residuals closer together count as one independent measure). The report
-gives the matrix, the rotation angles and translation, histograms of the residuals before and
-after, a table of the residuals per stable polygon (a polygon whose mean or σ after the fit
-stands out has probably moved: leave it out) and the convergence curve.&lt;/p&gt;
+(distance to the reference's tangent plane, or to the nearest point) before and after;
+&lt;b&gt;REGISTRATION_ERROR&lt;/b&gt; (m), to give to Normal Distance's REGISTRATION_ERROR: the 95 %
+bound of the error the fitted motion leaves at any point of the compared survey, from the
+covariance of the six parameters of the fit (σ² of the residuals times the inverse normal
+matrix, residuals correlated within cubes of the correspondence distance counted once) at the
+corners of the survey, where the rotations' lever is longest. The report gives the matrix, the
+rotation angles and translation, the standard errors of the motion and its test, the
+directions left unmoved, histograms of the residuals before and after, a table of the
+residuals per stable polygon (a polygon whose mean or σ after the fit stands out has probably moved: leave it out) and the convergence curve.&lt;/p&gt;
 </source>
       <translation>&lt;p&gt;Sposta il rilievo &lt;b&gt;confrontato&lt;/b&gt; sul &lt;b&gt;riferimento&lt;/b&gt; con ICP (Iterative Closest
 Point) adattato su aree che si sa non essersi mosse, così che il confronto misuri il cambiamento del versante
@@ -2526,16 +2651,35 @@ residui più grandi è escluso (robusto a un cambiamento moderato nella sovrappo
 punti per incognita (60 per un moto rigido, 30 per una traslazione) sono rifiutati, con il conteggio
 per poligono.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Movimento&lt;/b&gt;: rigido (rotazione e traslazione, 6 gradi di libertà) o solo traslazione.
-&lt;b&gt;Metodo&lt;/b&gt;: ICP punto-piano (predefinito: distanza di ogni punto dal piano locale del riferimento,
-dalle normali del riferimento con semilato del cubo R; un risultato di Morphometry fatto con lo
-stesso R viene riusato) o ICP punto-punto (distanza dal punto di riferimento più vicino).
-&lt;b&gt;Distanza massima di corrispondenza&lt;/b&gt; (m): un punto confrontato più lontano di così da ogni
+&lt;b&gt;Metodo&lt;/b&gt;: ICP punto-piano (predefinito: distanza di ogni punto dal piano tangente nel suo
+punto di riferimento più vicino, dalle normali del riferimento con semilato del cubo R; un
+risultato di Morphometry fatto con lo stesso R viene riusato) o ICP punto-punto (distanza dal
+punto di riferimento più vicino). Su lidar aereo rado (meno di 1 punto/m²) R deve contenere
+circa 20 punti: un'esecuzione i cui punti stabili non trovano normali del riferimento lo dice e
+suggerisce un R dalla spaziatura dei punti.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Ciò che le aree stabili non determinano&lt;/b&gt;: un'unica area stabile piana (una strada, il
+piazzale di una cava, una sola parete di roccia) fissa solo il moto lungo la sua normale e le due
+inclinazioni; le traslazioni nel suo piano e la rotazione attorno alla sua normale restano libere.
+L'adattamento trova queste direzioni nelle sue equazioni normali (un autovalore sotto 0,001 del
+più grande) e dice quali nel log e nel rapporto, es. "traslazione entro un piano inclinato di 17°
+verso l'azimut 0°". &lt;b&gt;Direzioni del moto che le aree stabili non determinano&lt;/b&gt;: lasciarle
+ferme, con un avviso (predefinito), o rifiutare la registrazione, indicando le aree stabili da
+aggiungere.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Un moto che non migliora l'adattamento non è applicato&lt;/b&gt;: il moto adattato è messo a
+confronto con la sua stessa incertezza (test di Wald, i suoi parametri rispetto alla loro
+covarianza, χ² al 95 %); sotto il limite è ciò che il rumore e il ricampionamento dei rilievi
+consentono, e il rilievo resta dov'era (la trasformazione iniziale, o fermo), come dicono il log e
+il rapporto. Un rilievo registrato su se stesso non ha residui e non viene spostato.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Distanza massima di corrispondenza&lt;/b&gt; (m): un punto confrontato più lontano di così da ogni
 punto di riferimento non viene accoppiato; deve superare il disallineamento. &lt;b&gt;Convergenza&lt;/b&gt; (m): l'adattamento
 si ferma quando l'ultimo passo non ha spostato alcun punto più di questo valore; un adattamento che non converge entro
 il numero massimo di iterazioni si ferma con il suo ultimo RMS, e non si scrive nulla.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Trasformazione iniziale&lt;/b&gt;: un file di testo facoltativo di 4 righe di 4 numeri separati da
-spazi (es. un allineamento grossolano salvato da CloudCompare), nelle coordinate della nuvola confrontata;
-è applicata prima dell'adattamento e fa parte del risultato.&lt;/p&gt;
+spazi (es. un allineamento grossolano salvato da CloudCompare; se ne leggono al massimo 4 KB), o i
+suoi 16 numeri digitati riga per riga come li mostra CloudCompare, nelle coordinate della nuvola
+confrontata; è applicata prima dell'adattamento e fa parte del risultato. Le sue prime 3 righe e
+colonne devono essere una rotazione (|RᵀR − I| al più 0,0001, senza specchiatura): una scala o
+una deformazione di taglio è rifiutata.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Rilievi grandi&lt;/b&gt; (parametri avanzati &lt;b&gt;MEMORY_LIMIT&lt;/b&gt;, GB, e &lt;b&gt;DASK_SCHEDULER&lt;/b&gt;): quando un
 rilievo richiede più del limite di memoria, è indicato uno scheduler Dask o il risultato è un
 .vpc, la registrazione è eseguita a tasselli con l'adattamento dell'esecuzione in memoria: i
@@ -2548,13 +2692,14 @@ log con il numero di punti conservati.&lt;/p&gt;
 (punto spostato = matrice × (x, y, z, 1), nelle unità del file confrontato) come 4 righe di 4
 numeri separati da spazi, il formato che CloudCompare legge con &lt;i&gt;-APPLY_TRANS&lt;/i&gt; e
 scrive; RMS_BEFORE e RMS_AFTER (m), l'RMS dei residui dei punti stabili adattati
-(distanza dal piano locale del riferimento, o dal punto più vicino) prima e dopo;
-&lt;b&gt;REGISTRATION_ERROR&lt;/b&gt; (m), l'incertezza che l'allineamento lascia in una distanza misurata
-lungo una normale, da dare a REGISTRATION_ERROR di Normal Distance: sqrt(b² + s²/n), con b la
-lunghezza del vettore medio dei residui dopo l'adattamento (uno scostamento che il moto non ha potuto togliere),
-s = RMS_AFTER e n il numero di cubi, di lato la distanza massima di corrispondenza, che
-contengono punti adattati (residui più vicini contano come una sola misura indipendente). Il rapporto
-riporta la matrice, gli angoli di rotazione e la traslazione, gli istogrammi dei residui prima e
+(distanza dal piano tangente del riferimento, o dal punto più vicino) prima e dopo;
+&lt;b&gt;REGISTRATION_ERROR&lt;/b&gt; (m), da dare a REGISTRATION_ERROR di Normal Distance: il limite al 95 %
+dell'errore che il moto adattato lascia in qualsiasi punto del rilievo confrontato, dalla
+covarianza dei sei parametri dell'adattamento (σ² dei residui per l'inversa della matrice normale,
+residui correlati entro cubi della distanza di corrispondenza contati una volta) agli angoli del
+rilievo, dove il braccio delle rotazioni è più lungo. Il rapporto riporta la matrice, gli angoli
+di rotazione e la traslazione, gli errori standard del moto e il suo test, le direzioni lasciate
+ferme, gli istogrammi dei residui prima e
 dopo, una tabella dei residui per poligono stabile (un poligono la cui media o σ dopo l'adattamento
 si distingue si è probabilmente mosso: escludetelo) e la curva di convergenza.&lt;/p&gt;
 </translation>

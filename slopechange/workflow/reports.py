@@ -15,6 +15,7 @@ from ..report import Report
 from .change import DISTANCE_UNITS, MORPHOMETRY_UNITS
 from .cleaning import REASON_NAMES
 from .lod import LodResult
+from .registration import fit_warnings
 from .series import EVOLUTION_FIELDS, SeriesResult
 from .settings import DistanceSettings, LodSettings, NormalSettings, SeriesSettings, ZoneSettings
 from .survey import Survey
@@ -445,11 +446,15 @@ def registration_report(source: str, settings, result) -> Report:
             **settings.metadata(),
             tr("RMS before (m)"): fit.rms_before,
             tr("RMS after (m)"): fit.rms_after,
-            tr("registration error (m)"): fit.registration_error,
+            tr("registration error (m, 95 % bound over the survey)"): fit.registration_error,
+            tr("motion applied"): tr("yes") if fit.applied else tr("no"),
             tr("iterations"): fit.iterations,
             tr("fitted points"): fit.driving_points,
         }
     )
+    for text in fit_warnings(fit):
+        report.add_paragraph(text)
+    _add_motion_uncertainty(report, fit.uncertainty)
     report.add_table(
         [tr("row"), "1", "2", "3", "4"],
         [[str(i + 1), *map(float, row)] for i, row in enumerate(result.matrix_file)],
@@ -504,6 +509,32 @@ def registration_report(source: str, settings, result) -> Report:
         caption=tr("Convergence: RMS of the fitted residuals before each step and after the last"),
     )
     return report
+
+
+def _add_motion_uncertainty(report: Report, uncertainty) -> None:
+    """The standard errors of the motion's rotations and shifts, and its test."""
+    if uncertainty is None:
+        return
+    error = np.sqrt(np.clip(np.diag(uncertainty.covariance), 0.0, None))
+    rows = []
+    if error.size == 6:
+        rows.append([tr("rotation about (°)"), *map(float, np.degrees(error[:3]))])
+    rows.append([tr("shift of the fitted points' centroid (m)"), *map(float, error[-3:])])
+    report.add_table(
+        ["", "x", "y", "z"],
+        rows,
+        caption=tr(
+            "Standard errors of the motion (from the fit's normal equations, residuals "
+            "correlated within {effect:.2g} points counted once; 0 for directions the stable "
+            "areas do not determine). Test of the motion: {statistic:.3g} against {limit:.3g} "
+            "at 95 % — the motion is applied only above it, when it improves the fit "
+            "significantly."
+        ).format(
+            effect=uncertainty.design_effect,
+            statistic=uncertainty.statistic,
+            limit=uncertainty.limit,
+        ),
+    )
 
 
 def cleaning_report(source: str, settings, result) -> Report:

@@ -101,12 +101,14 @@ def test_known_motion_recovered_with_the_change_outside_the_stable_areas(qgis_ap
     data = read_las(output)
     xyz = np.column_stack([data.x, data.y, data.z])
     order = np.argsort(np.asarray(data["tag"]))
-    # Every point of the slope, scar and bulge included, within 2 mm of where it should be
-    # (the LAS scale is 0.1 mm).
-    assert np.max(np.linalg.norm(xyz[order] - slope["truth"], axis=1)) < 0.002
+    # Every point of the slope, scar and bulge included, within 5 mm of where it should be
+    # (the LAS scale is 0.1 mm; 60,000 points with 1 cm of noise: 3.7 mm, 0.9 mm on 1 M,
+    # bench/bench_registration.py), and within the 95 % REGISTRATION_ERROR.
+    worst = np.max(np.linalg.norm(xyz[order] - slope["truth"], axis=1))
+    assert worst < 0.005
+    assert worst < result["REGISTRATION_ERROR"] < 0.015
     assert np.array_equal(np.asarray(data["tag"])[order], slope["tag"])
     assert data.header.point_count == COUNT
-    assert 0 < result["REGISTRATION_ERROR"] < 0.001
     assert result["RMS_BEFORE"] > 2 * result["RMS_AFTER"]
     assert result["RMS_AFTER"] < 0.02  # 1 cm of noise per survey
     layer = QgsPointCloudLayer(output, "registered", "copc")
