@@ -5,7 +5,9 @@ The compared survey (a scar and a bulge, bench/synthetic.py) is moved by a known
 than 0.15 side from the changes drive the fit. Prints the time of the reference normals
 (Morphometry, R = 1 m), of the registration, the iterations, the RMS before/after, the RMS of
 the same fit with no motion (noise only), the registration error and the recovered-motion
-error: the largest and mean distance of the slope's points from where they should be.
+error: the largest and mean distance of the slope's points from where they should be; then
+the worst motion of the pair never misaligned (on the stable areas, and on one 12 m square
+of them), which must stay within the noise.
 
 When ``CloudCompare`` and ``xvfb-run`` are found, the same driving points (text files, local
 coordinates) are registered by CloudCompare's command-line ``-ICP`` (point to point), with
@@ -108,13 +110,28 @@ def main(millions: float) -> None:
     start = time.perf_counter()
     result = register(reference, normals, moved, settings, stable)
     elapsed = time.perf_counter() - start
-    noise_only = register(reference, normals, raw, settings, stable).rms_after
+    aligned = register(reference, normals, raw, settings, stable)
+    noise_only = aligned.rms_after
     print(
         f"Slope Change point-to-plane: {elapsed:.2f} s, {result.iterations} iterations, "
         f"RMS {1000 * result.rms_before:.2f} -> {1000 * result.rms_after:.3f} mm "
         f"(noise only {1000 * noise_only:.3f} mm, ratio {result.rms_after / noise_only:.3f}), "
-        f"registration error {1000 * result.registration_error:.4f} mm"
+        f"registration error (95 % bound) {1000 * result.registration_error:.4f} mm"
     )
+    # The pair never misaligned, on the whole stable mask and on one 12 m square of it (nearly
+    # one plane): the survey must stay within its noise (issue 22).
+    square = stable & (np.abs(raw[:, :2] - raw[:, :2].min(axis=0) - 0.4 * side - 6.0) < 6.0).all(1)
+    for name, driving, fit in (
+        ("stable areas", stable, aligned),
+        ("one 12 m square", square, register(reference, normals, raw, settings, square)),
+    ):
+        worst = np.linalg.norm(apply_transform(fit.matrix, raw) - raw, axis=1).max()
+        print(
+            f"  never misaligned, {name} ({driving.sum():,} points): worst motion "
+            f"{1000 * worst:.2f} mm, applied {fit.applied}, registration error "
+            f"{1000 * fit.registration_error:.2f} mm, undetermined "
+            f"{fit.uncertainty.undetermined or 'none'}"
+        )
     # Normal of the nearest reference point at each compared point's true place.
     at_truth = normals[cKDTree(reference).query(raw, workers=-1)[1]]
     print(f"  recovered-motion error: {motion_error(result.matrix, moved, raw, at_truth)}")

@@ -95,7 +95,7 @@ def test_with_registration_the_stable_areas_do_not_move_and_the_error_is_used(mo
     folder, results = model_runs[True]
     _, unregistered = model_runs[False]
     error = results["REGISTRATION_ERROR"]
-    assert 0 < error < 0.001
+    assert 0 < error < 0.015  # m: the 95 % bound over the survey (60,000 points)
     assert results["CHILD_INPUTS"]["normal_distance"]["REGISTRATION_ERROR"] == error
     data = read_las(folder / "distances.copc.laz")
     on_stable = stable(data)
@@ -233,7 +233,7 @@ def test_the_model_file_runs_as_the_model_designer_runs_it(qgis_app, moved_pair,
         write_point_cloud(parameters[name], read_point_cloud(moved_pair[name]), {})
     results = processing.run(model, parameters)
     error = results["CHILD_RESULTS"]["registration"]["REGISTRATION_ERROR"]
-    assert 0 < error < 0.001
+    assert 0 < error < 0.015  # m: the 95 % bound over the survey (60,000 points)
     assert results["CHILD_INPUTS"]["normal_distance"]["REGISTRATION_ERROR"] == error
     registered_path = results["CHILD_RESULTS"]["registration"]["OUTPUT"]
     assert results["CHILD_INPUTS"]["normal_distance"]["COMPARED"] == registered_path
@@ -300,6 +300,6 @@ def test_the_model_with_registration_under_a_small_memory_limit_registers_in_til
     assert sum("tiles with points" in message for message in messages) == 5, messages
     assert any("taken regularly" in message for message in messages)
     error = tiled["CHILD_RESULTS"]["registration"]["REGISTRATION_ERROR"]
-    assert 0 < error < 0.001
+    assert whole["REGISTRATION_ERROR"] < error < 0.03  # m: the subset's fit is less certain
     assert tiled["LOD"] == pytest.approx(whole["LOD"], abs=5e-4)  # m: the fit on a subset
     assert tiled["ZONE_COUNT"] > 0  # the zones at a 2 mm LoD follow the subset's fit
