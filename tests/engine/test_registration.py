@@ -16,6 +16,7 @@ sys.path.insert(
     ),
 )
 
+from clouds import plane_normal, plane_points  # noqa: E402
 from synthetic import rough_slope  # noqa: E402
 
 from slopechange.engine.morphometry import morphometry  # noqa: E402
@@ -249,40 +250,33 @@ def test_cancel_stops_the_registration():
         register(reference, normals, compared, SETTINGS, stable, Progress(is_canceled=lambda: True))
 
 
-def planes(count, normals_of_planes, seed, noise=0.005):
-    """``count`` points on each plane through the origin with the given normals (squares
-    of 20 m about (10, 10, 0) in the plane), 5 mm of noise along the normal, with their
-    exact unit normals."""
-    rng = np.random.default_rng(seed)
-    points, normals = [], []
-    for normal in normals_of_planes:
-        normal = np.asarray(normal, dtype=float) / np.linalg.norm(normal)
-        u = np.cross(normal, [0.0, 0.0, 1.0] if abs(normal[2]) < 0.9 else [1.0, 0.0, 0.0])
-        u /= np.linalg.norm(u)
-        v = np.cross(normal, u)
-        a, b = rng.uniform(-10.0, 10.0, (2, count))
-        xyz = np.outer(a, u) + np.outer(b, v) + np.outer(rng.normal(0.0, noise, count), normal)
-        points.append(xyz + (10.0, 10.0, 0.0))
-        normals.append(np.tile(normal, (count, 1)))
+def planes(count, planes_dips, seed):
+    """``count`` points (5 mm of noise) on each 20 m square plane (dip, dip direction in
+    degrees) through tests/clouds.py's ORIGIN, with their exact unit normals."""
+    points = [
+        plane_points(dip, direction, count, noise=0.005, seed=seed + number)
+        for number, (dip, direction) in enumerate(planes_dips)
+    ]
+    normals = [np.tile(plane_normal(dip, direction), (count, 1)) for dip, direction in planes_dips]
     return np.vstack(points), np.vstack(normals)
 
 
-ROAD = [(0.0, 0.3, 1.0)]  # one plane, dipping 17° towards the north
-CORNER = [(0.0, 0.3, 1.0), (1.0, 0.0, 0.2), (0.2, 1.0, 0.0)]  # three orthogonal-ish planes
+ROAD = [(17.0, 0.0)]  # one plane (dip, dip direction in degrees)
+CORNER = [(0.0, 0.0), (90.0, 90.0), (90.0, 0.0)]  # three orthogonal planes
 
 
 def test_one_plane_leaves_its_in_plane_motion_unmoved_and_three_planes_fix_everything():
     shift = np.array([0.03, -0.02, 0.01])
     for normals_of_planes, undetermined in ((ROAD, 2), (CORNER, 0)):
         reference, normals = planes(20_000, normals_of_planes, seed=0)
-        compared = planes(20_000, normals_of_planes, seed=1)[0] + shift
+        compared = planes(20_000, normals_of_planes, seed=10)[0] + shift
         result = register(reference, normals, compared, SETTINGS)
         moved = apply_transform(result.matrix, compared)
         assert len(result.uncertainty.undetermined) == undetermined
         if undetermined:
             # the in-plane shifts and the rotation about the normal stay as surveyed: the
             # motion is along the plane's normal only, and removes the shift's part on it
-            normal = np.asarray(ROAD[0]) / np.linalg.norm(ROAD[0])
+            normal = plane_normal(*ROAD[0])
             displacement = moved - compared
             assert np.allclose(displacement, np.outer(displacement @ normal, normal), atol=2e-4)
             assert np.abs(displacement @ normal + shift @ normal).max() < 5e-4

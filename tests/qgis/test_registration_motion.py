@@ -8,7 +8,7 @@ import sys
 
 import numpy as np
 import pytest
-from clouds import read_las, write_las
+from clouds import plane_normal, plane_points, read_las, write_las
 from locations import REPO, SAMPLE
 
 sys.path.insert(0, os.path.join(REPO, "bench"))
@@ -138,24 +138,19 @@ def test_the_synthetic_surveys_onto_themselves_or_aligned_are_not_moved(
     assert motion <= (0.0005 if compared == "reference" else 0.002)
 
 
-def planes(count, normals_of_planes, seed):
-    """``count`` points (5 mm noise) on each 20 m square plane through CORNER + (10, 10, 0)
-    with the given normals."""
-    rng = np.random.default_rng(seed)
-    points = []
-    for normal in normals_of_planes:
-        normal = np.asarray(normal, dtype=float) / np.linalg.norm(normal)
-        u = np.cross(normal, [0.0, 0.0, 1.0] if abs(normal[2]) < 0.9 else [1.0, 0.0, 0.0])
-        u /= np.linalg.norm(u)
-        v = np.cross(normal, u)
-        a, b = rng.uniform(-10.0, 10.0, (2, count))
-        noise = rng.normal(0.0, 0.005, count)
-        points.append(np.outer(a, u) + np.outer(b, v) + np.outer(noise, normal))
-    return np.vstack(points) + CORNER + (10.0, 10.0, 0.0)
+def planes(count, planes_dips, seed):
+    """``count`` points (5 mm of noise) on each 20 m square plane (dip, dip direction in
+    degrees) through tests/clouds.py's ORIGIN."""
+    return np.vstack(
+        [
+            plane_points(dip, direction, count, noise=0.005, seed=seed + number)
+            for number, (dip, direction) in enumerate(planes_dips)
+        ]
+    )
 
 
-ROAD = [(0.0, 0.3, 1.0)]  # one stable plane (a road, a quarry floor) dipping 17° north
-CORNER_PLANES = [(0.0, 0.3, 1.0), (1.0, 0.0, 0.2), (0.2, 1.0, 0.0)]
+ROAD = [(17.0, 0.0)]  # one stable plane (a road, a quarry floor) dipping 17° north
+CORNER_PLANES = [(0.0, 0.0), (90.0, 90.0), (90.0, 0.0)]  # three orthogonal planes
 SHIFT = np.array([0.03, -0.02, 0.01])
 
 
@@ -166,7 +161,7 @@ def test_one_stable_plane_leaves_its_in_plane_motion_unmoved_three_fix_it(
     from qgis.core import QgsProcessingException
 
     reference = write_las(tmp_path / "reference.las", planes(15_000, normals_of_planes, 0))
-    surveyed = planes(15_000, normals_of_planes, 1)
+    surveyed = planes(15_000, normals_of_planes, 10)
     compared = write_las(tmp_path / "compared.las", surveyed + SHIFT)
     feedback = feedback_recorder()
     parameters = {"REFERENCE": reference, "COMPARED": compared, "MAX_DISTANCE": 0.5}
@@ -174,7 +169,7 @@ def test_one_stable_plane_leaves_its_in_plane_motion_unmoved_three_fix_it(
     moved = xyz_of(str(tmp_path / "registered.las"))
     undetermined = [text for text in feedback.warnings if "do not determine" in text]
     if normals_of_planes is ROAD:
-        normal = np.asarray(ROAD[0]) / np.linalg.norm(ROAD[0])
+        normal = plane_normal(*ROAD[0])
         displacement = moved - (surveyed + SHIFT)
         # moved along the plane's normal only, by the shift's part along it
         assert np.abs(displacement - np.outer(displacement @ normal, normal)).max() < 5e-4
@@ -202,7 +197,7 @@ def test_sixteen_numbers_typed_in_initial_transform_are_the_matrix(qgis_app, tmp
     shift = "1 0 0 -0.3  0 1 0 0  0 0 1 0  0 0 0 1"
     path = tmp_path / "shift.txt"
     path.write_text(shift.replace("  ", "\n") + "\n")
-    shifted = write_las(tmp_path / "shifted.las", planes(5_000, CORNER_PLANES, 1) + (0.3, 0, 0))
+    shifted = write_las(tmp_path / "shifted.las", planes(5_000, CORNER_PLANES, 10) + (0.3, 0, 0))
     reference = write_las(tmp_path / "reference.las", planes(5_000, CORNER_PLANES, 0))
     results = []
     for value in (shift, str(path)):
