@@ -43,6 +43,7 @@ from qgis.PyQt.QtGui import QIcon
 
 from slopechange.engine.progress import Canceled, Progress
 from slopechange.errors import SlopeChangeError
+from slopechange.i18n import translatable
 
 from ..slope_change_provider.dependencies import install_hint, missing_packages
 from ..slope_change_provider.resources import HELP_DIR, ICON_PATH, STYLES_DIR
@@ -54,6 +55,12 @@ FULL_DISK = (errno.ENOSPC, errno.EFBIG, getattr(errno, "EDQUOT", errno.ENOSPC))
 #: the largest length (m) and count a parameter takes: beyond them a slope survey's
 #: searches overflow, and no survey needs them
 LONGEST_LENGTH = 10000.0
+#: the toolbox groups, by id: preparing the surveys, measuring change, following it in time
+GROUPS = {
+    "preparation": translatable("Preparation"),
+    "change": translatable("Change"),
+    "timeseries": translatable("Time series"),
+}
 LARGEST_COUNT = 1000000
 
 
@@ -81,11 +88,12 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         self._point_cloud_lists = []
 
     # --- identity -------------------------------------------------------------------------
-    #: set by each algorithm: its id, the name shown, comma-separated search tags; the help
-    #: text is resources/help/<id>.html
+    #: set by each algorithm: its id, the name shown, comma-separated search tags, its
+    #: toolbox group (a key of GROUPS); the help text is resources/help/<id>.html
     ALGORITHM_ID = ""
     DISPLAY_NAME = ""
     TAGS = ""
+    GROUP = ""
 
     def tr(self, text):
         """``text`` in the language of QGIS (i18n/; one context for the whole plugin)."""
@@ -108,10 +116,10 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         return type(self)()
 
     def group(self):
-        return ""
+        return self.tr(GROUPS[self.GROUP])
 
     def groupId(self):
-        return ""
+        return self.GROUP
 
     def icon(self):
         return QIcon(ICON_PATH)
@@ -425,30 +433,16 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
 
     def runs_in_tiles(self, paths, bytes_per_point, tiled, output_path, feedback):
         """True when the clouds ``paths`` are processed tile by tile (too large for the
-        memory limit, a Dask scheduler given, or a .vpc output); says so in the log. A
-        tiled run writes .copc.laz or .vpc only. ``output_path``: the cloud output, or a
-        list of them."""
-        from slopechange.io import output_format
+        memory limit, a Dask scheduler given, or a .vpc output); says so in the log.
+        ``output_path``: the cloud output, or a list of them."""
         from slopechange.io.regions import cloud_extent
         from slopechange.workflow.tiled import needs_tiles
 
         points = max(cloud_extent(path).point_count for path in paths)
         outputs = output_path if isinstance(output_path, list) else [output_path]
-        outputs = [path for path in outputs if path]  # optional cloud outputs not asked for
         tiles = needs_tiles(points, bytes_per_point, tiled) or any(
-            path.lower().endswith(".vpc") for path in outputs
+            path.lower().endswith(".vpc") for path in outputs if path
         )
-        refused = [path for path in outputs if output_format(path) not in ("copc", "vpc")]
-        if tiles and refused:
-            output_path = refused[0]
-            raise QgsProcessingException(
-                self.tr(
-                    "{:,} points do not fit the memory limit of {:g} GB, so they are processed "
-                    "tile by tile, and a cloud written tile by tile must be a .copc.laz or a "
-                    ".vpc (virtual point cloud). Choose one of these for {}, or raise "
-                    "MEMORY_LIMIT."
-                ).format(points, tiled.memory_limit_gb, output_path)
-            )
         if tiles:
             where = tiled.execution.scheduler_address or self.tr("this computer")
             feedback.pushInfo(

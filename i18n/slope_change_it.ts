@@ -4,6 +4,18 @@
   <context>
     <name>SlopeChange</name>
     <message>
+      <source>Preparation</source>
+      <translation>Preparazione</translation>
+    </message>
+    <message>
+      <source>Change</source>
+      <translation>Cambiamento</translation>
+    </message>
+    <message>
+      <source>Time series</source>
+      <translation>Serie temporali</translation>
+    </message>
+    <message>
       <source>Two outputs have the same file name: give each output its own file.</source>
       <translation>Due output hanno lo stesso nome di file: date a ciascun output un file proprio.</translation>
     </message>
@@ -122,10 +134,6 @@
     <message>
       <source>at most {}</source>
       <translation>al massimo {}</translation>
-    </message>
-    <message>
-      <source>{:,} points do not fit the memory limit of {:g} GB, so they are processed tile by tile, and a cloud written tile by tile must be a .copc.laz or a .vpc (virtual point cloud). Choose one of these for {}, or raise MEMORY_LIMIT.</source>
-      <translation>{:,} punti non stanno nel limite di memoria di {:g} GB, quindi sono elaborati a tasselli, e una nuvola scritta a tasselli deve essere un .copc.laz o un .vpc (nuvola di punti virtuale). Scegliete uno di questi formati per {}, oppure aumentate MEMORY_LIMIT.</translation>
     </message>
     <message>
       <source>{:,} points: processed tile by tile on {} (memory limit {:g} GB)</source>
@@ -320,18 +328,6 @@
       <translation>Punti con troppo pochi vicini</translation>
     </message>
     <message>
-      <source>Reading {}</source>
-      <translation>Lettura di {}</translation>
-    </message>
-    <message>
-      <source>{:,} points</source>
-      <translation>{:,} punti</translation>
-    </message>
-    <message>
-      <source>Writing {}</source>
-      <translation>Scrittura di {}</translation>
-    </message>
-    <message>
       <source>Normal Distance</source>
       <translation>Distanza normale</translation>
     </message>
@@ -372,16 +368,8 @@
       <translation>Distanza mediana</translation>
     </message>
     <message>
-      <source>Reference: {:,} points; compared: {:,} points</source>
-      <translation>Riferimento: {:,} punti; confrontata: {:,} punti</translation>
-    </message>
-    <message>
       <source>Median distance {:.3f} m; {:,} points significant (|distance| &gt; lod95, its 95 % uncertainty: {:.1%}; on unchanged ground under white noise 4.8–5.0 %) and {:,} beyond M3C2's mean-to-mean lod95_m3c2 ({:.1%}; for comparisons only: on the same unchanged ground it flags 61.7–89.1 %)</source>
       <translation>Distanza mediana {:.3f} m; {:,} punti significativi (|distanza| &gt; lod95, la sua incertezza al 95 %: {:.1%}; su terreno invariato con rumore bianco 4,8–5,0 %) e {:,} oltre lod95_m3c2, la soglia media-media di M3C2 ({:.1%}; solo per confronto: sullo stesso terreno invariato ne segnala il 61,7–89,1 %)</translation>
-    </message>
-    <message>
-      <source>No reference point found any compared point in its prism: the clouds {} and {} do not overlap. Check that both clouds are in the same CRS and cover the same area, or lengthen the prism (Za).</source>
-      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {} e {} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area, oppure allungate il prisma (Za).</translation>
     </message>
     <message>
       <source>{:,} of {:,} reference points found no compared point in their prism: their distance is no-data (a gap, an occlusion, or change beyond ±Za/2).</source>
@@ -768,6 +756,14 @@
       <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
     </message>
     <message>
+      <source>a CRS without a name</source>
+      <translation>un SR senza nome</translation>
+    </message>
+    <message>
+      <source>cluster_zones needs the level of detection: give lod in metres, or the result of level_of_detection.</source>
+      <translation>cluster_zones ha bisogno del livello di rilevabilità: indicare lod in metri, oppure il risultato di level_of_detection.</translation>
+    </message>
+    <message>
       <source>k of outlier removal</source>
       <translation>k della rimozione dei punti anomali</translation>
     </message>
@@ -1116,6 +1112,46 @@
       <translation>'{path}' ha un record di metadati Slope Change che non è un oggetto JSON; un altro programma l'ha modificato. Usate il file come l'ha scritto Slope Change, oppure riscrivetelo senza quel record (ad es. esportandolo da CloudCompare).</translation>
     </message>
     <message>
+      <source>The stable areas hold no polygon: give at least one.</source>
+      <translation>Le aree stabili non contengono alcun poligono: indicarne almeno uno.</translation>
+    </message>
+    <message>
+      <source>A stable-area geometry is not a GeoPackage geometry.</source>
+      <translation>Una geometria delle aree stabili non è una geometria GeoPackage.</translation>
+    </message>
+    <message>
+      <source>The stable areas must be polygons, but they hold {kind}. Draw them as polygons.</source>
+      <translation>Le aree stabili devono essere poligoni, ma contengono {kind}. Disegnarle come poligoni.</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a readable GeoPackage ({error}).</source>
+      <translation>'{path}' non è un GeoPackage leggibile ({error}).</translation>
+    </message>
+    <message>
+      <source>The stable areas must be polygons: shapely geometries, GeoJSON or a GeoPackage (got {kind}).</source>
+      <translation>Le aree stabili devono essere poligoni: geometrie shapely, GeoJSON o un GeoPackage (ricevuto {kind}).</translation>
+    </message>
+    <message>
+      <source>The stable-area file '{path}' does not exist. Check the path.</source>
+      <translation>Il file delle aree stabili '{path}' non esiste. Controllare il percorso.</translation>
+    </message>
+    <message>
+      <source>'{path}' holds {count} feature layers ({names}): name the stable areas' layer with layer=.</source>
+      <translation>'{path}' contiene {count} layer vettoriali ({names}): indicare il layer delle aree stabili con layer=.</translation>
+    </message>
+    <message>
+      <source>'{path}' has no layer '{layer}'; its layers: {names}.</source>
+      <translation>'{path}' non ha il layer '{layer}'; i suoi layer: {names}.</translation>
+    </message>
+    <message>
+      <source>none</source>
+      <translation>nessuno</translation>
+    </message>
+    <message>
+      <source>'{path}' is not a GeoJSON file ({error}). Give the stable areas as GeoJSON or GeoPackage polygons.</source>
+      <translation>'{path}' non è un file GeoJSON ({error}). Fornire le aree stabili come poligoni GeoJSON o GeoPackage.</translation>
+    </message>
+    <message>
       <source>The folder '{folder}' for temporary tiles does not exist.</source>
       <translation>La cartella '{folder}' per i tasselli temporanei non esiste.</translation>
     </message>
@@ -1140,20 +1176,16 @@
       <translation>'{path}' non ha lo stesso numero di colonne su ogni riga. Salvate i punti come testo con un punto per riga.</translation>
     </message>
     <message>
+      <source>No tile holds any point: there is nothing to write.</source>
+      <translation>Nessun tassello contiene punti: non c'è nulla da scrivere.</translation>
+    </message>
+    <message>
       <source>'{path}' has {count:,} points whose x, y or z is not a number (nan, inf or empty), the first on line {line}. Remove those lines and run again.</source>
       <translation>'{path}' ha {count:,} punti la cui x, y o z non è un numero (nan, inf o vuoto), il primo alla riga {line}. Eliminate quelle righe ed eseguite di nuovo.</translation>
     </message>
     <message>
       <source>'{path}' has a line that is not numeric x y z ({error}). Every line after the optional header line must hold numbers only.</source>
       <translation>'{path}' ha una riga che non è x y z numerica ({error}). Ogni riga dopo l'eventuale riga di intestazione deve contenere solo numeri.</translation>
-    </message>
-    <message>
-      <source>No tile holds any point: there is nothing to write.</source>
-      <translation>Nessun tassello contiene punti: non c'è nulla da scrivere.</translation>
-    </message>
-    <message>
-      <source>'{name}' cannot be written tile by tile: use a .copc.laz or a .vpc (virtual point cloud) output.</source>
-      <translation>'{name}' non può essere scritto a tasselli: come output usate un .copc.laz o un .vpc (nuvola di punti virtuale).</translation>
     </message>
     <message>
       <source>; blue: negative change, red: positive change, darker: larger area</source>
@@ -1348,6 +1380,10 @@
       <translation>Adattamento dei piani locali del riferimento</translation>
     </message>
     <message>
+      <source>No reference point found any compared point in its prism: the clouds {} and {} do not overlap. Check that both clouds are in the same CRS and cover the same area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), or lengthen the prism (Za).</source>
+      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {} e {} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area (riferimento x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; confrontata x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), oppure allungate il prisma (Za).</translation>
+    </message>
+    <message>
       <source>No point has {min_points} neighbours within {size} m: the cloud is too sparse for this cube. Increase the cube half-side R or lower the minimum number of points.</source>
       <translation>Nessun punto ha {min_points} vicini entro {size} m: la nuvola è troppo rada per questo cubo. Aumentate il semilato R del cubo o riducete il numero minimo di punti.</translation>
     </message>
@@ -1358,10 +1394,6 @@
     <message>
       <source>{count:,} points have neighbours on one line or at one spot only: their attributes are no-data.</source>
       <translation>{count:,} punti hanno vicini solo su una retta o in un solo punto: i loro attributi sono nulli (no-data).</translation>
-    </message>
-    <message>
-      <source>No reference point found any compared point in its prism: the clouds {} and {} do not overlap. Check that both clouds are in the same CRS and cover the same area (reference x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; compared x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), or lengthen the prism (Za).</source>
-      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {} e {} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area (riferimento x {:.1f}–{:.1f}, y {:.1f}–{:.1f}; confrontata x {:.1f}–{:.1f}, y {:.1f}–{:.1f}), oppure allungate il prisma (Za).</translation>
     </message>
     <message>
       <source>The prism is too long for its base: Za = {length:g} m on r = {base:g} m would need {size:.3g} GB of search buffers per thread. Shorten MAX_LENGTH (Za) or widen BASE_HALF_SIDE (r); Za up to about 5000 × r works.</source>
@@ -1462,10 +1494,6 @@
     <message>
       <source>'{field}' is not one of Normal Distance's distances ({distances}): the level of detection is in the units of '{field}'.</source>
       <translation>'{field}' non è una delle distanze di Distanza normale ({distances}): il livello di rilevabilità è nelle unità di '{field}'.</translation>
-    </message>
-    <message>
-      <source>none</source>
-      <translation>nessuno</translation>
     </message>
     <message>
       <source>typed in INITIAL_TRANSFORM</source>
@@ -2052,8 +2080,32 @@
       <translation>L'SR della nuvola «{label}» ({crs}) ha x/y in unità di {horizontal:g} m e quote in unità di {vertical:g} m: per il calcolo le coordinate sono convertite in metri; tutte le lunghezze, distanze e aree dei risultati sono in metri.</translation>
     </message>
     <message>
+      <source>{count:,} points: processed tile by tile on {where} (memory limit {limit:g} GB)</source>
+      <translation>{count:,} punti: elaborati a tasselli su {where} (limite di memoria {limit:g} GB)</translation>
+    </message>
+    <message>
+      <source>Reading {path}</source>
+      <translation>Lettura di {path}</translation>
+    </message>
+    <message>
+      <source>{count:,} points in the {label} cloud</source>
+      <translation>{count:,} punti nella nuvola «{label}»</translation>
+    </message>
+    <message>
+      <source>{tiles} tiles with points, {side:.1f} m a side; peak memory of this process {peak:.2f} GB</source>
+      <translation>{tiles} tasselli con punti, di {side:.1f} m di lato; memoria di picco di questo processo {peak:.2f} GB</translation>
+    </message>
+    <message>
+      <source>{count:,} points do not fit the memory limit of {limit:g} GB: give an output file for the results, or raise MEMORY_LIMIT.</source>
+      <translation>{count:,} punti non stanno nel limite di memoria di {limit:g} GB: indicate un file di uscita per i risultati, oppure aumentate MEMORY_LIMIT.</translation>
+    </message>
+    <message>
       <source>The memory limit of {limit:g} GB is too small for neighbourhoods reaching {halo:g} units: one tile with its halo needs {tile:.2g} GB, and {share:g} tiles are computed at a time. Set the memory limit (MEMORY_LIMIT) to at least {needed:g} GB.</source>
       <translation>Il limite di memoria di {limit:g} GB è troppo basso per vicinati che arrivano a {halo:g} unità: un tassello con il suo bordo richiede {tile:.2g} GB, e si calcolano {share:g} tasselli alla volta. Portate il limite di memoria (MEMORY_LIMIT) almeno a {needed:g} GB.</translation>
+    </message>
+    <message>
+      <source>Writing {path}</source>
+      <translation>Scrittura di {path}</translation>
     </message>
     <message>
       <source>The reference points around the {total:,} points that drive the fit do not fit the memory limit of {limit:g} GB, even around a few square patches of {side:.3g} m of them. Set the memory limit (MEMORY_LIMIT) to at least {needed:g} GB.</source>
@@ -2074,10 +2126,6 @@
     <message>
       <source>The stable points do not fit the memory limit of {limit:g} GB with the reference around them: the fit is driven by {kept:,} of them, taken regularly, of {total:,}. Raise MEMORY_LIMIT to fit on all of them.</source>
       <translation>I punti stabili non stanno nel limite di memoria di {limit:g} GB insieme al riferimento attorno a essi: l'adattamento è guidato da {kept:,} di essi, presi a intervalli regolari, su {total:,}. Aumentate MEMORY_LIMIT per adattare su tutti.</translation>
-    </message>
-    <message>
-      <source>No reference point found any compared point in its prism: the clouds {reference} and {compared} do not overlap. Check that both clouds are in the same CRS and cover the same area, or lengthen the prism (Za).</source>
-      <translation>Nessun punto di riferimento ha trovato punti confrontati nel suo prisma: le nuvole {reference} e {compared} non si sovrappongono. Controllate che entrambe le nuvole siano nello stesso SR e coprano la stessa area, oppure allungate il prisma (Za).</translation>
     </message>
     <message>
       <source>'{path}' has no field '{field}': choose the distance field of a Normal Distance output.</source>
@@ -2231,8 +2279,8 @@ survey needs more than the memory limit, or a Dask scheduler is given, the cloud
 tile by tile with the same result as in memory: the same points kept, the same points removed
 with the same reason. The k nearest neighbours of each point are searched in its tile grown
 until they are certain (a sparse area makes its tiles look farther), the limit mean + n·σ is
-computed over all the tiles, and both clouds are written as the tiles finish, each as a
-.copc.laz or a .vpc (virtual point cloud).&lt;/p&gt;
+computed over all the tiles, and both clouds are written as the tiles finish, in any output
+format (.copc.laz, .vpc, .las, .laz or text).&lt;/p&gt;
 </source>
       <translation>&lt;p&gt;Pulisce un rilievo prima del confronto: conserva le classi LAS e i ritorni scelti, rimuove i punti
 dentro poligoni di esclusione disegnati a mano (vegetazione, come la tesi pulì a mano San Leo e
@@ -2260,8 +2308,8 @@ rilievo richiede più del limite di memoria, o è indicato uno scheduler Dask, l
 a tasselli con lo stesso risultato che in memoria: gli stessi punti conservati, gli stessi punti rimossi
 con lo stesso motivo. I k vicini più prossimi di ogni punto sono cercati nel suo tassello allargato
 finché sono certi (in un'area rada i tasselli cercano più lontano), il limite media + n·σ è
-calcolato su tutti i tasselli, ed entrambe le nuvole sono scritte man mano che i tasselli finiscono, ciascuna come
-.copc.laz o .vpc (nuvola di punti virtuale).&lt;/p&gt;
+calcolato su tutti i tasselli, ed entrambe le nuvole sono scritte man mano che i tasselli finiscono, in qualsiasi
+formato di uscita (.copc.laz, .vpc, .las, .laz o testo).&lt;/p&gt;
 </translation>
     </message>
     <message>
@@ -2623,7 +2671,7 @@ rotation (|RᵀR − I| at most 0.0001, no mirror): a scale or a shear is refuse
 survey needs more than the memory limit, a Dask scheduler is given or the output is a .vpc,
 the registration runs tile by tile with the fit of the run in memory: the stable points and
 the reference points within their reach (with their normals, fitted with their R halo) are
-gathered tile by tile, and the moved cloud (a .copc.laz or a .vpc) is written tile by tile.
+gathered tile by tile, and the moved cloud (in any output format) is written tile by tile.
 When the stable points and the reference around them do not fit the memory limit, the fit is
 driven by a regular subset of the stable points, said in the log with the count kept.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Outputs&lt;/b&gt;: the moved compared cloud, every input dimension kept; TRANSFORM, the 4×4
@@ -2684,8 +2732,8 @@ una deformazione di taglio è rifiutata.&lt;/p&gt;
 rilievo richiede più del limite di memoria, è indicato uno scheduler Dask o il risultato è un
 .vpc, la registrazione è eseguita a tasselli con l'adattamento dell'esecuzione in memoria: i
 punti stabili e i punti del riferimento alla loro portata (con le loro normali, calcolate con il
-bordo R) sono raccolti a tasselli, e la nuvola spostata (un .copc.laz o un .vpc) è scritta a
-tasselli. Quando i punti stabili e il riferimento attorno a essi non stanno nel limite di
+bordo R) sono raccolti a tasselli, e la nuvola spostata (in qualsiasi formato di uscita) è
+scritta a tasselli. Quando i punti stabili e il riferimento attorno a essi non stanno nel limite di
 memoria, l'adattamento è guidato da un sottoinsieme regolare dei punti stabili, indicato nel
 log con il numero di punti conservati.&lt;/p&gt;
 &lt;p&gt;&lt;b&gt;Risultati&lt;/b&gt;: la nuvola confrontata spostata, con ogni dimensione conservata; TRANSFORM, la matrice 4×4

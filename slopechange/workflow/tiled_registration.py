@@ -57,7 +57,7 @@ from ..i18n import tr
 from ..io.atomic import temporary_folder
 from ..io.regions import cloud_extent, empty_cloud
 from ..io.tiled_output import open_tiled_writer
-from .change import reference_morphometry
+from .change import MORPHOMETRY_BYTES_PER_POINT, MorphometryStep, reference_morphometry
 from .lod import StableAreas, StablePoints, outside_the_cloud
 from .log import Log
 from .registration import (
@@ -74,9 +74,7 @@ from .registration import (
 from .settings import CoregistrationSettings
 from .survey import Survey, check_same_crs
 from .tiled import (
-    MORPHOMETRY_BYTES_PER_POINT,
     ColumnGrid,
-    MorphometryStep,
     TiledSettings,
     TileResult,
     _read,
@@ -564,7 +562,7 @@ def reference_tile(reader, tile, starts, reach, support, normals, factors, progr
 
 def write_moved_tiled(compared: Survey, matrix_file, output_path, metadata, tiled, progress):
     """Write the compared cloud moved by ``matrix_file`` (file units) into ``output_path``
-    (.copc.laz or .vpc) column by column of its octree (see the module's docstring); the
+    (any output format) column by column of its octree (see the module's docstring); the
     :class:`.tiled.TiledSummary` of the run."""
     path = compared.cloud.source
     extent = cloud_extent(path)
