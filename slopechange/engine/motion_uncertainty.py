@@ -43,6 +43,20 @@ def skew(vector: np.ndarray) -> np.ndarray:
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
 
 
+def rotation_vector(rotation: np.ndarray) -> np.ndarray:
+    """Rotation vector (axis × angle in radians) of a rotation matrix."""
+    skew = 0.5 * np.array(
+        [
+            rotation[2, 1] - rotation[1, 2],
+            rotation[0, 2] - rotation[2, 0],
+            rotation[1, 0] - rotation[0, 1],
+        ]
+    )
+    sine = float(np.linalg.norm(skew))
+    angle = float(np.arctan2(sine, 0.5 * (np.trace(rotation) - 1.0)))
+    return skew * (angle / sine) if sine > 0 else skew
+
+
 @dataclass
 class Linearised:
     """The last fit's least-squares problem: residuals ``r`` ≈ ``jacobian`` · x, x the
@@ -125,12 +139,10 @@ class MotionUncertainty:
 def motion_parameters(increment: np.ndarray, problem: Linearised) -> np.ndarray:
     """The parameters (θ · L, t; t only for a translation) of the 4×4 ``increment`` about
     the problem's centre."""
-    from .registration import _rotation_vector
-
     shift = increment[:3, :3] @ problem.centre + increment[:3, 3] - problem.centre
     if not problem.rigid:
         return shift
-    return np.concatenate([_rotation_vector(increment[:3, :3]) * problem.lever, shift])
+    return np.concatenate([rotation_vector(increment[:3, :3]) * problem.lever, shift])
 
 
 def kept_variance(trimmed: float) -> float:

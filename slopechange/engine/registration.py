@@ -29,7 +29,7 @@ import numpy as np
 
 from ..i18n import tr
 from .grid import build_grid
-from .motion_uncertainty import Linearised, MotionUncertainty, uncertainty
+from .motion_uncertainty import Linearised, MotionUncertainty, rotation_vector, uncertainty
 from .neighbours import nearest_neighbours, neighbour_grid, typical_spacing
 from .progress import Progress
 
@@ -137,20 +137,6 @@ def _rodrigues(omega: np.ndarray) -> np.ndarray:
     return np.eye(3) + np.sin(angle) * cross + (1.0 - np.cos(angle)) * cross @ cross
 
 
-def _rotation_vector(rotation: np.ndarray) -> np.ndarray:
-    """Rotation vector (axis × angle in radians) of a rotation matrix."""
-    skew = 0.5 * np.array(
-        [
-            rotation[2, 1] - rotation[1, 2],
-            rotation[0, 2] - rotation[2, 0],
-            rotation[1, 0] - rotation[0, 1],
-        ]
-    )
-    sine = float(np.linalg.norm(skew))
-    angle = float(np.arctan2(sine, 0.5 * (np.trace(rotation) - 1.0)))
-    return skew * (angle / sine) if sine > 0 else skew
-
-
 @dataclass
 class _Step:
     """An increment of the motion: x ↦ R(fraction · ω)(x − centre) + centre + fraction · shift."""
@@ -187,7 +173,7 @@ def _point_to_point_step(p, q, rigid: bool) -> _Step:
     u, _, vt = np.linalg.svd((p - p_mean).T @ (q - q_mean))
     sign = np.sign(np.linalg.det(vt.T @ u.T)) or 1.0
     rotation = vt.T @ np.diag([1.0, 1.0, sign]) @ u.T
-    return _Step(_rotation_vector(rotation), p_mean, q_mean - p_mean)
+    return _Step(rotation_vector(rotation), p_mean, q_mean - p_mean)
 
 
 class _Pairs:
