@@ -25,10 +25,13 @@ def _changes(x, y, side):
     return -SCAR_DEPTH * scar + BULGE_HEIGHT * bulge
 
 
-def rough_slope(count: int, seed: int = 0, changed: bool = False) -> np.ndarray:
-    """``count`` points (count, 3) float64 of the slope; ``changed`` adds the scar/bulge."""
+def rough_slope(
+    count: int, seed: int = 0, changed: bool = False, density: float = DENSITY
+) -> np.ndarray:
+    """``count`` points (count, 3) float64 of the slope at ``density`` points per horizontal
+    m²; ``changed`` adds the scar/bulge."""
     rng = np.random.default_rng(seed)
-    side = np.sqrt(count / DENSITY)
+    side = np.sqrt(count / density)
     xyz = np.empty((count, 3))
     xyz[:, 0] = rng.uniform(0.0, side, count)
     xyz[:, 1] = rng.uniform(0.0, side, count)
@@ -39,6 +42,10 @@ def rough_slope(count: int, seed: int = 0, changed: bool = False) -> np.ndarray:
     return xyz
 
 
-def survey_pair(count: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+def survey_pair(
+    count: int, seed: int = 0, density: float = DENSITY
+) -> tuple[np.ndarray, np.ndarray]:
     """Reference and compared clouds of ``count`` points each (independent samplings)."""
-    return rough_slope(count, seed), rough_slope(count, seed + 1, changed=True)
+    return rough_slope(count, seed, density=density), rough_slope(
+        count, seed + 1, changed=True, density=density
+    )

@@ -307,9 +307,68 @@ def cube_runs(grid, centre, half_side, low, high, runs):
 
 
 def box_scratch_rows(half_side: float, cell_size: float) -> int:
-    """Rows of the ``runs`` buffer :func:`box_runs` needs for a cube of ``half_side``."""
-    per_axis = int(np.floor(2.0 * half_side * (1.0 + 1e-6) / cell_size)) + 3
+    """Rows of the ``runs`` buffer :func:`box_runs` needs for a cube of ``half_side``, and
+    :func:`cell_cube_runs` for the cubes around the points of one cell (one cell wider)."""
+    per_axis = int(np.floor(2.0 * half_side * (1.0 + 1e-6) / cell_size)) + 4
     return per_axis * per_axis
+
+
+@inline_jit
+def cell_cube_runs(grid, first, end, half_side, ranges, shell, inner):
+    """Candidate runs shared by the cubes of ``half_side`` (m) around each of the points
+    ``first``..``end - 1`` of ``grid`` (the points of one cell), split in two.
+
+    ``inner`` gets the runs of the block of cells lying wholly inside every one of those
+    cubes (by more than a hair, 1e-6 cell: rounding cannot move a point out), whose points
+    need no test; ``shell`` gets the runs of the other cells overlapping the union of the
+    cubes (faces widened by a hair, as :func:`cube_runs`), to be tested point by point.
+    ``ranges`` (4, 3) int64 is scratch (the candidate and inner cell ranges along each
+    axis); ``shell`` needs twice the rows of :func:`box_scratch_rows`, ``inner`` once.
+    Returns ``(shell count, inner count)``. Shared by the queries of one cell, the search
+    of their columns is done once per cell instead of once per query.
+    """
+    xyz, origin, dims, cell_size = grid.xyz, grid.first_cell, grid.dims, grid.cell_size
+    pad = 1e-6 * cell_size
+    has_inner = True
+    for k in range(3):
+        low = xyz[first, k]
+        high = low
+        for j in range(first + 1, end):
+            low = min(low, xyz[j, k])
+            high = max(high, xyz[j, k])
+        ranges[0, k] = max(_cell_index(low - half_side - pad, origin[k], cell_size, dims[k]), 0)
+        ranges[1, k] = min(
+            _cell_index(high + half_side + pad, origin[k], cell_size, dims[k]), dims[k] - 1
+        )
+        # cell c is inner when its lower face >= high - R + pad and upper face <= low + R - pad
+        ranges[2, k] = max(
+            np.int64(np.ceil((high - half_side + pad) / cell_size - origin[k])), ranges[0, k]
+        )
+        ranges[3, k] = min(
+            np.int64(np.floor((low + half_side - pad) / cell_size - origin[k])) - 1, ranges[1, k]
+        )
+        has_inner = has_inner and ranges[2, k] <= ranges[3, k]
+    shells = 0
+    inners = 0
+    for ix in range(ranges[0, 0], ranges[1, 0] + 1):
+        for iy in range(ranges[0, 1], ranges[1, 1] + 1):
+            if (
+                has_inner
+                and ranges[2, 0] <= ix <= ranges[3, 0]
+                and ranges[2, 1] <= iy <= ranges[3, 1]
+            ):
+                shells = _append_run(grid, ix, iy, ranges[0, 2], ranges[2, 2] - 1, shell, shells)
+                inners = _append_run(grid, ix, iy, ranges[2, 2], ranges[3, 2], inner, inners)
+                shells = _append_run(grid, ix, iy, ranges[3, 2] + 1, ranges[1, 2], shell, shells)
+            else:
+                shells = _append_run(grid, ix, iy, ranges[0, 2], ranges[1, 2], shell, shells)
+    return shells, inners
+
+
+@inline_jit
+def cell_of_point(starts, point):
+    """The occupied cell holding sorted point ``point`` (its index in ``starts``)."""
+    return np.searchsorted(starts, point, side="right") - 1
 
 
 def prism_scratch_rows(half_base: float, half_length: float, cell_size: float) -> int:

@@ -51,13 +51,14 @@ def _prism_stats(xyz, runs, count, p, n, u, v, half_base, half_length):
             dy = xyz[j, 1] - p[1]
             dz = xyz[j, 2] - p[2]
             t = dx * n[0] + dy * n[1] + dz * n[2]
-            if abs(t) > half_length:
-                continue
-            if abs(dx * u[0] + dy * u[1] + dz * u[2]) > half_base:
-                continue
-            if abs(dx * v[0] + dy * v[1] + dz * v[2]) > half_base:
-                continue
-            inside += 1
+            # Without a branch (as in the plane fit): outside points add exact zeros.
+            kept = (
+                (abs(t) <= half_length)
+                & (abs(dx * u[0] + dy * u[1] + dz * u[2]) <= half_base)
+                & (abs(dx * v[0] + dy * v[1] + dz * v[2]) <= half_base)
+            )
+            inside += kept
+            t = t if kept else 0.0
             s1 += t
             s2 += t * t
     mean = np.nan
