@@ -20,12 +20,13 @@ from .grid import (
     bounds,
     box_scratch_rows,
     build_grid,
+    cell_cube_runs,
+    cell_of_point,
     check_cube_size,
     check_prism_size,
     chunk_count,
     chunk_queries,
     column_runs,
-    cube_runs,
     prism_axes,
     prism_columns,
     prism_scratch_rows,
@@ -138,32 +139,58 @@ def m3c2_level_of_detection(spread_reference, n_reference, spread_compared, n_co
     return Z95 * (sigma + error)
 
 
+@jit
+def _block_total(values, runs, count):
+    """Sum and count of the non-NaN ``values`` of the points of ``count`` runs."""
+    total = 0.0
+    found = 0
+    for r in range(count):
+        for j in range(runs[r, 0], runs[r, 1]):
+            kept = not np.isnan(values[j])
+            total += values[j] if kept else 0.0
+            found += kept
+    return total, found
+
+
 @parallel_jit
 def _cube_average_kernel(grid, half_side, rows, values, mean, first, end):
-    gxyz = grid.xyz
+    """Mean of the values in the cube around each sorted point ``first``..``end - 1``: the
+    queries of one cell share their candidate runs, the block of cells wholly inside every
+    cube of the cell is summed once (:func:`~.grid.cell_cube_runs`), its shell tested."""
+    gxyz, starts = grid.xyz, grid.starts
     for item in prange(chunk_count(first, end)):
-        runs = np.empty((rows, 2), dtype=np.int64)
-        low = np.empty(3)
-        high = np.empty(3)
+        shell = np.empty((2 * rows, 2), dtype=np.int64)
+        inner = np.empty((rows, 2), dtype=np.int64)
+        ranges = np.empty((4, 3), dtype=np.int64)
         start, stop = chunk_queries(first, end, item)
-        for i in range(start, stop):
-            nruns = cube_runs(grid, gxyz[i], half_side, low, high, runs)
-            px = gxyz[i, 0]
-            py = gxyz[i, 1]
-            pz = gxyz[i, 2]
-            total = 0.0
-            count = 0
-            for r in range(nruns):
-                for j in range(runs[r, 0], runs[r, 1]):
-                    if (
-                        abs(gxyz[j, 0] - px) <= half_side
-                        and abs(gxyz[j, 1] - py) <= half_side
-                        and abs(gxyz[j, 2] - pz) <= half_side
-                        and not np.isnan(values[j])
-                    ):
-                        total += values[j]
-                        count += 1
-            mean[i] = total / count if count > 0 else np.nan
+        cell = cell_of_point(starts, start)
+        while start < stop:
+            nshell, ninner = cell_cube_runs(
+                grid, starts[cell], starts[cell + 1], half_side, ranges, shell, inner
+            )
+            inner_total, inner_count = _block_total(values, inner, ninner)
+            cell_stop = min(starts[cell + 1], stop)
+            for i in range(start, cell_stop):
+                px = gxyz[i, 0]
+                py = gxyz[i, 1]
+                pz = gxyz[i, 2]
+                total = 0.0
+                count = 0
+                for r in range(nshell):
+                    for j in range(shell[r, 0], shell[r, 1]):
+                        kept = (
+                            (abs(gxyz[j, 0] - px) <= half_side)
+                            & (abs(gxyz[j, 1] - py) <= half_side)
+                            & (abs(gxyz[j, 2] - pz) <= half_side)
+                            & (not np.isnan(values[j]))
+                        )
+                        total += values[j] if kept else 0.0
+                        count += kept
+                total += inner_total
+                count += inner_count
+                mean[i] = total / count if count > 0 else np.nan
+            start = cell_stop
+            cell += 1
 
 
 def cube_average(xyz, values, half_side, progress: Progress | None = None) -> np.ndarray:
