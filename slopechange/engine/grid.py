@@ -376,58 +376,113 @@ def prism_scratch_rows(half_base: float, half_length: float, cell_size: float) -
     return box_scratch_rows(half_base * np.sqrt(2.0) + half_length, cell_size)
 
 
-@inline_jit
-def prism_columns(grid, p, n, u, v, half_base, half_length, z_low, z_high):
-    """Columns of cells of ``grid`` crossed by the prism centred on ``p``, with a height
-    range each.
+@jit
+def _widen_heights(keys, columns, nz, heights):
+    for c in range(columns.shape[0] - 1):
+        if columns[c] < columns[c + 1]:
+            heights[c, 0] = min(heights[c, 0], keys[columns[c]] - c * nz)
+            heights[c, 1] = max(heights[c, 1], keys[columns[c + 1] - 1] - c * nz)
 
-    The prism has axis ``n``, square base of half-side ``half_base`` spanned by ``u`` and
-    ``v`` (all unit vectors) and half-length ``half_length``. It is cut along its axis into
-    segments one cell long; each column receives the union of the height ranges of the
-    segment bounding boxes overlapping it, so only cells near the prism's thin hull are
-    visited, not the whole bounding box of the prism. Fills ``z_low``/``z_high`` (empty
-    columns get z_low > z_high) and returns the column block ``(ix0, iy0, ny, count)``.
+
+def column_heights(*grids: Grid) -> np.ndarray:
+    """Lowest and highest occupied cell height of each column (ncolumns, 2) int64 over
+    ``grids`` (on the same cells; empty columns get low > high), for :func:`prism_columns`
+    to skip the columns a prism crosses above or below every point; (0, 2) when a grid has
+    no dense column index (sparse cloud over a huge extent)."""
+    if any(grid.columns.size == 0 for grid in grids):
+        return np.empty((0, 2), dtype=np.int64)
+    nz = int(grids[0].dims[2])
+    heights = np.empty((grids[0].columns.size - 1, 2), dtype=np.int64)
+    heights[:, 0] = nz
+    heights[:, 1] = -1
+    for grid in grids:
+        _widen_heights(grid.keys, grid.columns, nz, heights)
+    return heights
+
+
+@inline_jit
+def _slab_interval(offset, spread, w, half_width, pad):
+    """Values of the coordinate of weight ``w`` along which the slab |a + c·w| ≤ half_width
+    may hold a point, a ranging over ``offset`` ± ``spread`` (the slab's other terms over a
+    cell); (−inf, inf) when ``w`` is about 0 and the slab is met, (inf, −inf) when missed."""
+    if abs(w) > 1e-12:
+        first = (-half_width - pad - offset - spread) / w
+        second = (half_width + pad - offset + spread) / w
+        return min(first, second), max(first, second)
+    if offset - spread > half_width + pad or offset + spread < -half_width - pad:
+        return np.inf, -np.inf
+    return -np.inf, np.inf
+
+
+@inline_jit
+def prism_columns(grid, heights, p, n, u, v, half_base, half_length, columns):
+    """Columns of cells of ``grid`` the prism centred on ``p`` may cross, each with its range
+    of cell heights, in ``columns`` (rows ``ix, iy, iz_low, iz_high``); returns their count.
+
+    The prism has axis ``n``, square base of half-side ``half_base`` spanned by ``u``
+    (horizontal) and ``v`` (all unit vectors) and half-length ``half_length``. Its shadow on
+    the ground is a rectangle, |·u| ≤ half_base across and |·d| ≤ half_length·|n_xy| +
+    half_base·|n_z| along the horizontal d ⊥ u: each row of columns (one ix) takes the iy
+    between the two slabs. In a column, the heights are those where the slabs of n and v
+    (|·n| ≤ half_length, |·v| ≤ half_base) meet over the column's square, so a long prism
+    costs the columns its shadow crosses, each a few operations, and only cells near the
+    prism's hull are searched, never its bounding box. Every bound is widened by a hair
+    (1e-6 cell) so that rounding loses no point on a face. Columns are listed ix-major,
+    iy ascending (the order of the runs, hence of the sums, does not depend on Za).
+    ``heights`` (:func:`column_heights` of the grids searched) narrows each column to its
+    occupied heights, so the columns the prism crosses far above or below the surface are
+    not listed.
     """
     first, dims, cell_size = grid.first_cell, grid.dims, grid.cell_size
-    ex = half_base * (abs(u[0]) + abs(v[0]))
-    ey = half_base * (abs(u[1]) + abs(v[1]))
-    ez = half_base * (abs(u[2]) + abs(v[2]))
     pad = 1e-6 * cell_size
-    hx = ex + half_length * abs(n[0]) + pad
-    hy = ey + half_length * abs(n[1]) + pad
+    half = 0.5 * cell_size
+    dx_, dy_ = -u[1], u[0]  # horizontal, across u
+    along = half_length * np.hypot(n[0], n[1]) + half_base * abs(n[2])
+    hx = half_base * (abs(u[0]) + abs(v[0])) + half_length * abs(n[0]) + pad
+    hy = half_base * (abs(u[1]) + abs(v[1])) + half_length * abs(n[1]) + pad
     ix0 = max(_cell_index(p[0] - hx, first[0], cell_size, dims[0]), 0)
     ix1 = min(_cell_index(p[0] + hx, first[0], cell_size, dims[0]), dims[0] - 1)
     iy0 = max(_cell_index(p[1] - hy, first[1], cell_size, dims[1]), 0)
     iy1 = min(_cell_index(p[1] + hy, first[1], cell_size, dims[1]), dims[1] - 1)
-    ny = max(iy1 - iy0 + 1, 0)
-    count = max(ix1 - ix0 + 1, 0) * ny
-    for c in range(count):
-        z_low[c] = dims[2]
-        z_high[c] = -1
-    segments = max(np.int64(np.ceil(2.0 * half_length / cell_size)), np.int64(1))
-    step = 2.0 * half_length / segments
-    sx = ex + 0.5 * step * abs(n[0]) + pad
-    sy = ey + 0.5 * step * abs(n[1]) + pad
-    sz = ez + 0.5 * step * abs(n[2]) + pad
-    for s in range(segments):
-        t = -half_length + (s + 0.5) * step
-        cx = p[0] + t * n[0]
-        cy = p[1] + t * n[1]
-        cz = p[2] + t * n[2]
-        kz0 = max(_cell_index(cz - sz, first[2], cell_size, dims[2]), 0)
-        kz1 = min(_cell_index(cz + sz, first[2], cell_size, dims[2]), dims[2] - 1)
-        if kz0 > kz1:
+    count = 0
+    for ix in range(ix0, ix1 + 1):
+        x = (first[0] + ix) * cell_size + half - p[0]  # column centre, from p
+        low = -np.inf
+        high = np.inf
+        for wx, wy, width in ((u[0], u[1], half_base), (dx_, dy_, along)):
+            a, b = _slab_interval(x * wx, half * abs(wx), wy, width, pad)
+            low = max(low, a)
+            high = min(high, b)
+        if low > high:
             continue
-        kx0 = max(_cell_index(cx - sx, first[0], cell_size, dims[0]), ix0)
-        kx1 = min(_cell_index(cx + sx, first[0], cell_size, dims[0]), ix1)
-        ky0 = max(_cell_index(cy - sy, first[1], cell_size, dims[1]), iy0)
-        ky1 = min(_cell_index(cy + sy, first[1], cell_size, dims[1]), iy1)
-        for ix in range(kx0, kx1 + 1):
-            for iy in range(ky0, ky1 + 1):
-                c = (ix - ix0) * ny + iy - iy0
-                z_low[c] = min(z_low[c], kz0)
-                z_high[c] = max(z_high[c], kz1)
-    return ix0, iy0, ny, count
+        ky0 = max(_cell_index(p[1] + low, first[1], cell_size, dims[1]), iy0)
+        ky1 = min(_cell_index(p[1] + high, first[1], cell_size, dims[1]), iy1)
+        for iy in range(ky0, ky1 + 1):
+            y = (first[1] + iy) * cell_size + half - p[1]
+            z_low = -np.inf
+            z_high = np.inf
+            for w, width in ((n, half_length), (v, half_base)):
+                a, b = _slab_interval(
+                    x * w[0] + y * w[1], half * (abs(w[0]) + abs(w[1])), w[2], width, pad
+                )
+                z_low = max(z_low, a)
+                z_high = min(z_high, b)
+            if z_low > z_high:
+                continue
+            kz0 = max(_cell_index(p[2] + z_low, first[2], cell_size, dims[2]), 0)
+            kz1 = min(_cell_index(p[2] + z_high, first[2], cell_size, dims[2]), dims[2] - 1)
+            if heights.shape[0]:
+                column = _column_number(ix, iy, dims)
+                kz0 = max(kz0, heights[column, 0])
+                kz1 = min(kz1, heights[column, 1])
+            if kz0 > kz1:
+                continue
+            columns[count, 0] = ix
+            columns[count, 1] = iy
+            columns[count, 2] = kz0
+            columns[count, 3] = kz1
+            count += 1
+    return count
 
 
 @jit
@@ -448,14 +503,14 @@ def prism_axes(n, u, v):
 
 
 @inline_jit
-def column_runs(grid, block, z_low, z_high, runs):
-    """Point runs of the columns of ``block`` (from :func:`prism_columns`) between their
-    heights ``z_low``/``z_high``; returns their count."""
-    ix0, iy0, ny, count = block
+def column_runs(grid, columns, count, runs):
+    """Point runs of the first ``count`` ``columns`` (from :func:`prism_columns`) between
+    their cell heights; returns their count."""
     found = 0
     for c in range(count):
-        if z_low[c] <= z_high[c]:
-            found = _append_run(grid, ix0 + c // ny, iy0 + c % ny, z_low[c], z_high[c], runs, found)
+        found = _append_run(
+            grid, columns[c, 0], columns[c, 1], columns[c, 2], columns[c, 3], runs, found
+        )
     return found
 
 
@@ -498,20 +553,19 @@ def run_blocks(kernel, count: int, arguments: tuple, progress: Progress | None =
 
 
 @jit
-def _prism_candidates(grid, points, normals, half_base, half_length, rows):
+def _prism_candidates(grid, heights, points, normals, half_base, half_length, rows):
     """Candidate points the prism search visits (the runs of :func:`column_runs`) in one
     grid for each of ``points`` (k, 3) with its ``normals`` (k, 3, unit)."""
     visited = np.zeros(points.shape[0])
     runs = np.empty((rows, 2), dtype=np.int64)
-    z_low = np.empty(rows, dtype=np.int64)
-    z_high = np.empty(rows, dtype=np.int64)
+    columns = np.empty((rows, 4), dtype=np.int64)
     u = np.empty(3)
     v = np.empty(3)
     for i in range(points.shape[0]):
         n = normals[i]
         prism_axes(n, u, v)
-        block = prism_columns(grid, points[i], n, u, v, half_base, half_length, z_low, z_high)
-        found = column_runs(grid, block, z_low, z_high, runs)
+        count = prism_columns(grid, heights, points[i], n, u, v, half_base, half_length, columns)
+        found = column_runs(grid, columns, count, runs)
         for r in range(found):
             visited[i] += runs[r, 1] - runs[r, 0]
     return visited
@@ -536,7 +590,9 @@ def prism_search_work(grids, points, normals, half_base, half_length, samples=25
     unit = np.ascontiguousarray(normals[pick] / lengths[pick, None])
     where = np.ascontiguousarray(points[pick], dtype=np.float64)
     for grid in grids:
-        visited = _prism_candidates(grid.cells, where, unit, half_base, half_length, rows)
+        visited = _prism_candidates(
+            grid.cells, column_heights(grid), where, unit, half_base, half_length, rows
+        )
         work += float(np.mean(visited))
     return work
 

@@ -26,6 +26,7 @@ from .grid import (
     check_prism_size,
     chunk_count,
     chunk_queries,
+    column_heights,
     column_runs,
     prism_axes,
     prism_columns,
@@ -73,15 +74,14 @@ def _prism_stats(xyz, runs, count, p, n, u, v, half_base, half_length):
 
 @parallel_jit
 def _prism_kernel(
-    reference, compared, normals, half_base, half_length, rows, distance, n_compared,
+    reference, compared, heights, normals, half_base, half_length, rows, distance, n_compared,
     n_reference, spread_compared, spread_reference, first, end,
 ):  # fmt: skip
     """Both clouds are on the same cells: the columns of a prism serve both grids."""
     rxyz = reference.xyz
     for item in prange(chunk_count(first, end)):
         runs = np.empty((rows, 2), dtype=np.int64)
-        zl = np.empty(rows, dtype=np.int64)
-        zh = np.empty(rows, dtype=np.int64)
+        columns = np.empty((rows, 4), dtype=np.int64)
         n = np.empty(3)
         u = np.empty(3)
         v = np.empty(3)
@@ -96,15 +96,15 @@ def _prism_kernel(
             for k in range(3):
                 n[k] = normals[i, k] / norm
             prism_axes(n, u, v)
-            block = prism_columns(reference, p, n, u, v, half_base, half_length, zl, zh)
-            found = column_runs(compared, block, zl, zh, runs)
+            listed = prism_columns(reference, heights, p, n, u, v, half_base, half_length, columns)
+            found = column_runs(compared, columns, listed, runs)
             count, mean, spread = _prism_stats(
                 compared.xyz, runs, found, p, n, u, v, half_base, half_length
             )
             n_compared[i] = count
             distance[i] = mean
             spread_compared[i] = spread
-            found = column_runs(reference, block, zl, zh, runs)
+            found = column_runs(reference, columns, listed, runs)
             count, mean, spread = _prism_stats(
                 rxyz, runs, found, p, n, u, v, half_base, half_length
             )
@@ -231,6 +231,7 @@ def _prism_search(reference_xyz, compared_xyz, normals, half_base, half_length, 
     arguments = (
         reference.cells,
         compared.cells,
+        column_heights(reference, compared),
         sorted_normals,
         half_base,
         half_length,
