@@ -124,7 +124,12 @@ class SlopeChangeAlgorithm(QgsProcessingAlgorithm):
         end, together, or none does. An error becomes one plain message; a traceback goes
         to the log (shown with ``--verbose``); in ``qgis_process`` SIGTERM cancels."""
         self.require_dependencies()
+        from slopechange.engine.jit import first_compile_notice
         from slopechange.io import OutputTransaction
+
+        notice = first_compile_notice()
+        if notice:
+            feedback.pushInfo(notice)
 
         with _cancel_on_sigterm(feedback), OutputTransaction() as transaction:
             try:

@@ -704,6 +704,58 @@
       <translation>File di testo (*.txt)</translation>
     </message>
     <message>
+      <source>Installing the Python packages of Slope Change</source>
+      <translation>Installazione dei pacchetti Python di Slope Change</translation>
+    </message>
+    <message>
+      <source>Slope Change</source>
+      <translation>Slope Change</translation>
+    </message>
+    <message>
+      <source>Install</source>
+      <translation>Installa</translation>
+    </message>
+    <message>
+      <source>The packages are installed: the algorithms run now.</source>
+      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
+    </message>
+    <message>
+      <source>needs the Python packages {}, which this QGIS cannot import.</source>
+      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
+    </message>
+    <message>
+      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
+      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
+    </message>
+    <message>
+      <source>Slope change</source>
+      <translation>Variazioni dei versanti</translation>
+    </message>
+    <message>
+      <source>Negative zones (detachment)</source>
+      <translation>Zone negative (distacco)</translation>
+    </message>
+    <message>
+      <source>Positive zones (bulge, deposit)</source>
+      <translation>Zone positive (rigonfiamento, deposito)</translation>
+    </message>
+    <message>
+      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
+      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
+    </message>
+    <message>
+      <source>Slope change workflow (model)</source>
+      <translation>Flusso di lavoro Slope Change (modello)</translation>
+    </message>
+    <message>
+      <source>Slope change {}</source>
+      <translation>Variazioni dei versanti {}</translation>
+    </message>
+    <message>
+      <source>Dask scheduler address for large surveys (empty: this computer)</source>
+      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
+    </message>
+    <message>
       <source>k of outlier removal</source>
       <translation>k della rimozione dei punti anomali</translation>
     </message>
@@ -762,6 +814,10 @@
     <message>
       <source>With a prism size of r = {base:g} m and Za = {length:g} m the search of each of the {count:,} points visits about {visits:,.0f} points and cell columns: about {total:.1e} in all, a very long run. Choose a smaller prism base half-side r or length Za (r of a few point spacings, Za a little more than twice the largest change; the thesis used r = 0.5 m and Za = 5 m on TLS and UAV clouds).</source>
       <translation>Con un prisma di r = {base:g} m e Za = {length:g} m la ricerca di ciascuno dei {count:,} punti visita circa {visits:,.0f} punti e colonne di celle: circa {total:.1e} in tutto, un'elaborazione lunghissima. Scegliete un semilato r della base o una lunghezza Za del prisma più piccoli (r di qualche spaziatura fra i punti, Za poco più del doppio della variazione massima; la tesi ha usato r = 0,5 m e Za = 5 m su nuvole TLS e da drone).</translation>
+    </message>
+    <message>
+      <source>First run of this version of Slope Change on this computer: its computation kernels are compiled for this machine as each step first needs them (20 s to a minute, once); later runs start at once.</source>
+      <translation>Prima esecuzione di questa versione di Slope Change su questo computer: i suoi nuclei di calcolo vengono compilati per questa macchina man mano che ogni passo ne ha bisogno (da 20 s a un minuto, una sola volta); le esecuzioni successive partono subito.</translation>
     </message>
     <message>
       <source>neighbourhood cube half-side R</source>
@@ -1038,58 +1094,6 @@
     <message>
       <source>'{name}' cannot be written tile by tile: use a .copc.laz or a .vpc (virtual point cloud) output.</source>
       <translation>'{name}' non può essere scritto a tasselli: come output usate un .copc.laz o un .vpc (nuvola di punti virtuale).</translation>
-    </message>
-    <message>
-      <source>Installing the Python packages of Slope Change</source>
-      <translation>Installazione dei pacchetti Python di Slope Change</translation>
-    </message>
-    <message>
-      <source>Slope Change</source>
-      <translation>Slope Change</translation>
-    </message>
-    <message>
-      <source>Install</source>
-      <translation>Installa</translation>
-    </message>
-    <message>
-      <source>The packages are installed: the algorithms run now.</source>
-      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
-    </message>
-    <message>
-      <source>needs the Python packages {}, which this QGIS cannot import.</source>
-      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
-    </message>
-    <message>
-      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
-      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
-    </message>
-    <message>
-      <source>Slope change</source>
-      <translation>Variazioni dei versanti</translation>
-    </message>
-    <message>
-      <source>Negative zones (detachment)</source>
-      <translation>Zone negative (distacco)</translation>
-    </message>
-    <message>
-      <source>Positive zones (bulge, deposit)</source>
-      <translation>Zone positive (rigonfiamento, deposito)</translation>
-    </message>
-    <message>
-      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
-      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
-    </message>
-    <message>
-      <source>Slope change workflow (model)</source>
-      <translation>Flusso di lavoro Slope Change (modello)</translation>
-    </message>
-    <message>
-      <source>Slope change {}</source>
-      <translation>Variazioni dei versanti {}</translation>
-    </message>
-    <message>
-      <source>Dask scheduler address for large surveys (empty: this computer)</source>
-      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
     </message>
     <message>
       <source>; blue: negative change, red: positive change, darker: larger area</source>

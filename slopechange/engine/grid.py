@@ -286,9 +286,9 @@ def box_runs(grid, low, high, runs):
     iy1 = min(_cell_index(high[1], first[1], cell_size, dims[1]), dims[1] - 1)
     iz0 = max(_cell_index(low[2], first[2], cell_size, dims[2]), 0)
     iz1 = min(_cell_index(high[2], first[2], cell_size, dims[2]), dims[2] - 1)
-    count = 0
+    count = np.int64(0)
     if iz0 > iz1:
-        return 0
+        return count
     for ix in range(ix0, ix1 + 1):
         for iy in range(iy0, iy1 + 1):
             count = _append_run(grid, ix, iy, iz0, iz1, runs, count)
@@ -348,8 +348,8 @@ def cell_cube_runs(grid, first, end, half_side, ranges, shell, inner):
             np.int64(np.floor((low + half_side - pad) / cell_size - origin[k])) - 1, ranges[1, k]
         )
         has_inner = has_inner and ranges[2, k] <= ranges[3, k]
-    shells = 0
-    inners = 0
+    shells = np.int64(0)  # not a literal 0: the helpers it feeds compile once
+    inners = np.int64(0)
     for ix in range(ranges[0, 0], ranges[1, 0] + 1):
         for iy in range(ranges[0, 1], ranges[1, 1] + 1):
             if (
@@ -506,7 +506,7 @@ def prism_axes(n, u, v):
 def column_runs(grid, columns, count, runs):
     """Point runs of the first ``count`` ``columns`` (from :func:`prism_columns`) between
     their cell heights; returns their count."""
-    found = 0
+    found = np.int64(0)
     for c in range(count):
         found = _append_run(
             grid, columns[c, 0], columns[c, 1], columns[c, 2], columns[c, 3], runs, found

@@ -43,3 +43,19 @@ jit = numba.njit(cache=True, fastmath=False, nogil=True)
 parallel_jit = numba.njit(parallel=True, cache=True, fastmath=False, nogil=True)
 #: small helpers of the kernels, inlined into them (no call, no reference counting)
 inline_jit = numba.njit(cache=True, fastmath=False, nogil=True, inline="always")
+
+
+def first_compile_notice() -> str | None:
+    """The line for the log when no kernel of this engine version is compiled on this
+    computer yet (the first run compiles each kernel as a step first needs it, 20–60 s on
+    a small machine, and caches it); None when some are (later runs load them in ~0.5 s)."""
+    for _folder, _subfolders, names in os.walk(numba.config.CACHE_DIR):
+        if any(name.endswith(".nbi") for name in names):
+            return None
+    from ..i18n import tr
+
+    return tr(
+        "First run of this version of Slope Change on this computer: its computation kernels "
+        "are compiled for this machine as each step first needs them (20 s to a minute, "
+        "once); later runs start at once."
+    )
