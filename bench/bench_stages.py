@@ -29,7 +29,7 @@ from numba import prange  # noqa: E402
 from synthetic import survey_pair  # noqa: E402
 
 from slopechange.engine import grid as cells  # noqa: E402
-from slopechange.engine.jit import jit, parallel_jit  # noqa: E402
+from slopechange.engine.jit import parallel_jit  # noqa: E402
 from slopechange.io import read_point_cloud, write_point_cloud  # noqa: E402
 
 morphometry_module = importlib.import_module("slopechange.engine.morphometry")
@@ -66,41 +66,16 @@ def _cube_visits(grid, half_side, rows, first, end):
     return visits
 
 
-@jit
-def _streamed_floor(xyz, half_side, repeats):
-    """The arithmetic of a cube visit (difference, test, nine sums) over contiguous points
-    with no search: ns per visit, one thread."""
-    total = 0.0
-    for k in range(repeats):
-        px, py, pz = xyz[k, 0], xyz[k, 1], xyz[k, 2]
-        sx = sy = sz = sxx = sxy = sxz = syy = syz = szz = 0.0
-        for j in range(xyz.shape[0]):
-            dx = xyz[j, 0] - px
-            dy = xyz[j, 1] - py
-            dz = xyz[j, 2] - pz
-            inside = (abs(dx) <= half_side) & (abs(dy) <= half_side) & (abs(dz) <= half_side)
-            dx = dx if inside else 0.0
-            dy = dy if inside else 0.0
-            dz = dz if inside else 0.0
-            sx += dx
-            sy += dy
-            sz += dz
-            sxx += dx * dx
-            sxy += dx * dy
-            sxz += dx * dz
-            syy += dy * dy
-            syz += dy * dz
-            szz += dz * dz
-        total += sx + sy + sz + sxx + sxy + sxz + syy + syz + szz
-    return total
-
-
 def floor_ns() -> float:
-    """Measured ns per visit of :func:`_streamed_floor` (one thread)."""
+    """ns per visit of the plane fit's arithmetic (difference, test, nine sums) streamed
+    over contiguous points with no search (one run of 200,000 points), one thread."""
     xyz = np.random.default_rng(0).uniform(0, 2, (200_000, 3))
-    _streamed_floor(xyz[:10], R, 1)
+    runs = np.array([[0, xyz.shape[0]]])
+    moments = np.empty(10)
+    morphometry_module.cube_moments(xyz, runs, 1, 1.0, 1.0, 1.0, R, moments)
     start = time.perf_counter()
-    _streamed_floor(xyz, R, 20)
+    for _ in range(20):
+        morphometry_module.cube_moments(xyz, runs, 1, 1.0, 1.0, 1.0, R, moments)
     return (time.perf_counter() - start) * 1e9 / (20 * xyz.shape[0])
 
 

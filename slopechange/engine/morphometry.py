@@ -76,21 +76,24 @@ def smallest_eigenvector(c):
 
 
 @jit
-def _block_moments(xyz, runs, count, origin, moments):
-    """Count, sums and sums of products (10,) of the points of ``count`` runs about the
-    point ``origin`` (a row of ``xyz``): the moments of a block of whole cells."""
-    ox = xyz[origin, 0]
-    oy = xyz[origin, 1]
-    oz = xyz[origin, 2]
+def cube_moments(xyz, runs, count, px, py, pz, half_side, moments):
+    """Count, sums and sums of products (10,) of the offsets from (px, py, pz) of the points
+    of ``count`` runs of ``xyz`` that lie in the cube of ``half_side`` (m) around it (inf:
+    every point). Without a branch: a point outside adds exact zeros, and the CPU never
+    mispredicts the ~1 in 3 candidates that fall outside."""
     m = 0
     sx = sy = sz = 0.0
     sxx = sxy = sxz = syy = syz = szz = 0.0
     for r in range(count):
-        m += runs[r, 1] - runs[r, 0]
         for j in range(runs[r, 0], runs[r, 1]):
-            dx = xyz[j, 0] - ox
-            dy = xyz[j, 1] - oy
-            dz = xyz[j, 2] - oz
+            dx = xyz[j, 0] - px
+            dy = xyz[j, 1] - py
+            dz = xyz[j, 2] - pz
+            inside = (abs(dx) <= half_side) & (abs(dy) <= half_side) & (abs(dz) <= half_side)
+            m += inside
+            dx = dx if inside else 0.0
+            dy = dy if inside else 0.0
+            dz = dz if inside else 0.0
             sx += dx
             sy += dy
             sz += dz
@@ -112,19 +115,38 @@ def _block_moments(xyz, runs, count, origin, moments):
     moments[9] = szz
 
 
+@jit
+def _add_moved(sums, block, dx, dy, dz):
+    """Add to ``sums`` the moments ``block`` (of :func:`cube_moments`) of points taken about
+    an origin that lies at (dx, dy, dz) from the query: Σ(q−p) = S + m·d,
+    Σ(q−p)(q−p)ᵀ = T + S·dᵀ + d·Sᵀ + m·d·dᵀ."""
+    m = block[0]
+    sums[0] += m
+    sums[1] += block[1] + m * dx
+    sums[2] += block[2] + m * dy
+    sums[3] += block[3] + m * dz
+    sums[4] += block[4] + 2.0 * block[1] * dx + m * dx * dx
+    sums[5] += block[5] + block[1] * dy + block[2] * dx + m * dx * dy
+    sums[6] += block[6] + block[1] * dz + block[3] * dx + m * dx * dz
+    sums[7] += block[7] + 2.0 * block[2] * dy + m * dy * dy
+    sums[8] += block[8] + block[2] * dz + block[3] * dy + m * dy * dz
+    sums[9] += block[9] + 2.0 * block[3] * dz + m * dz * dz
+
+
 @parallel_jit
 def _plane_fit_kernel(grid, half_side, min_points, rows, normal, rough, counts, first, end):
     """Plane of the cube around each sorted point ``first``..``end - 1``. The queries of one
     cell share their candidate runs (:func:`~.grid.cell_cube_runs`): the block of cells
     wholly inside every cube of the cell is summed once, about the cell's first point, and
-    moved to each query (Σ(q−p) = S + m·d, Σ(q−p)(q−p)ᵀ = T + S·dᵀ + d·Sᵀ + m·d·dᵀ with
-    d = origin − p); only the shell of cells around it is tested point by point."""
+    moved to each query (:func:`_add_moved`); only the shell of cells around it is tested
+    point by point."""
     gxyz, starts = grid.xyz, grid.starts
     for item in prange(chunk_count(first, end)):
         shell = np.empty((2 * rows, 2), dtype=np.int64)
         inner = np.empty((rows, 2), dtype=np.int64)
         ranges = np.empty((4, 3), dtype=np.int64)
-        moments = np.empty(10)
+        block = np.empty(10)
+        sums = np.empty(10)
         scatter = np.empty((3, 3))
         start, stop = chunk_queries(first, end, item)
         cell = cell_of_point(starts, start)
@@ -133,79 +155,41 @@ def _plane_fit_kernel(grid, half_side, min_points, rows, normal, rough, counts, 
             nshell, ninner = cell_cube_runs(
                 grid, origin, starts[cell + 1], half_side, ranges, shell, inner
             )
-            _block_moments(gxyz, inner, ninner, origin, moments)
+            ox = gxyz[origin, 0]
+            oy = gxyz[origin, 1]
+            oz = gxyz[origin, 2]
+            cube_moments(gxyz, inner, ninner, ox, oy, oz, np.inf, block)
             cell_stop = min(starts[cell + 1], stop)
             for i in range(start, cell_stop):
                 px = gxyz[i, 0]
                 py = gxyz[i, 1]
                 pz = gxyz[i, 2]
-                m = 0
-                sx = sy = sz = 0.0
-                sxx = sxy = sxz = syy = syz = szz = 0.0
-                for r in range(nshell):
-                    for j in range(shell[r, 0], shell[r, 1]):
-                        # Without a branch: a candidate outside the cube adds exact zeros,
-                        # and the CPU never mispredicts the candidates that fall outside.
-                        dx = gxyz[j, 0] - px
-                        dy = gxyz[j, 1] - py
-                        dz = gxyz[j, 2] - pz
-                        inside = (
-                            (abs(dx) <= half_side) & (abs(dy) <= half_side) & (abs(dz) <= half_side)
-                        )
-                        m += inside
-                        dx = dx if inside else 0.0
-                        dy = dy if inside else 0.0
-                        dz = dz if inside else 0.0
-                        sx += dx
-                        sy += dy
-                        sz += dz
-                        sxx += dx * dx
-                        sxy += dx * dy
-                        sxz += dx * dz
-                        syy += dy * dy
-                        syz += dy * dz
-                        szz += dz * dz
-                mi = moments[0]
-                if mi > 0:
-                    dx = gxyz[origin, 0] - px
-                    dy = gxyz[origin, 1] - py
-                    dz = gxyz[origin, 2] - pz
-                    m += np.int64(mi)
-                    sxx += moments[4] + 2.0 * moments[1] * dx + mi * dx * dx
-                    sxy += moments[5] + moments[1] * dy + moments[2] * dx + mi * dx * dy
-                    sxz += moments[6] + moments[1] * dz + moments[3] * dx + mi * dx * dz
-                    syy += moments[7] + 2.0 * moments[2] * dy + mi * dy * dy
-                    syz += moments[8] + moments[2] * dz + moments[3] * dy + mi * dy * dz
-                    szz += moments[9] + 2.0 * moments[3] * dz + mi * dz * dz
-                    sx += moments[1] + mi * dx
-                    sy += moments[2] + mi * dy
-                    sz += moments[3] + mi * dz
-                _plane_of_sums(
-                    i, m, sx, sy, sz, sxx, sxy, sxz, syy, syz, szz, min_points, scatter,
-                    normal, rough, counts,
-                )  # fmt: skip
+                cube_moments(gxyz, shell, nshell, px, py, pz, half_side, sums)
+                if block[0] > 0:
+                    _add_moved(sums, block, ox - px, oy - py, oz - pz)
+                _plane_of_sums(i, sums, min_points, scatter, normal, rough, counts)
             start = cell_stop
             cell += 1
 
 
 @jit
-def _plane_of_sums(
-    i, m, sx, sy, sz, sxx, sxy, sxz, syy, syz, szz, min_points, scatter, normal, rough, counts
-):
-    """Store the neighbour count, normal and roughness of query ``i`` from the sums of its
-    ``m`` neighbours' offsets and their products (eqs 7–12)."""
+def _plane_of_sums(i, sums, min_points, scatter, normal, rough, counts):
+    """Store the neighbour count, normal and roughness of query ``i`` from the moments
+    ``sums`` (of :func:`cube_moments`) of its neighbours' offsets (eqs 7–12)."""
+    m = np.int64(sums[0])
     counts[i] = m
     if m < min_points:
         for k in range(3):
             normal[i, k] = np.nan
         rough[i] = np.nan
         return
-    scatter[0, 0] = sxx - sx * sx / m
-    scatter[0, 1] = scatter[1, 0] = sxy - sx * sy / m
-    scatter[0, 2] = scatter[2, 0] = sxz - sx * sz / m
-    scatter[1, 1] = syy - sy * sy / m
-    scatter[1, 2] = scatter[2, 1] = syz - sy * sz / m
-    scatter[2, 2] = szz - sz * sz / m
+    sx, sy, sz = sums[1], sums[2], sums[3]
+    scatter[0, 0] = sums[4] - sx * sx / m
+    scatter[0, 1] = scatter[1, 0] = sums[5] - sx * sy / m
+    scatter[0, 2] = scatter[2, 0] = sums[6] - sx * sz / m
+    scatter[1, 1] = sums[7] - sy * sy / m
+    scatter[1, 2] = scatter[2, 1] = sums[8] - sy * sz / m
+    scatter[2, 2] = sums[9] - sz * sz / m
     smallest, middle, vec = smallest_eigenvector(scatter)
     if not middle > 1e-12 * (scatter[0, 0] + scatter[1, 1] + scatter[2, 2]):
         # Neighbours in one spot or on one line: no plane.

@@ -140,13 +140,19 @@ def m3c2_level_of_detection(spread_reference, n_reference, spread_compared, n_co
 
 
 @jit
-def _block_total(values, runs, count):
-    """Sum and count of the non-NaN ``values`` of the points of ``count`` runs."""
+def _cube_total(xyz, values, runs, count, px, py, pz, half_side):
+    """Sum and count of the non-NaN ``values`` of the points of ``count`` runs that lie in
+    the cube of ``half_side`` (m) around (px, py, pz) (inf: every point), without a branch."""
     total = 0.0
     found = 0
     for r in range(count):
         for j in range(runs[r, 0], runs[r, 1]):
-            kept = not np.isnan(values[j])
+            kept = (
+                (abs(xyz[j, 0] - px) <= half_side)
+                & (abs(xyz[j, 1] - py) <= half_side)
+                & (abs(xyz[j, 2] - pz) <= half_side)
+                & (not np.isnan(values[j]))
+            )
             total += values[j] if kept else 0.0
             found += kept
     return total, found
@@ -165,27 +171,19 @@ def _cube_average_kernel(grid, half_side, rows, values, mean, first, end):
         start, stop = chunk_queries(first, end, item)
         cell = cell_of_point(starts, start)
         while start < stop:
+            first_point = starts[cell]
             nshell, ninner = cell_cube_runs(
-                grid, starts[cell], starts[cell + 1], half_side, ranges, shell, inner
+                grid, first_point, starts[cell + 1], half_side, ranges, shell, inner
             )
-            inner_total, inner_count = _block_total(values, inner, ninner)
+            ox = gxyz[first_point, 0]
+            oy = gxyz[first_point, 1]
+            oz = gxyz[first_point, 2]
+            inner_total, inner_count = _cube_total(gxyz, values, inner, ninner, ox, oy, oz, np.inf)
             cell_stop = min(starts[cell + 1], stop)
             for i in range(start, cell_stop):
-                px = gxyz[i, 0]
-                py = gxyz[i, 1]
-                pz = gxyz[i, 2]
-                total = 0.0
-                count = 0
-                for r in range(nshell):
-                    for j in range(shell[r, 0], shell[r, 1]):
-                        kept = (
-                            (abs(gxyz[j, 0] - px) <= half_side)
-                            & (abs(gxyz[j, 1] - py) <= half_side)
-                            & (abs(gxyz[j, 2] - pz) <= half_side)
-                            & (not np.isnan(values[j]))
-                        )
-                        total += values[j] if kept else 0.0
-                        count += kept
+                total, count = _cube_total(
+                    gxyz, values, shell, nshell, gxyz[i, 0], gxyz[i, 1], gxyz[i, 2], half_side
+                )
                 total += inner_total
                 count += inner_count
                 mean[i] = total / count if count > 0 else np.nan
