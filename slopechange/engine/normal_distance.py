@@ -171,14 +171,13 @@ def _cube_average_kernel(grid, half_side, rows, values, mean, first, end):
         start, stop = chunk_queries(first, end, item)
         cell = cell_of_point(starts, start)
         while start < stop:
-            first_point = starts[cell]
             nshell, ninner = cell_cube_runs(
-                grid, first_point, starts[cell + 1], half_side, ranges, shell, inner
+                grid, starts[cell], starts[cell + 1], half_side, ranges, shell, inner
             )
-            ox = gxyz[first_point, 0]
-            oy = gxyz[first_point, 1]
-            oz = gxyz[first_point, 2]
-            inner_total, inner_count = _cube_total(gxyz, values, inner, ninner, ox, oy, oz, np.inf)
+            # every point of the inner block counts: no test (an infinite cube)
+            inner_total, inner_count = _cube_total(
+                gxyz, values, inner, ninner, 0.0, 0.0, 0.0, np.inf
+            )
             cell_stop = min(starts[cell + 1], stop)
             for i in range(start, cell_stop):
                 total, count = _cube_total(
