@@ -864,6 +864,10 @@
       <translation>Con un prisma di r = {base:g} m e Za = {length:g} m la ricerca di ciascuno dei {count:,} punti visita circa {visits:,.0f} punti e colonne di celle: circa {total:.1e} in tutto, un'elaborazione lunghissima. Scegliete un semilato r della base o una lunghezza Za del prisma più piccoli (r di qualche spaziatura fra i punti, Za poco più del doppio della variazione massima; la tesi ha usato r = 0,5 m e Za = 5 m su nuvole TLS e da drone).</translation>
     </message>
     <message>
+      <source>First run of this version of Slope Change on this computer: its computation kernels are compiled for this machine as each step first needs them (20 s to a minute, once); later runs start at once.</source>
+      <translation>Prima esecuzione di questa versione di Slope Change su questo computer: i suoi nuclei di calcolo vengono compilati per questa macchina man mano che ogni passo ne ha bisogno (da 20 s a un minuto, una sola volta); le esecuzioni successive partono subito.</translation>
+    </message>
+    <message>
       <source>neighbourhood cube half-side R</source>
       <translation>il semilato R del cubo di vicinato</translation>
     </message>

@@ -16,10 +16,11 @@ from .grid import (
     CUBE_CELL_FRACTION,
     box_scratch_rows,
     build_grid,
+    cell_cube_runs,
+    cell_of_point,
     check_cube_size,
     chunk_count,
     chunk_queries,
-    cube_runs,
     run_blocks,
 )
 from .jit import jit, parallel_jit
@@ -74,62 +75,132 @@ def smallest_eigenvector(c):
     return a[j, j], middle, v[:, j].copy()
 
 
+@jit
+def cube_moments(xyz, runs, count, px, py, pz, half_side, moments):
+    """Count, sums and sums of products (10,) of the offsets from (px, py, pz) of the points
+    of ``count`` runs of ``xyz`` that lie in the cube of ``half_side`` (m) around it (inf:
+    every point). Without a branch: a point outside adds exact zeros, and the CPU never
+    mispredicts the ~1 in 3 candidates that fall outside."""
+    m = 0
+    sx = sy = sz = 0.0
+    sxx = sxy = sxz = syy = syz = szz = 0.0
+    for r in range(count):
+        for j in range(runs[r, 0], runs[r, 1]):
+            dx = xyz[j, 0] - px
+            dy = xyz[j, 1] - py
+            dz = xyz[j, 2] - pz
+            inside = (abs(dx) <= half_side) & (abs(dy) <= half_side) & (abs(dz) <= half_side)
+            m += inside
+            dx = dx if inside else 0.0
+            dy = dy if inside else 0.0
+            dz = dz if inside else 0.0
+            sx += dx
+            sy += dy
+            sz += dz
+            sxx += dx * dx
+            sxy += dx * dy
+            sxz += dx * dz
+            syy += dy * dy
+            syz += dy * dz
+            szz += dz * dz
+    moments[0] = m
+    moments[1] = sx
+    moments[2] = sy
+    moments[3] = sz
+    moments[4] = sxx
+    moments[5] = sxy
+    moments[6] = sxz
+    moments[7] = syy
+    moments[8] = syz
+    moments[9] = szz
+
+
+@jit
+def _add_moved(sums, block, dx, dy, dz):
+    """Add to ``sums`` the moments ``block`` (of :func:`cube_moments`) of points taken about
+    an origin that lies at (dx, dy, dz) from the query: Σ(q−p) = S + m·d,
+    Σ(q−p)(q−p)ᵀ = T + S·dᵀ + d·Sᵀ + m·d·dᵀ."""
+    m = block[0]
+    sums[0] += m
+    sums[1] += block[1] + m * dx
+    sums[2] += block[2] + m * dy
+    sums[3] += block[3] + m * dz
+    sums[4] += block[4] + 2.0 * block[1] * dx + m * dx * dx
+    sums[5] += block[5] + block[1] * dy + block[2] * dx + m * dx * dy
+    sums[6] += block[6] + block[1] * dz + block[3] * dx + m * dx * dz
+    sums[7] += block[7] + 2.0 * block[2] * dy + m * dy * dy
+    sums[8] += block[8] + block[2] * dz + block[3] * dy + m * dy * dz
+    sums[9] += block[9] + 2.0 * block[3] * dz + m * dz * dz
+
+
 @parallel_jit
 def _plane_fit_kernel(grid, half_side, min_points, rows, normal, rough, counts, first, end):
-    gxyz = grid.xyz
+    """Plane of the cube around each sorted point ``first``..``end - 1``. The queries of one
+    cell share their candidate runs (:func:`~.grid.cell_cube_runs`): the block of cells
+    wholly inside every cube of the cell is summed once, about the cell's first point, and
+    moved to each query (:func:`_add_moved`); only the shell of cells around it is tested
+    point by point."""
+    gxyz, starts = grid.xyz, grid.starts
     for item in prange(chunk_count(first, end)):
-        runs = np.empty((rows, 2), dtype=np.int64)
-        low = np.empty(3)
-        high = np.empty(3)
+        shell = np.empty((2 * rows, 2), dtype=np.int64)
+        inner = np.empty((rows, 2), dtype=np.int64)
+        ranges = np.empty((4, 3), dtype=np.int64)
+        block = np.empty(10)
+        sums = np.empty(10)
         scatter = np.empty((3, 3))
         start, stop = chunk_queries(first, end, item)
-        for i in range(start, stop):
-            px = gxyz[i, 0]
-            py = gxyz[i, 1]
-            pz = gxyz[i, 2]
-            nruns = cube_runs(grid, gxyz[i], half_side, low, high, runs)
-            m = 0
-            sx = sy = sz = 0.0
-            sxx = sxy = sxz = syy = syz = szz = 0.0
-            for r in range(nruns):
-                for j in range(runs[r, 0], runs[r, 1]):
-                    dx = gxyz[j, 0] - px
-                    dy = gxyz[j, 1] - py
-                    dz = gxyz[j, 2] - pz
-                    if abs(dx) <= half_side and abs(dy) <= half_side and abs(dz) <= half_side:
-                        m += 1
-                        sx += dx
-                        sy += dy
-                        sz += dz
-                        sxx += dx * dx
-                        sxy += dx * dy
-                        sxz += dx * dz
-                        syy += dy * dy
-                        syz += dy * dz
-                        szz += dz * dz
-            counts[i] = m
-            if m < min_points:
-                for k in range(3):
-                    normal[i, k] = np.nan
-                rough[i] = np.nan
-                continue
-            scatter[0, 0] = sxx - sx * sx / m
-            scatter[0, 1] = scatter[1, 0] = sxy - sx * sy / m
-            scatter[0, 2] = scatter[2, 0] = sxz - sx * sz / m
-            scatter[1, 1] = syy - sy * sy / m
-            scatter[1, 2] = scatter[2, 1] = syz - sy * sz / m
-            scatter[2, 2] = szz - sz * sz / m
-            smallest, middle, vec = smallest_eigenvector(scatter)
-            if not middle > 1e-12 * (scatter[0, 0] + scatter[1, 1] + scatter[2, 2]):
-                # Neighbours in one spot or on one line: no plane.
-                for k in range(3):
-                    normal[i, k] = np.nan
-                rough[i] = np.nan
-                continue
-            for k in range(3):
-                normal[i, k] = vec[k]
-            # λ_min is the residual sum of squares of the plane (distances have mean 0).
-            rough[i] = np.sqrt(max(smallest, 0.0) / (m - 1))
+        cell = cell_of_point(starts, start)
+        while start < stop:
+            origin = starts[cell]
+            nshell, ninner = cell_cube_runs(
+                grid, origin, starts[cell + 1], half_side, ranges, shell, inner
+            )
+            ox = gxyz[origin, 0]
+            oy = gxyz[origin, 1]
+            oz = gxyz[origin, 2]
+            cube_moments(gxyz, inner, ninner, ox, oy, oz, np.inf, block)
+            cell_stop = min(starts[cell + 1], stop)
+            for i in range(start, cell_stop):
+                px = gxyz[i, 0]
+                py = gxyz[i, 1]
+                pz = gxyz[i, 2]
+                cube_moments(gxyz, shell, nshell, px, py, pz, half_side, sums)
+                if block[0] > 0:
+                    _add_moved(sums, block, ox - px, oy - py, oz - pz)
+                _plane_of_sums(i, sums, min_points, scatter, normal, rough, counts)
+            start = cell_stop
+            cell += 1
+
+
+@jit
+def _plane_of_sums(i, sums, min_points, scatter, normal, rough, counts):
+    """Store the neighbour count, normal and roughness of query ``i`` from the moments
+    ``sums`` (of :func:`cube_moments`) of its neighbours' offsets (eqs 7–12)."""
+    m = np.int64(sums[0])
+    counts[i] = m
+    if m < min_points:
+        for k in range(3):
+            normal[i, k] = np.nan
+        rough[i] = np.nan
+        return
+    sx, sy, sz = sums[1], sums[2], sums[3]
+    scatter[0, 0] = sums[4] - sx * sx / m
+    scatter[0, 1] = scatter[1, 0] = sums[5] - sx * sy / m
+    scatter[0, 2] = scatter[2, 0] = sums[6] - sx * sz / m
+    scatter[1, 1] = sums[7] - sy * sy / m
+    scatter[1, 2] = scatter[2, 1] = sums[8] - sy * sz / m
+    scatter[2, 2] = sums[9] - sz * sz / m
+    smallest, middle, vec = smallest_eigenvector(scatter)
+    if not middle > 1e-12 * (scatter[0, 0] + scatter[1, 1] + scatter[2, 2]):
+        # Neighbours in one spot or on one line: no plane.
+        for k in range(3):
+            normal[i, k] = np.nan
+        rough[i] = np.nan
+        return
+    for k in range(3):
+        normal[i, k] = vec[k]
+    # λ_min is the residual sum of squares of the plane (distances have mean 0).
+    rough[i] = np.sqrt(max(smallest, 0.0) / (m - 1))
 
 
 def morphometry(

@@ -20,12 +20,14 @@ from .grid import (
     bounds,
     box_scratch_rows,
     build_grid,
+    cell_cube_runs,
+    cell_of_point,
     check_cube_size,
     check_prism_size,
     chunk_count,
     chunk_queries,
+    column_heights,
     column_runs,
-    cube_runs,
     prism_axes,
     prism_columns,
     prism_scratch_rows,
@@ -51,13 +53,14 @@ def _prism_stats(xyz, runs, count, p, n, u, v, half_base, half_length):
             dy = xyz[j, 1] - p[1]
             dz = xyz[j, 2] - p[2]
             t = dx * n[0] + dy * n[1] + dz * n[2]
-            if abs(t) > half_length:
-                continue
-            if abs(dx * u[0] + dy * u[1] + dz * u[2]) > half_base:
-                continue
-            if abs(dx * v[0] + dy * v[1] + dz * v[2]) > half_base:
-                continue
-            inside += 1
+            # Without a branch (as in the plane fit): outside points add exact zeros.
+            kept = (
+                (abs(t) <= half_length)
+                & (abs(dx * u[0] + dy * u[1] + dz * u[2]) <= half_base)
+                & (abs(dx * v[0] + dy * v[1] + dz * v[2]) <= half_base)
+            )
+            inside += kept
+            t = t if kept else 0.0
             s1 += t
             s2 += t * t
     mean = np.nan
@@ -71,15 +74,14 @@ def _prism_stats(xyz, runs, count, p, n, u, v, half_base, half_length):
 
 @parallel_jit
 def _prism_kernel(
-    reference, compared, normals, half_base, half_length, rows, distance, n_compared,
+    reference, compared, heights, normals, half_base, half_length, rows, distance, n_compared,
     n_reference, spread_compared, spread_reference, first, end,
 ):  # fmt: skip
     """Both clouds are on the same cells: the columns of a prism serve both grids."""
     rxyz = reference.xyz
     for item in prange(chunk_count(first, end)):
         runs = np.empty((rows, 2), dtype=np.int64)
-        zl = np.empty(rows, dtype=np.int64)
-        zh = np.empty(rows, dtype=np.int64)
+        columns = np.empty((rows, 4), dtype=np.int64)
         n = np.empty(3)
         u = np.empty(3)
         v = np.empty(3)
@@ -94,15 +96,15 @@ def _prism_kernel(
             for k in range(3):
                 n[k] = normals[i, k] / norm
             prism_axes(n, u, v)
-            block = prism_columns(reference, p, n, u, v, half_base, half_length, zl, zh)
-            found = column_runs(compared, block, zl, zh, runs)
+            listed = prism_columns(reference, heights, p, n, u, v, half_base, half_length, columns)
+            found = column_runs(compared, columns, listed, runs)
             count, mean, spread = _prism_stats(
                 compared.xyz, runs, found, p, n, u, v, half_base, half_length
             )
             n_compared[i] = count
             distance[i] = mean
             spread_compared[i] = spread
-            found = column_runs(reference, block, zl, zh, runs)
+            found = column_runs(reference, columns, listed, runs)
             count, mean, spread = _prism_stats(
                 rxyz, runs, found, p, n, u, v, half_base, half_length
             )
@@ -137,32 +139,55 @@ def m3c2_level_of_detection(spread_reference, n_reference, spread_compared, n_co
     return Z95 * (sigma + error)
 
 
+@jit
+def _cube_total(xyz, values, runs, count, px, py, pz, half_side):
+    """Sum and count of the non-NaN ``values`` of the points of ``count`` runs that lie in
+    the cube of ``half_side`` (m) around (px, py, pz) (inf: every point), without a branch."""
+    total = 0.0
+    found = 0
+    for r in range(count):
+        for j in range(runs[r, 0], runs[r, 1]):
+            kept = (
+                (abs(xyz[j, 0] - px) <= half_side)
+                & (abs(xyz[j, 1] - py) <= half_side)
+                & (abs(xyz[j, 2] - pz) <= half_side)
+                & (not np.isnan(values[j]))
+            )
+            total += values[j] if kept else 0.0
+            found += kept
+    return total, found
+
+
 @parallel_jit
 def _cube_average_kernel(grid, half_side, rows, values, mean, first, end):
-    gxyz = grid.xyz
+    """Mean of the values in the cube around each sorted point ``first``..``end - 1``: the
+    queries of one cell share their candidate runs, the block of cells wholly inside every
+    cube of the cell is summed once (:func:`~.grid.cell_cube_runs`), its shell tested."""
+    gxyz, starts = grid.xyz, grid.starts
     for item in prange(chunk_count(first, end)):
-        runs = np.empty((rows, 2), dtype=np.int64)
-        low = np.empty(3)
-        high = np.empty(3)
+        shell = np.empty((2 * rows, 2), dtype=np.int64)
+        inner = np.empty((rows, 2), dtype=np.int64)
+        ranges = np.empty((4, 3), dtype=np.int64)
         start, stop = chunk_queries(first, end, item)
-        for i in range(start, stop):
-            nruns = cube_runs(grid, gxyz[i], half_side, low, high, runs)
-            px = gxyz[i, 0]
-            py = gxyz[i, 1]
-            pz = gxyz[i, 2]
-            total = 0.0
-            count = 0
-            for r in range(nruns):
-                for j in range(runs[r, 0], runs[r, 1]):
-                    if (
-                        abs(gxyz[j, 0] - px) <= half_side
-                        and abs(gxyz[j, 1] - py) <= half_side
-                        and abs(gxyz[j, 2] - pz) <= half_side
-                        and not np.isnan(values[j])
-                    ):
-                        total += values[j]
-                        count += 1
-            mean[i] = total / count if count > 0 else np.nan
+        cell = cell_of_point(starts, start)
+        while start < stop:
+            nshell, ninner = cell_cube_runs(
+                grid, starts[cell], starts[cell + 1], half_side, ranges, shell, inner
+            )
+            # every point of the inner block counts: no test (an infinite cube)
+            inner_total, inner_count = _cube_total(
+                gxyz, values, inner, ninner, 0.0, 0.0, 0.0, np.inf
+            )
+            cell_stop = min(starts[cell + 1], stop)
+            for i in range(start, cell_stop):
+                total, count = _cube_total(
+                    gxyz, values, shell, nshell, gxyz[i, 0], gxyz[i, 1], gxyz[i, 2], half_side
+                )
+                total += inner_total
+                count += inner_count
+                mean[i] = total / count if count > 0 else np.nan
+            start = cell_stop
+            cell += 1
 
 
 def cube_average(xyz, values, half_side, progress: Progress | None = None) -> np.ndarray:
@@ -203,6 +228,7 @@ def _prism_search(reference_xyz, compared_xyz, normals, half_base, half_length, 
     arguments = (
         reference.cells,
         compared.cells,
+        column_heights(reference, compared),
         sorted_normals,
         half_base,
         half_length,
