@@ -1,0 +1,312 @@
+"""Vegetation out of the change: the ground filter (SMRF, engine/ground.py) and the
+vegetation classifier trained from examples (CANUPO's multi-scale dimensionality,
+engine/features.py and engine/classifier.py), as steps that run on a whole survey or tile
+by tile (workflow/tiled.py) with the same code.
+
+The classifier's features are the dimensionality at each scale and the height above the
+ground filter's surface; its output classes follow the LAS codes: 2 ground or rock, 3, 4, 5
+low, medium and high vegetation by the height above that surface.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..engine.classifier import Classifier, train
+from ..engine.features import check_scales, dimensionality, feature_names
+from ..engine.ground import MARGIN_CELLS, ground_filter
+from ..engine.progress import Progress
+from ..errors import InputError, ParameterError
+from ..i18n import tr
+from ..io.atomic import atomic_destination
+from .log import Log
+
+#: LAS classes of the examples: ground or rock, and vegetation (low, medium, high)
+GROUND_CLASS = 2
+VEGETATION_CLASSES = (3, 4, 5)
+#: the ground filter's class for the rest (LAS "unclassified")
+OTHER_CLASS = 1
+#: heights (m) above the ground surface where vegetation turns from low (3) to medium (4)
+#: and from medium to high (5)
+VEGETATION_HEIGHTS_M = (0.5, 2.0)
+HEIGHT_FEATURE = "height_above_ground"
+#: the feature that is 1 where the ground filter finds ground, else 0
+GROUND_FEATURE = "ground_filter"
+
+
+@dataclass(frozen=True)
+class GroundSettings:
+    """The ground filter (SMRF): cell side c, largest window W, height threshold h (m),
+    steepest terrain slope θ (degrees) and the slope scalar s."""
+
+    cell_size: float = 2.0
+    max_window: float = 18.0
+    terrain_slope: float = 45.0
+    height_threshold: float = 0.2
+    slope_scalar: float = 0.5
+
+    def check(self) -> None:
+        """Refuse sizes that are not positive and a slope outside 0–89° (ParameterError)."""
+        for value, name in (
+            (self.cell_size, tr("cell size")),
+            (self.max_window, tr("largest window")),
+            (self.height_threshold, tr("height threshold")),
+        ):
+            if not value > 0:
+                raise ParameterError(
+                    tr("The ground filter's {name} must be positive (got {value:g} m).").format(
+                        name=name, value=value
+                    )
+                )
+        if not 0 < self.terrain_slope < 90:
+            raise ParameterError(
+                tr(
+                    "The steepest terrain slope must be between 0 and 90 degrees (got {value:g})."
+                ).format(value=self.terrain_slope)
+            )
+
+    @property
+    def halo_m(self) -> float:
+        """How far around a tile (m) the filter reads points: the widest window and the
+        cells the surface's interpolation uses beyond it."""
+        return self.max_window + MARGIN_CELLS * self.cell_size
+
+    def metadata(self) -> dict:
+        """The settings under the names stored in the outputs and shown in the reports."""
+        return {
+            "cell_size": self.cell_size,
+            "max_window": self.max_window,
+            "terrain_slope": self.terrain_slope,
+            "height_threshold": self.height_threshold,
+            "slope_scalar": self.slope_scalar,
+        }
+
+    @classmethod
+    def of(cls, values: dict) -> GroundSettings:
+        """The settings stored by :meth:`metadata`."""
+        return cls(**{name: float(values[name]) for name in cls().metadata()})
+
+
+def ground_heights(xyz_m: np.ndarray, settings: GroundSettings, progress=None):
+    """The ground mask and the height above the ground surface (m) of the points."""
+    return ground_filter(
+        xyz_m,
+        settings.cell_size,
+        settings.max_window,
+        math.tan(math.radians(settings.terrain_slope)),
+        settings.height_threshold,
+        settings.slope_scalar,
+        progress,
+    )
+
+
+@dataclass(frozen=True)
+class FeatureSettings:
+    """The classifier's features: the dimensionality at ``scales`` (cube half-sides, m)
+    and the height above the surface of the ground filter of ``ground``."""
+
+    scales: tuple = (0.5, 1.0, 2.0)
+    ground: GroundSettings = field(default_factory=GroundSettings)
+
+    def check(self) -> None:
+        """Refuse scales that are not positive and a bad ground filter (ParameterError)."""
+        try:
+            check_scales(self.scales)
+        except ValueError as error:
+            raise ParameterError(str(error)) from None
+        self.ground.check()
+
+    @property
+    def names(self) -> list[str]:
+        return feature_names(check_scales(self.scales)) + [HEIGHT_FEATURE, GROUND_FEATURE]
+
+    @property
+    def halo_m(self) -> float:
+        return max(max(self.scales), self.ground.halo_m)
+
+    def metadata(self) -> dict:
+        return {"scales": list(check_scales(self.scales)), "ground": self.ground.metadata()}
+
+    @classmethod
+    def of(cls, values: dict) -> FeatureSettings:
+        return cls(tuple(float(s) for s in values["scales"]), GroundSettings.of(values["ground"]))
+
+
+def point_features(xyz_m: np.ndarray, settings: FeatureSettings, progress=None):
+    """(n, features) of the points (:attr:`FeatureSettings.names`) and their height above
+    the ground surface (m)."""
+    progress = Progress.optional(progress)
+    ground, height = ground_heights(xyz_m, settings.ground, progress.sub(0.0, 0.1))
+    dims = dimensionality(xyz_m, settings.scales, progress.sub(0.1, 1.0))
+    return np.column_stack([dims, height, ground]).astype(np.float32), height
+
+
+def vegetation_classes(vegetation: np.ndarray, height: np.ndarray) -> np.ndarray:
+    """uint8 LAS classes: 2 where not ``vegetation``, else 3, 4 or 5 by the ``height``
+    above the ground (:data:`VEGETATION_HEIGHTS_M`)."""
+    classes = np.full(vegetation.shape, GROUND_CLASS, dtype=np.uint8)
+    low, medium = VEGETATION_HEIGHTS_M
+    classes[vegetation] = np.where(
+        height[vegetation] < low, 3, np.where(height[vegetation] < medium, 4, 5)
+    )
+    return classes
+
+
+@dataclass(frozen=True)
+class GroundFilterStep:
+    """The ground filter of a tile's points (a step of workflow/tiled.py): classification 2
+    for ground, 1 for the rest, and the height above the ground surface."""
+
+    settings: GroundSettings
+
+    @property
+    def halo_m(self) -> float:
+        return self.settings.halo_m
+
+    def counts(self, attributes: dict) -> dict:
+        """Ground and other points (summed over the tiles)."""
+        ground = int((attributes["classification"] == GROUND_CLASS).sum())
+        return {"ground": ground, "other": len(attributes["classification"]) - ground}
+
+    def __call__(self, clouds, xyz_m, progress):
+        ground, height = ground_heights(xyz_m[0], self.settings, progress)
+        return {
+            "classification": np.where(ground, GROUND_CLASS, OTHER_CLASS).astype(np.uint8),
+            HEIGHT_FEATURE: height.astype(np.float32),
+        }
+
+
+@dataclass(frozen=True, eq=False)
+class ClassifyStep:
+    """The trained ``classifier`` applied to a tile's points (a step of workflow/tiled.py):
+    classification 2 (ground, rock) or 3–5 (vegetation by height), the confidence of the
+    class given (0.5–1) and the height above the ground surface."""
+
+    classifier: Classifier
+
+    @property
+    def features(self) -> FeatureSettings:
+        return FeatureSettings.of(self.classifier.settings)
+
+    @property
+    def halo_m(self) -> float:
+        return self.features.halo_m
+
+    def counts(self, attributes: dict) -> dict:
+        """Points per class given (summed over the tiles)."""
+        classes = attributes["classification"]
+        return {
+            str(code): int((classes == code).sum()) for code in (GROUND_CLASS, *VEGETATION_CLASSES)
+        }
+
+    def __call__(self, clouds, xyz_m, progress):
+        features, height = point_features(xyz_m[0], self.features, progress)
+        probability = self.classifier.probability(features)
+        vegetation = probability > 0.5
+        return {
+            "classification": vegetation_classes(vegetation, height),
+            "confidence": np.where(vegetation, probability, 1.0 - probability).astype(np.float32),
+            HEIGHT_FEATURE: height.astype(np.float32),
+        }
+
+
+GROUND_DTYPES = {"classification": np.dtype(np.uint8), HEIGHT_FEATURE: np.dtype(np.float32)}
+CLASSIFY_DTYPES = {**GROUND_DTYPES, "confidence": np.dtype(np.float32)}
+#: what one task holds per point of its halo box (measured like tiled.py's figures)
+GROUND_BYTES_PER_POINT = 300.0
+CLASSIFY_BYTES_PER_POINT = 500.0
+
+
+def example_labels(classes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The examples among LAS ``classes`` (2 ground or rock, 3–5 vegetation; other codes
+    ignored): a mask of the examples and, for them, True for vegetation."""
+    classes = np.asarray(classes)
+    vegetation = np.isin(classes, VEGETATION_CLASSES)
+    used = vegetation | (classes == GROUND_CLASS)
+    return used, vegetation[used]
+
+
+def train_classifier(xyz_m, classes, settings: FeatureSettings, log: Log, progress=None):
+    """The classifier trained on the points ``xyz_m`` (m) whose LAS ``classes`` are examples
+    (:func:`example_labels`); the features of every point are computed (neighbourhoods
+    include the points that are not examples)."""
+    settings.check()
+    used, vegetation = example_labels(classes)
+    if not used.any():
+        raise InputError(
+            tr(
+                "No training example: no point is classified 2 (ground or rock) or 3 to 5 "
+                "(vegetation). Classify a part of the cloud, or draw training areas."
+            )
+        )
+    features, _ = point_features(xyz_m, settings, progress)
+    classifier = train(features[used], vegetation, settings.names)
+    classifier.settings = settings.metadata()
+    record = classifier.training
+    log.info(
+        tr(
+            "Trained on {ground:,} ground or rock and {vegetation:,} vegetation examples: "
+            "cross-validated accuracy {accuracy:.1%}."
+        ).format(
+            ground=record["examples"]["ground"],
+            vegetation=record["examples"]["vegetation"],
+            accuracy=record["cross_validated_accuracy"],
+        )
+    )
+    classifier.training["plane_sample"] = plane_sample(classifier, features[used], vegetation)
+    return classifier
+
+
+#: examples of each class drawn in the report's feature-space plot
+PLOT_POINTS_PER_CLASS = 1500
+
+
+def plane_sample(classifier: Classifier, features: np.ndarray, vegetation: np.ndarray) -> dict:
+    """A regular sample of the examples in the classifier's plane, for the report."""
+    plane = classifier.project(features)
+    sample = {}
+    for name, members in (("ground", ~vegetation), ("vegetation", vegetation)):
+        index = np.flatnonzero(members)
+        index = index[:: max(1, index.size // PLOT_POINTS_PER_CLASS)]
+        sample[name] = np.round(plane[index], 4).tolist()
+    return sample
+
+
+def save_classifier(classifier: Classifier, path: str) -> None:
+    """Write the classifier's file (it appears only when complete)."""
+    with atomic_destination(path) as temporary:
+        with open(temporary, "w", encoding="utf-8") as handle:
+            handle.write(classifier.to_json())
+
+
+def load_classifier(path: str) -> Classifier:
+    """The classifier saved in ``path``; a missing, damaged or other version's file is
+    refused (InputError)."""
+    name = os.path.basename(path)
+    try:
+        with open(path, encoding="utf-8") as handle:
+            text = handle.read()
+    except (OSError, UnicodeDecodeError):
+        raise InputError(
+            tr("The classifier file {name} cannot be read: choose a saved classifier.").format(
+                name=name
+            )
+        ) from None
+    classifier = Classifier.from_json(text, tr("The classifier file {name}").format(name=name))
+    try:
+        features = FeatureSettings.of(classifier.settings)
+        ok = features.names == classifier.names
+    except (KeyError, TypeError, ValueError):
+        ok = False
+    if not ok:
+        raise InputError(
+            tr(
+                "The classifier file {name} is damaged (its features do not match its "
+                "settings): train the classifier again."
+            ).format(name=name)
+        )
+    return classifier
