@@ -4,8 +4,10 @@
 def algorithm_classes():
     """The algorithm classes the provider offers, in toolbox order."""
     from .change_series import ChangeSeriesAlgorithm
+    from .classify_vegetation import ClassifyVegetationAlgorithm
     from .clean_cloud import CleanCloudAlgorithm
     from .cluster_zones import ClusterZonesAlgorithm
+    from .ground_filter import GroundFilterAlgorithm
     from .level_of_detection import LevelOfDetectionAlgorithm
     from .morphometry import MorphometryAlgorithm
     from .normal_distance import NormalDistanceAlgorithm
@@ -13,6 +15,8 @@ def algorithm_classes():
 
     return [
         CleanCloudAlgorithm,
+        GroundFilterAlgorithm,
+        ClassifyVegetationAlgorithm,
         RegistrationAlgorithm,
         MorphometryAlgorithm,
         NormalDistanceAlgorithm,

@@ -121,3 +121,35 @@ def style_zones(zones_id, context):
     transaction = current_transaction()  # QGIS loads the file under its final name
     final_id = transaction.final_text(zones_id) if transaction is not None else zones_id
     style_on_load(context, final_id, "zones.qml")
+
+
+#: the words a training polygon's class may be written with, and their LAS codes
+CLASS_WORDS = {"ground": 2, "rock": 2, "vegetation": 5}
+
+
+def read_training_areas(source, field, survey, context, feedback):
+    """The training polygons of ``source`` (as :func:`read_stable_areas`) and the LAS class
+    of each from its attribute ``field``: a code (2 ground or rock, 3–5 vegetation) or the
+    word ground, rock or vegetation; any other value is 0 (ignored)."""
+    if not field or source.fields().indexOf(field) < 0:
+        names = ", ".join(source.fields().names()) or "none"
+        raise InputError(
+            f"The training areas have no class field '{field}': choose the field (CLASS_FIELD) "
+            f"that holds each polygon's class (2 ground or rock, 3 to 5 vegetation). Their "
+            f"fields: {names}."
+        )
+    areas = read_stable_areas(source, survey, context, feedback)
+    classes = []
+    for feature in source.getFeatures():
+        if feature.geometry().isEmpty():
+            continue
+        value = feature[field]
+        text = str(value).strip().lower() if value is not None else ""
+        if text in CLASS_WORDS:
+            classes.append(CLASS_WORDS[text])
+        else:
+            try:
+                classes.append(int(float(text)))
+            except ValueError:
+                classes.append(0)
+    return areas, classes

@@ -579,3 +579,112 @@ def optional_count(algorithm, parameters, name, context):
     if parameters.get(name) in (None, ""):
         return None
     return algorithm.parameterAsInt(parameters, name, context)
+
+
+# the ground filter and the vegetation classifier
+CELL_SIZE = "CELL_SIZE"
+MAX_WINDOW = "MAX_WINDOW"
+TERRAIN_SLOPE = "TERRAIN_SLOPE"
+HEIGHT_THRESHOLD = "HEIGHT_THRESHOLD"
+SLOPE_SCALAR = "SLOPE_SCALAR"
+SCALES = "SCALES"
+TRAINING_CLOUD = "TRAINING_CLOUD"
+TRAINING_AREAS = "TRAINING_AREAS"
+CLASS_FIELD = "CLASS_FIELD"
+CLASSIFIER = "CLASSIFIER"  # a saved classifier, read
+CLASSIFIER_OUTPUT = "CLASSIFIER_OUTPUT"  # the trained classifier, saved
+CLASSIFIER_FILTER = "Slope Change classifier (*.json)"
+
+
+def add_ground_parameters(algorithm, advanced=False):
+    """The ground filter's cell, window, slope and thresholds (:class:`GroundSettings`);
+    all advanced when ``advanced`` (the classifier's height feature)."""
+    from slopechange.workflow.vegetation import GroundSettings
+
+    tr = algorithm.tr
+    default = GroundSettings()
+    algorithm.add_length(
+        CELL_SIZE,
+        tr("Ground filter: cell size (m; about the ground points' spacing)"),
+        default.cell_size,
+        minimum=1e-3,
+    )
+    algorithm.add_length(
+        MAX_WINDOW,
+        tr("Ground filter: largest window (m; wider than the widest tree or bush)"),
+        default.max_window,
+        minimum=1e-3,
+    )
+    algorithm.add_decimal(
+        TERRAIN_SLOPE,
+        tr("Ground filter: steepest slope of the terrain (degrees)"),
+        default.terrain_slope,
+        1.0,
+        89.0,
+        1,
+    )
+    algorithm.add_length(
+        HEIGHT_THRESHOLD,
+        tr("Ground filter: height threshold above the ground surface (m)"),
+        default.height_threshold,
+        minimum=1e-3,
+    )
+    algorithm.add_decimal(
+        SLOPE_SCALAR,
+        tr("Ground filter: threshold added per unit of surface slope (m)"),
+        default.slope_scalar,
+        0.0,
+        100.0,
+        2,
+    )
+    algorithm.mark_advanced(
+        *((CELL_SIZE, MAX_WINDOW, TERRAIN_SLOPE, HEIGHT_THRESHOLD) if advanced else ()),
+        SLOPE_SCALAR,
+    )
+
+
+def read_ground_parameters(algorithm, parameters, context):
+    """The values of :func:`add_ground_parameters`."""
+    from slopechange.workflow.vegetation import GroundSettings
+
+    settings = GroundSettings(
+        *(
+            algorithm.parameterAsDouble(parameters, name, context)
+            for name in (CELL_SIZE, MAX_WINDOW, TERRAIN_SLOPE, HEIGHT_THRESHOLD, SLOPE_SCALAR)
+        )
+    )
+    settings.check()
+    return settings
+
+
+def add_feature_parameters(algorithm):
+    """SCALES and the ground filter of the height feature (:class:`FeatureSettings`)."""
+    algorithm.addParameter(
+        QgsProcessingParameterString(
+            SCALES,
+            algorithm.tr("Scales: cube half-sides of the neighbourhoods (m, comma-separated)"),
+            defaultValue="0.5, 1, 2",
+        )
+    )
+    add_ground_parameters(algorithm, advanced=True)
+
+
+def read_feature_parameters(algorithm, parameters, context):
+    """The values of :func:`add_feature_parameters`; scales that are not positive numbers
+    are refused with a message."""
+    from slopechange.errors import ParameterError
+    from slopechange.workflow.vegetation import FeatureSettings
+
+    text = algorithm.parameterAsString(parameters, SCALES, context)
+    try:
+        scales = tuple(float(item) for item in text.replace(";", ",").split(",") if item.strip())
+    except ValueError:
+        raise ParameterError(
+            algorithm.tr(
+                "The scales '{}' are not numbers: give cube half-sides in metres separated by "
+                "commas, for example 0.5, 1, 2."
+            ).format(text)
+        ) from None
+    settings = FeatureSettings(scales, read_ground_parameters(algorithm, parameters, context))
+    settings.check()
+    return settings

@@ -1,7 +1,8 @@
 """3D renderers and the LoD band of the outputs' styles (applied after their QML style).
 
 A QGIS 3D map view shows a layer only when it has a 3D renderer: a point cloud output gets
-one with the ramp of its 2D style (same attribute, colours and range), the zones a polygon
+one with the ramp of its 2D style (same attribute, colours and range) or its classes'
+colours, the zones a polygon
 symbol at their own altitude (they are PolygonZ on their plane), blue or red by sign.
 """
 
@@ -9,6 +10,7 @@ from qgis.core import (
     Qgis,
     QgsColorRampShader,
     QgsPointCloudAttributeByRampRenderer,
+    QgsPointCloudClassifiedRenderer,
     QgsPointCloudLayer,
     QgsVectorLayer,
 )
@@ -32,12 +34,17 @@ def add_3d_renderer(layer):
         return
     if isinstance(layer, QgsPointCloudLayer):
         renderer = layer.renderer()
-        if not isinstance(renderer, QgsPointCloudAttributeByRampRenderer):
+        if isinstance(renderer, QgsPointCloudClassifiedRenderer):
+            symbol = _3d.QgsClassificationPointCloud3DSymbol()
+            symbol.setAttribute(renderer.attribute())
+            symbol.setCategoriesList(renderer.categories())
+        elif isinstance(renderer, QgsPointCloudAttributeByRampRenderer):
+            symbol = _3d.QgsColorRampPointCloud3DSymbol()
+            symbol.setAttribute(renderer.attribute())
+            symbol.setColorRampShader(renderer.colorRampShader())
+            symbol.setColorRampShaderMinMax(renderer.minimum(), renderer.maximum())
+        else:
             return
-        symbol = _3d.QgsColorRampPointCloud3DSymbol()
-        symbol.setAttribute(renderer.attribute())
-        symbol.setColorRampShader(renderer.colorRampShader())
-        symbol.setColorRampShaderMinMax(renderer.minimum(), renderer.maximum())
         symbol.setPointSize(POINT_SIZE_3D)
         renderer_3d = _3d.QgsPointCloudLayer3DRenderer()
         renderer_3d.setSymbol(symbol)

@@ -633,6 +633,57 @@ class Report:
             )
         self._parts.append(_figure(_svg(ax.width, ax.height, body, caption or unit), caption))
 
+    def add_scatter(
+        self,
+        groups: dict[str, tuple[np.ndarray, str]],
+        x_label: str,
+        y_label: str,
+        boundary_x: float | None = None,
+        caption: str = "",
+    ) -> None:
+        """Points of each group ({label: ((n, 2) x, y, colour)}), with a vertical line at
+        ``boundary_x`` (a decision boundary) and a legend."""
+        arrays = [np.asarray(xy, dtype=float).reshape(-1, 2) for xy, _ in groups.values()]
+        filled = [a[np.all(np.isfinite(a), axis=1)] for a in arrays]
+        if not any(len(a) for a in filled):
+            text = tr("{caption}: no values to show.").format(caption=caption or tr("Scatter"))
+            self._parts.append(f"<p>{_esc(text)}</p>")
+            return
+        every = np.vstack([a for a in filled if len(a)])
+        lo = np.percentile(every, 0.5, axis=0)
+        hi = np.percentile(every, 99.5, axis=0)
+        if boundary_x is not None:
+            lo[0], hi[0] = min(lo[0], boundary_x), max(hi[0], boundary_x)
+        hi = np.where(hi > lo, hi, lo + 1.0)
+        ax = _Axes(680, 420, 64, 150, 12, 44, (lo[0], hi[0]), (lo[1], hi[1]))
+        body = ax.frame(
+            nice_ticks(lo[0], hi[0]),
+            nice_ticks(lo[1], hi[1]),
+            format_number,
+            format_number,
+            x_label,
+            y_label,
+        )
+        for number, ((label, (_, colour)), points) in enumerate(zip(groups.items(), filled)):
+            inside = np.all((points >= lo) & (points <= hi), axis=1)
+            for x, y in points[inside]:
+                body.append(
+                    f'<circle cx="{ax.x(x):.1f}" cy="{ax.y(y):.1f}" r="1.6" '
+                    f'fill="{_esc(colour)}" fill-opacity="0.5"/>'
+                )
+            top = 24 + 20 * number
+            body.append(
+                f'<circle cx="{ax.x1 + 16:.1f}" cy="{top:.1f}" r="5" fill="{_esc(colour)}"/>'
+                f'<text x="{ax.x1 + 26:.1f}" y="{top + 4:.1f}">{_esc(label)}</text>'
+            )
+        if boundary_x is not None:
+            px = ax.x(boundary_x)
+            body.append(
+                f'<line x1="{px:.1f}" y1="{ax.y0:.1f}" x2="{px:.1f}" y2="{ax.y1:.1f}" '
+                'stroke="#222" stroke-width="2" stroke-dasharray="6 3"/>'
+            )
+        self._parts.append(_figure(_svg(ax.width, ax.height, body, caption or x_label), caption))
+
     def add_line_chart(
         self,
         series: dict[str, tuple[Sequence, Sequence]],

@@ -17,8 +17,15 @@ import numpy as np
 from numba import prange
 
 from ..i18n import tr
-from .grid import CUBE_CELL_FRACTION, box_scratch_rows, build_grid, chunk_queries, cube_runs
-from .grid import chunk_count, run_blocks
+from .grid import (
+    CUBE_CELL_FRACTION,
+    box_scratch_rows,
+    build_grid,
+    chunk_count,
+    chunk_queries,
+    cube_runs,
+    run_blocks,
+)
 from .jit import inline_jit, parallel_jit
 from .progress import Progress
 
@@ -64,9 +71,8 @@ def symmetric_eigenvalues(a00, a01, a02, a11, a12, a22, out):
     b00, b11, b22 = a00 - q, a11 - q, a22 - q
     p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * p1
     p = np.sqrt(p2 / 6.0)
-    det = (
-        b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02) + a02 * (a01 * a12 - b11 * a02)
-    )
+    det = b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02)
+    det += a02 * (a01 * a12 - b11 * a02)
     r = det / (2.0 * p * p * p)
     r = min(max(r, -1.0), 1.0)
     phi = np.arccos(r) / 3.0

@@ -8,8 +8,9 @@ Morphological Filter (SMRF, Pingel, Vincent & Mitchell 2013).
    from the previous opening, θ the steepest terrain slope, is an object (a tree, a bush,
    a boulder); an inclined plane comes out of an opening unchanged, so a steep but smooth
    slope stays ground.
-3. The ground cells' minimum heights are interpolated (linearly, nearest beyond their hull)
-   into the ground surface G.
+3. The ground cells' lowest points are interpolated (linearly between them, at their own
+   positions, not their cells' centres, so that a steep plane is kept exactly; nearest
+   beyond their hull) into the ground surface G.
 4. A point is ground when |z − G(x, y)| ≤ h + s × |∇G|: the height threshold h, widened by
    s times the surface's own slope (rise over run), where a cell's height varies most.
 
@@ -34,41 +35,68 @@ MARGIN_CELLS = 4
 
 @dataclass(frozen=True)
 class GroundSurface:
-    """A raster of ground heights: the x, y of cell (0, 0)'s lower corner, the cell side
-    (file units as the points), the heights (rows along y) and their slope (rise / run)."""
+    """The ground surface: the lowest point of each ground cell (``points``, (k, 3)),
+    interpolated linearly between them, and the slope (rise / run) of that surface on a
+    raster of cells of ``cell_size`` whose cell (0, 0) has its lower corner at
+    (``origin_x``, ``origin_y``)."""
 
+    points: np.ndarray
     origin_x: float
     origin_y: float
     cell_size: float
-    heights: np.ndarray
     slopes: np.ndarray
 
-    def _sample(self, raster: np.ndarray, xyz: np.ndarray) -> np.ndarray:
-        """``raster`` at the points (bilinear between cell centres, nearest beyond them)."""
-        col = (xyz[:, 0] - self.origin_x) / self.cell_size - 0.5
-        row = (xyz[:, 1] - self.origin_y) / self.cell_size - 0.5
-        return ndimage.map_coordinates(raster, [row, col], order=1, mode="nearest")
+    def heights(self, xy: np.ndarray) -> np.ndarray:
+        """The surface's height at the map positions ``xy`` (n, 2): linear between the
+        ground points, the nearest one's beyond their convex hull."""
+        return interpolate_heights(self.points, xy)
 
     def height_above(self, xyz: np.ndarray) -> np.ndarray:
         """Height of the points above the ground surface (negative below it)."""
-        return xyz[:, 2] - self._sample(self.heights, xyz)
+        return xyz[:, 2] - self.heights(xyz[:, :2])
 
     def slope_at(self, xyz: np.ndarray) -> np.ndarray:
-        """The surface's slope (rise / run) under the points."""
-        return self._sample(self.slopes, xyz)
+        """The surface's slope (rise / run) under the points (bilinear between the cell
+        centres, nearest beyond them)."""
+        col = (xyz[:, 0] - self.origin_x) / self.cell_size - 0.5
+        row = (xyz[:, 1] - self.origin_y) / self.cell_size - 0.5
+        return ndimage.map_coordinates(self.slopes, [row, col], order=1, mode="nearest")
 
 
-def lowest_raster(xyz: np.ndarray, cell_size: float):
+def interpolate_heights(points: np.ndarray, xy: np.ndarray) -> np.ndarray:
+    """The heights of ``points`` (k, 3) interpolated linearly (Delaunay triangles) at
+    ``xy`` (n, 2), the nearest point's beyond their convex hull."""
+    if len(points) == 0:
+        return np.full(len(xy), np.nan)
+    centre = points[:, :2].mean(axis=0)  # map coordinates are large: triangulate near 0
+    known, wanted = points[:, :2] - centre, np.asarray(xy, dtype=np.float64) - centre
+    nearest = interpolate.NearestNDInterpolator(known, points[:, 2])
+    if len(points) < 3:
+        return nearest(wanted)
+    try:
+        heights = interpolate.LinearNDInterpolator(known, points[:, 2])(wanted)
+    except Exception:  # noqa: BLE001 - qhull finds no triangle (the points on one line)
+        return nearest(wanted)
+    missing = np.isnan(heights)
+    heights[missing] = nearest(wanted[missing])
+    return heights
+
+
+def lowest_points(xyz: np.ndarray, cell_size: float):
     """The minimum height of the points in each cell of side ``cell_size`` (NaN where
-    empty), with the x, y of cell (0, 0)'s lower corner."""
+    empty), the index of the point giving it (-1 where empty), and the x, y of cell
+    (0, 0)'s lower corner."""
     first = np.floor(xyz[:, :2].min(axis=0) / cell_size)
     index = (np.floor(xyz[:, :2] / cell_size) - first).astype(np.int64)
     shape = (int(index[:, 1].max()) + 1, int(index[:, 0].max()) + 1)
     flat = index[:, 1] * shape[1] + index[:, 0]
-    lowest = np.full(shape[0] * shape[1], np.inf)
-    np.minimum.at(lowest, flat, xyz[:, 2])
-    lowest[np.isinf(lowest)] = np.nan
-    return lowest.reshape(shape), first[0] * cell_size, first[1] * cell_size
+    order = np.lexsort((xyz[:, 2], flat))
+    starts = np.flatnonzero(np.diff(flat[order], prepend=-1))
+    lowest = np.full(shape[0] * shape[1], np.nan)
+    which = np.full(shape[0] * shape[1], -1, dtype=np.int64)
+    which[flat[order[starts]]] = order[starts]
+    lowest[flat[order[starts]]] = xyz[order[starts], 2]
+    return lowest.reshape(shape), which.reshape(shape), first[0] * cell_size, first[1] * cell_size
 
 
 def fill_nearest(raster: np.ndarray) -> np.ndarray:
@@ -98,34 +126,22 @@ def object_cells(lowest: np.ndarray, cell_size: float, max_window: float, slope:
     return objects
 
 
-def interpolate_cells(values: np.ndarray, known: np.ndarray) -> np.ndarray:
-    """The raster of ``values`` at the ``known`` cells interpolated linearly to every cell
-    (nearest known cell beyond their convex hull)."""
-    if known.sum() < 3:
-        return fill_nearest(np.where(known, values, np.nan))
-    rows, cols = np.nonzero(known)
-    points = np.column_stack([rows, cols]).astype(float)
-    grid_rows, grid_cols = np.indices(values.shape)
-    try:
-        linear = interpolate.griddata(points, values[known], (grid_rows, grid_cols), "linear")
-    except Exception:  # noqa: BLE001 - the known cells on one line: qhull finds no triangle
-        linear = np.full(values.shape, np.nan)
-    nearest = fill_nearest(np.where(known, values, np.nan))
-    return np.where(np.isnan(linear), nearest, linear)
-
-
 def ground_surface(
     xyz: np.ndarray, cell_size: float, max_window: float, slope: float
 ) -> GroundSurface:
     """SMRF's ground surface G (steps 1–3) of the points ``xyz`` (n, 3): cells of side
     ``cell_size``, windows up to ``max_window`` (both in the points' units), objects
     rising faster than ``slope`` (tan θ)."""
-    lowest, x0, y0 = lowest_raster(xyz, cell_size)
+    lowest, which, x0, y0 = lowest_points(xyz, cell_size)
     ground = ~np.isnan(lowest) & ~object_cells(lowest, cell_size, max_window, slope)
-    heights = interpolate_cells(lowest, ground)
+    points = xyz[which[ground]]
+    rows, cols = np.indices(lowest.shape)
+    centres = np.column_stack(
+        [x0 + (cols.ravel() + 0.5) * cell_size, y0 + (rows.ravel() + 0.5) * cell_size]
+    )
+    heights = interpolate_heights(points, centres).reshape(lowest.shape)
     gradient_rows, gradient_cols = np.gradient(heights, cell_size)
-    slopes = np.hypot(gradient_rows, gradient_cols)
-    return GroundSurface(x0, y0, cell_size, heights, slopes)
+    return GroundSurface(points, x0, y0, cell_size, np.hypot(gradient_rows, gradient_cols))
 
 
 def ground_filter(

@@ -20,9 +20,11 @@ from ..engine.classifier import Classifier, train
 from ..engine.features import check_scales, dimensionality, feature_names
 from ..engine.ground import MARGIN_CELLS, ground_filter
 from ..engine.progress import Progress
+from ..engine.stable_areas import points_in_polygons
 from ..errors import InputError, ParameterError
-from ..i18n import tr
+from ..i18n import tr, translatable
 from ..io.atomic import atomic_destination
+from ..report import Report
 from .log import Log
 
 #: LAS classes of the examples: ground or rock, and vegetation (low, medium, high)
@@ -46,8 +48,8 @@ class GroundSettings:
     cell_size: float = 2.0
     max_window: float = 18.0
     terrain_slope: float = 45.0
-    height_threshold: float = 0.2
-    slope_scalar: float = 0.5
+    height_threshold: float = 0.15
+    slope_scalar: float = 0.25
 
     def check(self) -> None:
         """Refuse sizes that are not positive and a slope outside 0–89° (ParameterError)."""
@@ -230,10 +232,13 @@ def example_labels(classes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return used, vegetation[used]
 
 
-def train_classifier(xyz_m, classes, settings: FeatureSettings, log: Log, progress=None):
+def train_classifier(
+    xyz_m, classes, settings: FeatureSettings, log: Log, proportional: bool, progress=None
+):
     """The classifier trained on the points ``xyz_m`` (m) whose LAS ``classes`` are examples
     (:func:`example_labels`); the features of every point are computed (neighbourhoods
-    include the points that are not examples)."""
+    include the points that are not examples). ``proportional``: the examples are in the
+    survey's proportions (a classified part of it; see engine.classifier.train)."""
     settings.check()
     used, vegetation = example_labels(classes)
     if not used.any():
@@ -244,7 +249,7 @@ def train_classifier(xyz_m, classes, settings: FeatureSettings, log: Log, progre
             )
         )
     features, _ = point_features(xyz_m, settings, progress)
-    classifier = train(features[used], vegetation, settings.names)
+    classifier = train(features[used], vegetation, settings.names, proportional)
     classifier.settings = settings.metadata()
     record = classifier.training
     log.info(
@@ -310,3 +315,121 @@ def load_classifier(path: str) -> Classifier:
             ).format(name=name)
         )
     return classifier
+
+
+def area_classes(survey, areas, classes: list[int], progress=None) -> np.ndarray:
+    """The LAS class of each point of ``survey`` from the training polygon it lies in
+    (``classes``: one LAS code per polygon of ``areas``; 0 outside every polygon)."""
+    part = points_in_polygons(survey.cloud.xyz[:, :2], areas.parts, progress)
+    inside = part >= 0
+    if not inside.any():
+        low, high = survey.cloud.xyz.min(axis=0), survey.cloud.xyz.max(axis=0)
+        raise InputError(
+            tr(
+                "No point of the cloud lies in the training areas: draw them over the cloud "
+                "(its points span x {x0:.1f} to {x1:.1f}, y {y0:.1f} to {y1:.1f}), in any CRS."
+            ).format(x0=low[0], x1=high[0], y0=low[1], y1=high[1])
+        )
+    owner = np.asarray(areas.part_owner)[part[inside]]
+    labels = np.zeros(survey.cloud.n, dtype=np.int64)
+    labels[inside] = np.asarray(classes, dtype=np.int64)[owner]
+    return labels
+
+
+def run_on_survey(step, survey, progress=None) -> dict:
+    """The attributes ``step`` (a step of workflow/tiled.py) gives every point of a whole
+    survey."""
+    return step([survey.cloud], [survey.xyz_metres], Progress.optional(progress))
+
+
+def run_step_tiled(step, survey, output_path, dtypes, bytes_per_point, tiled, metadata, progress):
+    """``step`` run tile by tile on the survey's file into ``output_path`` (.copc.laz or
+    .vpc), with a halo of the step's reach; the run's :class:`.tiled.TiledSummary`."""
+    from .tiled import TileInput, run_to_output
+
+    inputs = [TileInput(survey.cloud.source, survey.factors, step.halo_m)]
+    write = {"metadata": metadata, "crs_wkt": survey.crs_wkt}
+    return run_to_output(step, inputs, output_path, dtypes, write, tiled, bytes_per_point, progress)
+
+
+#: the classes the outputs hold, with their names in the reports
+CLASS_NAMES = {
+    OTHER_CLASS: translatable("other (not ground)"),
+    GROUND_CLASS: translatable("ground or rock"),
+    3: translatable("low vegetation"),
+    4: translatable("medium vegetation"),
+    5: translatable("high vegetation"),
+}
+CLASS_COLOURS = {1: "#9e9e9e", 2: "#a6611a", 3: "#b8e186", 4: "#4dac26", 5: "#1b7837"}
+
+
+def class_counts(classes: np.ndarray) -> dict:
+    """Points per LAS class code (as text, the tiled steps' counts)."""
+    codes, counts = np.unique(classes, return_counts=True)
+    return {str(int(code)): int(count) for code, count in zip(codes, counts)}
+
+
+def _add_counts(report: Report, counts: dict) -> None:
+    codes = sorted(int(code) for code in counts)
+    labels = [f"{code} {tr(CLASS_NAMES.get(code, ''))}" for code in codes]
+    report.add_bar_chart(
+        labels,
+        [counts[str(code)] for code in codes],
+        tr("points"),
+        [CLASS_COLOURS.get(code, "#777777") for code in codes],
+        tr("Points per class"),
+    )
+
+
+def ground_report(source: str, settings: GroundSettings, counts: dict, sample: dict) -> Report:
+    """Ground Filter: its settings, points per class, the heights above the surface."""
+    report = Report(tr("Ground filter"), subtitle=source)
+    report.add_parameters(settings.metadata())
+    report.add_heading(tr("Classes"))
+    _add_counts(report, counts)
+    report.add_heading(tr("Height above the ground surface"))
+    report.add_histogram(HEIGHT_FEATURE, sample[HEIGHT_FEATURE], "m")
+    return report
+
+
+def classifier_report(source: str, classifier: Classifier, counts: dict) -> Report:
+    """Classify Vegetation: the classifier's plane with its examples and boundary (as
+    CANUPO draws it), its cross-validated accuracy, and the points given each class."""
+    report = Report(tr("Vegetation classification"), subtitle=source)
+    features = FeatureSettings.of(classifier.settings)
+    report.add_parameters(
+        {
+            tr("scales (m)"): ", ".join(f"{scale:g}" for scale in features.scales),
+            **{f"ground_{name}": value for name, value in features.ground.metadata().items()},
+            tr("features"): ", ".join(classifier.names),
+        }
+    )
+    training = classifier.training
+    report.add_heading(tr("Training"))
+    if "examples" in training:
+        report.add_table(
+            [tr("measure"), tr("value")],
+            [
+                [tr("ground or rock examples"), training["examples"]["ground"]],
+                [tr("vegetation examples"), training["examples"]["vegetation"]],
+                [tr("cross-validated accuracy"), f"{training['cross_validated_accuracy']:.1%}"],
+                [tr("cross-validated kappa"), f"{training['cross_validated_kappa']:.3f}"],
+                [tr("ground recall"), f"{training['ground_recall']:.1%}"],
+                [tr("vegetation recall"), f"{training['vegetation_recall']:.1%}"],
+            ],
+            tr("{folds}-fold cross-validation on the examples").format(folds=training["folds"]),
+        )
+    sample = training.get("plane_sample", {})
+    report.add_scatter(
+        {
+            tr("ground or rock examples"): (np.asarray(sample.get("ground", [])), "#a6611a"),
+            tr("vegetation examples"): (np.asarray(sample.get("vegetation", [])), "#1b7837"),
+        },
+        tr("log-odds of vegetation (boundary at 0)"),
+        tr("linear discriminant of the features"),
+        boundary_x=0.0,
+        caption=tr("The examples in the classifier's plane, with its decision boundary"),
+    )
+    report.add_heading(tr("Classes"))
+    _add_counts(report, counts)
+    return report

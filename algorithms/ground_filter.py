@@ -1,0 +1,92 @@
+"""Processing algorithm ``slopechange:groundfilter``: ground and the rest of a bare or
+vegetated 2.5D slope, with no training (SMRF, Pingel et al. 2013)."""
+
+from . import parameters as p
+from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
+
+
+class GroundFilterAlgorithm(SlopeChangeAlgorithm):
+    """Classification 2 for the ground, 1 for the rest, and the height above the ground."""
+
+    ALGORITHM_ID = "groundfilter"
+    DISPLAY_NAME = "Ground Filter"
+    TAGS = "ground,vegetation,filter,smrf,csf,classification,dtm,bare earth,point cloud"
+
+    def initAlgorithm(self, config=None):
+        self.add_point_cloud_input(p.INPUT, self.tr("Point cloud (survey)"))
+        p.add_ground_parameters(self)
+        self.add_crs_override()
+        p.add_scaling_parameters(self)
+        self.add_point_cloud_output(p.OUTPUT, self.tr("Classified cloud (2 ground, 1 other)"))
+        self.add_report_output()
+        self.add_number_outputs(
+            {"GROUND_POINTS": self.tr("Ground points"), "OTHER_POINTS": self.tr("Other points")}
+        )
+
+    def run_algorithm(self, parameters, context, feedback):
+        from slopechange.io import write_point_cloud
+        from slopechange.workflow.tiled import REPORT_SAMPLE_PER_TILE
+        from slopechange.workflow.vegetation import (
+            GROUND_BYTES_PER_POINT,
+            GROUND_DTYPES,
+            GroundFilterStep,
+            ground_report,
+            run_on_survey,
+            run_step_tiled,
+        )
+
+        settings = p.read_ground_parameters(self, parameters, context)
+        output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
+        report_path = self.parameterAsFileOutput(parameters, p.REPORT, context)
+        input_path = self.point_cloud_path(parameters, p.INPUT, context)
+        self.check_outputs(parameters, context, [input_path], [p.OUTPUT])
+        progress = self.progress(feedback)
+        tiled = p.read_scaling_parameters(self, parameters, context)
+        step = GroundFilterStep(settings)
+        metadata = {"algorithm": "groundfilter", **settings.metadata()}
+        if self.runs_in_tiles([input_path], GROUND_BYTES_PER_POINT, tiled, output_path, feedback):
+            survey = self.header_survey(input_path, "input", parameters, context, feedback)
+            summary = run_step_tiled(
+                step,
+                survey,
+                output_path,
+                GROUND_DTYPES,
+                GROUND_BYTES_PER_POINT,
+                tiled,
+                metadata,
+                progress,
+            )
+            self.log_tiles(summary, feedback)
+            counts, sample = summary.counts, summary.sample
+        else:
+            survey = self.survey(
+                input_path, "input", parameters, context, feedback, progress.sub(0, 0.1)
+            )
+            attributes = run_on_survey(step, survey, progress.sub(0.1, 0.8))
+            write_point_cloud(
+                output_path,
+                survey.cloud,
+                attributes,
+                metadata=metadata,
+                crs_wkt=survey.crs_wkt,
+                progress=progress.sub(0.8, 0.98),
+            )
+            counts = step.counts(attributes)
+            every = max(1, survey.cloud.n // REPORT_SAMPLE_PER_TILE)
+            sample = {name: values[::every] for name, values in attributes.items()}
+        FeedbackLog(feedback).info(
+            self.tr("{:,} ground points, {:,} other points").format(
+                counts["ground"], counts["other"]
+            )
+        )
+        style_on_load(context, output_path, "classes.qml")
+        if report_path:
+            classes = {"2": counts["ground"], "1": counts["other"]}
+            ground_report(input_path, settings, classes, sample).write(report_path)
+        feedback.setProgress(100)
+        return {
+            p.OUTPUT: output_path,
+            p.REPORT: report_path,
+            "GROUND_POINTS": counts["ground"],
+            "OTHER_POINTS": counts["other"],
+        }
