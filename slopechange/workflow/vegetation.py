@@ -238,7 +238,9 @@ def train_classifier(
     """The classifier trained on the points ``xyz_m`` (m) whose LAS ``classes`` are examples
     (:func:`example_labels`); the features of every point are computed (neighbourhoods
     include the points that are not examples). ``proportional``: the examples are in the
-    survey's proportions (a classified part of it; see engine.classifier.train)."""
+    survey's proportions (a classified part of it; see engine.classifier.train); else
+    (polygons drawn in plan) the points of vegetation examples that the ground filter finds
+    on the ground are left out."""
     settings.check()
     used, vegetation = example_labels(classes)
     if not used.any():
@@ -249,6 +251,10 @@ def train_classifier(
             )
         )
     features, _ = point_features(xyz_m, settings, progress)
+    if not proportional:  # a vegetation polygon drawn in plan holds the ground under it
+        on_ground = features[used, -1] == 1
+        used[np.flatnonzero(used)[vegetation & on_ground]] = False
+        vegetation = vegetation[~(vegetation & on_ground)]
     classifier = train(features[used], vegetation, settings.names, proportional)
     classifier.settings = settings.metadata()
     record = classifier.training
