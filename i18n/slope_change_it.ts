@@ -200,6 +200,70 @@
       <translation>Il file del rilievo {} non esiste. Controllate il percorso.</translation>
     </message>
     <message>
+      <source>Classify Vegetation</source>
+      <translation>Classificazione della vegetazione</translation>
+    </message>
+    <message>
+      <source>vegetation,ground,rock,canupo,classification,dimensionality,multi-scale,training</source>
+      <translation>vegetazione,terreno,roccia,canupo,classificazione,dimensionalità,multiscala,addestramento</translation>
+    </message>
+    <message>
+      <source>Point cloud to classify</source>
+      <translation>Nuvola di punti da classificare</translation>
+    </message>
+    <message>
+      <source>Training cloud (classified: 2 ground or rock, 3 to 5 vegetation)</source>
+      <translation>Nuvola di addestramento (classificata: 2 terreno o roccia, da 3 a 5 vegetazione)</translation>
+    </message>
+    <message>
+      <source>Training areas (polygons over the input)</source>
+      <translation>Aree di addestramento (poligoni sopra l'input)</translation>
+    </message>
+    <message>
+      <source>Classified cloud</source>
+      <translation>Nuvola classificata</translation>
+    </message>
+    <message>
+      <source>Class field of the training areas (2 ground or rock, 3 to 5 vegetation)</source>
+      <translation>Campo della classe delle aree di addestramento (2 terreno o roccia, da 3 a 5 vegetazione)</translation>
+    </message>
+    <message>
+      <source>Saved classifier (instead of training examples)</source>
+      <translation>Classificatore salvato (al posto degli esempi di addestramento)</translation>
+    </message>
+    <message>
+      <source>Trained classifier (to reuse on later surveys)</source>
+      <translation>Classificatore addestrato (da riusare sui rilievi successivi)</translation>
+    </message>
+    <message>
+      <source>Ground or rock points</source>
+      <translation>Punti di terreno o roccia</translation>
+    </message>
+    <message>
+      <source>Vegetation points</source>
+      <translation>Punti di vegetazione</translation>
+    </message>
+    <message>
+      <source>Cross-validated accuracy on the examples (0 to 1)</source>
+      <translation>Accuratezza in validazione incrociata sugli esempi (da 0 a 1)</translation>
+    </message>
+    <message>
+      <source>Give exactly one source of the classes: a saved classifier (CLASSIFIER), a classified training cloud (TRAINING_CLOUD) or training areas drawn over the input (TRAINING_AREAS with CLASS_FIELD).</source>
+      <translation>Date una sola fonte delle classi: un classificatore salvato (CLASSIFIER), una nuvola di addestramento classificata (TRAINING_CLOUD) o aree di addestramento disegnate sopra l'input (TRAINING_AREAS con CLASS_FIELD).</translation>
+    </message>
+    <message>
+      <source>{:,} ground or rock points, {:,} vegetation points</source>
+      <translation>{:,} punti di terreno o roccia, {:,} punti di vegetazione</translation>
+    </message>
+    <message>
+      <source>The training cloud has no classification: classify its ground or rock (2) and vegetation (3 to 5), or draw training areas instead.</source>
+      <translation>La nuvola di addestramento non ha classificazione: classificate il terreno o la roccia (2) e la vegetazione (da 3 a 5), oppure disegnate aree di addestramento.</translation>
+    </message>
+    <message>
+      <source>Classifier read from {}</source>
+      <translation>Classificatore letto da {}</translation>
+    </message>
+    <message>
       <source>Clean Cloud</source>
       <translation>Pulizia della nuvola</translation>
     </message>
@@ -270,6 +334,34 @@
     <message>
       <source>Total volume of the positive zones (m³)</source>
       <translation>Volume totale delle zone positive (m³)</translation>
+    </message>
+    <message>
+      <source>Ground Filter</source>
+      <translation>Filtro del terreno</translation>
+    </message>
+    <message>
+      <source>ground,vegetation,filter,smrf,csf,classification,dtm,bare earth,point cloud</source>
+      <translation>terreno,vegetazione,filtro,smrf,csf,classificazione,dtm,suolo nudo,nuvola di punti</translation>
+    </message>
+    <message>
+      <source>Point cloud (survey)</source>
+      <translation>Nuvola di punti (rilievo)</translation>
+    </message>
+    <message>
+      <source>Classified cloud (2 ground, 1 other)</source>
+      <translation>Nuvola classificata (2 terreno, 1 altro)</translation>
+    </message>
+    <message>
+      <source>Ground points</source>
+      <translation>Punti di terreno</translation>
+    </message>
+    <message>
+      <source>Other points</source>
+      <translation>Altri punti</translation>
+    </message>
+    <message>
+      <source>{:,} ground points, {:,} other points</source>
+      <translation>{:,} punti di terreno, {:,} altri punti</translation>
     </message>
     <message>
       <source>Level of Detection</source>
@@ -496,6 +588,26 @@
       <translation>Aree di esclusione (poligoni, es. vegetazione disegnata a mano)</translation>
     </message>
     <message>
+      <source>Ground filter: cell size (m; about the ground points' spacing)</source>
+      <translation>Filtro del terreno: dimensione della cella (m; circa la spaziatura dei punti di terreno)</translation>
+    </message>
+    <message>
+      <source>Ground filter: largest window (m; wider than the widest tree or bush)</source>
+      <translation>Filtro del terreno: finestra massima (m; più larga dell'albero o del cespuglio più largo)</translation>
+    </message>
+    <message>
+      <source>Ground filter: steepest slope of the terrain (degrees)</source>
+      <translation>Filtro del terreno: pendenza massima del terreno (gradi)</translation>
+    </message>
+    <message>
+      <source>Ground filter: height threshold above the ground surface (m)</source>
+      <translation>Filtro del terreno: soglia di altezza sulla superficie del terreno (m)</translation>
+    </message>
+    <message>
+      <source>Ground filter: threshold added per unit of surface slope (m)</source>
+      <translation>Filtro del terreno: soglia aggiunta per unità di pendenza della superficie (m)</translation>
+    </message>
+    <message>
       <source>Upward</source>
       <translation>Verso l'alto</translation>
     </message>
@@ -640,12 +752,20 @@
       <translation>Rimozione statistica dei punti anomali: soglia media + n·σ, n</translation>
     </message>
     <message>
+      <source>Scales: cube half-sides of the neighbourhoods (m, comma-separated)</source>
+      <translation>Scale: semilati dei cubi degli intorni (m, separati da virgole)</translation>
+    </message>
+    <message>
       <source>Distance attribute</source>
       <translation>Attributo della distanza</translation>
     </message>
     <message>
       <source>Text files (*.txt *.mat *.csv);;All files (*)</source>
       <translation>File di testo (*.txt *.mat *.csv);;Tutti i file (*)</translation>
+    </message>
+    <message>
+      <source>The scales '{}' are not numbers: give cube half-sides in metres separated by commas, for example 0.5, 1, 2.</source>
+      <translation>Le scale '{}' non sono numeri: date semilati dei cubi in metri separati da virgole, per esempio 0.5, 1, 2.</translation>
     </message>
     <message>
       <source>Co-registration on Stable Areas</source>
@@ -704,6 +824,78 @@
       <translation>File di testo (*.txt)</translation>
     </message>
     <message>
+      <source>Installing the Python packages of Slope Change</source>
+      <translation>Installazione dei pacchetti Python di Slope Change</translation>
+    </message>
+    <message>
+      <source>Slope Change</source>
+      <translation>Slope Change</translation>
+    </message>
+    <message>
+      <source>Install</source>
+      <translation>Installa</translation>
+    </message>
+    <message>
+      <source>The packages are installed: the algorithms run now.</source>
+      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
+    </message>
+    <message>
+      <source>needs the Python packages {}, which this QGIS cannot import.</source>
+      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
+    </message>
+    <message>
+      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
+      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
+    </message>
+    <message>
+      <source>Slope change</source>
+      <translation>Variazioni dei versanti</translation>
+    </message>
+    <message>
+      <source>Negative zones (detachment)</source>
+      <translation>Zone negative (distacco)</translation>
+    </message>
+    <message>
+      <source>Positive zones (bulge, deposit)</source>
+      <translation>Zone positive (rigonfiamento, deposito)</translation>
+    </message>
+    <message>
+      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
+      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
+    </message>
+    <message>
+      <source>Slope change workflow (model)</source>
+      <translation>Flusso di lavoro Slope Change (modello)</translation>
+    </message>
+    <message>
+      <source>Slope change {}</source>
+      <translation>Variazioni dei versanti {}</translation>
+    </message>
+    <message>
+      <source>Dask scheduler address for large surveys (empty: this computer)</source>
+      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
+    </message>
+    <message>
+      <source>The classifier file</source>
+      <translation>Il file del classificatore</translation>
+    </message>
+    <message>
+      <source>The training examples hold {ground:,} ground or rock points and {vegetation:,} vegetation points: each class needs at least {needed} examples. Add examples of the missing class (polygons over it, or points classified 2 for ground and 3 to 5 for vegetation).</source>
+      <translation>Gli esempi di addestramento contengono {ground:,} punti di terreno o roccia e {vegetation:,} punti di vegetazione: ogni classe richiede almeno {needed} esempi. Aggiungete esempi della classe mancante (poligoni sopra di essa, o punti classificati 2 per il terreno e da 3 a 5 per la vegetazione).</translation>
+    </message>
+    <message>
+      <source>{source} is not a vegetation classifier saved by Slope Change, or it is damaged: train the classifier again, or choose the file it saved.</source>
+      <translation>{source} non è un classificatore della vegetazione salvato da Slope Change, oppure è danneggiato: addestrate di nuovo il classificatore, o scegliete il file che ha salvato.</translation>
+    </message>
+    <message>
+      <source>{source} was saved by another version of Slope Change (classifier format {found}, this version reads {expected}): train the classifier again with this version.</source>
+      <translation>{source} è stato salvato da un'altra versione di Slope Change (formato del classificatore {found}, questa versione legge {expected}): addestrate di nuovo il classificatore con questa versione.</translation>
+    </message>
+    <message>
+      <source>{source} is damaged (some of its numbers are missing or unreadable): train the classifier again.</source>
+      <translation>{source} è danneggiato (alcuni suoi numeri mancano o sono illeggibili): addestrate di nuovo il classificatore.</translation>
+    </message>
+    <message>
       <source>k of outlier removal</source>
       <translation>k della rimozione dei punti anomali</translation>
     </message>
@@ -754,6 +946,14 @@
     <message>
       <source>The {name} must be a positive number of metres (got {value}).</source>
       <translation>Il valore «{name}» deve essere un numero positivo di metri (indicato: {value}).</translation>
+    </message>
+    <message>
+      <source>The scales must be positive cube half-sides in metres (for example 0.5, 1, 2); got {scales}.</source>
+      <translation>Le scale devono essere semilati positivi dei cubi in metri (per esempio 0.5, 1, 2); ricevuto {scales}.</translation>
+    </message>
+    <message>
+      <source>none</source>
+      <translation>nessuno</translation>
     </message>
     <message>
       <source>With a {what} of {size:g} m each point has about {neighbours:,.0f} neighbours: the search would visit about {pairs:.1e} pairs of points and run for a very long time. Choose a smaller {what} (10 to a few hundred neighbours is usual; the thesis used 0.5–1 m on TLS and UAV clouds).</source>
@@ -1040,58 +1240,6 @@
       <translation>'{name}' non può essere scritto a tasselli: come output usate un .copc.laz o un .vpc (nuvola di punti virtuale).</translation>
     </message>
     <message>
-      <source>Installing the Python packages of Slope Change</source>
-      <translation>Installazione dei pacchetti Python di Slope Change</translation>
-    </message>
-    <message>
-      <source>Slope Change</source>
-      <translation>Slope Change</translation>
-    </message>
-    <message>
-      <source>Install</source>
-      <translation>Installa</translation>
-    </message>
-    <message>
-      <source>The packages are installed: the algorithms run now.</source>
-      <translation>I pacchetti sono installati: ora gli algoritmi funzionano.</translation>
-    </message>
-    <message>
-      <source>needs the Python packages {}, which this QGIS cannot import.</source>
-      <translation>richiede i pacchetti Python {}, che questo QGIS non riesce a importare.</translation>
-    </message>
-    <message>
-      <source>The installation failed (see the Slope Change log). Install by hand with: {}</source>
-      <translation>L'installazione non è riuscita (vedere il log di Slope Change). Installate a mano con: {}</translation>
-    </message>
-    <message>
-      <source>Slope change</source>
-      <translation>Variazioni dei versanti</translation>
-    </message>
-    <message>
-      <source>Negative zones (detachment)</source>
-      <translation>Zone negative (distacco)</translation>
-    </message>
-    <message>
-      <source>Positive zones (bulge, deposit)</source>
-      <translation>Zone positive (rigonfiamento, deposito)</translation>
-    </message>
-    <message>
-      <source>Registration error given to Normal Distance (m; 0 without registration)</source>
-      <translation>Errore di registrazione dato a Distanza normale (m; 0 senza registrazione)</translation>
-    </message>
-    <message>
-      <source>Slope change workflow (model)</source>
-      <translation>Flusso di lavoro Slope Change (modello)</translation>
-    </message>
-    <message>
-      <source>Slope change {}</source>
-      <translation>Variazioni dei versanti {}</translation>
-    </message>
-    <message>
-      <source>Dask scheduler address for large surveys (empty: this computer)</source>
-      <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
-    </message>
-    <message>
       <source>; blue: negative change, red: positive change, darker: larger area</source>
       <translation>; blu: variazione negativa, rosso: variazione positiva, più scuro: area maggiore</translation>
     </message>
@@ -1260,6 +1408,10 @@
       <translation>Grafico a barre</translation>
     </message>
     <message>
+      <source>Scatter</source>
+      <translation>Diagramma a dispersione</translation>
+    </message>
+    <message>
       <source>Written by Slope Change on {date}.</source>
       <translation>Scritto da Slope Change il {date}.</translation>
     </message>
@@ -1398,10 +1550,6 @@
     <message>
       <source>'{field}' is not one of Normal Distance's distances ({distances}): the level of detection is in the units of '{field}'.</source>
       <translation>'{field}' non è una delle distanze di Distanza normale ({distances}): il livello di rilevabilità è nelle unità di '{field}'.</translation>
-    </message>
-    <message>
-      <source>none</source>
-      <translation>nessuno</translation>
     </message>
     <message>
       <source>Registering on the whole overlap (the 10 % largest residuals left out)</source>
@@ -1980,6 +2128,150 @@
       <translation>Le aree stabili contengono {count:,} punti, più di quanti il limite di memoria di {limit:g} GB possa tenere per il Livello di rilevabilità. Disegnate aree stabili più piccole, oppure aumentate il limite di memoria.</translation>
     </message>
     <message>
+      <source>other (not ground)</source>
+      <translation>altro (non terreno)</translation>
+    </message>
+    <message>
+      <source>ground or rock</source>
+      <translation>terreno o roccia</translation>
+    </message>
+    <message>
+      <source>low vegetation</source>
+      <translation>vegetazione bassa</translation>
+    </message>
+    <message>
+      <source>medium vegetation</source>
+      <translation>vegetazione media</translation>
+    </message>
+    <message>
+      <source>high vegetation</source>
+      <translation>vegetazione alta</translation>
+    </message>
+    <message>
+      <source>Points per class</source>
+      <translation>Punti per classe</translation>
+    </message>
+    <message>
+      <source>Ground filter</source>
+      <translation>Filtro del terreno</translation>
+    </message>
+    <message>
+      <source>Classes</source>
+      <translation>Classi</translation>
+    </message>
+    <message>
+      <source>Height above the ground surface</source>
+      <translation>Altezza sulla superficie del terreno</translation>
+    </message>
+    <message>
+      <source>Vegetation classification</source>
+      <translation>Classificazione della vegetazione</translation>
+    </message>
+    <message>
+      <source>Training</source>
+      <translation>Addestramento</translation>
+    </message>
+    <message>
+      <source>log-odds of vegetation (boundary at 0)</source>
+      <translation>log-odds della vegetazione (confine a 0)</translation>
+    </message>
+    <message>
+      <source>linear discriminant of the features</source>
+      <translation>discriminante lineare delle caratteristiche</translation>
+    </message>
+    <message>
+      <source>No training example: no point is classified 2 (ground or rock) or 3 to 5 (vegetation). Classify a part of the cloud, or draw training areas.</source>
+      <translation>Nessun esempio di addestramento: nessun punto è classificato 2 (terreno o roccia) o da 3 a 5 (vegetazione). Classificate una parte della nuvola, o disegnate aree di addestramento.</translation>
+    </message>
+    <message>
+      <source>scales (m)</source>
+      <translation>scale (m)</translation>
+    </message>
+    <message>
+      <source>features</source>
+      <translation>caratteristiche</translation>
+    </message>
+    <message>
+      <source>ground or rock examples</source>
+      <translation>esempi di terreno o roccia</translation>
+    </message>
+    <message>
+      <source>vegetation examples</source>
+      <translation>esempi di vegetazione</translation>
+    </message>
+    <message>
+      <source>The examples in the classifier's plane, with its decision boundary</source>
+      <translation>Gli esempi nel piano del classificatore, con il suo confine di decisione</translation>
+    </message>
+    <message>
+      <source>cell size</source>
+      <translation>dimensione della cella</translation>
+    </message>
+    <message>
+      <source>largest window</source>
+      <translation>finestra massima</translation>
+    </message>
+    <message>
+      <source>height threshold</source>
+      <translation>soglia di altezza</translation>
+    </message>
+    <message>
+      <source>Trained on {ground:,} ground or rock and {vegetation:,} vegetation examples: cross-validated accuracy {accuracy:.1%}.</source>
+      <translation>Addestrato su {ground:,} esempi di terreno o roccia e {vegetation:,} di vegetazione: accuratezza in validazione incrociata {accuracy:.1%}.</translation>
+    </message>
+    <message>
+      <source>The classifier file {name}</source>
+      <translation>Il file del classificatore {name}</translation>
+    </message>
+    <message>
+      <source>measure</source>
+      <translation>misura</translation>
+    </message>
+    <message>
+      <source>value</source>
+      <translation>valore</translation>
+    </message>
+    <message>
+      <source>The classifier file {name} is damaged (its features do not match its settings): train the classifier again.</source>
+      <translation>Il file del classificatore {name} è danneggiato (le sue caratteristiche non corrispondono alle sue impostazioni): addestrate di nuovo il classificatore.</translation>
+    </message>
+    <message>
+      <source>No point of the cloud lies in the training areas: draw them over the cloud (its points span x {x0:.1f} to {x1:.1f}, y {y0:.1f} to {y1:.1f}), in any CRS.</source>
+      <translation>Nessun punto della nuvola cade nelle aree di addestramento: disegnatele sopra la nuvola (i suoi punti vanno da x {x0:.1f} a {x1:.1f}, y da {y0:.1f} a {y1:.1f}), in qualsiasi SR.</translation>
+    </message>
+    <message>
+      <source>cross-validated accuracy</source>
+      <translation>accuratezza in validazione incrociata</translation>
+    </message>
+    <message>
+      <source>cross-validated kappa</source>
+      <translation>kappa in validazione incrociata</translation>
+    </message>
+    <message>
+      <source>ground recall</source>
+      <translation>richiamo del terreno</translation>
+    </message>
+    <message>
+      <source>vegetation recall</source>
+      <translation>richiamo della vegetazione</translation>
+    </message>
+    <message>
+      <source>{folds}-fold cross-validation on the examples</source>
+      <translation>validazione incrociata in {folds} parti sugli esempi</translation>
+    </message>
+    <message>
+      <source>The steepest terrain slope must be between 0 and 90 degrees (got {value:g}).</source>
+      <translation>La pendenza massima del terreno deve essere tra 0 e 90 gradi (ricevuto {value:g}).</translation>
+    </message>
+    <message>
+      <source>The classifier file {name} cannot be read: choose a saved classifier.</source>
+      <translation>Il file del classificatore {name} non si può leggere: scegliete un classificatore salvato.</translation>
+    </message>
+    <message>
+      <source>The ground filter's {name} must be positive (got {value:g} m).</source>
+      <translation>Il parametro {name} del filtro del terreno deve essere positivo (ricevuto {value:g} m).</translation>
+    </message>
+    <message>
       <source>detachment / depletion</source>
       <translation>distacco / svuotamento</translation>
     </message>
@@ -2094,6 +2386,63 @@ dei tasselli), e i punti di ogni zona (32 byte ciascuno) sono conservati per seg
 nei periodi. Con REGISTER, ogni rilievo successivo è prima registrato sul riferimento a
 tasselli (come Co-registrazione registra i rilievi grandi) in una nuvola temporanea, rimossa
 alla fine.&lt;/p&gt;
+</translation>
+    </message>
+    <message>
+      <source>&lt;p&gt;Tells &lt;b&gt;vegetation&lt;/b&gt; from &lt;b&gt;ground and rock&lt;/b&gt; in any point cloud — UAV
+photogrammetry or TLS without classes or returns too — with a classifier trained from
+examples, in the manner of CANUPO (Brodu &amp;amp; Lague 2012): each point is described by the
+shape of its neighbourhood at several &lt;b&gt;scales&lt;/b&gt; (the cube half-sides R), its
+dimensionality — how much it looks like a line (a branch), a plane (ground, a rock face) or
+a volume (a bush, a crown), from the eigenvalues of the neighbours' covariance — and by its
+height above the Ground Filter's surface.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Examples&lt;/b&gt; (give exactly one):&lt;/p&gt;
+&lt;ul&gt;
+&lt;li&gt;&lt;b&gt;TRAINING_CLOUD&lt;/b&gt;: a cloud whose classification gives the classes (2 ground or rock,
+3 to 5 vegetation; other codes ignored), e.g. a part of the survey classified by hand or an
+earlier epoch. Its examples are taken in the survey's proportions;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;TRAINING_AREAS&lt;/b&gt; with &lt;b&gt;CLASS_FIELD&lt;/b&gt;: polygons drawn over the input around
+patches of each class (the field holds 2, 3, 4, 5 or the words ground, rock, vegetation).
+Each class weighs the same; in a vegetation polygon the points on the ground are left out;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;CLASSIFIER&lt;/b&gt;: a classifier saved by an earlier run (&lt;b&gt;CLASSIFIER_OUTPUT&lt;/b&gt;), so that
+one classifier serves a whole series of surveys.&lt;/li&gt;
+&lt;/ul&gt;
+&lt;p&gt;The output is the input with &lt;b&gt;classification&lt;/b&gt; 2 for ground or rock and 3, 4, 5 for low
+(under 0.5 m above the ground), medium (under 2 m) and high vegetation, &lt;b&gt;confidence&lt;/b&gt;
+(0.5–1, the probability of the class given) and &lt;b&gt;height_above_ground&lt;/b&gt; (m). The report
+draws the examples in the classifier's plane with its decision boundary, as CANUPO does,
+with the cross-validated accuracy on the examples and the points per class.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Choosing the scales&lt;/b&gt;: from a few point spacings to about the size of the bushes
+(0.5, 1, 2 m by default for UAV and TLS clouds; 1, 2, 4 m for ALS). The features need at
+least 3 neighbours at a scale.&lt;/p&gt;
+</source>
+      <translation>&lt;p&gt;Distingue la &lt;b&gt;vegetazione&lt;/b&gt; dal &lt;b&gt;terreno e dalla roccia&lt;/b&gt; in qualsiasi nuvola di
+punti — anche fotogrammetria UAV o TLS senza classi né ritorni — con un classificatore
+addestrato da esempi, alla maniera di CANUPO (Brodu &amp;amp; Lague 2012): ogni punto è descritto
+dalla forma del suo intorno a più &lt;b&gt;scale&lt;/b&gt; (i semilati R dei cubi), la sua dimensionalità —
+quanto somiglia a una linea (un ramo), a un piano (terreno, una parete di roccia) o a un volume
+(un cespuglio, una chioma), dagli autovalori della covarianza dei vicini — e dalla sua altezza
+sulla superficie del Filtro del terreno.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Esempi&lt;/b&gt; (datene uno solo):&lt;/p&gt;
+&lt;ul&gt;
+&lt;li&gt;&lt;b&gt;TRAINING_CLOUD&lt;/b&gt;: una nuvola la cui classificazione dà le classi (2 terreno o roccia,
+da 3 a 5 vegetazione; gli altri codici sono ignorati), per esempio una parte del rilievo
+classificata a mano o un'epoca precedente. I suoi esempi sono presi nelle proporzioni del
+rilievo;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;TRAINING_AREAS&lt;/b&gt; con &lt;b&gt;CLASS_FIELD&lt;/b&gt;: poligoni disegnati sopra l'input attorno a
+zone di ciascuna classe (il campo contiene 2, 3, 4, 5 o le parole ground, rock, vegetation).
+Ogni classe pesa uguale; in un poligono di vegetazione i punti sul terreno sono esclusi;&lt;/li&gt;
+&lt;li&gt;&lt;b&gt;CLASSIFIER&lt;/b&gt;: un classificatore salvato da un'esecuzione precedente
+(&lt;b&gt;CLASSIFIER_OUTPUT&lt;/b&gt;), così un solo classificatore serve un'intera serie di rilievi.&lt;/li&gt;
+&lt;/ul&gt;
+&lt;p&gt;L'output è l'input con &lt;b&gt;classification&lt;/b&gt; 2 per terreno o roccia e 3, 4, 5 per
+vegetazione bassa (meno di 0,5 m sul terreno), media (meno di 2 m) e alta, &lt;b&gt;confidence&lt;/b&gt;
+(0,5–1, la probabilità della classe data) e &lt;b&gt;height_above_ground&lt;/b&gt; (m). Il report disegna
+gli esempi nel piano del classificatore con il suo confine di decisione, come fa CANUPO, con
+l'accuratezza in validazione incrociata sugli esempi e i punti per classe.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Scelta delle scale&lt;/b&gt;: da qualche spaziatura dei punti fino a circa la dimensione dei
+cespugli (0,5, 1, 2 m di default per nuvole UAV e TLS; 1, 2, 4 m per ALS). Le caratteristiche
+richiedono almeno 3 vicini a una scala.&lt;/p&gt;
 </translation>
     </message>
     <message>
@@ -2228,6 +2577,56 @@ e il LoD e l'F usati.&lt;/p&gt;
 errore. Le zone i cui punti sono allineati vengono segnalate, non disegnate.&lt;/p&gt;
 &lt;p&gt;Le zone si aprono già con lo stile: negative in blu, positive in rosso, graduate per
 area.&lt;/p&gt;
+</translation>
+    </message>
+    <message>
+      <source>&lt;p&gt;Separates the &lt;b&gt;ground&lt;/b&gt; of a bare or vegetated 2.5D slope from everything above it
+(trees, bushes, boulders), with no training, by the Simple Morphological Filter (SMRF,
+Pingel, Vincent &amp;amp; Mitchell 2013). Use it to take vegetation out before measuring change:
+the thesis names vegetation as the main source of false change at San Leo and Ricasoli.&lt;/p&gt;
+&lt;ol&gt;
+&lt;li&gt;The lowest point of each square cell of side &lt;b&gt;c&lt;/b&gt; makes a raster of minimum heights.&lt;/li&gt;
+&lt;li&gt;The raster is opened (erosion then dilation) with discs of radius 1, 2, … cells up to the
+&lt;b&gt;largest window W&lt;/b&gt;. A cell whose height drops by more than tan θ × window from one
+opening to the next is an object; θ is the &lt;b&gt;steepest slope of the terrain&lt;/b&gt;. An inclined
+plane comes out of an opening unchanged, so a steep but smooth slope stays ground.&lt;/li&gt;
+&lt;li&gt;The ground cells' lowest points, at their own positions, are interpolated linearly into
+the ground surface G.&lt;/li&gt;
+&lt;li&gt;A point is ground when |z − G| ≤ &lt;b&gt;h&lt;/b&gt; + s × slope of G (the height threshold widened
+on steep ground by the slope scalar s).&lt;/li&gt;
+&lt;/ol&gt;
+&lt;p&gt;The output is the input with &lt;b&gt;classification&lt;/b&gt; 2 for ground and 1 for the rest, and
+&lt;b&gt;height_above_ground&lt;/b&gt; (m). Measured on two classified forest ALS files (bench/bench_vegetation.py)
+it agrees with their ground class better than the Cloth Simulation Filter.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Choosing the parameters&lt;/b&gt;: c about the spacing of the ground points (2 m for ALS
+under forest; 0.5–1 m for a dense UAV or TLS cloud); W wider than the widest tree crown or
+bush; θ the steepest ground slope (45° by default, for steep slopes); h the ground's noise
+(0.15 m). Large surveys run tile by tile with a halo of W + 4 c.&lt;/p&gt;
+</source>
+      <translation>&lt;p&gt;Separa il &lt;b&gt;terreno&lt;/b&gt; di un versante 2.5D nudo o vegetato da tutto ciò che gli sta sopra
+(alberi, cespugli, massi), senza addestramento, con il Simple Morphological Filter (SMRF,
+Pingel, Vincent &amp;amp; Mitchell 2013). Usatelo per togliere la vegetazione prima di misurare il
+cambiamento: la tesi indica la vegetazione come la principale fonte di falso cambiamento a San
+Leo e a Ricasoli.&lt;/p&gt;
+&lt;ol&gt;
+&lt;li&gt;Il punto più basso di ogni cella quadrata di lato &lt;b&gt;c&lt;/b&gt; forma un raster di quote minime.&lt;/li&gt;
+&lt;li&gt;Il raster viene aperto (erosione poi dilatazione) con dischi di raggio 1, 2, … celle fino
+alla &lt;b&gt;finestra massima W&lt;/b&gt;. Una cella la cui quota scende più di tan θ × finestra da
+un'apertura alla successiva è un oggetto; θ è la &lt;b&gt;pendenza massima del terreno&lt;/b&gt;. Un piano
+inclinato esce immutato da un'apertura, quindi un versante ripido ma regolare resta terreno.&lt;/li&gt;
+&lt;li&gt;I punti più bassi delle celle di terreno, nelle loro posizioni, sono interpolati
+linearmente nella superficie del terreno G.&lt;/li&gt;
+&lt;li&gt;Un punto è terreno quando |z − G| ≤ &lt;b&gt;h&lt;/b&gt; + s × pendenza di G (la soglia di altezza
+allargata sul terreno ripido dal fattore di pendenza s).&lt;/li&gt;
+&lt;/ol&gt;
+&lt;p&gt;L'output è l'input con &lt;b&gt;classification&lt;/b&gt; 2 per il terreno e 1 per il resto, e
+&lt;b&gt;height_above_ground&lt;/b&gt; (m). Misurato su due file ALS forestali classificati
+(bench/bench_vegetation.py) concorda con la loro classe del terreno meglio del Cloth
+Simulation Filter.&lt;/p&gt;
+&lt;p&gt;&lt;b&gt;Scelta dei parametri&lt;/b&gt;: c circa la spaziatura dei punti di terreno (2 m per ALS sotto
+bosco; 0,5–1 m per una nuvola densa UAV o TLS); W più larga della chioma o del cespuglio più
+largo; θ la pendenza massima del terreno (45° di default, per versanti ripidi); h il rumore del
+terreno (0,15 m). I rilievi grandi sono elaborati a tile con un alone di W + 4 c.&lt;/p&gt;
 </translation>
     </message>
     <message>
