@@ -599,7 +599,7 @@ CLASSIFIER_FILTER = "Slope Change classifier (*.json)"
 def add_ground_parameters(algorithm, advanced=False):
     """The ground filter's cell, window, slope and thresholds (:class:`GroundSettings`);
     all advanced when ``advanced`` (the classifier's height feature)."""
-    from slopechange.workflow.vegetation import GroundSettings
+    from slopechange.workflow.vegetation_settings import GroundSettings
 
     tr = algorithm.tr
     default = GroundSettings()
@@ -645,7 +645,7 @@ def add_ground_parameters(algorithm, advanced=False):
 
 def read_ground_parameters(algorithm, parameters, context):
     """The values of :func:`add_ground_parameters`."""
-    from slopechange.workflow.vegetation import GroundSettings
+    from slopechange.workflow.vegetation_settings import GroundSettings
 
     settings = GroundSettings(
         *(
@@ -673,7 +673,7 @@ def read_feature_parameters(algorithm, parameters, context):
     """The values of :func:`add_feature_parameters`; scales that are not positive numbers
     are refused with a message."""
     from slopechange.errors import ParameterError
-    from slopechange.workflow.vegetation import FeatureSettings
+    from slopechange.workflow.vegetation_settings import FeatureSettings
 
     text = algorithm.parameterAsString(parameters, SCALES, context)
     try:

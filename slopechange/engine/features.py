@@ -16,7 +16,6 @@ from __future__ import annotations
 import numpy as np
 from numba import prange
 
-from ..i18n import tr
 from .grid import (
     CUBE_CELL_FRACTION,
     box_scratch_rows,
@@ -28,28 +27,7 @@ from .grid import (
 )
 from .jit import inline_jit, parallel_jit
 from .progress import Progress
-
-#: the names of the three dimensionality features of one scale, in the order stored
-DIMENSIONALITY = ("linearity", "planarity", "scattering")
-
-
-def feature_names(scales) -> list[str]:
-    """The names of the dimensionality features of ``scales`` (m), e.g. ``planarity_0.5``."""
-    return [f"{name}_{scale:g}" for scale in scales for name in DIMENSIONALITY]
-
-
-def check_scales(scales) -> list[float]:
-    """The scales (cube half-sides, m) sorted and without repeats; a scale that is not a
-    positive number, or no scale at all, is refused (ValueError)."""
-    values = [float(scale) for scale in scales]
-    if not values or not all(np.isfinite(values)) or min(values) <= 0:
-        raise ValueError(
-            tr(
-                "The scales must be positive cube half-sides in metres (for example "
-                "0.5, 1, 2); got {scales}."
-            ).format(scales=", ".join(f"{value:g}" for value in values) or tr("none"))
-        )
-    return sorted(set(values))
+from .scales import check_scales
 
 
 @inline_jit

@@ -28,10 +28,6 @@ from scipy import interpolate, ndimage
 
 from .progress import Progress
 
-#: the surface's cells read beyond the widest window on each side: the interpolation of a
-#: tile's edge uses the ground cells that far out
-MARGIN_CELLS = 4
-
 
 @dataclass(frozen=True)
 class GroundSurface:

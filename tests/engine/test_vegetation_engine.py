@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 from slopechange.engine.classifier import Classifier, kappa, train
-from slopechange.engine.features import check_scales, dimensionality
+from slopechange.engine.features import dimensionality
 from slopechange.engine.ground import ground_filter, interpolate_heights
+from slopechange.engine.scales import check_scales
 from slopechange.errors import InputError
 
 
