@@ -69,14 +69,12 @@ class ClassifyVegetationAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from slopechange.io import write_point_cloud
         from slopechange.workflow.vegetation import (
             CLASSIFY_BYTES_PER_POINT,
             CLASSIFY_DTYPES,
             ClassifyStep,
             classifier_report,
-            run_on_survey,
-            run_step_tiled,
+            run_step,
             save_classifier,
         )
 
@@ -87,45 +85,30 @@ class ClassifyVegetationAlgorithm(SlopeChangeAlgorithm):
         self.check_outputs(parameters, context, [input_path], [p.OUTPUT, p.CLASSIFIER_OUTPUT])
         progress = self.progress(feedback)
         tiled = p.read_scaling_parameters(self, parameters, context)
-        in_tiles = self.runs_in_tiles(
-            [input_path], CLASSIFY_BYTES_PER_POINT, tiled, output_path, feedback
-        )
-        survey = (
-            self.header_survey(input_path, "input", parameters, context, feedback)
-            if in_tiles
-            else self.survey(
+        if self.runs_in_tiles([input_path], CLASSIFY_BYTES_PER_POINT, tiled, output_path, feedback):
+            survey = self.header_survey(input_path, "input", parameters, context, feedback)
+        else:
+            survey = self.survey(
                 input_path, "input", parameters, context, feedback, progress.sub(0, 0.1)
             )
-        )
+            tiled = None
         classifier = self.classifier(parameters, context, feedback, survey, progress.sub(0.1, 0.4))
         if saved_path:
             save_classifier(classifier, saved_path)
-        step = ClassifyStep(classifier)
         metadata = {"algorithm": "classifyvegetation", **classifier.settings}
-        if in_tiles:
-            summary = run_step_tiled(
-                step,
-                survey,
-                output_path,
-                CLASSIFY_DTYPES,
-                CLASSIFY_BYTES_PER_POINT,
-                tiled,
-                metadata,
-                progress.sub(0.4, 1.0),
-            )
+        summary = run_step(
+            ClassifyStep(classifier),
+            survey,
+            output_path,
+            CLASSIFY_DTYPES,
+            CLASSIFY_BYTES_PER_POINT,
+            tiled,
+            metadata,
+            progress.sub(0.4, 0.98),
+        )
+        if tiled is not None:
             self.log_tiles(summary, feedback)
-            counts = summary.counts
-        else:
-            attributes = run_on_survey(step, survey, progress.sub(0.4, 0.85))
-            write_point_cloud(
-                output_path,
-                survey.cloud,
-                attributes,
-                metadata=metadata,
-                crs_wkt=survey.crs_wkt,
-                progress=progress.sub(0.85, 0.98),
-            )
-            counts = step.counts(attributes)
+        counts = summary.counts
         ground = counts["2"]
         vegetation = sum(counts[code] for code in ("3", "4", "5"))
         feedback.pushInfo(

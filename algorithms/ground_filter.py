@@ -24,15 +24,12 @@ class GroundFilterAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from slopechange.io import write_point_cloud
-        from slopechange.workflow.tiled import REPORT_SAMPLE_PER_TILE
         from slopechange.workflow.vegetation import (
             GROUND_BYTES_PER_POINT,
             GROUND_DTYPES,
             GroundFilterStep,
             ground_report,
-            run_on_survey,
-            run_step_tiled,
+            run_step,
         )
 
         settings = p.read_ground_parameters(self, parameters, context)
@@ -42,38 +39,27 @@ class GroundFilterAlgorithm(SlopeChangeAlgorithm):
         self.check_outputs(parameters, context, [input_path], [p.OUTPUT])
         progress = self.progress(feedback)
         tiled = p.read_scaling_parameters(self, parameters, context)
-        step = GroundFilterStep(settings)
-        metadata = {"algorithm": "groundfilter", **settings.metadata()}
         if self.runs_in_tiles([input_path], GROUND_BYTES_PER_POINT, tiled, output_path, feedback):
             survey = self.header_survey(input_path, "input", parameters, context, feedback)
-            summary = run_step_tiled(
-                step,
-                survey,
-                output_path,
-                GROUND_DTYPES,
-                GROUND_BYTES_PER_POINT,
-                tiled,
-                metadata,
-                progress,
-            )
-            self.log_tiles(summary, feedback)
-            counts, sample = summary.counts, summary.sample
         else:
             survey = self.survey(
                 input_path, "input", parameters, context, feedback, progress.sub(0, 0.1)
             )
-            attributes = run_on_survey(step, survey, progress.sub(0.1, 0.8))
-            write_point_cloud(
-                output_path,
-                survey.cloud,
-                attributes,
-                metadata=metadata,
-                crs_wkt=survey.crs_wkt,
-                progress=progress.sub(0.8, 0.98),
-            )
-            counts = step.counts(attributes)
-            every = max(1, survey.cloud.n // REPORT_SAMPLE_PER_TILE)
-            sample = {name: values[::every] for name, values in attributes.items()}
+            tiled = None
+        metadata = {"algorithm": "groundfilter", **settings.metadata()}
+        summary = run_step(
+            GroundFilterStep(settings),
+            survey,
+            output_path,
+            GROUND_DTYPES,
+            GROUND_BYTES_PER_POINT,
+            tiled,
+            metadata,
+            progress.sub(0.1, 0.98),
+        )
+        if tiled is not None:
+            self.log_tiles(summary, feedback)
+        counts = summary.counts
         FeedbackLog(feedback).info(
             self.tr("{:,} ground points, {:,} other points").format(
                 counts["ground"], counts["other"]
@@ -82,7 +68,7 @@ class GroundFilterAlgorithm(SlopeChangeAlgorithm):
         style_on_load(context, output_path, "classes.qml")
         if report_path:
             classes = {"2": counts["ground"], "1": counts["other"]}
-            ground_report(input_path, settings, classes, sample).write(report_path)
+            ground_report(input_path, settings, classes, summary.sample).write(report_path)
         feedback.setProgress(100)
         return {
             p.OUTPUT: output_path,

@@ -265,14 +265,29 @@ def run_on_survey(step, survey, progress=None) -> dict:
     return step([survey.cloud], [survey.xyz_metres], Progress.optional(progress))
 
 
-def run_step_tiled(step, survey, output_path, dtypes, bytes_per_point, tiled, metadata, progress):
-    """``step`` run tile by tile on the survey's file into ``output_path`` (.copc.laz or
-    .vpc), with a halo of the step's reach; the run's :class:`.tiled.TiledSummary`."""
-    from .tiled import TileInput, run_to_output
+def run_step(step, survey, output_path, dtypes, bytes_per_point, tiled, metadata, progress):
+    """``step`` run on the survey and written with the input's dimensions into
+    ``output_path``: tile by tile with a halo of the step's reach when ``tiled`` (a
+    :class:`.tiled.TiledSettings`; the survey from its headers, the output .copc.laz or
+    .vpc), else on the whole survey (``tiled`` None). The run's
+    :class:`.tiled.TiledSummary` (counts, a regular sample of the attributes)."""
+    from ..io import write_point_cloud
+    from .tiled import REPORT_SAMPLE_PER_TILE, TiledSummary, TileInput, run_to_output
 
-    inputs = [TileInput(survey.cloud.source, survey.factors, step.halo_m)]
+    progress = Progress.optional(progress)
     write = {"metadata": metadata, "crs_wkt": survey.crs_wkt}
-    return run_to_output(step, inputs, output_path, dtypes, write, tiled, bytes_per_point, progress)
+    if tiled is not None:
+        inputs = [TileInput(survey.cloud.source, survey.factors, step.halo_m)]
+        return run_to_output(
+            step, inputs, output_path, dtypes, write, tiled, bytes_per_point, progress
+        )
+    attributes = run_on_survey(step, survey, progress.sub(0.0, 0.85))
+    write_point_cloud(
+        output_path, survey.cloud, attributes, **write, progress=progress.sub(0.85, 1)
+    )
+    every = max(1, survey.cloud.n // REPORT_SAMPLE_PER_TILE)
+    sample = {name: values[::every] for name, values in attributes.items()}
+    return TiledSummary(survey.cloud.n, step.counts(attributes), 1, sample)
 
 
 #: the classes the outputs hold, with their names in the reports
@@ -284,12 +299,6 @@ CLASS_NAMES = {
     5: translatable("high vegetation"),
 }
 CLASS_COLOURS = {1: "#9e9e9e", 2: "#a6611a", 3: "#b8e186", 4: "#4dac26", 5: "#1b7837"}
-
-
-def class_counts(classes: np.ndarray) -> dict:
-    """Points per LAS class code (as text, the tiled steps' counts)."""
-    codes, counts = np.unique(classes, return_counts=True)
-    return {str(int(code)): int(count) for code, count in zip(codes, counts)}
 
 
 def _add_counts(report: Report, counts: dict) -> None:
