@@ -18,6 +18,7 @@ class ClassifyVegetationAlgorithm(SlopeChangeAlgorithm):
 
     ALGORITHM_ID = "classifyvegetation"
     DISPLAY_NAME = "Classify Vegetation"
+    GROUP = "preparation"
     TAGS = "vegetation,ground,rock,canupo,classification,dimensionality,multi-scale,training"
 
     def initAlgorithm(self, config=None):
@@ -69,12 +70,12 @@ class ClassifyVegetationAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
+        from slopechange.workflow.tiled import fits_one_tile, load_survey, run_step
         from slopechange.workflow.vegetation import (
             CLASSIFY_BYTES_PER_POINT,
             CLASSIFY_DTYPES,
             ClassifyStep,
             classifier_report,
-            run_step,
             save_classifier,
         )
 
@@ -84,34 +85,32 @@ class ClassifyVegetationAlgorithm(SlopeChangeAlgorithm):
         input_path = self.point_cloud_path(parameters, p.INPUT, context)
         self.check_outputs(parameters, context, [input_path], [p.OUTPUT, p.CLASSIFIER_OUTPUT])
         progress = self.progress(feedback)
-        tiled = p.read_scaling_parameters(self, parameters, context)
-        if self.runs_in_tiles([input_path], CLASSIFY_BYTES_PER_POINT, tiled, output_path, feedback):
-            survey = self.header_survey(input_path, "input", parameters, context, feedback)
-        else:
-            survey = self.survey(
-                input_path, "input", parameters, context, feedback, progress.sub(0, 0.1)
-            )
-            tiled = None
+        log = FeedbackLog(feedback)
+        run = p.read_scaling_parameters(self, parameters, context)
+        survey = self.header_survey(input_path, "input", parameters, context, feedback)
+        if fits_one_tile([survey], CLASSIFY_BYTES_PER_POINT, run, output_path):
+            survey = load_survey(survey, log, progress.sub(0, 0.1))
         classifier = self.classifier(parameters, context, feedback, survey, progress.sub(0.1, 0.4))
         if saved_path:
             save_classifier(classifier, saved_path)
         metadata = {"algorithm": "classifyvegetation", **classifier.settings}
+        step = ClassifyStep(classifier)
         summary = run_step(
-            ClassifyStep(classifier),
-            survey,
+            step,
+            [survey],
+            [step.halo_m],
             output_path,
             CLASSIFY_DTYPES,
-            CLASSIFY_BYTES_PER_POINT,
-            tiled,
             metadata,
+            run,
+            CLASSIFY_BYTES_PER_POINT,
+            log,
             progress.sub(0.4, 0.98),
         )
-        if tiled is not None:
-            self.log_tiles(summary, feedback)
         counts = summary.counts
         ground = counts["2"]
         vegetation = sum(counts[code] for code in ("3", "4", "5"))
-        feedback.pushInfo(
+        log.info(
             self.tr("{:,} ground or rock points, {:,} vegetation points").format(ground, vegetation)
         )
         style_on_load(context, output_path, "classes.qml")

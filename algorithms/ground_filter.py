@@ -10,6 +10,7 @@ class GroundFilterAlgorithm(SlopeChangeAlgorithm):
 
     ALGORITHM_ID = "groundfilter"
     DISPLAY_NAME = "Ground Filter"
+    GROUP = "preparation"
     TAGS = "ground,vegetation,filter,smrf,csf,classification,dtm,bare earth,point cloud"
 
     def initAlgorithm(self, config=None):
@@ -24,12 +25,12 @@ class GroundFilterAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
+        from slopechange.workflow.tiled import fits_one_tile, load_survey, run_step
         from slopechange.workflow.vegetation import (
             GROUND_BYTES_PER_POINT,
             GROUND_DTYPES,
             GroundFilterStep,
             ground_report,
-            run_step,
         )
 
         settings = p.read_ground_parameters(self, parameters, context)
@@ -38,29 +39,27 @@ class GroundFilterAlgorithm(SlopeChangeAlgorithm):
         input_path = self.point_cloud_path(parameters, p.INPUT, context)
         self.check_outputs(parameters, context, [input_path], [p.OUTPUT])
         progress = self.progress(feedback)
-        tiled = p.read_scaling_parameters(self, parameters, context)
-        if self.runs_in_tiles([input_path], GROUND_BYTES_PER_POINT, tiled, output_path, feedback):
-            survey = self.header_survey(input_path, "input", parameters, context, feedback)
-        else:
-            survey = self.survey(
-                input_path, "input", parameters, context, feedback, progress.sub(0, 0.1)
-            )
-            tiled = None
+        log = FeedbackLog(feedback)
+        run = p.read_scaling_parameters(self, parameters, context)
+        survey = self.header_survey(input_path, "input", parameters, context, feedback)
+        if fits_one_tile([survey], GROUND_BYTES_PER_POINT, run, output_path):
+            survey = load_survey(survey, log, progress.sub(0, 0.1))
         metadata = {"algorithm": "groundfilter", **settings.metadata()}
+        step = GroundFilterStep(settings)
         summary = run_step(
-            GroundFilterStep(settings),
-            survey,
+            step,
+            [survey],
+            [step.halo_m],
             output_path,
             GROUND_DTYPES,
-            GROUND_BYTES_PER_POINT,
-            tiled,
             metadata,
+            run,
+            GROUND_BYTES_PER_POINT,
+            log,
             progress.sub(0.1, 0.98),
         )
-        if tiled is not None:
-            self.log_tiles(summary, feedback)
         counts = summary.counts
-        FeedbackLog(feedback).info(
+        log.info(
             self.tr("{:,} ground points, {:,} other points").format(
                 counts["ground"], counts["other"]
             )

@@ -259,37 +259,6 @@ def area_classes(survey, areas, classes: list[int], progress=None) -> np.ndarray
     return labels
 
 
-def run_on_survey(step, survey, progress=None) -> dict:
-    """The attributes ``step`` (a step of workflow/tiled.py) gives every point of a whole
-    survey."""
-    return step([survey.cloud], [survey.xyz_metres], Progress.optional(progress))
-
-
-def run_step(step, survey, output_path, dtypes, bytes_per_point, tiled, metadata, progress):
-    """``step`` run on the survey and written with the input's dimensions into
-    ``output_path``: tile by tile with a halo of the step's reach when ``tiled`` (a
-    :class:`.tiled.TiledSettings`; the survey from its headers, the output .copc.laz or
-    .vpc), else on the whole survey (``tiled`` None). The run's
-    :class:`.tiled.TiledSummary` (counts, a regular sample of the attributes)."""
-    from ..io import write_point_cloud
-    from .tiled import REPORT_SAMPLE_PER_TILE, TiledSummary, TileInput, run_to_output
-
-    progress = Progress.optional(progress)
-    write = {"metadata": metadata, "crs_wkt": survey.crs_wkt}
-    if tiled is not None:
-        inputs = [TileInput(survey.cloud.source, survey.factors, step.halo_m)]
-        return run_to_output(
-            step, inputs, output_path, dtypes, write, tiled, bytes_per_point, progress
-        )
-    attributes = run_on_survey(step, survey, progress.sub(0.0, 0.85))
-    write_point_cloud(
-        output_path, survey.cloud, attributes, **write, progress=progress.sub(0.85, 1)
-    )
-    every = max(1, survey.cloud.n // REPORT_SAMPLE_PER_TILE)
-    sample = {name: values[::every] for name, values in attributes.items()}
-    return TiledSummary(survey.cloud.n, step.counts(attributes), 1, sample)
-
-
 #: the classes the outputs hold, with their names in the reports
 CLASS_NAMES = {
     OTHER_CLASS: translatable("other (not ground)"),

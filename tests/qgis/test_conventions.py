@@ -231,7 +231,7 @@ def test_the_dialog_with_a_las_file_input_takes_the_default_distance_attribute(q
 
 
 def test_the_toolbox_groups_the_algorithms_by_what_they_do(qgis_app):
-    """Preparation (Clean Cloud, Co-registration), Change (the thesis' four steps), Time
+    """Preparation (Clean Cloud, Co-registration, the vegetation filters), Change (the thesis' four steps), Time
     series (Change Series); the workflow model stands apart, as models do."""
     from qgis.core import QgsApplication
 
@@ -240,7 +240,7 @@ def test_the_toolbox_groups_the_algorithms_by_what_they_do(qgis_app):
     for algorithm in provider.algorithms():
         groups.setdefault(algorithm.groupId(), set()).add(algorithm.name())
     assert groups == {
-        "preparation": {"cleancloud", "registration"},
+        "preparation": {"cleancloud", "registration", "classifyvegetation", "groundfilter"},
         "change": {"morphometry", "normaldistance", "levelofdetection", "clusterzones"},
         "timeseries": {"changeseries"},
         "": {"workflow"},
