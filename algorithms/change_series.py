@@ -10,10 +10,16 @@ from qgis.core import (
     QgsProcessingParameterString,
 )
 
-from . import parameters as p
-from .base import FeedbackLog, SlopeChangeAlgorithm, qgis_crs
-from .compat import NO_GEOMETRY, POLYGON_LAYER, POLYGON_Z, TABLE
-from .layers import fields_of, read_stable_areas, row_feature, style_zones, zone_feature
+from ..slope_change_provider import parameters as p
+from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, qgis_crs
+from ..slope_change_provider.compat import NO_GEOMETRY, POLYGON_LAYER, POLYGON_Z, TABLE
+from ..slope_change_provider.layers import (
+    fields_of,
+    read_stable_areas,
+    row_feature,
+    style_zones,
+    zone_feature,
+)
 
 
 class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):

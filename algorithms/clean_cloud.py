@@ -3,9 +3,9 @@ unwanted classes and returns, vegetation drawn by hand and outliers."""
 
 import math
 
-from . import parameters as p
-from .base import FeedbackLog, SlopeChangeAlgorithm
-from .layers import read_stable_areas
+from ..slope_change_provider import parameters as p
+from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm
+from ..slope_change_provider.layers import read_stable_areas
 
 #: the count output of each removal reason (engine.cleaning.Reason names)
 COUNT_OUTPUTS = {

@@ -1,8 +1,8 @@
 """Processing algorithm ``slopechange:levelofdetection`` (thesis 4.2 and 5.1.4.3)."""
 
-from . import parameters as p
-from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
-from .layers import read_stable_areas
+from ..slope_change_provider import parameters as p
+from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
+from ..slope_change_provider.layers import read_stable_areas
 
 
 class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):

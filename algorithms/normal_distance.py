@@ -1,7 +1,7 @@
 """Processing algorithm ``slopechange:normaldistance`` (thesis 4.1.2.2, Routine 1 second half)."""
 
-from . import parameters as p
-from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
+from ..slope_change_provider import parameters as p
+from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
 
 
 class NormalDistanceAlgorithm(SlopeChangeAlgorithm):

@@ -3,9 +3,9 @@ survey onto the reference by ICP on stable areas."""
 
 from qgis.core import QgsProcessingOutputString, QgsProcessingParameterFileDestination
 
-from . import parameters as p
-from .base import FeedbackLog, SlopeChangeAlgorithm
-from .layers import read_stable_areas
+from ..slope_change_provider import parameters as p
+from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm
+from ..slope_change_provider.layers import read_stable_areas
 
 
 class RegistrationAlgorithm(SlopeChangeAlgorithm):

@@ -4,158 +4,6 @@
   <context>
     <name>SlopeChange</name>
     <message>
-      <source>Preparation</source>
-      <translation>Preparazione</translation>
-    </message>
-    <message>
-      <source>Change</source>
-      <translation>Cambiamento</translation>
-    </message>
-    <message>
-      <source>Time series</source>
-      <translation>Serie temporali</translation>
-    </message>
-    <message>
-      <source>Two outputs have the same file name: give each output its own file.</source>
-      <translation>Due output hanno lo stesso nome di file: date a ciascun output un file proprio.</translation>
-    </message>
-    <message>
-      <source>Cancelled: no output was written.</source>
-      <translation>Annullato: nessun output è stato scritto.</translation>
-    </message>
-    <message>
-      <source>Not enough memory for this cloud. Close other programs, or split the cloud into tiles and run the tiles one by one.</source>
-      <translation>Memoria insufficiente per questa nuvola. Chiudete altri programmi, oppure dividete la nuvola in tasselli ed elaborateli uno alla volta.</translation>
-    </message>
-    <message>
-      <source>greater than 0</source>
-      <translation>maggiore di 0</translation>
-    </message>
-    <message>
-      <source>a finite number</source>
-      <translation>un numero finito</translation>
-    </message>
-    <message>
-      <source>is out of range</source>
-      <translation>è fuori dall'intervallo ammesso</translation>
-    </message>
-    <message>
-      <source>is not a finite number</source>
-      <translation>non è un numero finito</translation>
-    </message>
-    <message>
-      <source>Incorrect parameter value for {}: {}</source>
-      <translation>Valore del parametro non corretto per {}: {}</translation>
-    </message>
-    <message>
-      <source>Unexpected error in {} ({}: {}). Check the inputs and parameters; if they look right, please report it with the log of a run with --verbose (in QGIS: the Log Messages panel).</source>
-      <translation>Errore inatteso in {} ({}: {}). Controllate i dati e i parametri; se sono corretti, segnalate l'errore allegando il log di un'esecuzione con --verbose (in QGIS: il pannello Messaggi di log).</translation>
-    </message>
-    <message>
-      <source>Coordinate reference system (overrides the one in the file)</source>
-      <translation>Sistema di riferimento delle coordinate (sostituisce quello del file)</translation>
-    </message>
-    <message>
-      <source>{} report</source>
-      <translation>Rapporto {}</translation>
-    </message>
-    <message>
-      <source>{report}, {date}</source>
-      <translation>{report}, {date}</translation>
-    </message>
-    <message>
-      <source>this computer</source>
-      <translation>questo computer</translation>
-    </message>
-    <message>
-      <source>{}: {}. Check that the file or folder exists and that you may write there.</source>
-      <translation>{}: {}. Controllate che il file o la cartella esista e che abbiate i permessi di scrittura.</translation>
-    </message>
-    <message>
-      <source>{} is required: give it a value.</source>
-      <translation>{} è obbligatorio: indicate un valore.</translation>
-    </message>
-    <message>
-      <source> and </source>
-      <translation> e </translation>
-    </message>
-    <message>
-      <source>{}: {} {}; it must be {}.</source>
-      <translation>{}: {} {}; deve essere {}.</translation>
-    </message>
-    <message>
-      <source>HTML files (*.html)</source>
-      <translation>File HTML (*.html)</translation>
-    </message>
-    <message>
-      <source>{} is a folder; give a point cloud file (for an EPT, its ept.json).</source>
-      <translation>{} è una cartella; indicate un file di nuvola di punti (per un EPT, il suo ept.json).</translation>
-    </message>
-    <message>
-      <source>The point cloud file {} does not exist. Check the path and the name.</source>
-      <translation>Il file di nuvola di punti {} non esiste. Controllate il percorso e il nome.</translation>
-    </message>
-    <message>
-      <source>{} is neither a point cloud file nor a layer of the project. Check the name.</source>
-      <translation>{} non è né un file di nuvola di punti né un layer del progetto. Controllate il nome.</translation>
-    </message>
-    <message>
-      <source>{} tiles with points, {:.1f} m a side; peak memory of this process {:.2f} GB</source>
-      <translation>{} tasselli con punti, di {:.1f} m di lato; memoria di picco di questo processo {:.2f} GB</translation>
-    </message>
-    <message>
-      <source>Could not write {}: the disk is full or the file may not grow larger ({}). Free some space or choose another folder; no output was written.</source>
-      <translation>Impossibile scrivere {}: il disco è pieno o il file non può crescere oltre ({}). Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
-    </message>
-    <message>
-      <source>Could not write {}: the disk may be full, or the file not allowed to grow. Free some space or choose another folder; no output was written.</source>
-      <translation>Impossibile scrivere {}: il disco potrebbe essere pieno, o il file non può crescere. Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
-    </message>
-    <message>
-      <source>The output {} would write over the input {}. Choose another file name for {}.</source>
-      <translation>L'output {} sovrascriverebbe il dato in ingresso {}. Scegliete un altro nome di file per {}.</translation>
-    </message>
-    <message>
-      <source>The output {} ({}) is a folder: give a file name in that folder.</source>
-      <translation>L'output {} ({}) è una cartella: indicate un nome di file in quella cartella.</translation>
-    </message>
-    <message>
-      <source>The output folder {} does not exist. Create it first.</source>
-      <translation>La cartella di output {} non esiste. Createla prima.</translation>
-    </message>
-    <message>
-      <source>The output folder {} is read-only: choose another one.</source>
-      <translation>La cartella di output {} è di sola lettura: sceglietene un'altra.</translation>
-    </message>
-    <message>
-      <source>at least {}</source>
-      <translation>almeno {}</translation>
-    </message>
-    <message>
-      <source>at most {}</source>
-      <translation>al massimo {}</translation>
-    </message>
-    <message>
-      <source>{:,} points: processed tile by tile on {} (memory limit {:g} GB)</source>
-      <translation>{:,} punti: elaborati a tasselli su {} (limite di memoria {:g} GB)</translation>
-    </message>
-    <message>
-      <source>{}: '{}' is not a number.</source>
-      <translation>{}: '{}' non è un numero.</translation>
-    </message>
-    <message>
-      <source>The report {} must be an .html file.</source>
-      <translation>Il rapporto {} deve essere un file .html.</translation>
-    </message>
-    <message>
-      <source>a whole number {}</source>
-      <translation>un numero intero {}</translation>
-    </message>
-    <message>
-      <source>{}: '{}' is not a coordinate reference system QGIS knows. Give it as EPSG:code (e.g. EPSG:32633) or as WKT.</source>
-      <translation>{}: '{}' non è un sistema di riferimento noto a QGIS. Indicatelo come EPSG:codice (ad es. EPSG:32633) o come WKT.</translation>
-    </message>
-    <message>
       <source>Change Series</source>
       <translation>Serie di variazioni</translation>
     </message>
@@ -374,6 +222,214 @@
     <message>
       <source>{:,} of {:,} reference points found no compared point in their prism: their distance is no-data (a gap, an occlusion, or change beyond ±Za/2).</source>
       <translation>{:,} di {:,} punti di riferimento non hanno trovato punti confrontati nel loro prisma: la loro distanza è nulla (no-data: una lacuna, un'occlusione o una variazione oltre ±Za/2).</translation>
+    </message>
+    <message>
+      <source>Co-registration on Stable Areas</source>
+      <translation>Coregistrazione sulle aree stabili</translation>
+    </message>
+    <message>
+      <source>registration,icp,alignment,co-registration,stable areas,point cloud,lidar,transform</source>
+      <translation>registration,icp,alignment,co-registration,stable areas,point cloud,lidar,transform,registrazione,allineamento,coregistrazione,aree stabili,nuvola di punti,trasformazione</translation>
+    </message>
+    <message>
+      <source>Reference cloud (stays in place)</source>
+      <translation>Nuvola di riferimento (resta ferma)</translation>
+    </message>
+    <message>
+      <source>Compared cloud (the survey to move)</source>
+      <translation>Nuvola confrontata (il rilievo da spostare)</translation>
+    </message>
+    <message>
+      <source>Stable areas (polygons; empty: the whole overlap, robustly)</source>
+      <translation>Aree stabili (poligoni; vuoto: tutta la sovrapposizione, in modo robusto)</translation>
+    </message>
+    <message>
+      <source>Registered (moved) compared cloud</source>
+      <translation>Nuvola confrontata registrata (spostata)</translation>
+    </message>
+    <message>
+      <source>Transformation (4×4 text, CloudCompare's layout)</source>
+      <translation>Trasformazione (testo 4×4, nel formato di CloudCompare)</translation>
+    </message>
+    <message>
+      <source>RMS of the stable residuals before (m)</source>
+      <translation>RMS dei residui stabili prima (m)</translation>
+    </message>
+    <message>
+      <source>RMS of the stable residuals after (m)</source>
+      <translation>RMS dei residui stabili dopo (m)</translation>
+    </message>
+    <message>
+      <source>Registration error (m), for Normal Distance's REGISTRATION_ERROR</source>
+      <translation>Errore di registrazione (m), per REGISTRATION_ERROR di Normal Distance</translation>
+    </message>
+    <message>
+      <source>Iterations</source>
+      <translation>Iterazioni</translation>
+    </message>
+    <message>
+      <source>Points that drove the fit</source>
+      <translation>Punti che hanno guidato l'adattamento</translation>
+    </message>
+    <message>
+      <source>File of the registered cloud (for models)</source>
+      <translation>File della nuvola registrata (per i modelli)</translation>
+    </message>
+    <message>
+      <source>Text files (*.txt)</source>
+      <translation>File di testo (*.txt)</translation>
+    </message>
+    <message>
+      <source>Preparation</source>
+      <translation>Preparazione</translation>
+    </message>
+    <message>
+      <source>Change</source>
+      <translation>Cambiamento</translation>
+    </message>
+    <message>
+      <source>Time series</source>
+      <translation>Serie temporali</translation>
+    </message>
+    <message>
+      <source>Two outputs have the same file name: give each output its own file.</source>
+      <translation>Due output hanno lo stesso nome di file: date a ciascun output un file proprio.</translation>
+    </message>
+    <message>
+      <source>Cancelled: no output was written.</source>
+      <translation>Annullato: nessun output è stato scritto.</translation>
+    </message>
+    <message>
+      <source>Not enough memory for this cloud. Close other programs, or split the cloud into tiles and run the tiles one by one.</source>
+      <translation>Memoria insufficiente per questa nuvola. Chiudete altri programmi, oppure dividete la nuvola in tasselli ed elaborateli uno alla volta.</translation>
+    </message>
+    <message>
+      <source>greater than 0</source>
+      <translation>maggiore di 0</translation>
+    </message>
+    <message>
+      <source>a finite number</source>
+      <translation>un numero finito</translation>
+    </message>
+    <message>
+      <source>is out of range</source>
+      <translation>è fuori dall'intervallo ammesso</translation>
+    </message>
+    <message>
+      <source>is not a finite number</source>
+      <translation>non è un numero finito</translation>
+    </message>
+    <message>
+      <source>Incorrect parameter value for {}: {}</source>
+      <translation>Valore del parametro non corretto per {}: {}</translation>
+    </message>
+    <message>
+      <source>Unexpected error in {} ({}: {}). Check the inputs and parameters; if they look right, please report it with the log of a run with --verbose (in QGIS: the Log Messages panel).</source>
+      <translation>Errore inatteso in {} ({}: {}). Controllate i dati e i parametri; se sono corretti, segnalate l'errore allegando il log di un'esecuzione con --verbose (in QGIS: il pannello Messaggi di log).</translation>
+    </message>
+    <message>
+      <source>Coordinate reference system (overrides the one in the file)</source>
+      <translation>Sistema di riferimento delle coordinate (sostituisce quello del file)</translation>
+    </message>
+    <message>
+      <source>{} report</source>
+      <translation>Rapporto {}</translation>
+    </message>
+    <message>
+      <source>{report}, {date}</source>
+      <translation>{report}, {date}</translation>
+    </message>
+    <message>
+      <source>this computer</source>
+      <translation>questo computer</translation>
+    </message>
+    <message>
+      <source>{}: {}. Check that the file or folder exists and that you may write there.</source>
+      <translation>{}: {}. Controllate che il file o la cartella esista e che abbiate i permessi di scrittura.</translation>
+    </message>
+    <message>
+      <source>{} is required: give it a value.</source>
+      <translation>{} è obbligatorio: indicate un valore.</translation>
+    </message>
+    <message>
+      <source> and </source>
+      <translation> e </translation>
+    </message>
+    <message>
+      <source>{}: {} {}; it must be {}.</source>
+      <translation>{}: {} {}; deve essere {}.</translation>
+    </message>
+    <message>
+      <source>HTML files (*.html)</source>
+      <translation>File HTML (*.html)</translation>
+    </message>
+    <message>
+      <source>{} is a folder; give a point cloud file (for an EPT, its ept.json).</source>
+      <translation>{} è una cartella; indicate un file di nuvola di punti (per un EPT, il suo ept.json).</translation>
+    </message>
+    <message>
+      <source>The point cloud file {} does not exist. Check the path and the name.</source>
+      <translation>Il file di nuvola di punti {} non esiste. Controllate il percorso e il nome.</translation>
+    </message>
+    <message>
+      <source>{} is neither a point cloud file nor a layer of the project. Check the name.</source>
+      <translation>{} non è né un file di nuvola di punti né un layer del progetto. Controllate il nome.</translation>
+    </message>
+    <message>
+      <source>{} tiles with points, {:.1f} m a side; peak memory of this process {:.2f} GB</source>
+      <translation>{} tasselli con punti, di {:.1f} m di lato; memoria di picco di questo processo {:.2f} GB</translation>
+    </message>
+    <message>
+      <source>Could not write {}: the disk is full or the file may not grow larger ({}). Free some space or choose another folder; no output was written.</source>
+      <translation>Impossibile scrivere {}: il disco è pieno o il file non può crescere oltre ({}). Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
+    </message>
+    <message>
+      <source>Could not write {}: the disk may be full, or the file not allowed to grow. Free some space or choose another folder; no output was written.</source>
+      <translation>Impossibile scrivere {}: il disco potrebbe essere pieno, o il file non può crescere. Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
+    </message>
+    <message>
+      <source>The output {} would write over the input {}. Choose another file name for {}.</source>
+      <translation>L'output {} sovrascriverebbe il dato in ingresso {}. Scegliete un altro nome di file per {}.</translation>
+    </message>
+    <message>
+      <source>The output {} ({}) is a folder: give a file name in that folder.</source>
+      <translation>L'output {} ({}) è una cartella: indicate un nome di file in quella cartella.</translation>
+    </message>
+    <message>
+      <source>The output folder {} does not exist. Create it first.</source>
+      <translation>La cartella di output {} non esiste. Createla prima.</translation>
+    </message>
+    <message>
+      <source>The output folder {} is read-only: choose another one.</source>
+      <translation>La cartella di output {} è di sola lettura: sceglietene un'altra.</translation>
+    </message>
+    <message>
+      <source>at least {}</source>
+      <translation>almeno {}</translation>
+    </message>
+    <message>
+      <source>at most {}</source>
+      <translation>al massimo {}</translation>
+    </message>
+    <message>
+      <source>{:,} points: processed tile by tile on {} (memory limit {:g} GB)</source>
+      <translation>{:,} punti: elaborati a tasselli su {} (limite di memoria {:g} GB)</translation>
+    </message>
+    <message>
+      <source>{}: '{}' is not a number.</source>
+      <translation>{}: '{}' non è un numero.</translation>
+    </message>
+    <message>
+      <source>The report {} must be an .html file.</source>
+      <translation>Il rapporto {} deve essere un file .html.</translation>
+    </message>
+    <message>
+      <source>a whole number {}</source>
+      <translation>un numero intero {}</translation>
+    </message>
+    <message>
+      <source>{}: '{}' is not a coordinate reference system QGIS knows. Give it as EPSG:code (e.g. EPSG:32633) or as WKT.</source>
+      <translation>{}: '{}' non è un sistema di riferimento noto a QGIS. Indicatelo come EPSG:codice (ad es. EPSG:32633) o come WKT.</translation>
     </message>
     <message>
       <source>Neighbourhood cube half-side R (m)</source>
@@ -634,62 +690,6 @@
     <message>
       <source>Text files (*.txt *.mat *.csv);;All files (*)</source>
       <translation>File di testo (*.txt *.mat *.csv);;Tutti i file (*)</translation>
-    </message>
-    <message>
-      <source>Co-registration on Stable Areas</source>
-      <translation>Coregistrazione sulle aree stabili</translation>
-    </message>
-    <message>
-      <source>registration,icp,alignment,co-registration,stable areas,point cloud,lidar,transform</source>
-      <translation>registration,icp,alignment,co-registration,stable areas,point cloud,lidar,transform,registrazione,allineamento,coregistrazione,aree stabili,nuvola di punti,trasformazione</translation>
-    </message>
-    <message>
-      <source>Reference cloud (stays in place)</source>
-      <translation>Nuvola di riferimento (resta ferma)</translation>
-    </message>
-    <message>
-      <source>Compared cloud (the survey to move)</source>
-      <translation>Nuvola confrontata (il rilievo da spostare)</translation>
-    </message>
-    <message>
-      <source>Stable areas (polygons; empty: the whole overlap, robustly)</source>
-      <translation>Aree stabili (poligoni; vuoto: tutta la sovrapposizione, in modo robusto)</translation>
-    </message>
-    <message>
-      <source>Registered (moved) compared cloud</source>
-      <translation>Nuvola confrontata registrata (spostata)</translation>
-    </message>
-    <message>
-      <source>Transformation (4×4 text, CloudCompare's layout)</source>
-      <translation>Trasformazione (testo 4×4, nel formato di CloudCompare)</translation>
-    </message>
-    <message>
-      <source>RMS of the stable residuals before (m)</source>
-      <translation>RMS dei residui stabili prima (m)</translation>
-    </message>
-    <message>
-      <source>RMS of the stable residuals after (m)</source>
-      <translation>RMS dei residui stabili dopo (m)</translation>
-    </message>
-    <message>
-      <source>Registration error (m), for Normal Distance's REGISTRATION_ERROR</source>
-      <translation>Errore di registrazione (m), per REGISTRATION_ERROR di Normal Distance</translation>
-    </message>
-    <message>
-      <source>Iterations</source>
-      <translation>Iterazioni</translation>
-    </message>
-    <message>
-      <source>Points that drove the fit</source>
-      <translation>Punti che hanno guidato l'adattamento</translation>
-    </message>
-    <message>
-      <source>File of the registered cloud (for models)</source>
-      <translation>File della nuvola registrata (per i modelli)</translation>
-    </message>
-    <message>
-      <source>Text files (*.txt)</source>
-      <translation>File di testo (*.txt)</translation>
     </message>
     <message>
       <source>Installing the Python packages of Slope Change</source>

@@ -25,7 +25,7 @@ from qgis.core import (
 from qgis.gui import QgsProcessingAlgorithmDialogBase
 from qgis.PyQt.QtCore import QEventLoop, QPoint, QSize, Qt, QThreadPool, QTimer
 from qgis.utils import iface, plugins
-from slope_change.algorithms.styles import add_3d_renderer
+from slope_change.slope_change_provider.styles import add_3d_renderer
 
 REPO = os.environ["SLOPE_CHANGE_REPO"]
 SCREENSHOTS = os.environ["SLOPE_CHANGE_SCREENSHOTS"]

@@ -97,7 +97,7 @@ class SlopeChangeProvider(QgsProcessingProvider):
         algorithms."""
         from processing.core.ProcessingConfig import ProcessingConfig, Setting
 
-        from ..algorithms.parameters import DASK_SCHEDULER_SETTING
+        from .parameters import DASK_SCHEDULER_SETTING
 
         install_translation()
         ProcessingConfig.settingIcons[self.name()] = self.icon()
@@ -116,7 +116,7 @@ class SlopeChangeProvider(QgsProcessingProvider):
     def unload(self):
         from processing.core.ProcessingConfig import ProcessingConfig
 
-        from ..algorithms.parameters import DASK_SCHEDULER_SETTING
+        from .parameters import DASK_SCHEDULER_SETTING
 
         ProcessingConfig.removeSetting(DASK_SCHEDULER_SETTING)
 
@@ -228,7 +228,7 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
 
     def shortHelpString(self):
         """resources/help/workflow.html, translated (the model's own help is its English)."""
-        from ..algorithms.base import help_text
+        from .base import help_text
 
         return help_text(self.name())
 
@@ -239,7 +239,7 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         """Refuse, before step 1, a number out of range and any output that could not be
         written (a report that is not HTML, a folder, a missing or read-only folder), so
         that no step runs for nothing and no step's output is left by a later refusal."""
-        from ..algorithms.base import destinations_problem, numbers_problem, rejection
+        from .base import destinations_problem, numbers_problem, rejection
 
         names = [definition.name() for definition in self.destinationParameterDefinitions()]
         problem = numbers_problem(self, parameters) or destinations_problem(

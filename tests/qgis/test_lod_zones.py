@@ -438,7 +438,7 @@ def test_the_lod_output_is_styled_with_a_grey_lod_band_and_a_3d_ramp(
         QgsProcessingOutputLayerDefinition,
         QgsProject,
     )
-    from slope_change.algorithms.styles import NEUTRAL_GREY
+    from slope_change.slope_change_provider.styles import NEUTRAL_GREY
 
     context = QgsProcessingContext()
     context.setProject(QgsProject.instance())

@@ -45,9 +45,9 @@ from slopechange.engine.progress import Canceled, Progress
 from slopechange.errors import SlopeChangeError
 from slopechange.i18n import translatable
 
-from ..slope_change_provider.dependencies import install_hint, missing_packages
-from ..slope_change_provider.resources import HELP_DIR, ICON_PATH, STYLES_DIR
 from .compat import ADVANCED, DOUBLE, FAST_INSERT, INTEGER, POINT_CLOUDS, WKT_PREFERRED
+from .dependencies import install_hint, missing_packages
+from .resources import HELP_DIR, ICON_PATH, STYLES_DIR
 
 #: the errors of a write that found no room: no space, file too large, quota
 FULL_DISK = (errno.ENOSPC, errno.EFBIG, getattr(errno, "EDQUOT", errno.ENOSPC))

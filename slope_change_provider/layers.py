@@ -16,9 +16,9 @@ from qgis.core import (
 
 from slopechange.errors import InputError
 
-from ..slope_change_provider.resources import STYLES_DIR
 from .base import new_field, qgis_crs, style_on_load
 from .compat import POLYGON_GEOMETRY
+from .resources import STYLES_DIR
 from .styles import add_3d_renderer
 
 ZONES_STYLE = os.path.join(STYLES_DIR, "zones.qml")
