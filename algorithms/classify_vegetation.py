@@ -8,9 +8,9 @@ from qgis.core import (
     QgsProcessingParameterFileDestination,
 )
 
-from . import parameters as p
-from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
-from .layers import read_training_areas
+from ..slope_change_provider import parameters as p
+from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
+from ..slope_change_provider.layers import read_training_areas
 
 
 class ClassifyVegetationAlgorithm(SlopeChangeAlgorithm):

@@ -1,8 +1,8 @@
 """Processing algorithm ``slopechange:groundfilter``: ground and the rest of a bare or
 vegetated 2.5D slope, with no training (SMRF, Pingel et al. 2013)."""
 
-from . import parameters as p
-from .base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
+from ..slope_change_provider import parameters as p
+from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
 
 
 class GroundFilterAlgorithm(SlopeChangeAlgorithm):

@@ -165,7 +165,7 @@ def test_qgis_process_help_is_plain_text(qgis_process_env):
 
 
 def test_plain_text_keeps_a_lone_less_than_sign(qgis_app):
-    from slope_change.algorithms.base import plain_text
+    from slope_change.slope_change_provider.base import plain_text
 
     text = plain_text("<p>d &lt; 0 when <b>lost</b>, and a < b > c</p><ul><li>one</li></ul>")
     assert text == "d < 0 when lost, and a < b > c\n\n- one"
@@ -231,8 +231,8 @@ def test_the_dialog_with_a_las_file_input_takes_the_default_distance_attribute(q
 
 
 def test_the_toolbox_groups_the_algorithms_by_what_they_do(qgis_app):
-    """Preparation (Clean Cloud, Co-registration, the vegetation filters), Change (the thesis' four steps), Time
-    series (Change Series); the workflow model stands apart, as models do."""
+    """Preparation (Clean Cloud, Co-registration, the vegetation filters), Change (the
+    thesis' four steps), Time series (Change Series); the model stands apart, as models do."""
     from qgis.core import QgsApplication
 
     provider = QgsApplication.processingRegistry().providerById("slopechange")
