@@ -3039,7 +3039,8 @@ normal (m); positive in the normal's direction (upward, or towards the sensor);&
 &lt;b&gt;Ra&lt;/b&gt; (the thesis' noise-reducing average; Ra = 0 switches it off);&lt;/li&gt;
 &lt;li&gt;&lt;b&gt;compared_points&lt;/b&gt;, &lt;b&gt;reference_points&lt;/b&gt;: points of each cloud in the prism;
 &lt;b&gt;spread_compared&lt;/b&gt;, &lt;b&gt;spread_reference&lt;/b&gt;: their standard deviation along the normal;&lt;/li&gt;
-&lt;li&gt;&lt;b&gt;lod95&lt;/b&gt; = 1.96·(√(σ₁² + σ₂²/n₂) + registration error), the 95 % uncertainty of
+&lt;li&gt;&lt;b&gt;lod95&lt;/b&gt; = 1.96·√(σ₁² + σ₂²/n₂) + registration error (a 95 % bound already, as
+Co-registration gives it: added as it is), the 95 % uncertainty of
 &lt;b&gt;distance&lt;/b&gt;, and &lt;b&gt;significant&lt;/b&gt; (|distance| &amp;gt; lod95): σ₁, σ₂ are the spreads of the
 reference and compared points in the prism, n₂ the compared count. The distance starts at one
 reference point, so that point's own scatter σ₁ counts whole. On two white-noise surveys of
@@ -3091,7 +3092,8 @@ carta;&lt;/li&gt;
 &lt;li&gt;&lt;b&gt;compared_points&lt;/b&gt;, &lt;b&gt;reference_points&lt;/b&gt;: i punti di ciascuna nuvola nel prisma;
 &lt;b&gt;spread_compared&lt;/b&gt;, &lt;b&gt;spread_reference&lt;/b&gt;: la loro deviazione standard lungo la
 normale;&lt;/li&gt;
-&lt;li&gt;&lt;b&gt;lod95&lt;/b&gt; = 1,96·(√(σ₁² + σ₂²/n₂) + errore di registrazione), l'incertezza al 95 % di
+&lt;li&gt;&lt;b&gt;lod95&lt;/b&gt; = 1,96·√(σ₁² + σ₂²/n₂) + errore di registrazione (già un limite al 95 %,
+come lo dà Co-registration: sommato così com'è), l'incertezza al 95 % di
 &lt;b&gt;distance&lt;/b&gt;, e &lt;b&gt;significant&lt;/b&gt; (|distance| &amp;gt; lod95): σ₁, σ₂ sono le dispersioni dei
 punti di riferimento e confrontati nel prisma, n₂ il numero dei confrontati. La distanza parte
 da un solo punto di riferimento, quindi la dispersione σ₁ di quel punto conta per intero. Su

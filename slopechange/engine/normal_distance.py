@@ -115,15 +115,17 @@ def _prism_kernel(
 def point_level_of_detection(spread_reference, spread_compared, n_compared, error=0.0):
     """Level of detection at 95 % (m) of this tool's distance, which starts at the reference
     point itself rather than at the mean of the reference points (thesis 4.1.2.2): the
-    point's own scatter σ₁ counts whole, 1.96 · (sqrt(σ₁² + σ₂²/n₂) + registration error).
-    On unchanged ground with white noise 5 % of the points exceed it. NaN where a spread is
-    NaN."""
+    point's own scatter σ₁ counts whole, 1.96 · sqrt(σ₁² + σ₂²/n₂) + registration error,
+    the registration error being already a 95 % bound (Co-registration's
+    REGISTRATION_ERROR: the largest displacement its fit leaves, at 95 %), so it is added as
+    it is, not scaled by 1.96 again. On unchanged ground with white noise 5 % of the points
+    exceed it. NaN where a spread is NaN."""
     with np.errstate(divide="ignore", invalid="ignore"):
         sigma = np.sqrt(
             np.asarray(spread_reference, dtype=np.float64) ** 2
             + np.asarray(spread_compared, dtype=np.float64) ** 2 / n_compared
         )
-    return Z95 * (sigma + error)
+    return Z95 * sigma + error
 
 
 def m3c2_level_of_detection(spread_reference, n_reference, spread_compared, n_compared, error=0.0):

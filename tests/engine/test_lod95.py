@@ -36,7 +36,8 @@ def unchanged_pair(normal, density, noise, seed, side=SIDE):
 
 def test_formula_by_hand():
     lod = point_level_of_detection(np.array([0.02]), np.array([0.03]), np.array([9]), 0.01)
-    assert lod[0] == pytest.approx(Z95 * (np.sqrt(0.02**2 + 0.03**2 / 9) + 0.01))
+    # the registration error is a 95 % bound already: added as it is
+    assert lod[0] == pytest.approx(Z95 * np.sqrt(0.02**2 + 0.03**2 / 9) + 0.01)
 
 
 @pytest.mark.parametrize("normal", [(0, 0, 1), (1, 1, 1.2), (1, 0, 0)])

@@ -163,7 +163,7 @@ def test_level_of_detection_by_hand():
     s1, n1 = float(out["spread_reference"][i]), int(out["reference_points"][i])
     s2, n2 = float(out["spread_compared"][i]), int(out["compared_points"][i])
     assert 0.015 < s1 < 0.025 and 0.025 < s2 < 0.035
-    hand = 1.96 * (np.sqrt(s1 * s1 + s2 * s2 / n2) + 0.01)
+    hand = 1.96 * np.sqrt(s1 * s1 + s2 * s2 / n2) + 0.01
     assert out["lod95"][i] == pytest.approx(hand, rel=1e-5)
     m3c2 = 1.96 * (np.sqrt(s1 * s1 / n1 + s2 * s2 / n2) + 0.01)
     assert out["lod95_m3c2"][i] == pytest.approx(m3c2, rel=1e-5)
@@ -171,7 +171,7 @@ def test_level_of_detection_by_hand():
         1.96 * (np.sqrt(0.0004 / 50 + 0.0009 / 40) + 0.01)
     )
     assert point_level_of_detection(0.02, 0.03, 40, 0.01) == pytest.approx(
-        1.96 * (np.sqrt(0.0004 + 0.0009 / 40) + 0.01)
+        1.96 * np.sqrt(0.0004 + 0.0009 / 40) + 0.01
     )
     for flag, lod in (("significant", "lod95"), ("significant_m3c2", "lod95_m3c2")):
         np.testing.assert_array_equal(

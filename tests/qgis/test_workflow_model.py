@@ -106,7 +106,8 @@ def test_with_registration_the_stable_areas_do_not_move_and_the_error_is_used(mo
     assert np.nanstd(averaged) < 0.003
     assert results["LOD"] == pytest.approx(np.nanstd(averaged), rel=0.01)
     assert results["LOD"] < 0.5 * unregistered["LOD"]
-    # Normal Distance used the registration error: lod95 = 1.96 (√(σ₁² + σ₂²/n₂) + error)
+    # Normal Distance used the registration error (a 95 % bound): lod95 = 1.96 √(σ₁² + σ₂²/n₂)
+    # + error
     assert metadata(folder / "distances.copc.laz")["registration_error"] == pytest.approx(error)
     spread = np.hypot(
         np.asarray(data["spread_reference"], dtype=float),
@@ -116,7 +117,7 @@ def test_with_registration_the_stable_areas_do_not_move_and_the_error_is_used(mo
     lod95 = np.asarray(data["lod95"], dtype=float)
     valid = np.isfinite(lod95)
     assert valid.sum() > 0.9 * COUNT
-    assert np.allclose(lod95[valid], 1.96 * (spread[valid] + error), rtol=1e-5, atol=1e-7)
+    assert np.allclose(lod95[valid], 1.96 * spread[valid] + error, rtol=1e-5, atol=1e-7)
     assert not np.allclose(lod95[valid], 1.96 * spread[valid], rtol=1e-5, atol=1e-7)
 
 
