@@ -11,7 +11,7 @@ from qgis.core import (
 )
 
 from ..slope_change_provider import parameters as p
-from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, qgis_crs
+from ..slope_change_provider.base import SlopeChangeAlgorithm
 from ..slope_change_provider.compat import NO_GEOMETRY, POLYGON_LAYER, POLYGON_Z, TABLE
 from ..slope_change_provider.layers import (
     fields_of,
@@ -20,6 +20,7 @@ from ..slope_change_provider.layers import (
     style_zones,
     zone_feature,
 )
+from ..slope_change_provider.surveys import FeedbackLog, qgis_crs
 
 
 class ChangeSeriesAlgorithm(SlopeChangeAlgorithm):

@@ -9,8 +9,10 @@ from qgis.core import (
 )
 
 from ..slope_change_provider import parameters as p
-from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
+from ..slope_change_provider.base import SlopeChangeAlgorithm
 from ..slope_change_provider.layers import read_training_areas
+from ..slope_change_provider.styles import style_on_load
+from ..slope_change_provider.surveys import FeedbackLog
 
 
 class ClassifyVegetationAlgorithm(SlopeChangeAlgorithm):

@@ -4,8 +4,9 @@ unwanted classes and returns, vegetation drawn by hand and outliers."""
 import math
 
 from ..slope_change_provider import parameters as p
-from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm
+from ..slope_change_provider.base import SlopeChangeAlgorithm
 from ..slope_change_provider.layers import read_exclusion_areas
+from ..slope_change_provider.surveys import FeedbackLog
 
 #: the count output of each removal reason (engine.cleaning.Reason names)
 COUNT_OUTPUTS = {

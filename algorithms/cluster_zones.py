@@ -1,9 +1,10 @@
 """Processing algorithm ``slopechange:clusterzones`` (thesis 4.3, Routine 2)."""
 
 from ..slope_change_provider import parameters as p
-from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, qgis_crs
+from ..slope_change_provider.base import SlopeChangeAlgorithm
 from ..slope_change_provider.compat import POLYGON_LAYER, POLYGON_Z
 from ..slope_change_provider.layers import fields_of, style_zones, zone_feature
+from ..slope_change_provider.surveys import FeedbackLog, qgis_crs
 
 
 class ClusterZonesAlgorithm(SlopeChangeAlgorithm):

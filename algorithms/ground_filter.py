@@ -2,7 +2,9 @@
 vegetated 2.5D slope, with no training (SMRF, Pingel et al. 2013)."""
 
 from ..slope_change_provider import parameters as p
-from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
+from ..slope_change_provider.base import SlopeChangeAlgorithm
+from ..slope_change_provider.styles import style_on_load
+from ..slope_change_provider.surveys import FeedbackLog
 
 
 class GroundFilterAlgorithm(SlopeChangeAlgorithm):

@@ -1,8 +1,10 @@
 """Processing algorithm ``slopechange:levelofdetection`` (thesis 4.2 and 5.1.4.3)."""
 
 from ..slope_change_provider import parameters as p
-from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
+from ..slope_change_provider.base import SlopeChangeAlgorithm
 from ..slope_change_provider.layers import read_stable_areas
+from ..slope_change_provider.styles import style_on_load
+from ..slope_change_provider.surveys import FeedbackLog
 
 
 class LevelOfDetectionAlgorithm(SlopeChangeAlgorithm):

@@ -1,7 +1,9 @@
 """Processing algorithm ``slopechange:morphometry`` (thesis 4.1.2.1, Routine 1 first half)."""
 
 from ..slope_change_provider import parameters as p
-from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm, style_on_load
+from ..slope_change_provider.base import SlopeChangeAlgorithm
+from ..slope_change_provider.styles import style_on_load
+from ..slope_change_provider.surveys import FeedbackLog
 
 
 class MorphometryAlgorithm(SlopeChangeAlgorithm):

@@ -4,8 +4,9 @@ survey onto the reference by ICP on stable areas."""
 from qgis.core import QgsProcessingOutputString, QgsProcessingParameterFileDestination
 
 from ..slope_change_provider import parameters as p
-from ..slope_change_provider.base import FeedbackLog, SlopeChangeAlgorithm
+from ..slope_change_provider.base import SlopeChangeAlgorithm
 from ..slope_change_provider.layers import read_stable_areas
+from ..slope_change_provider.surveys import FeedbackLog
 
 
 class RegistrationAlgorithm(SlopeChangeAlgorithm):

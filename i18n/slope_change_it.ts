@@ -384,16 +384,20 @@
       <translation>Serie temporali</translation>
     </message>
     <message>
-      <source>Two outputs have the same file name: give each output its own file.</source>
-      <translation>Due output hanno lo stesso nome di file: date a ciascun output un file proprio.</translation>
-    </message>
-    <message>
       <source>Cancelled: no output was written.</source>
       <translation>Annullato: nessun output è stato scritto.</translation>
     </message>
     <message>
       <source>Not enough memory for this cloud. Close other programs, or split the cloud into tiles and run the tiles one by one.</source>
       <translation>Memoria insufficiente per questa nuvola. Chiudete altri programmi, oppure dividete la nuvola in tasselli ed elaborateli uno alla volta.</translation>
+    </message>
+    <message>
+      <source>Unexpected error in {} ({}: {}). Check the inputs and parameters; if they look right, please report it with the log of a run with --verbose (in QGIS: the Log Messages panel).</source>
+      <translation>Errore inatteso in {} ({}: {}). Controllate i dati e i parametri; se sono corretti, segnalate l'errore allegando il log di un'esecuzione con --verbose (in QGIS: il pannello Messaggi di log).</translation>
+    </message>
+    <message>
+      <source>Two outputs have the same file name: give each output its own file.</source>
+      <translation>Due output hanno lo stesso nome di file: date a ciascun output un file proprio.</translation>
     </message>
     <message>
       <source>greater than 0</source>
@@ -416,30 +420,6 @@
       <translation>Valore del parametro non corretto per {}: {}</translation>
     </message>
     <message>
-      <source>Unexpected error in {} ({}: {}). Check the inputs and parameters; if they look right, please report it with the log of a run with --verbose (in QGIS: the Log Messages panel).</source>
-      <translation>Errore inatteso in {} ({}: {}). Controllate i dati e i parametri; se sono corretti, segnalate l'errore allegando il log di un'esecuzione con --verbose (in QGIS: il pannello Messaggi di log).</translation>
-    </message>
-    <message>
-      <source>Coordinate reference system (overrides the one in the file)</source>
-      <translation>Sistema di riferimento delle coordinate (sostituisce quello del file)</translation>
-    </message>
-    <message>
-      <source>{} report</source>
-      <translation>Rapporto {}</translation>
-    </message>
-    <message>
-      <source>{report}, {date}</source>
-      <translation>{report}, {date}</translation>
-    </message>
-    <message>
-      <source>this computer</source>
-      <translation>questo computer</translation>
-    </message>
-    <message>
-      <source>{}: {}. Check that the file or folder exists and that you may write there.</source>
-      <translation>{}: {}. Controllate che il file o la cartella esista e che abbiate i permessi di scrittura.</translation>
-    </message>
-    <message>
       <source>{} is required: give it a value.</source>
       <translation>{} è obbligatorio: indicate un valore.</translation>
     </message>
@@ -452,10 +432,6 @@
       <translation>{}: {} {}; deve essere {}.</translation>
     </message>
     <message>
-      <source>HTML files (*.html)</source>
-      <translation>File HTML (*.html)</translation>
-    </message>
-    <message>
       <source>{} is a folder; give a point cloud file (for an EPT, its ept.json).</source>
       <translation>{} è una cartella; indicate un file di nuvola di punti (per un EPT, il suo ept.json).</translation>
     </message>
@@ -466,18 +442,6 @@
     <message>
       <source>{} is neither a point cloud file nor a layer of the project. Check the name.</source>
       <translation>{} non è né un file di nuvola di punti né un layer del progetto. Controllate il nome.</translation>
-    </message>
-    <message>
-      <source>{} tiles with points, {:.1f} m a side; peak memory of this process {:.2f} GB</source>
-      <translation>{} tasselli con punti, di {:.1f} m di lato; memoria di picco di questo processo {:.2f} GB</translation>
-    </message>
-    <message>
-      <source>Could not write {}: the disk is full or the file may not grow larger ({}). Free some space or choose another folder; no output was written.</source>
-      <translation>Impossibile scrivere {}: il disco è pieno o il file non può crescere oltre ({}). Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
-    </message>
-    <message>
-      <source>Could not write {}: the disk may be full, or the file not allowed to grow. Free some space or choose another folder; no output was written.</source>
-      <translation>Impossibile scrivere {}: il disco potrebbe essere pieno, o il file non può crescere. Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
     </message>
     <message>
       <source>The output {} ({}) is a folder: give a file name in that folder.</source>
@@ -500,10 +464,6 @@
       <translation>al massimo {}</translation>
     </message>
     <message>
-      <source>{:,} points: processed tile by tile on {} (memory limit {:g} GB)</source>
-      <translation>{:,} punti: elaborati a tasselli su {} (limite di memoria {:g} GB)</translation>
-    </message>
-    <message>
       <source>{}: '{}' is not a number.</source>
       <translation>{}: '{}' non è un numero.</translation>
     </message>
@@ -520,8 +480,36 @@
       <translation>{}: '{}' non è un sistema di riferimento noto a QGIS. Indicatelo come EPSG:codice (ad es. EPSG:32633) o come WKT.</translation>
     </message>
     <message>
+      <source>Coordinate reference system (overrides the one in the file)</source>
+      <translation>Sistema di riferimento delle coordinate (sostituisce quello del file)</translation>
+    </message>
+    <message>
+      <source>{} report</source>
+      <translation>Rapporto {}</translation>
+    </message>
+    <message>
+      <source>{report}, {date}</source>
+      <translation>{report}, {date}</translation>
+    </message>
+    <message>
+      <source>HTML files (*.html)</source>
+      <translation>File HTML (*.html)</translation>
+    </message>
+    <message>
       <source>The output {} would write over the input {}. Choose another file name for {}.</source>
       <translation>L'output {} sovrascriverebbe il dato in ingresso {}. Scegliete un altro nome di file per {}.</translation>
+    </message>
+    <message>
+      <source>{}: {}. Check that the file or folder exists and that you may write there.</source>
+      <translation>{}: {}. Controllate che il file o la cartella esista e che abbiate i permessi di scrittura.</translation>
+    </message>
+    <message>
+      <source>Could not write {}: the disk is full or the file may not grow larger ({}). Free some space or choose another folder; no output was written.</source>
+      <translation>Impossibile scrivere {}: il disco è pieno o il file non può crescere oltre ({}). Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
+    </message>
+    <message>
+      <source>Could not write {}: the disk may be full, or the file not allowed to grow. Free some space or choose another folder; no output was written.</source>
+      <translation>Impossibile scrivere {}: il disco potrebbe essere pieno, o il file non può crescere. Liberate spazio o scegliete un'altra cartella; nessun output è stato scritto.</translation>
     </message>
     <message>
       <source>stable areas</source>
@@ -914,6 +902,18 @@
     <message>
       <source>Dask scheduler address for large surveys (empty: this computer)</source>
       <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
+    </message>
+    <message>
+      <source>this computer</source>
+      <translation>questo computer</translation>
+    </message>
+    <message>
+      <source>{} tiles with points, {:.1f} m a side; peak memory of this process {:.2f} GB</source>
+      <translation>{} tasselli con punti, di {:.1f} m di lato; memoria di picco di questo processo {:.2f} GB</translation>
+    </message>
+    <message>
+      <source>{:,} points: processed tile by tile on {} (memory limit {:g} GB)</source>
+      <translation>{:,} punti: elaborati a tasselli su {} (limite di memoria {:g} GB)</translation>
     </message>
     <message>
       <source>a CRS without a name</source>

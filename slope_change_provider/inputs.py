@@ -37,7 +37,7 @@ def written_inputs_problem(path, description, sources):
     would not)."""
     from slopechange.io.vpc_folder import tile_folder, tile_folder_problem
 
-    from .base import _tr
+    from .help import _tr
 
     if path in sources:
         return _tr(

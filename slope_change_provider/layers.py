@@ -18,10 +18,11 @@ from qgis.core import (
 from slopechange.errors import InputError
 from slopechange.i18n import tr
 
-from .base import new_field, qgis_crs, style_on_load
 from .compat import POLYGON_GEOMETRY, SKIP_VALIDITY_CHECKS
+from .layer_outputs import new_field
 from .resources import STYLES_DIR
-from .styles import add_3d_renderer
+from .styles import add_3d_renderer, style_on_load
+from .surveys import qgis_crs
 
 ZONES_STYLE = os.path.join(STYLES_DIR, "zones.qml")
 

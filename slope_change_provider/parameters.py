@@ -35,8 +35,8 @@ from slopechange.workflow import (
     parse_sensor_position,
 )
 
-from .base import LONGEST_LENGTH
 from .compat import ADVANCED, DOUBLE, INTEGER, POLYGON_LAYER
+from .declarations import LONGEST_LENGTH
 
 # inputs and outputs
 INPUT = "INPUT"

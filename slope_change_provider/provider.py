@@ -234,7 +234,7 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
 
     def shortHelpString(self):
         """resources/help/workflow.html, translated (the model's own help is its English)."""
-        from .base import help_text
+        from .help import help_text
 
         return help_text(self.name())
 
@@ -245,7 +245,7 @@ class WorkflowModel(QgsProcessingModelAlgorithm):
         """Refuse, before step 1, a number out of range and any output that could not be
         written (a report that is not HTML, a folder, a missing or read-only folder), so
         that no step runs for nothing and no step's output is left by a later refusal."""
-        from .base import destinations_problem, numbers_problem, rejection
+        from .checks import destinations_problem, numbers_problem, rejection
 
         names = [definition.name() for definition in self.destinationParameterDefinitions()]
         problem = numbers_problem(self, parameters) or destinations_problem(

@@ -1,4 +1,5 @@
-"""3D renderers and the LoD band of the outputs' styles (applied after their QML style).
+"""The outputs' styles: a QML style of resources/styles applied when QGIS loads an output
+(:func:`style_on_load`), then a 3D renderer matching it and the LoD band of the distances.
 
 A QGIS 3D map view shows a layer only when it has a 3D renderer: a point cloud output gets
 one with the ramp of its 2D style (same attribute, colours and range) or its classes'
@@ -6,15 +7,22 @@ colours, the zones a polygon
 symbol at their own altitude (they are PolygonZ on their plane), blue or red by sign.
 """
 
+import os
+import threading
+
 from qgis.core import (
     Qgis,
     QgsColorRampShader,
     QgsPointCloudAttributeByRampRenderer,
     QgsPointCloudClassifiedRenderer,
     QgsPointCloudLayer,
+    QgsProcessingLayerPostProcessorInterface,
     QgsVectorLayer,
 )
+from qgis.PyQt import sip
 from qgis.PyQt.QtGui import QColor
+
+from .resources import STYLES_DIR
 
 #: the colour of changes within the level of detection (not significant)
 NEUTRAL_GREY = QColor(190, 190, 190)
@@ -97,3 +105,45 @@ def grey_lod_band(layer, lod):
     renderer.setColorRampShader(shader)
     renderer.setMinimum(-limit)
     renderer.setMaximum(limit)
+
+
+class LayerStyler(QgsProcessingLayerPostProcessorInterface):
+    """Applies a QML style of resources/styles to an output when QGIS loads it, then a 3D
+    renderer matching it and, when the level of detection ``lod`` (m) is known, the grey
+    band of non-significant change on the distance ramp.
+
+    QGIS owns a post-processor and deletes it with the run's context: each output of each
+    run gets a new one (see :func:`style_on_load`)."""
+
+    def __init__(self, style_path, lod=None):
+        super().__init__()
+        self.style_path = style_path
+        self.lod = lod
+
+    def postProcessLayer(self, layer, context, feedback):
+        if layer is not None and layer.isValid():
+            layer.loadNamedStyle(self.style_path)
+            if self.lod:
+                grey_lod_band(layer, self.lod)
+            add_3d_renderer(layer)
+            layer.triggerRepaint()
+
+
+#: the stylers whose run's context QGIS has not deleted yet. QGIS deletes the C++ side with
+#: the context but does not keep the Python side alive: without this reference the styler
+#: would lose its ``postProcessLayer`` before the layer is loaded. Stylers QGIS has deleted
+#: are dropped whenever a new one is added.
+_STYLERS = []
+
+_STYLERS_LOCK = threading.Lock()  # algorithms run in background threads
+
+
+def style_on_load(context, output, style_name, lod=None):
+    """Style ``output`` with resources/styles/``style_name`` (and the LoD band when ``lod``,
+    m, is known) when QGIS loads it on completion (the toolbox does; ``qgis_process`` does
+    not load outputs)."""
+    if output and context.willLoadLayerOnCompletion(output):
+        styler = LayerStyler(os.path.join(STYLES_DIR, style_name), lod)
+        with _STYLERS_LOCK:
+            _STYLERS[:] = [kept for kept in _STYLERS if not sip.isdeleted(kept)] + [styler]
+        context.layerToLoadOnCompletionDetails(output).setPostProcessor(styler)

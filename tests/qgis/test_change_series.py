@@ -329,7 +329,7 @@ def offset_surveys(qgis_app, tmp_path_factory):
     import numpy as np
     from clouds import ORIGIN, write_las
     from qgis.core import QgsFeature, QgsGeometry, QgsPointXY, QgsVectorLayer
-    from slope_change.slope_change_provider.base import new_field
+    from slope_change.slope_change_provider.layer_outputs import new_field
 
     folder = tmp_path_factory.mktemp("offset")
     rng = np.random.default_rng(5)

@@ -165,7 +165,7 @@ def test_qgis_process_help_is_plain_text(qgis_process_env):
 
 
 def test_plain_text_keeps_a_lone_less_than_sign(qgis_app):
-    from slope_change.slope_change_provider.base import plain_text
+    from slope_change.slope_change_provider.help import plain_text
 
     text = plain_text("<p>d &lt; 0 when <b>lost</b>, and a < b > c</p><ul><li>one</li></ul>")
     assert text == "d < 0 when lost, and a < b > c\n\n- one"
