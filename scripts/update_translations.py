@@ -1,7 +1,7 @@
 """Update i18n/slope_change_<language>.ts from the sources and compile the .qm files.
 
 Every text the plugin shows goes through ``tr`` / ``_tr`` / ``QCoreApplication.translate``
-in the one context ``SlopeChange`` (see slope_change_provider/base.py); the core's texts
+in the one context ``SlopeChange`` (see slope_change_provider/help.py); the core's texts
 (errors, log lines, reports) through ``slopechange.i18n.tr``, which the adapter points at the
 same context; the help pages (resources/help/*.html) are messages too. New texts are added
 unfinished, translations of texts that still exist are kept, texts that are gone are dropped.
