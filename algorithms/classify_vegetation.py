@@ -72,7 +72,12 @@ class ClassifyVegetationAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from slopechange.workflow.tiled import fits_one_tile, load_survey, run_step
+        from slopechange.workflow.tiled import (
+            fits_one_tile,
+            load_survey,
+            run_step,
+            survey_points,
+        )
         from slopechange.workflow.vegetation import (
             CLASSIFY_BYTES_PER_POINT,
             CLASSIFY_DTYPES,
@@ -90,7 +95,8 @@ class ClassifyVegetationAlgorithm(SlopeChangeAlgorithm):
         log = FeedbackLog(feedback)
         run = p.read_scaling_parameters(self, parameters, context)
         survey = self.header_survey(input_path, "input", parameters, context, feedback)
-        if fits_one_tile([survey], CLASSIFY_BYTES_PER_POINT, run, output_path):
+        # read once here when one tile: the training on drawn areas needs the points too
+        if fits_one_tile(survey_points(survey), CLASSIFY_BYTES_PER_POINT, run, output_path):
             survey = load_survey(survey, log, progress.sub(0, 0.1))
         classifier = self.classifier(parameters, context, feedback, survey, progress.sub(0.1, 0.4))
         if saved_path:

@@ -27,7 +27,7 @@ class GroundFilterAlgorithm(SlopeChangeAlgorithm):
         )
 
     def run_algorithm(self, parameters, context, feedback):
-        from slopechange.workflow.tiled import fits_one_tile, load_survey, run_step
+        from slopechange.workflow.tiled import run_step
         from slopechange.workflow.vegetation import (
             GROUND_BYTES_PER_POINT,
             GROUND_DTYPES,
@@ -44,8 +44,6 @@ class GroundFilterAlgorithm(SlopeChangeAlgorithm):
         log = FeedbackLog(feedback)
         run = p.read_scaling_parameters(self, parameters, context)
         survey = self.header_survey(input_path, "input", parameters, context, feedback)
-        if fits_one_tile([survey], GROUND_BYTES_PER_POINT, run, output_path):
-            survey = load_survey(survey, log, progress.sub(0, 0.1))
         metadata = {"algorithm": "groundfilter", **settings.metadata()}
         step = GroundFilterStep(settings)
         summary = run_step(
@@ -58,7 +56,7 @@ class GroundFilterAlgorithm(SlopeChangeAlgorithm):
             run,
             GROUND_BYTES_PER_POINT,
             log,
-            progress.sub(0.1, 0.98),
+            progress.sub(0.0, 0.98),
         )
         counts = summary.counts
         log.info(

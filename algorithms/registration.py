@@ -62,8 +62,18 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
     def run_algorithm(self, parameters, context, feedback):
         from slopechange.io import write_point_cloud
         from slopechange.workflow import coregister, moved_metadata
+        from slopechange.workflow.tiled import (
+            fits_one_tile,
+            load_survey,
+            log_plan,
+            log_tiles,
+            scratch_folder,
+            survey_points,
+        )
         from slopechange.workflow.tiled_registration import (
             IN_MEMORY_BYTES_PER_POINT,
+            coregister_tiled,
+            write_moved_tiled,
         )
 
         settings = p.read_registration_parameters(self, parameters, context)
@@ -78,51 +88,32 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
             [p.OUTPUT, p.TRANSFORM],
         )
         progress = self.progress(feedback)
+        log = FeedbackLog(feedback)
         tiled = p.read_scaling_parameters(self, parameters, context)
         paths = [reference_path, compared_path]
-        if self.runs_in_tiles(paths, IN_MEMORY_BYTES_PER_POINT, tiled, output_path, feedback):
-            return self.run_in_tiles(parameters, context, feedback, paths, settings, tiled)
-
-        reference = self.survey(
-            reference_path, "reference", parameters, context, feedback, progress.sub(0.0, 0.05)
-        )
-        compared = self.survey(
-            compared_path, "compared", parameters, context, feedback, progress.sub(0.05, 0.1)
-        )
-        source = self.parameterAsSource(parameters, p.STABLE_AREAS, context)
-        areas = read_stable_areas(source, compared, context, feedback)
-        result = coregister(
-            reference, compared, areas, settings, FeedbackLog(feedback), progress.sub(0.1, 0.85)
-        )
-        write_point_cloud(
-            output_path,
-            result.moved.cloud,
-            {},
-            metadata=moved_metadata(compared.cloud, reference_path, settings, result.fit),
-            crs_wkt=compared.crs_wkt,
-            progress=progress.sub(0.85, 0.98),
-        )
-        return self.finish(parameters, context, feedback, paths, settings, result)
-
-    def run_in_tiles(self, parameters, context, feedback, paths, settings, tiled):
-        """Co-registration of surveys too large for memory, tile by tile (see
-        workflow.tiled_registration)."""
-        from slopechange.workflow import moved_metadata
-        from slopechange.workflow.tiled_registration import (
-            coregister_tiled,
-            write_moved_tiled,
-        )
-
-        output_path = self.point_cloud_output(parameters, p.OUTPUT, context)
-        progress = self.progress(feedback)
         reference, compared = (
             self.header_survey(path, label, parameters, context, feedback)
             for path, label in zip(paths, ("reference", "compared"))
         )
+        points = max(survey_points(survey) for survey in (reference, compared))
         source = self.parameterAsSource(parameters, p.STABLE_AREAS, context)
+        if fits_one_tile(points, IN_MEMORY_BYTES_PER_POINT, tiled, output_path):
+            reference = load_survey(reference, log, progress.sub(0.0, 0.05))
+            compared = load_survey(compared, log, progress.sub(0.05, 0.1))
+            areas = read_stable_areas(source, compared, context, feedback)
+            result = coregister(reference, compared, areas, settings, log, progress.sub(0.1, 0.85))
+            write_point_cloud(
+                output_path,
+                result.moved.cloud,
+                {},
+                metadata=moved_metadata(compared.cloud, reference_path, settings, result.fit),
+                crs_wkt=compared.crs_wkt,
+                progress=progress.sub(0.85, 0.98),
+            )
+            return self.finish(parameters, context, feedback, paths, settings, result)
+        log_plan(points, tiled, log)
         areas = read_stable_areas(source, compared, context, feedback)
-        log = FeedbackLog(feedback)
-        with self.scratch_folder([output_path]) as folder:
+        with scratch_folder([output_path]) as folder:
             result = coregister_tiled(
                 reference, compared, areas, settings, tiled, folder, log, progress.sub(0, 0.6)
             )
@@ -130,7 +121,7 @@ class RegistrationAlgorithm(SlopeChangeAlgorithm):
         summary = write_moved_tiled(
             compared, result.matrix_file, output_path, metadata, tiled, progress.sub(0.6, 0.98)
         )
-        self.log_tiles(summary, feedback)
+        log_tiles(summary, log)
         return self.finish(parameters, context, feedback, paths, settings, result)
 
     def finish(self, parameters, context, feedback, paths, settings, result):

@@ -904,18 +904,6 @@
       <translation>Indirizzo dello scheduler Dask per rilievi grandi (vuoto: questo computer)</translation>
     </message>
     <message>
-      <source>this computer</source>
-      <translation>questo computer</translation>
-    </message>
-    <message>
-      <source>{} tiles with points, {:.1f} m a side; peak memory of this process {:.2f} GB</source>
-      <translation>{} tasselli con punti, di {:.1f} m di lato; memoria di picco di questo processo {:.2f} GB</translation>
-    </message>
-    <message>
-      <source>{:,} points: processed tile by tile on {} (memory limit {:g} GB)</source>
-      <translation>{:,} punti: elaborati a tasselli su {} (limite di memoria {:g} GB)</translation>
-    </message>
-    <message>
       <source>a CRS without a name</source>
       <translation>un SR senza nome</translation>
     </message>
@@ -2326,6 +2314,10 @@
     <message>
       <source>The {label} cloud's CRS ({crs}) has x/y in units of {horizontal:g} m and heights in units of {vertical:g} m: coordinates are converted to metres for the computation; all lengths, distances and areas in the results are in metres.</source>
       <translation>L'SR della nuvola «{label}» ({crs}) ha x/y in unità di {horizontal:g} m e quote in unità di {vertical:g} m: per il calcolo le coordinate sono convertite in metri; tutte le lunghezze, distanze e aree dei risultati sono in metri.</translation>
+    </message>
+    <message>
+      <source>this computer</source>
+      <translation>questo computer</translation>
     </message>
     <message>
       <source>{count:,} points: processed tile by tile on {where} (memory limit {limit:g} GB)</source>

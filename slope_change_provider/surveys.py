@@ -1,7 +1,6 @@
 """Inputs as the core takes them: the files behind point cloud parameters, their CRS,
 surveys from their headers, the log and progress of a run."""
 
-import contextlib
 import os
 
 from qgis.core import (
@@ -13,7 +12,6 @@ from qgis.core import (
 
 from slopechange.engine.progress import Progress
 
-from .checks import _is_file_destination
 from .compat import WKT_PREFERRED
 
 
@@ -103,56 +101,6 @@ class SurveyInputs:
         cloud = empty_cloud(path)
         crs = self.crs_resolver(parameters, context)(cloud)
         return make_survey(cloud, crs, label, FeedbackLog(feedback))
-
-    def runs_in_tiles(self, paths, bytes_per_point, tiled, output_path, feedback):
-        """True when the clouds ``paths`` are processed tile by tile (too large for the
-        memory limit, a Dask scheduler given, or a .vpc output); says so in the log.
-        ``output_path``: the cloud output, or a list of them."""
-        from slopechange.io.regions import cloud_extent
-        from slopechange.workflow.tiled import needs_tiles
-
-        points = max(cloud_extent(path).point_count for path in paths)
-        outputs = output_path if isinstance(output_path, list) else [output_path]
-        tiles = needs_tiles(points, bytes_per_point, tiled) or any(
-            path.lower().endswith(".vpc") for path in outputs if path
-        )
-        if tiles:
-            where = tiled.execution.scheduler_address or self.tr("this computer")
-            feedback.pushInfo(
-                self.tr("{:,} points: processed tile by tile on {} (memory limit {:g} GB)").format(
-                    points, where, tiled.memory_limit_gb
-                )
-            )
-        return tiles
-
-    def log_tiles(self, summary, feedback):
-        """The tile count and size (``summary.tiles``, ``summary.tile_side_m``) and this
-        process's peak memory, after a tiled run."""
-        import resource
-
-        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024**2
-        feedback.pushInfo(
-            self.tr(
-                "{} tiles with points, {:.1f} m a side; peak memory of this process {:.2f} GB"
-            ).format(summary.tiles, summary.tile_side_m, peak)
-        )
-
-    @contextlib.contextmanager
-    def scratch_folder(self, near):
-        """A hidden folder for a tiled run's temporary tiles beside the first file of
-        ``near`` (output paths; the system's temporary folder when none is a file), removed
-        at the end, on error and on cancel."""
-        import tempfile
-
-        from slopechange.io.atomic import temporary_folder
-
-        files = [path for path in near if path and _is_file_destination(path)]
-        if files:
-            with temporary_folder(files[0].split("|")[0]) as folder:
-                yield folder
-        else:
-            with tempfile.TemporaryDirectory(prefix="slope_change-") as folder:
-                yield folder
 
     def progress(self, feedback):
         """An engine :class:`Progress` that drives ``feedback``."""

@@ -62,9 +62,7 @@ def run_change_series(
     log_plan(points, run, log)
     with temporary_folder(files.period_path("tiles")) as scratch:
         io = TiledSeriesIO(
-            lambda path, label: make_survey(
-                empty_cloud(path), files.crs_of(empty_cloud(path)), label, log
-            ),
+            lambda path, label: _header_survey(path, label, files, log),
             lambda period: files.period_path(period.label),
             files.written,
             files.stable_areas,
@@ -73,6 +71,12 @@ def run_change_series(
         series, summary = run_series_tiled(paths, dates, settings, run, io, log, progress)
     log_tiles(summary, log)
     return series
+
+
+def _header_survey(path: str, label: str, files: SeriesFiles, log: Log):
+    """The survey ``path`` from its headers only (no point read), in its CRS."""
+    cloud = empty_cloud(path)
+    return make_survey(cloud, files.crs_of(cloud), label, log)
 
 
 def _series_io(files: SeriesFiles, log: Log) -> SeriesIO:

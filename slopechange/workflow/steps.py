@@ -184,7 +184,8 @@ def run_level_of_detection(
     statistics per polygon; ``outputs.cloud`` gets the distances (corrected when
     CORRECT_BIAS) flagged ``stable`` and ``significant``."""
     progress = Progress.optional(progress)
-    if fits_one_tile([survey], ZONES_BYTES_PER_POINT, run, outputs.cloud):
+    points = survey_points(survey)
+    if fits_one_tile(points, ZONES_BYTES_PER_POINT, run, outputs.cloud):
         survey = load_survey(survey, log, progress.sub(0, 0.3))
         values, stable, result = level_of_detection(
             survey, areas, settings, log, progress.sub(0.3, 0.6)
@@ -192,7 +193,7 @@ def run_level_of_detection(
         stable_values = values[stable.inside]
         summary = TiledSummary(survey.cloud.n, {}, 1, {})
     else:
-        log_plan(survey_points(survey), run, log)
+        log_plan(points, run, log)
         lod_values(survey, settings, log)  # the header's dimensions: refused as in one tile
         with scratch_folder([outputs.cloud, outputs.report]) as folder:
             result, stable_values, summary = level_of_detection_tiled(
@@ -254,7 +255,8 @@ def run_cluster_zones(
     on_zone = on_zone or (lambda zone: None)
     settings_metadata = {**settings.metadata(), "field": field, "lod": lod}
     metadata = {**survey.cloud.metadata, "cluster_zones": settings_metadata}
-    if fits_one_tile([survey], ZONES_BYTES_PER_POINT, run, outputs.cloud):
+    points = survey_points(survey)
+    if fits_one_tile(points, ZONES_BYTES_PER_POINT, run, outputs.cloud):
         survey = load_survey(survey, log, progress.sub(0, 0.2))
         values = distance_values(survey, field)
         result = find_zones(survey, values, lod, field, settings, log, progress.sub(0.2, 0.8))
@@ -271,7 +273,7 @@ def run_cluster_zones(
             )
         tiles = 1
     else:
-        log_plan(survey_points(survey), run, log)
+        log_plan(points, run, log)
         keep = bool(outputs.report)  # the report's distributions need the zones' values
         with (
             scratch_folder([outputs.cloud, outputs.report]) as folder,
@@ -320,7 +322,8 @@ def run_clean_cloud(
     metadata = {**survey.cloud.metadata, "cleaning": settings.metadata()}
     paths = [outputs.cloud, outputs.removed]
     bytes_per_point = cleaning_bytes_per_point(settings)
-    if all(fits_one_tile([survey], bytes_per_point, run, path) for path in paths):
+    points = survey_points(survey)
+    if all(fits_one_tile(points, bytes_per_point, run, path) for path in paths):
         survey = load_survey(survey, log, progress.sub(0.0, 0.2))
         cleaned = clean_survey(survey, settings, exclude_areas, log, progress.sub(0.2, 0.7))
         written = [(cleaned.kept, {}), (cleaned.removed, {"reason": cleaned.removed_reason})]
@@ -335,7 +338,7 @@ def run_clean_cloud(
                     progress=progress.sub(*part),
                 )
     else:
-        log_plan(survey_points(survey), run, log)
+        log_plan(points, run, log)
         cleaned = clean_tiled(survey, settings, exclude_areas, *paths, run, metadata, log, progress)
         log_tiles(cleaned.summary, log)
     if outputs.report:

@@ -411,7 +411,8 @@ def run_step(
     after it for many (the run's output transaction then removes it). ``announced``: the
     plan was already logged (by an earlier pass of the same run)."""
     progress = Progress.optional(progress)
-    if fits_one_tile(surveys, bytes_per_point, settings, output_path):
+    points = max(survey_points(survey) for survey in surveys)
+    if fits_one_tile(points, bytes_per_point, settings, output_path):
         share = 0.1 / len(surveys)
         loaded = [
             load_survey(survey, log, progress.sub(k * share, (k + 1) * share))
@@ -436,7 +437,6 @@ def run_step(
                 progress=progress.sub(0.85, 0.98),
             )
         return summary
-    points = max(survey_points(survey) for survey in surveys)
     if not output_path:
         raise ParameterError(
             tr(
@@ -460,10 +460,10 @@ def run_step(
     return summary
 
 
-def fits_one_tile(surveys: list[Survey], bytes_per_point, settings, output_path) -> bool:
-    """True when ``surveys`` are one tile: the largest fits the memory budget in this
-    process and the output (None: none) is no .vpc, whose tiles are files of their own."""
-    points = max(survey_points(survey) for survey in surveys)
+def fits_one_tile(points: int, bytes_per_point, settings, output_path) -> bool:
+    """True when a run whose largest cloud has ``points`` points (:func:`survey_points`)
+    is one tile: it fits the memory budget in this process and the output (None: none) is
+    no .vpc, whose tiles are files of their own."""
     vpc = bool(output_path) and output_format(output_path) == "vpc"
     return not (vpc or needs_tiles(points, bytes_per_point, settings))
 
@@ -496,17 +496,22 @@ def scratch_folder(near: list[str | None]):
             yield folder
 
 
+def _header_only(survey: Survey) -> bool:
+    """True when only the header of the survey's file was read (a cloud of no point)."""
+    return not survey.cloud.n and bool(survey.cloud.source)
+
+
 def survey_points(survey: Survey) -> int:
     """The number of points of ``survey``: its cloud's, or its file's when only the
-    header was read (a cloud of no point)."""
-    if survey.cloud.n or not survey.cloud.source:
+    header was read (a text file is read through once for it)."""
+    if not _header_only(survey):
         return survey.cloud.n
     return cloud_extent(survey.cloud.source).point_count
 
 
 def load_survey(survey: Survey, log: Log, progress: Progress | None = None) -> Survey:
     """``survey`` with its points: read from its file when only its header was read."""
-    if survey.cloud.n or not survey.cloud.source:
+    if not _header_only(survey):
         return survey
     log.info(tr("Reading {path}").format(path=survey.cloud.source))
     cloud = read_point_cloud(survey.cloud.source, progress)
